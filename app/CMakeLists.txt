@@ -1,0 +1,13 @@
+find_package(CLI11 REQUIRED)
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(flexteach-cli ${cli_sources})
+target_link_libraries(flexteach-cli PRIVATE flexteach::core CLI11::CLI11)
+flexteach_target_settings(flexteach-cli)
+
+if(FLEXTEACH_BUILD_GUI)
+  file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+  add_executable(flexteach ${gui_sources})
+  target_link_libraries(flexteach PRIVATE flexteach::ui flexteach::resources)
+  set_target_properties(flexteach PROPERTIES AUTORCC ON)
+  flexteach_target_settings(flexteach)
+endif()

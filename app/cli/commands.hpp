@@ -1,0 +1,33 @@
+#pragma once
+// Subcommands of flexteach-cli. Each registers itself on the CLI11 app and runs when selected.
+// Exit codes: 0 success, 1 computation failed, 2 bad input (project file or options).
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <functional>
+#include <string>
+
+#include "flexteach/common/error.hpp"
+#include "flexteach/io/project.hpp"
+
+namespace flexteach::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailed = 1;
+inline constexpr int kExitBadInput = 2;
+
+// The action to run after parsing; set by the selected subcommand.
+using Action = std::function<int()>;
+
+void registerPlan(CLI::App& app, Action& action);
+void registerBelt(CLI::App& app, Action& action);
+
+// Loads a project; on error prints "flexteach-cli: <message>" to stderr and returns nullopt.
+std::optional<io::Project> loadProjectOrReport(const std::string& path);
+// Prints an error to stderr and returns the exit code that fits its kind.
+int reportError(const Error& error);
+// Prints JSON to stdout with full double precision.
+void printJson(const nlohmann::json& j);
+
+}  // namespace flexteach::cli

@@ -1,0 +1,55 @@
+// flexteach-cli: the headless front end of FlexTeach (same core as the GUI), for scripts and CI.
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "flexteach/common/version.hpp"
+
+namespace flexteach::cli {
+
+std::optional<io::Project> loadProjectOrReport(const std::string& path) {
+  auto p = io::loadProject(path);
+  if (!p) {
+    std::cerr << "flexteach-cli: " << p.error().message << "\n";
+    return std::nullopt;
+  }
+  return *p;
+}
+
+int reportError(const Error& error) {
+  std::cerr << "flexteach-cli: " << error.message << "\n";
+  switch (error.code) {
+    case ErrorCode::kInvalidArgument:
+    case ErrorCode::kParse:
+    case ErrorCode::kVersion:
+    case ErrorCode::kInfeasible:
+    case ErrorCode::kUnstable:
+      return kExitBadInput;
+    default:
+      return kExitFailed;
+  }
+}
+
+void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
+
+}  // namespace flexteach::cli
+
+int main(int argc, char** argv) {
+  using namespace flexteach::cli;
+  CLI::App app{
+      "flexteach-cli: plan minimum-time moves, compute the feed-forward taught data of belt "
+      "drives and flexible arms, and simulate them. Reports are JSON on stdout (SI units); "
+      "series are written as CSV with --csv. Exit status: 0 ok, 1 failed, 2 bad input."};
+  app.set_version_flag("--version", std::string("flexteach-cli ") + flexteach::kVersionString);
+  app.require_subcommand(1);
+  Action action;
+  registerPlan(app, action);
+  registerBelt(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  return action ? action() : kExitBadInput;
+}

@@ -1,0 +1,25 @@
+#pragma once
+// Writes equal-length numeric columns as CSV with a header row, every value as %.17g (exact
+// round trip of a double). Used by the CLI and the neutral export.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flexteach/common/error.hpp"
+
+namespace flexteach::io {
+
+struct CsvColumn {
+  std::string name;
+  const Eigen::VectorXd* values = nullptr;
+};
+
+// Errors: kInvalidArgument when columns differ in length, kIo when the file cannot be written
+// (written to a temporary file first, then renamed).
+Result<void> writeCsv(const std::filesystem::path& path, const std::vector<CsvColumn>& columns,
+                      const std::vector<std::string>& comment_lines = {});
+
+}  // namespace flexteach::io

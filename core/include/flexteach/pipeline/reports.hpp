@@ -1,0 +1,15 @@
+#pragma once
+// JSON reports of the core's results, shared by the CLI, the GUI's "copy metrics" and the
+// experiment log, so that every front end shows the same numbers. SI units throughout.
+
+#include <nlohmann/json.hpp>
+
+#include "flexteach/trajectory/planner.hpp"
+
+namespace flexteach::pipeline {
+
+// {"move_time", "samples", "T", "kind", "peak_velocity", "peak_acceleration", "switch_times",
+//  "moves": [{distance, t_start, duration, kind, t_a, t_c, acceleration, peak_velocity}]}
+nlohmann::json planReport(const trajectory::Trajectory& trajectory);
+
+}  // namespace flexteach::pipeline

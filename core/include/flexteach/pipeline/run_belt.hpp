@@ -1,0 +1,54 @@
+#pragma once
+// The belt pipeline: objective → model → compensation → simulation (two ways) → analysis.
+// One call, one result object that the GUI, the CLI, the experiment log and the exporters all
+// read, so every front end shows the same numbers.
+
+#include <atomic>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flexteach/analysis/belt_metrics.hpp"
+#include "flexteach/belt/belt_model.hpp"
+#include "flexteach/common/error.hpp"
+#include "flexteach/common/warning.hpp"
+#include "flexteach/compensation/compensation_params.hpp"
+#include "flexteach/io/project.hpp"
+#include "flexteach/trajectory/planner.hpp"
+
+namespace flexteach::pipeline {
+
+// Sampled series of one simulated run, all of length N (samples k = 0 … N−1 at t = kT).
+struct BeltSeries {
+  Eigen::VectorXd u;                               // rad, taught data sent to the servo (ZOH)
+  Eigen::VectorXd motor_pos, motor_vel, motor_acc; // rad, rad/s, rad/s²
+  Eigen::VectorXd load_pos, load_vel, load_acc;    // rad, rad/s, rad/s²
+  Eigen::VectorXd motor_torque;                    // N·m
+  Eigen::VectorXd load_error;                      // rad, θ_L − D
+};
+
+struct BeltRun {
+  io::BeltProject project;            // the inputs, as validated
+  std::string name;
+  trajectory::Trajectory objective;   // t, r, ṙ, r̈ and the exact form
+  belt::BeltModel model;
+  Eigen::VectorXd load_ideal;         // rad, H·r (what the compensated load should follow)
+  BeltSeries compensated;             // with the project's compensation method
+  BeltSeries uncompensated;           // u = r, for comparison
+  analysis::BeltMetrics metrics;
+  std::vector<Warning> warnings;
+  double compute_seconds = 0.0;       // wall time of runBelt
+  [[nodiscard]] const Eigen::VectorXd& t() const { return objective.t; }
+};
+
+struct BeltRunOptions {
+  std::optional<compensation::Method> method;  // overrides the project's method
+  const std::atomic<bool>* cancel = nullptr;   // checked between stages: kCancelled
+};
+
+// Errors: any input error (kInvalidArgument naming the field), kInfeasible (T >= the move, too
+// many samples), kUnstable, kCancelled; never throws.
+Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& options = {});
+
+}  // namespace flexteach::pipeline

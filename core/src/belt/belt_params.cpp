@@ -1,0 +1,17 @@
+#include "flexteach/belt/belt_params.hpp"
+
+#include "flexteach/common/validate.hpp"
+
+namespace flexteach::belt {
+
+Result<void> BeltParams::validate() const {
+  if (auto r = requirePositive("drive.Kp", Kp, "1/s"); !r) return r;
+  if (auto r = requirePositive("drive.Kv", Kv, "N·m·s/rad"); !r) return r;
+  if (auto r = requirePositive("drive.J_M", J_M, "kg·m²"); !r) return r;
+  if (auto r = requirePositive("drive.J_L", J_L, "kg·m²"); !r) return r;
+  if (auto r = requirePositive("drive.K_L", K_L, "N·m/rad"); !r) return r;
+  if (auto r = requireNonNegative("drive.D_L", D_L, "N·m·s/rad"); !r) return r;
+  return {};
+}
+
+}  // namespace flexteach::belt

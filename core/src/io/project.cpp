@@ -1,0 +1,153 @@
+#include "flexteach/io/project.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "embedded_examples.hpp"
+#include "project_sections.hpp"
+
+namespace flexteach::io {
+
+using nlohmann::json;
+
+std::string_view projectKindName(ProjectKind kind) {
+  return kind == ProjectKind::kArm ? "arm" : "belt";
+}
+
+Result<void> BeltProject::validate() const {
+  if (auto r = drive.validate(); !r) return r;
+  if (auto r = motion.validate(); !r) return r;
+  return compensation.validate();
+}
+
+Result<void> Project::validate() const {
+  return kind == ProjectKind::kArm ? arm.validate() : belt.validate();
+}
+
+Result<Project> parseProject(std::string_view json_text) {
+  json root;
+  try {
+    root = json::parse(json_text.begin(), json_text.end());
+  } catch (const json::exception& e) {
+    // parse_error, or out_of_range for numbers beyond double (1e999): never a silent inf.
+    return fail(ErrorCode::kParse, std::string("malformed JSON: ") + e.what());
+  }
+  auto reader = detail::ObjectReader::make(root, "");
+  if (!reader) return fail(reader.error());
+  detail::ObjectReader& r = *reader;
+
+  std::string format;
+  if (auto x = r.string("format", format); !x) return fail(x.error());
+  if (format != "flexteach-project") {
+    return fail(ErrorCode::kParse,
+                "format must be \"flexteach-project\", got \"" + format + "\" (not a project file)");
+  }
+  int version = 0;
+  if (auto x = r.integer("version", version); !x) return fail(x.error());
+  if (version > kProjectFormatVersion) {
+    return fail(ErrorCode::kVersion, "version " + std::to_string(version) +
+                                         " is newer than this FlexTeach reads (" +
+                                         std::to_string(kProjectFormatVersion) + ")");
+  }
+  if (version < 1) {
+    return fail(ErrorCode::kParse, "version must be 1, got " + std::to_string(version));
+  }
+  Project p;
+  std::string kind = "belt";
+  if (auto x = r.string("kind", kind); !x) return fail(x.error());
+  if (kind == "belt") {
+    p.kind = ProjectKind::kBelt;
+  } else if (kind == "arm") {
+    p.kind = ProjectKind::kArm;
+  } else {
+    return fail(ErrorCode::kParse, "kind must be \"belt\" or \"arm\", got \"" + kind + "\"");
+  }
+  if (auto x = r.string("name", p.name); !x) return fail(x.error());
+  if (auto x = r.string("notes", p.notes); !x) return fail(x.error());
+  auto sections = p.kind == ProjectKind::kBelt ? detail::parseBeltSections(r, p.belt)
+                                               : detail::parseArmSections(r, p.arm);
+  if (!sections) return fail(sections.error());
+  if (auto x = r.finish(); !x) return fail(x.error());
+  if (auto x = p.validate(); !x) return fail(x.error());
+  return p;
+}
+
+Result<Project> loadProject(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return fail(ErrorCode::kIo, path.string() + ": cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) return fail(ErrorCode::kIo, path.string() + ": read error");
+  auto p = parseProject(ss.str());
+  if (!p) return fail(p.error().withContext(path.string()));
+  return p;
+}
+
+std::string serializeProject(const Project& project) {
+  json root;  // nlohmann::json sorts object keys: the text is canonical
+  root["format"] = "flexteach-project";
+  root["version"] = kProjectFormatVersion;
+  root["kind"] = std::string(projectKindName(project.kind));
+  root["name"] = project.name;
+  if (!project.notes.empty()) root["notes"] = project.notes;
+  if (project.kind == ProjectKind::kBelt) {
+    detail::writeBeltSections(project.belt, root);
+  } else {
+    detail::writeArmSections(project.arm, root);
+  }
+  return root.dump(2) + "\n";
+}
+
+Result<void> saveProject(const Project& project, const std::filesystem::path& path) {
+  const std::string text = serializeProject(project);
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return fail(ErrorCode::kIo, tmp.string() + ": cannot open the file for writing");
+    out << text;
+    out.flush();
+    if (!out) return fail(ErrorCode::kIo, tmp.string() + ": write error");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    return fail(ErrorCode::kIo, path.string() + ": cannot replace the file (" + ec.message() + ")");
+  }
+  return {};
+}
+
+std::string projectHash(const Project& project) {
+  const std::string text = serializeProject(project);
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+const std::vector<ExampleProject>& embeddedExamples() {
+  static const std::vector<ExampleProject> examples = [] {
+    std::vector<ExampleProject> v;
+    for (const auto& e : detail::kEmbeddedExamples) v.push_back({e.first, e.second});
+    return v;
+  }();
+  return examples;
+}
+
+Project defaultProject() {
+  for (const auto& e : embeddedExamples()) {
+    if (e.file_name == "paper-belt.json") {
+      auto p = parseProject(e.json);
+      if (p) return *p;
+    }
+  }
+  return Project{};  // the built-in defaults equal the paper's case
+}
+
+}  // namespace flexteach::io

@@ -1,0 +1,140 @@
+#include "project_sections.hpp"
+
+namespace flexteach::io::detail {
+
+using nlohmann::json;
+
+namespace {
+
+Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& out) {
+  if (!value.is_array()) {
+    return fail(ErrorCode::kParse, "motion.moves must be a list of moves or null");
+  }
+  out.clear();
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    auto r = ObjectReader::make(value[i], "motion.moves[" + std::to_string(i) + "]");
+    if (!r) return fail(r.error());
+    trajectory::MoveSpec m;
+    if (!r->has("distance")) {
+      return fail(ErrorCode::kParse, r->pathOf("distance") + " is required");
+    }
+    if (auto x = r->number("distance", m.distance); !x) return x;
+    if (auto x = r->optionalNumber("v_max", m.v_max); !x) return x;
+    if (auto x = r->optionalNumber("a_max", m.a_max); !x) return x;
+    if (auto x = r->number("dwell", m.dwell); !x) return x;
+    if (auto x = r->finish(); !x) return x;
+    out.push_back(m);
+  }
+  return {};
+}
+
+Result<void> parseMotion(const json& value, trajectory::MotionParams& m) {
+  auto r = ObjectReader::make(value, "motion");
+  if (!r) return fail(r.error());
+  if (auto x = r->number("distance", m.distance); !x) return x;
+  if (auto x = r->number("v_max", m.v_max); !x) return x;
+  if (auto x = r->number("a_max", m.a_max); !x) return x;
+  if (auto x = r->number("T", m.T); !x) return x;
+  std::string profile(trajectory::profileModeName(m.profile));
+  if (auto x = r->string("profile", profile); !x) return x;
+  auto mode = trajectory::parseProfileMode(profile);
+  if (!mode) return fail(mode.error());
+  m.profile = *mode;
+  if (auto x = r->number("settle_time", m.settle_time); !x) return x;
+  if (auto x = r->optionalNumber("j_max", m.j_max); !x) return x;
+  if (const json* moves = r->child("moves")) {
+    if (auto x = parseMoves(*moves, m.moves); !x) return x;
+  }
+  if (const json* lim = r->child("motor_limits")) {
+    auto lr = ObjectReader::make(*lim, "motion.motor_limits");
+    if (!lr) return fail(lr.error());
+    if (auto x = lr->optionalNumber("velocity", m.motor_limits.velocity); !x) return x;
+    if (auto x = lr->optionalNumber("acceleration", m.motor_limits.acceleration); !x) return x;
+    if (auto x = lr->optionalNumber("torque", m.motor_limits.torque); !x) return x;
+    if (auto x = lr->finish(); !x) return x;
+  }
+  return r->finish();
+}
+
+Result<void> parseCompensation(const json& value, compensation::CompensationParams& c) {
+  auto r = ObjectReader::make(value, "compensation");
+  if (!r) return fail(r.error());
+  std::string method(compensation::methodName(c.method));
+  if (auto x = r->string("method", method); !x) return x;
+  auto m = compensation::parseMethod(method);
+  if (!m) return fail(m.error());
+  c.method = *m;
+  if (auto x = r->number("gamma", c.gamma); !x) return x;
+  std::string target(compensation::targetName(c.target));
+  if (auto x = r->string("target", target); !x) return x;
+  auto t = compensation::parseTarget(target);
+  if (!t) return fail(t.error());
+  c.target = *t;
+  if (auto x = r->number("spike_window_gamma", c.spike_window_gamma); !x) return x;
+  return r->finish();
+}
+
+json optionalToJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+}  // namespace
+
+Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
+  if (const json* drive = root.child("drive")) {
+    auto r = ObjectReader::make(*drive, "drive");
+    if (!r) return fail(r.error());
+    belt::BeltParams& d = out.drive;
+    for (auto [key, field] : {std::pair{"Kp", &d.Kp}, {"Kv", &d.Kv}, {"J_M", &d.J_M},
+                              {"J_L", &d.J_L}, {"K_L", &d.K_L}, {"D_L", &d.D_L}}) {
+      if (auto x = r->number(key, *field); !x) return x;
+    }
+    if (auto x = r->finish(); !x) return x;
+  }
+  if (const json* motion = root.child("motion")) {
+    if (auto x = parseMotion(*motion, out.motion); !x) return x;
+  }
+  if (const json* comp = root.child("compensation")) {
+    if (auto x = parseCompensation(*comp, out.compensation); !x) return x;
+  }
+  return {};
+}
+
+void writeBeltSections(const BeltProject& in, json& root) {
+  const belt::BeltParams& d = in.drive;
+  root["drive"] = {{"Kp", d.Kp}, {"Kv", d.Kv}, {"J_M", d.J_M},
+                   {"J_L", d.J_L}, {"K_L", d.K_L}, {"D_L", d.D_L}};
+  const trajectory::MotionParams& m = in.motion;
+  json motion = {{"distance", m.distance},
+                 {"v_max", m.v_max},
+                 {"a_max", m.a_max},
+                 {"T", m.T},
+                 {"profile", std::string(trajectory::profileModeName(m.profile))},
+                 {"settle_time", m.settle_time},
+                 {"j_max", optionalToJson(m.j_max)}};
+  if (m.moves.empty()) {
+    motion["moves"] = nullptr;
+  } else {
+    json moves = json::array();
+    for (const auto& mv : m.moves) {
+      moves.push_back({{"distance", mv.distance},
+                       {"v_max", optionalToJson(mv.v_max)},
+                       {"a_max", optionalToJson(mv.a_max)},
+                       {"dwell", mv.dwell}});
+    }
+    motion["moves"] = moves;
+  }
+  if (m.motor_limits.any()) {
+    motion["motor_limits"] = {{"velocity", optionalToJson(m.motor_limits.velocity)},
+                              {"acceleration", optionalToJson(m.motor_limits.acceleration)},
+                              {"torque", optionalToJson(m.motor_limits.torque)}};
+  } else {
+    motion["motor_limits"] = nullptr;
+  }
+  root["motion"] = motion;
+  const compensation::CompensationParams& c = in.compensation;
+  root["compensation"] = {{"method", std::string(compensation::methodName(c.method))},
+                          {"gamma", c.gamma},
+                          {"target", std::string(compensation::targetName(c.target))},
+                          {"spike_window_gamma", c.spike_window_gamma}};
+}
+
+}  // namespace flexteach::io::detail

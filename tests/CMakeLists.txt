@@ -1,0 +1,28 @@
+include(GoogleTest)
+
+# One GoogleTest executable per core area: tests/core/<area>/*.cpp -> test_<area>.
+file(GLOB area_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
+foreach(dir IN LISTS area_dirs)
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(area ${dir} NAME)
+    flexteach_add_test_dir(test_${area} ${dir} LIBS flexteach::core)
+  endif()
+endforeach()
+
+# The command-line tools, run as a user would (exit codes, JSON on stdout, CSV files).
+flexteach_add_test_dir(test_cli ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS flexteach::core)
+if(TARGET test_cli)
+  target_compile_definitions(test_cli PRIVATE FLEXTEACH_CLI="$<TARGET_FILE:flexteach-cli>")
+  add_dependencies(test_cli flexteach-cli)
+endif()
+
+# GUI tests on the offscreen platform.
+if(FLEXTEACH_BUILD_GUI)
+  flexteach_add_test_dir(test_ui ${CMAKE_CURRENT_SOURCE_DIR}/ui
+                         LIBS flexteach::ui flexteach::resources Qt6::Test)
+  if(TARGET test_ui)
+    set_target_properties(test_ui PROPERTIES AUTOMOC ON AUTORCC ON)
+    target_compile_definitions(test_ui PRIVATE FLEXTEACH_GUI="$<TARGET_FILE:flexteach>")
+    add_dependencies(test_ui flexteach)
+  endif()
+endif()
