@@ -45,6 +45,10 @@ int main(int argc, char** argv) {
   Action action;
   registerPlan(app, action);
   registerBelt(app, action);
+  registerArm(app, action);
+  registerIlt(app, action);
+  registerExport(app, action);
+  registerLog(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
