@@ -1,6 +1,7 @@
-# cmake -DOUT=<header> -DFILES="a.json;b.json" -P EmbedExamples.cmake
+# cmake -DOUT=<header> -DFILES="a.json|b.json" -P EmbedExamples.cmake
 # Writes a header with every example project as a raw string literal, so that the core (which has
 # no Qt resources) carries the default project and the examples.
+string(REPLACE "|" ";" FILES "${FILES}")
 set(body "#pragma once\n// Generated from resources/examples by cmake/EmbedExamples.cmake.\n")
 string(APPEND body "#include <string_view>\n#include <utility>\n\n")
 string(APPEND body "namespace flexteach::io::detail {\n")

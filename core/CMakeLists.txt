@@ -1,5 +1,7 @@
 # The Qt-free core. Each area is a static library; flexteach::core links them all.
 # Dependencies between areas are declared here, once.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # MATLAB .mat export (io/export)
 flexteach_add_area(common EXTERNAL tl::expected)
 flexteach_add_area(trajectory DEPS common EXTERNAL Eigen3::Eigen)
 flexteach_add_area(lti DEPS common EXTERNAL Eigen3::Eigen)
@@ -9,7 +11,8 @@ flexteach_add_area(simulation DEPS lti belt)
 flexteach_add_area(analysis DEPS simulation belt trajectory compensation)
 flexteach_add_area(laplace DEPS common EXTERNAL Eigen3::Eigen)
 flexteach_add_area(arm DEPS laplace trajectory lti)
-flexteach_add_area(io DEPS common trajectory belt compensation arm EXTERNAL nlohmann_json::nlohmann_json)
+flexteach_add_area(io DEPS common trajectory belt compensation arm EXTERNAL nlohmann_json::nlohmann_json
+  PkgConfig::MATIO)
 flexteach_add_area(storage DEPS common io EXTERNAL SQLite::SQLite3 nlohmann_json::nlohmann_json)
 flexteach_add_area(pipeline DEPS io trajectory belt compensation simulation analysis arm laplace)
 
@@ -27,10 +30,11 @@ target_include_directories(flexteach_common INTERFACE ${CMAKE_CURRENT_BINARY_DIR
 # The example projects, embedded in the io library (the default project is the belt paper's case).
 file(GLOB example_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/examples/*.json)
 set(embedded_header ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_examples.hpp)
+list(JOIN example_files "|" example_files_arg)  # ';' would split the shell command
 add_custom_command(OUTPUT ${embedded_header}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded_header} "-DFILES=${example_files}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${embedded_header} -DFILES=${example_files_arg}
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedExamples.cmake
   DEPENDS ${example_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedExamples.cmake
-  COMMENT "Embedding example projects")
+  COMMENT "Embedding example projects" VERBATIM)
 target_sources(flexteach_io PRIVATE ${embedded_header})
 target_include_directories(flexteach_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,11 +1,18 @@
 include(GoogleTest)
 
-# One GoogleTest executable per core area: tests/core/<area>/*.cpp -> test_<area>.
+# One GoogleTest executable per core area: tests/core/<area>/*.cpp -> test_<area>, linked to that
+# area's library (and what its tests need besides), so each area builds and tests on its own.
+set(test_extra_simulation flexteach::compensation)
+set(test_extra_analysis flexteach::belt)
 file(GLOB area_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
 foreach(dir IN LISTS area_dirs)
   if(IS_DIRECTORY ${dir})
     get_filename_component(area ${dir} NAME)
-    flexteach_add_test_dir(test_${area} ${dir} LIBS flexteach::core)
+    if(TARGET flexteach::${area})
+      flexteach_add_test_dir(test_${area} ${dir} LIBS flexteach::${area} ${test_extra_${area}})
+    else()
+      flexteach_add_test_dir(test_${area} ${dir} LIBS flexteach::core)
+    endif()
   endif()
 endforeach()
 

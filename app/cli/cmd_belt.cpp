@@ -1,13 +1,62 @@
+#include <memory>
+
 #include "commands.hpp"
+#include "flexteach/io/csv_writer.hpp"
+#include "flexteach/pipeline/reports.hpp"
+#include "flexteach/pipeline/run_belt.hpp"
 
 namespace flexteach::cli {
 
-// Placeholder until the belt pipeline lands (issue: belt drive end to end).
+namespace {
+struct BeltOptions {
+  std::string project;
+  std::string csv;
+  std::string method;
+};
+}  // namespace
+
 void registerBelt(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand("belt", "Belt drive pipeline (not yet available)");
-  cmd->callback([&action] {
-    action = [] {
-      return reportError(Error{ErrorCode::kUnsupported, "the belt pipeline is not built yet"});
+  auto opts = std::make_shared<BeltOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "belt",
+      "Run the belt-drive pipeline: objective trajectory, 4th-order model, modified taught data "
+      "u = F·r (F = H/G_L), numeric and analytic simulation, spikes and vibration metrics. "
+      "Prints one JSON report (SI units).");
+  cmd->add_option("project", opts->project, "belt project file (JSON)")->required();
+  cmd->add_option("--csv", opts->csv,
+                  "write the series: t,r,r_vel,r_acc,u,motor_pos,motor_vel,motor_acc,load_pos,"
+                  "load_vel,load_acc,load_ideal (s, rad, rad/s, rad/s²; load_ideal = H·r)");
+  cmd->add_option("--compensation", opts->method,
+                  "override compensation.method: exact (closed form), zoh, foh, tustin "
+                  "(F discretised on the samples) or none (u = r)")
+      ->check(CLI::IsMember({"exact", "zoh", "foh", "tustin", "none"}));
+  cmd->callback([opts, &action] {
+    action = [opts]() -> int {
+      auto project = loadProjectOrReport(opts->project);
+      if (!project) return kExitBadInput;
+      pipeline::BeltRunOptions ro;
+      if (!opts->method.empty()) ro.method = *compensation::parseMethod(opts->method);
+      auto run = pipeline::runBelt(*project, ro);
+      if (!run) return reportError(run.error());
+      if (!opts->csv.empty()) {
+        const trajectory::Trajectory& r = run->objective;
+        const pipeline::BeltSeries& s = run->compensated;
+        auto w = io::writeCsv(opts->csv, {{"t", &r.t},
+                                          {"r", &r.pos},
+                                          {"r_vel", &r.vel},
+                                          {"r_acc", &r.acc},
+                                          {"u", &s.u},
+                                          {"motor_pos", &s.motor_pos},
+                                          {"motor_vel", &s.motor_vel},
+                                          {"motor_acc", &s.motor_acc},
+                                          {"load_pos", &s.load_pos},
+                                          {"load_vel", &s.load_vel},
+                                          {"load_acc", &s.load_acc},
+                                          {"load_ideal", &run->load_ideal}});
+        if (!w) return reportError(w.error());
+      }
+      printJson(pipeline::beltReport(*run));
+      return kExitOk;
     };
   });
 }

@@ -87,3 +87,40 @@ TEST(Cli, BadProjectExitsTwoWithMessage) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, BeltReportsThePaperCase) {
+  const auto csv = std::filesystem::temp_directory_path() / "flexteach_belt.csv";
+  CliRun r = runCli("belt " + kPaper + " --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << stderrText();
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["poles"].size(), 4u);
+  EXPECT_GT(j["resonance_hz"].get<double>(), 300.0);
+  EXPECT_LT(j["numerical_vs_analytical"]["position"].get<double>(), 1e-9);
+  EXPECT_GT(j["residual_vibration"]["uncompensated"].get<double>(),
+            100 * j["residual_vibration"]["compensated"].get<double>());
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header,
+            "t,r,r_vel,r_acc,u,motor_pos,motor_vel,motor_acc,load_pos,load_vel,load_acc,"
+            "load_ideal");
+  std::size_t rows = 0;
+  std::string line;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, j["samples"].get<std::size_t>());
+  std::filesystem::remove(csv);
+}
+
+TEST(Cli, BeltCompensationOverride) {
+  CliRun r = runCli("belt " + kPaper + " --compensation zoh");
+  ASSERT_EQ(r.status, 0) << stderrText();
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["compensation"]["method"], "zoh");
+  EXPECT_GT(j["compensation"]["max_abs_difference_to_exact"].get<double>(), 0.0);
+  CliRun bad = runCli("belt " + kPaper + " --compensation magic");
+  EXPECT_EQ(bad.status, 2);
+}
+
+}  // namespace

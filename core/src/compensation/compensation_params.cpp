@@ -10,8 +10,8 @@ Result<void> CompensationParams::validate() const {
   // Above 1e6 rad/s the filter is faster than any servo period could represent.
   if (auto r = requirePositive("compensation.gamma", gamma, "rad/s"); !r) return r;
   if (auto r = requireInRange("compensation.gamma", gamma, 1e-3, 1e6, "rad/s"); !r) return r;
-  if (auto r = requireInRange("compensation.spike_window_gamma", spike_window_gamma, 1.0, 1000.0,
-                              "");
+  if (auto r =
+          requireInRange("compensation.spike_window_gamma", spike_window_gamma, 1.0, 1000.0, "");
       !r) {
     return r;
   }
@@ -20,11 +20,16 @@ Result<void> CompensationParams::validate() const {
 
 std::string_view methodName(Method method) {
   switch (method) {
-    case Method::kExact: return "exact";
-    case Method::kZoh: return "zoh";
-    case Method::kFoh: return "foh";
-    case Method::kTustin: return "tustin";
-    case Method::kNone: return "none";
+    case Method::kExact:
+      return "exact";
+    case Method::kZoh:
+      return "zoh";
+    case Method::kFoh:
+      return "foh";
+    case Method::kTustin:
+      return "tustin";
+    case Method::kNone:
+      return "none";
   }
   return "exact";
 }
@@ -43,9 +48,9 @@ std::string_view targetName(Target target) { return target == Target::kMotor ? "
 Result<Target> parseTarget(std::string_view text) {
   if (text == "load") return Target::kLoad;
   if (text == "motor") return Target::kMotor;
-  return fail(ErrorCode::kInvalidArgument,
-              "compensation.target must be \"load\" or \"motor\", got \"" + std::string(text) +
-                  "\"");
+  return fail(
+      ErrorCode::kInvalidArgument,
+      "compensation.target must be \"load\" or \"motor\", got \"" + std::string(text) + "\"");
 }
 
 }  // namespace flexteach::compensation

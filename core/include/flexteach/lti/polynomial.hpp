@@ -1,5 +1,6 @@
 #pragma once
 // Real polynomials in s with ascending coefficients: p(s) = c[0] + c[1] s + … + c[n] sⁿ.
+// Construction drops high zero coefficients, so coefficients() has degree() + 1 entries.
 
 #include <complex>
 #include <vector>
@@ -28,11 +29,16 @@ class Polynomial {
   [[nodiscard]] Polynomial derivative() const;
 
   // All roots, complex conjugate pairs exact conjugates, real roots with zero imaginary part,
-  // sorted by real part then imaginary part. Companion-matrix eigenvalues (Eigen), then each
-  // polished by Newton steps on p (a few, keeping a step only while |p| decreases).
-  // Accuracy: simple roots to a few ulps relative to the root's magnitude; a root of
-  // multiplicity m to about ε^(1/m). Errors: kInvalidArgument for the zero polynomial or a
-  // non-finite coefficient.
+  // sorted by real part then imaginary part. Low zero coefficients give exact zero roots; degree
+  // 0 gives an empty list. The rest: eigenvalues of the balanced companion matrix (Eigen) of the
+  // polynomial rescaled s = σx with σ the geometric mean of the root magnitudes, then Newton
+  // steps on p, each kept only while |p| decreases and the step is below 1/20 of the distance to
+  // the nearest other estimate (members of a numerically repeated root are left unpolished, so
+  // their mean stays accurate). Accuracy: simple roots to a few ulps relative to the root's
+  // magnitude (the belt quartic, 10 decades of coefficients: 3e-16); a root of multiplicity m to
+  // about ε^(1/m) (the cluster's mean to ~1e-15 relative). Errors: kInvalidArgument for the zero
+  // polynomial or a non-finite coefficient (naming the power), or coefficients that overflow when
+  // normalised; kNotConverged if the eigenvalue iteration fails.
   [[nodiscard]] Result<std::vector<Complex>> roots() const;
 
   friend Polynomial operator+(const Polynomial& a, const Polynomial& b);

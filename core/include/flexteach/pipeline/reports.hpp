@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/trajectory/planner.hpp"
 
 namespace flexteach::pipeline {
@@ -11,5 +12,10 @@ namespace flexteach::pipeline {
 // {"move_time", "samples", "T", "kind", "peak_velocity", "peak_acceleration", "switch_times",
 //  "moves": [{distance, t_start, duration, kind, t_a, t_c, acceleration, peak_velocity}]}
 nlohmann::json planReport(const trajectory::Trajectory& trajectory);
+
+// The belt run's report: poles, resonance_hz, resonance_zeta, move_time, samples, taught, motor,
+// load, spikes, residual_vibration, settling_time, numerical_vs_analytical, warnings, … (the keys
+// of `flexteach-cli belt`, documented in the README).
+nlohmann::json beltReport(const BeltRun& run);
 
 }  // namespace flexteach::pipeline

@@ -21,24 +21,24 @@ namespace flexteach::pipeline {
 
 // Sampled series of one simulated run, all of length N (samples k = 0 … N−1 at t = kT).
 struct BeltSeries {
-  Eigen::VectorXd u;                               // rad, taught data sent to the servo (ZOH)
-  Eigen::VectorXd motor_pos, motor_vel, motor_acc; // rad, rad/s, rad/s²
-  Eigen::VectorXd load_pos, load_vel, load_acc;    // rad, rad/s, rad/s²
-  Eigen::VectorXd motor_torque;                    // N·m
-  Eigen::VectorXd load_error;                      // rad, θ_L − D
+  Eigen::VectorXd u;                                // rad, taught data sent to the servo (ZOH)
+  Eigen::VectorXd motor_pos, motor_vel, motor_acc;  // rad, rad/s, rad/s²
+  Eigen::VectorXd load_pos, load_vel, load_acc;     // rad, rad/s, rad/s²
+  Eigen::VectorXd motor_torque;                     // N·m
+  Eigen::VectorXd load_error;                       // rad, θ_L − D
 };
 
 struct BeltRun {
-  io::BeltProject project;            // the inputs, as validated
+  io::BeltProject project;  // the inputs, as validated
   std::string name;
-  trajectory::Trajectory objective;   // t, r, ṙ, r̈ and the exact form
+  trajectory::Trajectory objective;  // t, r, ṙ, r̈ and the exact form
   belt::BeltModel model;
-  Eigen::VectorXd load_ideal;         // rad, H·r (what the compensated load should follow)
-  BeltSeries compensated;             // with the project's compensation method
-  BeltSeries uncompensated;           // u = r, for comparison
+  Eigen::VectorXd load_ideal;  // rad, H·r (what the compensated load should follow)
+  BeltSeries compensated;      // with the project's compensation method
+  BeltSeries uncompensated;    // u = r, for comparison
   analysis::BeltMetrics metrics;
   std::vector<Warning> warnings;
-  double compute_seconds = 0.0;       // wall time of runBelt
+  double compute_seconds = 0.0;  // wall time of runBelt
   [[nodiscard]] const Eigen::VectorXd& t() const { return objective.t; }
 };
 

@@ -1,0 +1,43 @@
+#pragma once
+// Analysis of belt responses (DESIGN.md §7): velocity spikes, residual vibration, settling.
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flexteach/analysis/belt_metrics.hpp"
+#include "flexteach/belt/belt_model.hpp"
+#include "flexteach/common/error.hpp"
+#include "flexteach/trajectory/planner.hpp"
+
+namespace flexteach::analysis {
+
+// Spikes of dev = θ̇_M − θ̇_L (rad/s) on samples t (s): for every switch (clusters of switches
+// closer than `window` s merged) the signed peak in [first, min(last + window, next cluster)).
+// `ideal_dev` (optional, same samples) is the closed-form dev of the ideally compensated load;
+// its signed peak in the same window becomes `predicted_peak`.
+std::vector<Spike> findSpikes(const Eigen::VectorXd& t, const Eigen::VectorXd& dev,
+                              const std::vector<trajectory::Switch>& switches, double window,
+                              const Eigen::VectorXd* ideal_dev = nullptr);
+
+// Peak of the jerk term of an isolated acceleration jump ΔA (rad/s²) when the load follows
+// H·r exactly: (J_L/K_L) H·r⃛ = (J_L/K_L) ΔA γ⁴t³e^{−γt}/6 peaks at t = 3/γ with
+// (J_L/K_L) ΔA γ 27 e⁻³/6 (rad/s). The full ideal dev adds (D_L/K_L) H·r̈, a sustained offset
+// of (D_L/K_L)·A during an acceleration phase; idealSpikeDeviation() gives both exactly.
+double predictedSpikePeak(const belt::BeltParams& params, double gamma, double delta_a);
+
+// Envelope (rad) of the load's free belt-mode vibration for the state x − x_eq:
+// 2 |c_L v wᵀ (x − x_eq)| with v, w the right/left eigenvectors of the belt pole (wᵀv = 1).
+// 0 when the model has no oscillatory belt mode.
+double residualEnvelope(const belt::BeltModel& model, const Eigen::Vector4d& x_minus_eq);
+
+// First sample index after which |u_k − u_last| <= 1e-9·max(1, |D|) for all later k.
+Eigen::Index holdIndex(const Eigen::VectorXd& u, double D);
+
+// Settling time to each tolerance: the last time |e| exceeds it (then the time of the next
+// sample); empty when |e| still exceeds it at the last sample (not settled in the horizon).
+std::vector<SettlingTime> settlingTimes(const Eigen::VectorXd& t, const Eigen::VectorXd& error,
+                                        const std::vector<double>& tolerances);
+
+}  // namespace flexteach::analysis

@@ -1,0 +1,67 @@
+#pragma once
+// The feed-forward compensator F(s) = H(s)/G(s) with H(s) = γ⁴/(s+γ)⁴ (P1 eq. 11–12,
+// DESIGN.md §5), written as F(s) = γ⁴ P(s) / ((s+γ)⁴ R(s)) with P(0) = R(0) = 1:
+//   load target:  P = Q/a0, R = 1                (F = H/G_L, biproper)
+//   motor target: P = Q/a0, R = N_M/K_L          (F = H/G_M; R's roots are G_M's zeros)
+//   the filter H: P = 1, R = 1                   (gives the ideal load H·r)
+
+#include <Eigen/Core>
+
+#include "flexteach/belt/belt_model.hpp"
+#include "flexteach/common/error.hpp"
+#include "flexteach/compensation/compensation_params.hpp"
+#include "flexteach/lti/state_space.hpp"
+#include "flexteach/lti/transfer_function.hpp"
+#include "flexteach/trajectory/planner.hpp"
+
+namespace flexteach::compensation {
+
+struct Compensator {
+  double gamma = 130.0;  // rad/s
+  lti::Polynomial P = lti::Polynomial::constant(1.0);
+  lti::Polynomial R = lti::Polynomial::constant(1.0);
+  [[nodiscard]] lti::TransferFunction transferFunction() const;
+};
+
+Compensator makeFilter(double gamma);
+// F = (D_L s² + J_L s³)/K_L · H: applied to r it gives the belt stretch rate θ̇_M − θ̇_L of the
+// ideally compensated load (θ_L = H·r), i.e. the velocity spikes in closed form (DESIGN.md §7).
+Compensator makeIdealSpikeFilter(const belt::BeltParams& params, double gamma);
+Compensator makeCompensator(const belt::BeltModel& model, double gamma, Target target);
+
+// The exact response y = F·r of F to a piecewise-quadratic objective r (DESIGN.md §5):
+//   y(t) = f0 r + f1 ṙ + f2 r̈ + Σ_{t_j <= t} Δa_j φ(t − t_j),
+// f_m the Taylor coefficients of F at 0, φ the transient part of L⁻¹[F(s)/s³] (the terms of F's
+// poles). Never evaluated as a sum of (t − t_j)² ramps, so there is no cancellation: the error
+// is a few ulps of max(|r|, f1|ṙ|, f2|r̈|) plus the transients' rounding.
+class ExactResponse {
+ public:
+  // Errors: kUnsupported when R has a repeated root (critically damped load zeros).
+  static Result<ExactResponse> make(const Compensator& f, const trajectory::PiecewiseQuadratic& r);
+  // y, ẏ, ÿ at t (s); ÿ is right-continuous at a switch.
+  [[nodiscard]] trajectory::State evaluate(double t) const;
+  [[nodiscard]] const Eigen::Vector3d& taylor() const { return f_; }  // f0, f1, f2
+  // φ and its derivatives at 0+: continuity of y needs f2 + φ(0) = 0 and f1 + φ'(0) = 0.
+  [[nodiscard]] double transient(double tau, int derivative) const;
+
+ private:
+  trajectory::PiecewiseQuadratic r_;
+  std::vector<trajectory::Switch> switches_;
+  Eigen::Vector3d f_ = Eigen::Vector3d::Zero();
+  std::vector<lti::PoleTerm> terms_;  // poles of F (Im >= 0 only; conjugates via 2 Re)
+};
+
+// u(kT) from the closed form, with its exact velocity and acceleration.
+struct TaughtData {
+  Eigen::VectorXd u, u_vel, u_acc;  // rad, rad/s, rad/s²
+};
+Result<TaughtData> exactTaughtData(const Compensator& f, const trajectory::Trajectory& r);
+
+// State space of F (balanced chain z_i = y_H^(i−1)/γ^(i−1) when R = 1).
+Result<lti::StateSpace> compensatorStateSpace(const Compensator& f);
+// F discretised with `hold` and run on the samples r(kT) (ZOH first order, FOH and Tustin
+// second order in T).
+Result<Eigen::VectorXd> discreteTaughtData(const Compensator& f, const trajectory::Trajectory& r,
+                                           lti::Hold hold);
+
+}  // namespace flexteach::compensation

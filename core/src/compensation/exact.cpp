@@ -1,0 +1,180 @@
+#include <cmath>
+
+#include "flexteach/common/validate.hpp"
+#include "flexteach/compensation/compensator.hpp"
+
+namespace flexteach::compensation {
+
+namespace {
+
+using lti::Complex;
+using lti::Polynomial;
+
+// Taylor coefficients of a polynomial at s0: p(s0 + ε) = Σ c_k ε^k (repeated synthetic division).
+std::vector<Complex> taylorAt(const Polynomial& p, Complex s0) {
+  std::vector<Complex> c(p.coefficients().begin(), p.coefficients().end());
+  const std::size_t n = c.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t i = n - 1; i > k; --i) c[i - 1] += s0 * c[i];
+  }
+  return c;
+}
+
+// First `order` coefficients of the power series num/den (den[0] != 0).
+std::vector<Complex> seriesDivide(const std::vector<Complex>& num, const std::vector<Complex>& den,
+                                  std::size_t order) {
+  std::vector<Complex> q(order, Complex(0));
+  for (std::size_t k = 0; k < order; ++k) {
+    Complex acc = k < num.size() ? num[k] : Complex(0);
+    for (std::size_t i = 1; i <= k && i < den.size(); ++i) acc -= den[i] * q[k - i];
+    q[k] = acc / den[0];
+  }
+  return q;
+}
+
+Polynomial powGammaFactor(double gamma) {  // (s+γ)⁴
+  const Polynomial lin({gamma, 1.0});
+  return lin * lin * lin * lin;
+}
+
+}  // namespace
+
+lti::TransferFunction Compensator::transferFunction() const {
+  const double g4 = gamma * gamma * gamma * gamma;
+  return lti::TransferFunction{g4 * P, powGammaFactor(gamma) * R};
+}
+
+Compensator makeFilter(double gamma) {
+  Compensator f;  // P = R = 1
+  f.gamma = gamma;
+  return f;
+}
+
+Compensator makeIdealSpikeFilter(const belt::BeltParams& p, double gamma) {
+  Compensator f;
+  f.gamma = gamma;
+  f.P = Polynomial({0.0, 0.0, p.D_L / p.K_L, p.J_L / p.K_L});
+  return f;
+}
+
+Compensator makeCompensator(const belt::BeltModel& model, double gamma, Target target) {
+  Compensator f;
+  f.gamma = gamma;
+  const double a0 = model.Q.coefficient(0);
+  f.P = (1.0 / a0) * model.Q;
+  if (target == Target::kMotor) {
+    const belt::BeltParams& p = model.params;
+    f.R = Polynomial({1.0, p.D_L / p.K_L, p.J_L / p.K_L});
+  }
+  return f;
+}
+
+Result<ExactResponse> ExactResponse::make(const Compensator& f,
+                                          const trajectory::PiecewiseQuadratic& r) {
+  if (f.P.degree() < 0 || f.R.degree() < 0 || !(f.gamma > 0)) {
+    return fail(ErrorCode::kInvalidArgument,
+                "compensator needs non-zero P and R and gamma > 0 rad/s");
+  }
+  ExactResponse out;
+  out.r_ = r;
+  out.switches_ = r.switches();
+  const double g = f.gamma;
+  const double g4 = g * g * g * g;
+  const Polynomial num = g4 * f.P;
+  const Polynomial den = powGammaFactor(g) * f.R;
+  // Taylor coefficients of F at 0.
+  {
+    std::vector<Complex> n0(num.coefficients().begin(), num.coefficients().end());
+    std::vector<Complex> d0(den.coefficients().begin(), den.coefficients().end());
+    const auto q = seriesDivide(n0, d0, 3);
+    out.f_ << q[0].real(), q[1].real(), q[2].real();
+  }
+  // The 4-fold pole at −γ: coefficients of G(s) = γ⁴ P(s) / (s³ R(s)) expanded at −γ.
+  {
+    const Polynomial s3R = Polynomial({0.0, 0.0, 0.0, 1.0}) * f.R;
+    const auto g_series = seriesDivide(taylorAt(num, Complex(-g)), taylorAt(s3R, Complex(-g)), 4);
+    lti::PoleTerm t;
+    t.pole = Complex(-g);
+    t.multiplicity = 4;
+    t.coeffs.resize(4);
+    for (int i = 0; i < 4; ++i) t.coeffs[static_cast<std::size_t>(i)] = g_series[3 - i];
+    out.terms_.push_back(t);
+  }
+  // Simple poles at the roots of R (motor target): residue γ⁴P(p) / ((p+γ)⁴ p³ R'(p)).
+  if (f.R.degree() > 0) {
+    auto roots = f.R.roots();
+    if (!roots) return fail(roots.error());
+    const Polynomial dR = f.R.derivative();
+    for (std::size_t i = 0; i < roots->size(); ++i) {
+      const Complex p = (*roots)[i];
+      for (std::size_t j = i + 1; j < roots->size(); ++j) {
+        if (std::abs((*roots)[j] - p) <= 1e-9 * std::abs(p)) {
+          return fail(ErrorCode::kUnsupported,
+                      "compensation.target = motor needs distinct zeros of G_M; the load is "
+                      "critically damped (D_L² = 4 J_L K_L)");
+        }
+      }
+      if (p.imag() < 0) continue;  // its conjugate is counted through 2 Re
+      const Complex pg = p + g;
+      const Complex res = num.evaluate(p) / (pg * pg * pg * pg * p * p * p * dR.evaluate(p));
+      out.terms_.push_back(lti::PoleTerm{p, 1, {res}});
+    }
+  }
+  return out;
+}
+
+double ExactResponse::transient(double tau, int derivative) const {
+  double sum = 0.0;
+  for (const auto& term : terms_) {
+    // d^k/dt^k [e^{pt} Σ c_i t^i/i!] = e^{pt} Σ c^{(k)}_i t^i/i!, c^{(k+1)}_i = p c^{(k)}_i +
+    // c^{(k)}_{i+1}.
+    std::vector<Complex> c = term.coeffs;
+    for (int k = 0; k < derivative; ++k) {
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        c[i] = term.pole * c[i] + (i + 1 < c.size() ? c[i + 1] : Complex(0));
+      }
+    }
+    Complex poly(0), pow_term(1);
+    double fact = 1.0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (i > 0) {
+        pow_term *= tau;
+        fact *= static_cast<double>(i);
+      }
+      poly += c[i] * pow_term / fact;
+    }
+    const Complex v = std::exp(term.pole * tau) * poly;
+    sum += term.pole.imag() > 0 ? 2.0 * v.real() : v.real();
+  }
+  return sum;
+}
+
+trajectory::State ExactResponse::evaluate(double t) const {
+  const trajectory::State r = r_.evaluate(t);
+  trajectory::State y{f_[0] * r.pos + f_[1] * r.vel + f_[2] * r.acc, f_[0] * r.vel + f_[1] * r.acc,
+                      f_[0] * r.acc};
+  for (const auto& s : switches_) {
+    if (s.t > t) break;
+    const double tau = t - s.t;
+    y.pos += s.delta_a * transient(tau, 0);
+    y.vel += s.delta_a * transient(tau, 1);
+    y.acc += s.delta_a * transient(tau, 2);
+  }
+  return y;
+}
+
+Result<TaughtData> exactTaughtData(const Compensator& f, const trajectory::Trajectory& r) {
+  auto resp = ExactResponse::make(f, r.exact);
+  if (!resp) return fail(resp.error());
+  const Eigen::Index n = r.t.size();
+  TaughtData out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const trajectory::State y = resp->evaluate(r.t[k]);
+    out.u[k] = y.pos;
+    out.u_vel[k] = y.vel;
+    out.u_acc[k] = y.acc;
+  }
+  return out;
+}
+
+}  // namespace flexteach::compensation
