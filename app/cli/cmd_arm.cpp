@@ -1,13 +1,57 @@
+#include <memory>
+
 #include "commands.hpp"
+#include "flexteach/io/csv_writer.hpp"
+#include "flexteach/pipeline/arm_report.hpp"
+#include "flexteach/pipeline/run_arm.hpp"
 
 namespace flexteach::cli {
 
-// Placeholder: replaced by the issue that builds this command.
+namespace {
+struct ArmOptions {
+  std::string project;
+  std::string csv;
+};
+}  // namespace
+
 void registerArm(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand("arm", "Flexible arm pipeline (not yet available)");
-  cmd->callback([&action] {
-    action = [] {
-      return reportError(Error{ErrorCode::kUnsupported, "`arm` is not built yet"});
+  auto opts = std::make_shared<ArmOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "arm",
+      "Flexible arm: the hub angle that moves the tip along the project's tip_motion (inverse "
+      "dynamics by Hosono's numerical inverse Laplace transform with the right-half-plane poles "
+      "removed), checked on the modal model. Prints {natural_frequencies_hz, zeros [1/s], hub "
+      "{min, max [rad], min_velocity, max_velocity [rad/s]}, pre_actuation_s, post_actuation_s, "
+      "forward_check_max_error, rigid_input_residual_vibration, ilt {a, k, m, removed_poles, "
+      "error_estimate}, warnings, …}.");
+  cmd->add_option("project", opts->project, "arm project file (JSON, kind \"arm\")")->required();
+  cmd->add_option("--csv", opts->csv,
+                  "write the series to this CSV file: t [s], tip_target, hub [rad], hub_vel "
+                  "[rad/s], hub_acc [rad/s²], motor [rad], tip_forward (tip values are W_s/l), "
+                  "%.17g");
+  cmd->callback([opts, &action] {
+    action = [opts]() -> int {
+      auto project = loadProjectOrReport(opts->project);
+      if (!project) return kExitBadInput;
+      if (project->kind != io::ProjectKind::kArm) {
+        return reportError(Error{ErrorCode::kInvalidArgument,
+                                 "arm needs an arm project (kind \"arm\"); for a belt drive use "
+                                 "`flexteach-cli belt`"});
+      }
+      auto run = pipeline::runArm(*project);
+      if (!run) return reportError(run.error());
+      if (!opts->csv.empty()) {
+        auto w = io::writeCsv(opts->csv, {{"t", &run->t},
+                                          {"tip_target", &run->tip_target},
+                                          {"hub", &run->hub},
+                                          {"hub_vel", &run->hub_vel},
+                                          {"hub_acc", &run->hub_acc},
+                                          {"motor", &run->motor},
+                                          {"tip_forward", &run->tip_forward}});
+        if (!w) return reportError(w.error());
+      }
+      printJson(pipeline::armReport(*run));
+      return kExitOk;
     };
   });
 }

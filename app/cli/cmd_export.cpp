@@ -1,15 +1,140 @@
+// flexteach-cli export: runs the pipeline and writes the taught data for a motion controller.
+#include <memory>
+#include <sstream>
+
 #include "commands.hpp"
+#include "flexteach/io/export/exporter.hpp"
+#include "flexteach/pipeline/export_run.hpp"
+#include "flexteach/pipeline/run_arm.hpp"
+#include "flexteach/pipeline/run_belt.hpp"
 
 namespace flexteach::cli {
 
-// Placeholder: replaced by the issue that builds this command.
+namespace {
+namespace ex = io::exporting;
+
+struct ExportOptions {
+  std::string project, format, out, signal = "u", unit = "rad";
+  double counts_per_rev = 0.0, gear_ratio = 1.0, pulley_radius = 0.0;
+  bool invert = false, relative = false;
+  std::optional<double> cycle, segment_time, galil_tm;
+  std::optional<int> cia_exponent;
+  std::string cia_cycles, galil_axis = "A", pmac_axis = "X", c_name = "flexteach_taught_data";
+  std::int64_t galil_max_increment = 32767;
+  int pmac_program = 1;
+};
+
+Result<ex::ExportParams> toParams(const ExportOptions& o) {
+  ex::ExportParams p;
+  auto f = ex::parseFormat(o.format);
+  if (!f) return fail(f.error().withContext("--format"));
+  auto s = ex::parseSignalKind(o.signal);
+  if (!s) return fail(s.error().withContext("--signal"));
+  auto u = ex::parseUnit(o.unit);
+  if (!u) return fail(u.error().withContext("--unit"));
+  p.format = *f;
+  p.signal = *s;
+  p.unit = *u;
+  p.counts_per_rev = o.counts_per_rev;
+  p.gear_ratio = o.gear_ratio;
+  p.pulley_radius = o.pulley_radius;
+  p.invert = o.invert;
+  p.cycle = o.cycle;
+  p.cia402.relative = o.relative;
+  p.cia402.exponent = o.cia_exponent;
+  std::stringstream list(o.cia_cycles);
+  for (std::string c; std::getline(list, c, ',');) {
+    try {
+      p.cia402.allowed_cycles.push_back(std::stod(c));
+    } catch (const std::exception&) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "--cia-cycles must be a comma-separated list of seconds, got \"" + c + "\"");
+    }
+  }
+  if (o.galil_tm) p.galil.tm_us = *o.galil_tm;
+  if (o.galil_axis.size() != 1 || o.pmac_axis.size() != 1) {
+    return fail(ErrorCode::kInvalidArgument,
+                "--galil-axis and --pmac-axis take one letter, got \"" + o.galil_axis +
+                    "\" and \"" + o.pmac_axis + "\"");
+  }
+  p.galil.axis = o.galil_axis[0];
+  p.galil.max_increment = o.galil_max_increment;
+  if (o.segment_time) p.pvt.segment_time = *o.segment_time;
+  p.pvt.pmac_program = o.pmac_program;
+  p.pvt.pmac_axis = o.pmac_axis[0];
+  p.c_name = o.c_name;
+  if (auto v = p.validate(); !v) return fail(v.error());
+  return p;
+}
+
+int runExport(const ExportOptions& o) {
+  auto params = toParams(o);
+  if (!params) return reportError(params.error());
+  auto project = loadProjectOrReport(o.project);
+  if (!project) return kExitBadInput;
+  Result<ex::ExportData> data = fail(ErrorCode::kInternal, "no run");
+  if (project->kind == io::ProjectKind::kBelt) {
+    auto run = pipeline::runBelt(*project);
+    if (!run) return reportError(run.error());
+    data = pipeline::beltExportData(*project, *run, params->signal);
+  } else {
+    auto run = pipeline::runArm(*project);
+    if (!run) return reportError(run.error());
+    data = pipeline::armExportData(*project, *run, params->signal);
+  }
+  if (!data) return reportError(data.error());
+  auto summary = ex::exportToFile(*data, *params, o.out);
+  if (!summary) return reportError(summary.error().withContext("export rejected, nothing written"));
+  nlohmann::json j = ex::summaryJson(*summary);
+  j["signal"] = data->meta.signal_name;
+  j["project"] = project->name;
+  j["scaling"] = {{"unit", ex::unitName(params->unit)}, {"scale", params->scale()},
+                  {"sign", params->invert ? -1 : 1},    {"counts_per_rev", params->counts_per_rev},
+                  {"gear_ratio", params->gear_ratio},   {"pulley_radius", params->pulley_radius}};
+  printJson(j);
+  return kExitOk;
+}
+}  // namespace
+
 void registerExport(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand("export", "Export taught data to motion controllers (not yet available)");
-  cmd->callback([&action] {
-    action = [] {
-      return reportError(Error{ErrorCode::kUnsupported, "`export` is not built yet"});
-    };
-  });
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "export",
+      "Run the pipeline and export the taught data to a motion controller format. Scaling: "
+      "value = sign × scale × angle [rad]; deg: 180/π; mm: 1000 × pulley radius [m]; counts: "
+      "counts_per_rev × gear_ratio / 2π, rounded half away from zero with the remainder carried "
+      "(increments add up exactly). Everything a controller would reject (INT32 overflow, Galil "
+      "per-segment limit, CiA 402 cycle encoding) is checked before writing; files are written "
+      "atomically. Prints {format, file, samples, cycle, final_count, peak_increment, scaling, "
+      "warnings, …}. Exit 2 on bad input or a rejected export.");
+  cmd->add_option("project", o->project, "project file (JSON)")->required();
+  cmd->add_option("--format", o->format,
+                  "csv | json | cia402 | galil | pvt (table) | pmac | linuxcnc | c | mat")
+      ->required();
+  cmd->add_option("--out", o->out, "output file (written atomically)")->required();
+  cmd->add_option("--signal", o->signal, "u (taught data, default) | r (objective) | motor (arm)");
+  cmd->add_option("--unit", o->unit, "rad (default) | deg | mm | counts");
+  cmd->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (counts)");
+  cmd->add_option("--gear-ratio", o->gear_ratio,
+                  "encoder revolutions per revolution of the exported angle (default 1)");
+  cmd->add_option("--pulley-radius", o->pulley_radius, "pulley radius [m] (unit mm)");
+  cmd->add_flag("--invert", o->invert, "invert the sign (the drive counts the other way)");
+  cmd->add_option("--cycle", o->cycle,
+                  "controller cycle [s] (default T); resampled by the exact closed form where the "
+                  "signal has one, else by linear interpolation (stated in the file)");
+  cmd->add_flag("--relative", o->relative, "cia402: targets relative to the first sample");
+  cmd->add_option("--cia-exponent", o->cia_exponent, "cia402: force 0x60C2:02 (e.g. -3)");
+  cmd->add_option("--cia-cycles", o->cia_cycles,
+                  "cia402: cycles [s] the drive family accepts, comma-separated");
+  cmd->add_option("--galil-tm", o->galil_tm, "galil: servo sample time TM [µs] (default 1000)");
+  cmd->add_option("--galil-axis", o->galil_axis, "galil: axis A … H (default A)");
+  cmd->add_option("--galil-max-increment", o->galil_max_increment,
+                  "galil: largest |CD| increment per segment [counts] (default 32767)");
+  cmd->add_option("--segment-time", o->segment_time, "pvt/pmac: segment time [s] (default 0.001)");
+  cmd->add_option("--pmac-program", o->pmac_program, "pmac: program number (default 1)");
+  cmd->add_option("--pmac-axis", o->pmac_axis, "pmac: axis letter (default X)");
+  cmd->add_option("--c-name", o->c_name, "c: array name (default flexteach_taught_data)");
+  cmd->callback([o, &action] { action = [o] { return runExport(*o); }; });
 }
 
 }  // namespace flexteach::cli

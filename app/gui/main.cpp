@@ -1,13 +1,31 @@
 // flexteach: the commissioning GUI.
+//   flexteach [PROJECT.json] [--screenshot FILE.png] [--size WxH]
+// With --screenshot the window is rendered offscreen once the first run has finished (the run
+// presenter says so; no fixed delay), saved as PNG, and the program exits 0.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
-#include <QMessageBox>
+#include <QRegularExpression>
+#include <QTimer>
 #include <iostream>
 
 #include "flexteach/common/version.hpp"
 #include "flexteach/io/project.hpp"
+#include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
+
+namespace {
+
+int saveScreenshot(flexteach::ui::MainWindow& window, const QString& path) {
+  QApplication::processEvents();  // let layouts settle after the result arrived
+  if (!window.grab().save(path, "PNG")) {
+    std::cerr << "flexteach: cannot write " << path.toStdString() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -15,6 +33,7 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("FlexTeach");
   QApplication::setApplicationVersion(flexteach::kVersionString);
   QApplication::setWindowIcon(QIcon(":/icons/flexteach.svg"));
+  QApplication::setDesktopFileName("flexteach");
 
   QCommandLineParser parser;
   parser.setApplicationDescription("FlexTeach: feed-forward commissioning of flexible servo axes");
@@ -23,8 +42,26 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("project", "project file (JSON); default: the paper's belt drive");
   QCommandLineOption screenshot("screenshot", "render offscreen, save a PNG and exit", "file");
   QCommandLineOption size("size", "window size for --screenshot, WxH", "WxH", "1400x900");
-  parser.addOptions({screenshot, size});
+  QCommandLineOption dark("dark", "use the dark palette (also remembered from the View menu)");
+  parser.addOptions({screenshot, size, dark});
   parser.process(app);
+
+  const bool shot = parser.isSet(screenshot);
+  QSize window_size(1400, 900);
+  if (parser.isSet(size)) {
+    const auto m = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(parser.value(size));
+    if (!m.hasMatch() || m.captured(1).toInt() < 200 || m.captured(2).toInt() < 150) {
+      std::cerr << "flexteach: --size must be WxH (at least 200x150), got "
+                << parser.value(size).toStdString() << "\n";
+      return 2;
+    }
+    window_size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+  }
+  // Screenshots do not depend on (or change) the user's remembered settings.
+  if (shot) QApplication::setOrganizationName("FlexTeach-screenshot");
+  flexteach::ui::applyTheme(
+      parser.isSet(dark) ? flexteach::ui::Theme::kDark
+                         : (shot ? flexteach::ui::Theme::kLight : flexteach::ui::savedTheme()));
 
   flexteach::io::Project project = flexteach::io::defaultProject();
   if (!parser.positionalArguments().isEmpty()) {
@@ -36,17 +73,26 @@ int main(int argc, char** argv) {
     project = *loaded;
   }
   flexteach::ui::MainWindow window(project);
-  if (parser.isSet(screenshot)) {
-    const QStringList wh = parser.value(size).split('x');
-    if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+  if (!shot) {
     window.show();
-    QApplication::processEvents();
-    if (!window.grab().save(parser.value(screenshot))) {
-      std::cerr << "flexteach: cannot write " << parser.value(screenshot).toStdString() << "\n";
-      return 1;
-    }
-    return 0;
+    return QApplication::exec();
   }
+
+  window.setAttribute(Qt::WA_DontShowOnScreen);
+  window.resize(window_size);
   window.show();
-  return QApplication::exec();
+  int status = 1;
+  const QString path = parser.value(screenshot);
+  auto* runner = window.runPresenter();
+  QObject::connect(runner, &flexteach::ui::RunPresenter::settled, &app, [&] {
+    if (runner->isBusy()) return;
+    status = saveScreenshot(window, path);
+    QApplication::exit(status);
+  });
+  QTimer::singleShot(120000, &app, [] {
+    std::cerr << "flexteach: the run did not finish within 120 s\n";
+    QApplication::exit(1);
+  });
+  QApplication::exec();
+  return status;
 }

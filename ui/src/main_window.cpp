@@ -1,31 +1,187 @@
 #include "flexteach/ui/main_window.hpp"
 
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
 #include <QLabel>
-#include <QString>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolButton>
 
-#include "flexteach/trajectory/planner.hpp"
+#include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/params/param_table.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/arm_view_model.hpp"
+#include "flexteach/ui/presenters/belt_view_model.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
+#include "flexteach/ui/views/metrics_view.hpp"
+#include "flexteach/ui/views/parameter_panel.hpp"
 
 namespace flexteach::ui {
 
-MainWindow::MainWindow(io::Project project, QWidget* parent)
-    : QMainWindow(parent), project_(std::move(project)) {
-  setWindowTitle(QString::fromStdString(project_.name) + " — FlexTeach");
-  QString text = QStringLiteral("<h2>%1</h2>").arg(QString::fromStdString(project_.name).toHtmlEscaped());
-  if (project_.kind == io::ProjectKind::kBelt) {
-    auto tr = trajectory::planTrajectory(project_.belt.motion);
-    if (tr) {
-      text += QStringLiteral("<p>Move time %1 s, %2 samples at T = %3 ms</p>")
-                  .arg(tr->move_time, 0, 'g', 6)
-                  .arg(tr->size())
-                  .arg(tr->T * 1e3, 0, 'g', 4);
-    } else {
-      text += QStringLiteral("<p>%1</p>").arg(QString::fromStdString(tr.error().message));
-    }
+MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run)
+    : QMainWindow(parent),
+      document_(new ProjectDocument(this)),
+      runner_(new RunPresenter(std::move(run), this)),
+      files_(new FileController(document_, this)),
+      plot_(new PlotPanel(this)),
+      params_(new ParameterPanel(this)),
+      metrics_(new MetricsView(this)) {
+  setObjectName(QStringLiteral("mainWindow"));
+  setCentralWidget(plot_);
+  auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea a) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(w);
+    addDockWidget(a, d);
+    return d;
+  };
+  auto* left =
+      dock(params_, tr("Parameters"), QStringLiteral("parametersDock"), Qt::LeftDockWidgetArea);
+  auto* right =
+      dock(metrics_, tr("Metrics"), QStringLiteral("metricsDock"), Qt::RightDockWidgetArea);
+  resizeDocks({left, right}, {340, 390}, Qt::Horizontal);
+
+  status_ = new QLabel(this);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 0);
+  progress_->setMaximumWidth(120);
+  progress_->hide();
+  cancel_ = new QToolButton(this);
+  cancel_->setText(tr("Cancel"));
+  cancel_->setToolTip(tr("Stop the run (Esc)"));
+  cancel_->hide();
+  progress_timer_ = new QTimer(this);
+  progress_timer_->setInterval(100);
+  connect(progress_timer_, &QTimer::timeout, this, [this] {
+    const double p = runner_->progress();
+    progress_->setRange(0, p >= 0 ? 100 : 0);
+    if (p >= 0) progress_->setValue(static_cast<int>(100 * p));
+  });
+  statusBar()->addWidget(status_, 1);
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+
+  connect(params_, &ParameterPanel::editRequested, document_,
+          [this](const QString& key, double v, int session) {
+            document_->setParameter(key.toStdString(), v, session);
+          });
+  connect(document_, &ProjectDocument::projectReset, this, [this] {
+    params_->setKind(document_->kind());
+    plot_->clear();  // the previous project's curves are not this one's
+    metrics_->setReport({});
+    fit_next_ = true;
+  });
+  connect(document_, &ProjectDocument::valuesChanged, this, [this] {
+    showValues();
+    runner_->request(document_->project());
+  });
+  connect(document_, &ProjectDocument::stateChanged, this, &MainWindow::updateTitle);
+  connect(runner_, &RunPresenter::beltRunReady, this, &MainWindow::showBeltRun);
+  connect(runner_, &RunPresenter::armRunReady, this, &MainWindow::showArmRun);
+  connect(runner_, &RunPresenter::runFailed, this, &MainWindow::showRunError);
+  connect(runner_, &RunPresenter::fieldErrorsChanged, this, &MainWindow::showFieldErrors);
+  connect(runner_, &RunPresenter::busyChanged, this, &MainWindow::setBusy);
+  connect(cancel_, &QToolButton::clicked, runner_, &RunPresenter::cancel);
+  connect(metrics_, &MetricsView::copyRequested, this, &MainWindow::copyMetrics);
+
+  createMenus();
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
+  document_->reset(std::move(project), QString());
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!files_->maybeSave()) {
+    event->ignore();
+    return;
   }
-  auto* label = new QLabel(text, this);
-  label->setMargin(24);
-  setCentralWidget(label);
-  resize(900, 600);
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  event->accept();
+}
+
+void MainWindow::updateTitle() {
+  QString title = document_->displayName();
+  if (!document_->filePath().isEmpty()) {
+    title += QStringLiteral(" (%1)").arg(QFileInfo(document_->filePath()).fileName());
+  }
+  setWindowTitle(title + QStringLiteral("[*] — FlexTeach"));
+  setWindowModified(document_->isModified());
+}
+
+void MainWindow::showValues() {
+  for (const ParamMeta& meta : paramTable(document_->kind())) {
+    params_->setValue(meta.key, meta.get(document_->project()));
+  }
+}
+
+void MainWindow::showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run) {
+  plot_->setSpec(beltPlotSpec(*run));
+  if (fit_next_) plot_->resetView();
+  fit_next_ = false;
+  const MetricsReport report = beltMetricsReport(*run);
+  metrics_->setReport(report);
+  params_->setErrors({});
+  status_->setText(report.summary);
+  status_->setToolTip(report.summary);
+}
+
+void MainWindow::showArmRun(const std::shared_ptr<const ArmRunResult>& run) {
+  plot_->setSpec(armPlotSpec(*run));
+  if (fit_next_) plot_->resetView();
+  fit_next_ = false;
+  const MetricsReport report = armMetricsReport(*run);
+  metrics_->setReport(report);
+  params_->setErrors({});
+  status_->setText(report.summary);
+}
+
+void MainWindow::showRunError(const QString& message, const QString& field) {
+  params_->setErrors({{field.toStdString(), message.toStdString()}});
+  metrics_->setProblem(message);
+  status_->setText(tr("Run failed: %1").arg(message));
+}
+
+void MainWindow::showFieldErrors() {
+  const auto& errors = runner_->fieldErrors();
+  params_->setErrors(errors);
+  if (errors.empty()) return;
+  const QString message = QString::fromStdString(errors.begin()->second);
+  metrics_->setProblem(message);
+  status_->setText(tr("Invalid value: %1 — the plots show the last valid run").arg(message));
+}
+
+void MainWindow::setBusy(bool busy) {
+  if (!busy) {
+    progress_timer_->stop();
+    progress_->hide();
+    cancel_->hide();
+    return;
+  }
+  // Only a run that takes a noticeable time shows the progress bar (no flicker while typing).
+  QTimer::singleShot(300, this, [this] {
+    const bool running = runner_->isBusy() && runner_->isRunning();
+    progress_->setVisible(running);
+    cancel_->setVisible(running);
+    if (running) progress_timer_->start();
+  });
+}
+
+QString MainWindow::statusText() const { return status_->text(); }
+
+void MainWindow::copyMetrics() {
+  QApplication::clipboard()->setText(metricsText(metrics_->report()));
+  statusBar()->showMessage(tr("Metrics copied to the clipboard"), 3000);
 }
 
 }  // namespace flexteach::ui

@@ -1,7 +1,20 @@
+#include <string>
+
 #include "flexteach/arm/arm_project.hpp"
 #include "flexteach/common/validate.hpp"
 
 namespace flexteach::arm {
+
+namespace {
+Result<void> requireIntIn(const char* field, int value, int lo, int hi) {
+  if (value < lo || value > hi) {
+    return fail(ErrorCode::kInvalidArgument, std::string(field) + " must be in [" +
+                                                 std::to_string(lo) + ", " + std::to_string(hi) +
+                                                 "], got " + std::to_string(value));
+  }
+  return {};
+}
+}  // namespace
 
 Result<void> ArmParams::validate() const {
   if (auto r = requirePositive("arm.E", E, "Pa"); !r) return r;
@@ -14,6 +27,54 @@ Result<void> ArmParams::validate() const {
   if (auto r = requireNonNegative("arm.J_p", J_p, "kg·m²"); !r) return r;
   if (auto r = requirePositive("arm.gear_ratio", gear_ratio, ""); !r) return r;
   return {};
+}
+
+std::string_view tipProfileName(TipProfile profile) {
+  return profile == TipProfile::kRestToRest ? "rest_to_rest" : "bang_bang";
+}
+
+Result<TipProfile> parseTipProfile(std::string_view text) {
+  if (text == "bang_bang") return TipProfile::kBangBang;
+  if (text == "rest_to_rest") return TipProfile::kRestToRest;
+  return fail(ErrorCode::kParse,
+              "tip_motion.profile must be \"bang_bang\" or \"rest_to_rest\", "
+              "got \"" +
+                  std::string(text) + "\"");
+}
+
+Result<void> TipMotion::validate() const {
+  if (auto r = requirePositive("tip_motion.duration", duration, "s"); !r) return r;
+  if (auto r = requireNonNegative("tip_motion.delay", delay, "s"); !r) return r;
+  if (distance) {
+    if (auto r = requireFinite("tip_motion.distance", *distance, "m"); !r) return r;
+    if (*distance == 0.0) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "tip_motion.distance must be non-zero m (or null for the normalised target), "
+                  "got 0");
+    }
+  }
+  if (auto r = requirePositive("tip_motion.v_max", v_max, "m/s"); !r) return r;
+  if (auto r = requirePositive("tip_motion.a_max", a_max, "m/s²"); !r) return r;
+  if (auto r = requirePositive("tip_motion.T", T, "s"); !r) return r;
+  if (auto r = requireNonNegative("tip_motion.settle_time", settle_time, "s"); !r) return r;
+  return {};
+}
+
+Result<void> IltSettings::validate() const {
+  if (auto r = requireInRange("ilt.a", a, 1.0, 40.0, ""); !r) return r;
+  if (auto r = requireIntIn("ilt.k", k, 1, 65536); !r) return r;
+  if (auto r = requireIntIn("ilt.m", m, 0, 60); !r) return r;
+  if (auto r = requirePositive("ilt.tolerance", tolerance, "rad"); !r) return r;
+  if (auto r = requireIntIn("ilt.k_max", k_max, k, 65536); !r) return r;
+  if (auto r = requireIntIn("ilt.removed_poles", removed_poles, 0, 40); !r) return r;
+  if (auto r = requireIntIn("ilt.modes", modes, 1, 100); !r) return r;
+  return {};
+}
+
+Result<void> ArmProject::validate() const {
+  if (auto r = arm.validate(); !r) return r;
+  if (auto r = tip_motion.validate(); !r) return r;
+  return ilt.validate();
 }
 
 }  // namespace flexteach::arm

@@ -4,28 +4,105 @@ namespace flexteach::io::detail {
 
 using nlohmann::json;
 
-// First version: the physical parameters of the "arm" section. The arm issue extends this with
-// "tip_motion" and "ilt".
+namespace {
+
+Result<void> parseArm(const json& value, arm::ArmParams& p) {
+  auto r = ObjectReader::make(value, "arm");
+  if (!r) return fail(r.error());
+  for (auto [key, field] : {std::pair{"E", &p.E},
+                            {"rho", &p.rho},
+                            {"b", &p.b},
+                            {"h", &p.h},
+                            {"l", &p.l},
+                            {"c", &p.c},
+                            {"M_p", &p.M_p},
+                            {"J_p", &p.J_p},
+                            {"gear_ratio", &p.gear_ratio}}) {
+    if (auto x = r->number(key, *field); !x) return x;
+  }
+  return r->finish();
+}
+
+Result<void> parseTipMotion(const json& value, arm::TipMotion& t) {
+  auto r = ObjectReader::make(value, "tip_motion");
+  if (!r) return fail(r.error());
+  std::string profile(arm::tipProfileName(t.profile));
+  if (auto x = r->string("profile", profile); !x) return x;
+  auto pr = arm::parseTipProfile(profile);
+  if (!pr) return fail(pr.error());
+  t.profile = *pr;
+  if (auto x = r->optionalNumber("distance", t.distance); !x) return x;
+  for (auto [key, field] : {std::pair{"duration", &t.duration},
+                            {"delay", &t.delay},
+                            {"v_max", &t.v_max},
+                            {"a_max", &t.a_max},
+                            {"T", &t.T},
+                            {"settle_time", &t.settle_time}}) {
+    if (auto x = r->number(key, *field); !x) return x;
+  }
+  return r->finish();
+}
+
+Result<void> parseIlt(const json& value, arm::IltSettings& s) {
+  auto r = ObjectReader::make(value, "ilt");
+  if (!r) return fail(r.error());
+  if (auto x = r->number("a", s.a); !x) return x;
+  if (auto x = r->number("tolerance", s.tolerance); !x) return x;
+  for (auto [key, field] : {std::pair{"k", &s.k},
+                            {"m", &s.m},
+                            {"k_max", &s.k_max},
+                            {"removed_poles", &s.removed_poles},
+                            {"modes", &s.modes}}) {
+    if (auto x = r->integer(key, *field); !x) return x;
+  }
+  if (const json* a = r->child("adaptive")) {
+    if (!a->is_boolean()) {
+      return fail(ErrorCode::kParse,
+                  r->pathOf("adaptive") + " must be true or false, got " + a->dump());
+    }
+    s.adaptive = a->get<bool>();
+  }
+  return r->finish();
+}
+
+}  // namespace
+
 Result<void> parseArmSections(ObjectReader& root, arm::ArmProject& out) {
   if (const json* a = root.child("arm")) {
-    auto r = ObjectReader::make(*a, "arm");
-    if (!r) return fail(r.error());
-    arm::ArmParams& p = out.arm;
-    for (auto [key, field] :
-         {std::pair{"E", &p.E}, {"rho", &p.rho}, {"b", &p.b}, {"h", &p.h}, {"l", &p.l},
-          {"c", &p.c}, {"M_p", &p.M_p}, {"J_p", &p.J_p}, {"gear_ratio", &p.gear_ratio}}) {
-      if (auto x = r->number(key, *field); !x) return x;
-    }
-    if (auto x = r->finish(); !x) return x;
+    if (auto x = parseArm(*a, out.arm); !x) return x;
+  }
+  if (const json* t = root.child("tip_motion")) {
+    if (auto x = parseTipMotion(*t, out.tip_motion); !x) return x;
+  }
+  if (const json* i = root.child("ilt")) {
+    if (auto x = parseIlt(*i, out.ilt); !x) return x;
   }
   return {};
 }
 
 void writeArmSections(const arm::ArmProject& in, json& root) {
   const arm::ArmParams& p = in.arm;
-  root["arm"] = {{"E", p.E}, {"rho", p.rho}, {"b", p.b},     {"h", p.h},
-                 {"l", p.l}, {"c", p.c},     {"M_p", p.M_p}, {"J_p", p.J_p},
-                 {"gear_ratio", p.gear_ratio}};
+  root["arm"] = {{"E", p.E},     {"rho", p.rho}, {"b", p.b},
+                 {"h", p.h},     {"l", p.l},     {"c", p.c},
+                 {"M_p", p.M_p}, {"J_p", p.J_p}, {"gear_ratio", p.gear_ratio}};
+  const arm::TipMotion& t = in.tip_motion;
+  root["tip_motion"] = {{"profile", std::string(arm::tipProfileName(t.profile))},
+                        {"duration", t.duration},
+                        {"delay", t.delay},
+                        {"distance", t.distance ? json(*t.distance) : json(nullptr)},
+                        {"v_max", t.v_max},
+                        {"a_max", t.a_max},
+                        {"T", t.T},
+                        {"settle_time", t.settle_time}};
+  const arm::IltSettings& s = in.ilt;
+  root["ilt"] = {{"a", s.a},
+                 {"k", s.k},
+                 {"m", s.m},
+                 {"adaptive", s.adaptive},
+                 {"tolerance", s.tolerance},
+                 {"k_max", s.k_max},
+                 {"removed_poles", s.removed_poles},
+                 {"modes", s.modes}};
 }
 
 }  // namespace flexteach::io::detail

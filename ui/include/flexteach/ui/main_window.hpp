@@ -1,19 +1,74 @@
 #pragma once
+// The commissioning window. It only assembles: the document, the run presenter and the file
+// controller (state), and the parameter panel, plot panel and metrics view (passive views),
+// connected by signals; menus are built in main_menus.cpp.
+
+#include <memory>
+
 #include <QMainWindow>
 
 #include "flexteach/io/project.hpp"
+#include "flexteach/ui/presenters/run_presenter.hpp"
+
+class QLabel;
+class QMenu;
+class QTimer;
+class QProgressBar;
+class QToolButton;
+class QActionGroup;
 
 namespace flexteach::ui {
 
-// First version: shows the project and its planned move. The GUI issue replaces it with the
-// full commissioning window (MainWindow only assembles presenters and views).
+class FileController;
+class MetricsView;
+class ParameterPanel;
+class PlotPanel;
+class ProjectDocument;
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(io::Project project, QWidget* parent = nullptr);
+  explicit MainWindow(io::Project project, QWidget* parent = nullptr,
+                      RunFunction run = pipelineRunFunction());
+  ~MainWindow() override;
+
+  [[nodiscard]] ProjectDocument* document() const { return document_; }
+  [[nodiscard]] RunPresenter* runPresenter() const { return runner_; }
+  [[nodiscard]] FileController* files() const { return files_; }
+  [[nodiscard]] PlotPanel* plotPanel() const { return plot_; }
+  [[nodiscard]] ParameterPanel* parameterPanel() const { return params_; }
+  [[nodiscard]] MetricsView* metricsView() const { return metrics_; }
+  [[nodiscard]] QString statusText() const;
+
+  void copyMetrics();
+  void exportPlots(const QString& format);  // "png" or "pdf", asks for the file
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
-  io::Project project_;
+  void createMenus();
+  void rebuildRecentMenu();
+  void updateTitle();
+  void showValues();
+  void showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run);
+  void showArmRun(const std::shared_ptr<const ArmRunResult>& run);
+  void showRunError(const QString& message, const QString& field);
+  void showFieldErrors();
+  void setBusy(bool busy);
+
+  ProjectDocument* document_;
+  RunPresenter* runner_;
+  FileController* files_;
+  PlotPanel* plot_;
+  ParameterPanel* params_;
+  MetricsView* metrics_;
+  QLabel* status_;
+  QProgressBar* progress_;
+  QToolButton* cancel_;
+  QMenu* recent_menu_ = nullptr;
+  QTimer* progress_timer_ = nullptr;
+  bool fit_next_ = true;
 };
 
 }  // namespace flexteach::ui

@@ -1,0 +1,148 @@
+#include "flexteach/arm/hub_inversion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "flexteach/common/validate.hpp"
+
+namespace flexteach::arm {
+
+using laplace::Complex;
+using laplace::PrincipalPart;
+
+namespace {
+
+// Residue of e^(sτ)/(s³ G(s)) at a simple zero z of G.
+Complex zeroResidue(const BeamModel& model, Complex z, double tau) {
+  return std::exp(z * tau) / (z * z * z * model.tipTransferDerivative(z));
+}
+
+}  // namespace
+
+Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory& tip,
+                                    const std::vector<double>& t,
+                                    const HubInversionOptions& options) {
+  if (auto r = options.ilt.validate(); !r) return fail(r.error());
+  if (!(options.velocity_tolerance > 0) || !std::isfinite(options.velocity_tolerance)) {
+    return fail(ErrorCode::kInvalidArgument, "velocity tolerance must be > 0 rad/s, got " +
+                                                 formatNumber(options.velocity_tolerance));
+  }
+  if (options.removed_poles < 0 || options.removed_poles > 40) {
+    return fail(ErrorCode::kInvalidArgument, "ilt.removed_poles must be in [0, 40], got " +
+                                                 std::to_string(options.removed_poles));
+  }
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!std::isfinite(t[i]) || t[i] < 0) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "t[" + std::to_string(i) + "] must be >= 0 s, got " + formatNumber(t[i]));
+    }
+  }
+  for (const auto& sw : tip.switches) {
+    if (!std::isfinite(sw.t) || !std::isfinite(sw.delta_a) || sw.t < 0) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "the tip target must be finite and start at t >= 0, got a switch at t = " +
+                      formatNumber(sw.t) + " s of " + formatNumber(sw.delta_a) + " 1/s²");
+    }
+  }
+  const int removed = options.removed_poles;
+  const auto zeros = model.realZeros(removed + 1);
+  // Residues of Θ at the RHP poles σ₊ for the caller's time axis.
+  auto residueAt = [&](double sigma, double shift) {
+    const Complex s(sigma, 0.0);
+    return std::exp(-s * shift) * tip.laplace(s) / model.tipTransferDerivative(s);
+  };
+  HubInversion out;
+  if (removed > 0 && static_cast<int>(zeros.size()) > removed) {
+    const double sig = zeros[static_cast<std::size_t>(removed)].positive;
+    const double R = std::abs(residueAt(sig, 0.0));
+    const double need = std::log(R * std::exp(options.ilt.a) / (0.02 * options.ilt.tolerance));
+    out.shift = std::max(0.0, need / sig);
+  }
+  std::vector<PrincipalPart> parts, vparts;
+  for (int n = 0; n < removed && n < static_cast<int>(zeros.size()); ++n) {
+    const double sig = zeros[static_cast<std::size_t>(n)].positive;
+    const Complex R = residueAt(sig, out.shift);
+    parts.push_back({Complex(sig, 0.0), R});
+    vparts.push_back({Complex(sig, 0.0), sig * R});
+    out.removed.push_back({Complex(sig, 0.0), residueAt(sig, 0.0)});
+  }
+  const double shift = out.shift;
+  const laplace::Transform theta = [&model, &tip, shift](Complex s) {
+    return std::exp(-s * shift) * tip.laplace(s) / model.tipTransfer(s);
+  };
+  const laplace::Transform velocity = [&theta](Complex s) { return s * theta(s); };
+  std::vector<double> ti;  // internal times > 0
+  std::vector<std::size_t> where;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] + shift > 0) {
+      ti.push_back(t[i] + shift);
+      where.push_back(i);
+    }
+  }
+  const auto n = static_cast<Eigen::Index>(t.size());
+  out.theta = Eigen::VectorXd::Zero(n);
+  out.velocity = Eigen::VectorXd::Zero(n);
+  out.error_estimate = Eigen::VectorXd::Zero(n);
+  for (std::size_t i = 0; i < t.size(); ++i) {  // t + shift <= 0: anti-causal parts only
+    if (t[i] + shift <= 0) {
+      // θ is continuous here (the tip starts later): the left limit −Σ R_n e^(σ_n t).
+      Complex th = 0.0, v = 0.0;
+      for (std::size_t q = 0; q < parts.size(); ++q) {
+        th -= parts[q].residue * std::exp(parts[q].pole * (t[i] + shift));
+        v -= vparts[q].residue * std::exp(vparts[q].pole * (t[i] + shift));
+      }
+      out.theta[static_cast<Eigen::Index>(i)] = th.real();
+      out.velocity[static_cast<Eigen::Index>(i)] = v.real();
+    }
+  }
+  if (ti.empty()) return out;
+  laplace::IltResult rt_empty, rv_empty;
+  rt_empty.points.resize(ti.size());
+  rv_empty.points.resize(ti.size());
+  auto rt = options.angle ? laplace::hosonoInvertRemoving(
+                                theta, parts, laplace::PoleInverse::kAntiCausal, ti, options.ilt)
+                          : Result<laplace::IltResult>(rt_empty);
+  if (!rt) return fail(rt.error());
+  // The velocity converges more slowly in k (Θ·s ~ s^−1.5 at high frequency); rad/s errors of
+  // velocity_tolerance are plenty for the swing-back and the accelerations.
+  laplace::HosonoOptions vo = options.ilt;
+  vo.tolerance = options.velocity_tolerance;
+  vo.estimate_discretisation = false;
+  auto rv = options.velocity ? laplace::hosonoInvertRemoving(
+                                   velocity, vparts, laplace::PoleInverse::kAntiCausal, ti, vo)
+                             : Result<laplace::IltResult>(rv_empty);
+  if (!rv) return fail(rv.error());
+  for (std::size_t j = 0; j < ti.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(where[j]);
+    out.theta[i] = rt->points[j].f;
+    out.velocity[i] = rv->points[j].f;
+    out.error_estimate[i] = rt->points[j].error_estimate;
+  }
+  out.k_reached = std::max(rt->k_reached, rv->k_reached);
+  out.tolerance_met = options.angle ? rt->tolerance_met : rv->tolerance_met;
+  out.max_error_estimate = rt->max_error_estimate;
+  return out;
+}
+
+double hubAngleResidueSeries(const BeamModel& model, const TipTrajectory& tip, double t,
+                             int zeros) {
+  const auto z = model.realZeros(zeros);
+  const auto wz = model.imaginaryZero();
+  double theta = 0.0;
+  for (const auto& sw : tip.switches) {
+    const double tau = t - sw.t;
+    Complex p = 0.0;
+    if (tau > 0) {
+      p = 0.5 * tau * tau + model.h2();
+      for (const RealZero& r : z) p += zeroResidue(model, Complex(r.negative, 0.0), tau);
+      if (wz) p += 2.0 * zeroResidue(model, Complex(0.0, *wz), tau).real();
+    } else if (tau < 0) {
+      for (const RealZero& r : z) p -= zeroResidue(model, Complex(r.positive, 0.0), tau);
+    }
+    theta += sw.delta_a * p.real();
+  }
+  return theta;
+}
+
+}  // namespace flexteach::arm

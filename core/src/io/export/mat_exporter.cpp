@@ -1,0 +1,123 @@
+#include <matio.h>
+
+#include <cctype>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "flexteach/io/export/atomic_file.hpp"
+#include "flexteach/io/export/formats.hpp"
+#include "text_common.hpp"
+
+namespace flexteach::io::exporting {
+
+namespace {
+struct MatCloser {
+  void operator()(mat_t* m) const { Mat_Close(m); }
+};
+struct VarFreer {
+  void operator()(matvar_t* v) const { Mat_VarFree(v); }
+};
+using MatFile = std::unique_ptr<mat_t, MatCloser>;
+using MatVar = std::unique_ptr<matvar_t, VarFreer>;
+
+// A MATLAB identifier: letters, digits and '_', starting with a letter, at most 63 characters.
+std::string matlabName(const std::string& name, const std::string& fallback) {
+  std::string out;
+  for (char c : name) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  if (out.empty() || !std::isalpha(static_cast<unsigned char>(out[0]))) out = fallback + out;
+  return out.substr(0, 63);
+}
+
+MatVar column(const char* name, const double* data, std::size_t n) {
+  size_t dims[2] = {n, 1};
+  return MatVar(
+      Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, const_cast<double*>(data), 0));
+}
+
+MatVar text(const std::string& s) {
+  size_t dims[2] = {1, s.size()};
+  return MatVar(
+      Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(s.data()), 0));
+}
+
+Result<void> put(mat_t* mat, MatVar var, const std::string& what) {
+  if (!var || Mat_VarWrite(mat, var.get(), MAT_COMPRESSION_NONE) != 0) {
+    return fail(ErrorCode::kIo, "cannot write the MATLAB variable " + what);
+  }
+  return {};
+}
+}  // namespace
+
+Result<Rendered> MatExporter::render(const ExportData&, const ExportParams&) const {
+  return fail(ErrorCode::kUnsupported, "a .mat file is binary: it has no text preview");
+}
+
+Result<ExportSummary> MatExporter::write(const ExportData& data, const ExportParams& params_in,
+                                         const std::filesystem::path& path) const {
+  ExportParams params = params_in;
+  params.format = format();
+  const bool velocity =
+      static_cast<bool>(data.signal.exact_position) || data.signal.velocity.size() != 0;
+  auto p = prepareSignal(data, params, params.cycle.value_or(data.signal.T), velocity, false);
+  if (!p) return fail(p.error());
+  const auto n = static_cast<std::size_t>(p->size());
+  const std::string name = matlabName(data.meta.signal_name, "value");
+  detail::KeyValues kv =
+      detail::metadata(data, params, p->source_T, p->cycle, n, p->resampling, p->velocity_source);
+  kv.emplace_back("variables", "t [s], " + name + " [" + std::string(unitName(params.unit)) +
+                                   "], run_* series of the run in SI on run_t [s]");
+
+  auto produce = [&](const std::filesystem::path& tmp) -> Result<void> {
+    MatFile mat(Mat_CreateVer(tmp.c_str(), nullptr, MAT_FT_MAT5));
+    if (!mat) return fail(ErrorCode::kIo, tmp.string() + ": cannot create the .mat file");
+    if (auto r = put(mat.get(), column("t", p->t.data(), n), "t"); !r) return r;
+    if (auto r = put(mat.get(), column(name.c_str(), p->value.data(), n), name); !r) return r;
+    if (velocity) {
+      const std::string v = name + "_vel";
+      if (auto r = put(mat.get(), column(v.c_str(), p->velocity.data(), n), v); !r) return r;
+    }
+    if (p->counts) {
+      const std::string c = name + "_counts";
+      size_t dims[2] = {n, 1};
+      MatVar var(Mat_VarCreate(c.c_str(), MAT_C_INT32, MAT_T_INT32, 2, dims,
+                               p->counts->positions.data(), 0));
+      if (auto r = put(mat.get(), std::move(var), c); !r) return r;
+    }
+    const auto nrun = static_cast<std::size_t>(data.signal.values.size());
+    Eigen::VectorXd t_run(static_cast<Eigen::Index>(nrun));
+    for (std::size_t k = 0; k < nrun; ++k) {
+      t_run[static_cast<Eigen::Index>(k)] = static_cast<double>(k) * data.signal.T;
+    }
+    if (auto r = put(mat.get(), column("run_t", t_run.data(), nrun), "run_t"); !r) return r;
+    for (const auto& s : data.series) {
+      const std::string v = "run_" + matlabName(s.name, "s");
+      if (auto r = put(mat.get(), column(v.c_str(), s.values.data(), nrun), v); !r) return r;
+    }
+    std::vector<std::string> fields;
+    for (const auto& [k, v] : kv) fields.push_back(k);
+    for (const auto& s : data.series) fields.push_back("unit_run_" + matlabName(s.name, "s"));
+    std::vector<const char*> cfields;
+    for (const auto& f : fields) cfields.push_back(f.c_str());
+    size_t dims[2] = {1, 1};
+    MatVar meta(Mat_VarCreateStruct("meta", 2, dims, cfields.data(),
+                                    static_cast<unsigned>(cfields.size())));
+    if (!meta) return fail(ErrorCode::kIo, "cannot create the MATLAB struct meta");
+    std::size_t i = 0;
+    for (const auto& [k, v] : kv) {
+      Mat_VarSetStructFieldByName(meta.get(), fields[i++].c_str(), 0, text(v).release());
+    }
+    for (const auto& s : data.series) {
+      Mat_VarSetStructFieldByName(meta.get(), fields[i++].c_str(), 0, text(s.unit).release());
+    }
+    return put(mat.get(), std::move(meta), "meta");
+  };
+  if (auto w = writeAtomically(path, produce); !w) return fail(w.error());
+  ExportSummary s = detail::summaryOf(params, *p);
+  s.file = path.string();
+  s.details = {
+      {"variables", 2 + (velocity ? 1 : 0) + (p->counts ? 1 : 0) + 1 + data.series.size()}};
+  return s;
+}
+
+}  // namespace flexteach::io::exporting

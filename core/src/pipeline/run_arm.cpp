@@ -1,0 +1,247 @@
+#include "flexteach/pipeline/run_arm.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "flexteach/arm/hub_inversion.hpp"
+#include "flexteach/arm/modal_forward.hpp"
+#include "flexteach/common/validate.hpp"
+
+namespace flexteach::pipeline {
+
+namespace {
+
+constexpr double kMaxSamples = 2e5;
+constexpr double kActuationThreshold = 1e-3;  // of |final|
+constexpr std::size_t kChunk = 100;           // samples per inversion call (progress, cancel)
+
+bool cancelled(const ArmRunOptions& o) {
+  return o.cancel && o.cancel->load(std::memory_order_relaxed);
+}
+void progress(const ArmRunOptions& o, double fraction, std::string_view stage) {
+  if (o.progress) o.progress(std::clamp(fraction, 0.0, 1.0), stage);
+}
+tl::unexpected<Error> cancelError() { return fail(ErrorCode::kCancelled, "arm run cancelled"); }
+
+// Inverts in chunks so that progress is reported and a cancel is honoured between them.
+Result<arm::HubInversion> invertChunked(const arm::BeamModel& model, const arm::TipTrajectory& tip,
+                                        const std::vector<double>& t,
+                                        const arm::HubInversionOptions& o, const ArmRunOptions& run,
+                                        double p0, double p1) {
+  arm::HubInversion all;
+  const auto n = static_cast<Eigen::Index>(t.size());
+  all.theta = Eigen::VectorXd::Zero(n);
+  all.velocity = Eigen::VectorXd::Zero(n);
+  all.error_estimate = Eigen::VectorXd::Zero(n);
+  for (std::size_t i0 = 0; i0 < t.size(); i0 += kChunk) {
+    if (cancelled(run)) return cancelError();
+    const std::size_t i1 = std::min(t.size(), i0 + kChunk);
+    const std::vector<double> part(t.begin() + static_cast<std::ptrdiff_t>(i0),
+                                   t.begin() + static_cast<std::ptrdiff_t>(i1));
+    auto r = arm::invertHubAngle(model, tip, part, o);
+    if (!r) return fail(r.error());
+    const auto a = static_cast<Eigen::Index>(i0), len = static_cast<Eigen::Index>(i1 - i0);
+    all.theta.segment(a, len) = r->theta;
+    all.velocity.segment(a, len) = r->velocity;
+    all.error_estimate.segment(a, len) = r->error_estimate;
+    all.removed = r->removed;
+    all.shift = r->shift;
+    all.k_reached = std::max(all.k_reached, r->k_reached);
+    all.tolerance_met = all.tolerance_met && r->tolerance_met;
+    all.max_error_estimate = std::max(all.max_error_estimate, r->max_error_estimate);
+    progress(run, p0 + (p1 - p0) * static_cast<double>(i1) / static_cast<double>(t.size()),
+             "inverse");
+  }
+  return all;
+}
+
+void computeMetrics(ArmRun& run) {
+  ArmMetrics& m = run.metrics;
+  const double fin = run.tip.final_value, scale = std::abs(fin);
+  m.hub_min = run.hub.minCoeff();
+  m.hub_max = run.hub.maxCoeff();
+  m.hub_min_velocity = run.hub_vel.minCoeff();
+  m.hub_max_velocity = run.hub_vel.maxCoeff();
+  const double sgn = fin > 0 ? 1.0 : -1.0;
+  const double vmin = std::min(sgn * m.hub_min_velocity, sgn * m.hub_max_velocity);
+  const double vmax = std::max(sgn * m.hub_min_velocity, sgn * m.hub_max_velocity);
+  m.swing_back = vmin < -kActuationThreshold * vmax;
+  const double thr = kActuationThreshold * scale;
+  const Eigen::Index n = run.t.size();
+  m.pre_actuation_s = 0.0;
+  for (Eigen::Index k = 0; k < n && run.t[k] < run.tip.start; ++k) {
+    if (std::abs(run.hub[k]) > thr) {
+      m.pre_actuation_s = run.tip.start - run.t[k];
+      break;
+    }
+  }
+  m.post_actuation_s = 0.0;
+  for (Eigen::Index k = n - 1; k >= 0 && run.t[k] > run.tip.end; --k) {
+    if (std::abs(run.hub[k] - fin) > thr) {
+      m.post_actuation_s = run.t[k] - run.tip.end;
+      break;
+    }
+  }
+  m.forward_check_max_error = (run.tip_forward - run.tip_target).cwiseAbs().maxCoeff() / scale;
+  m.rigid_input_residual_vibration = 0.0;
+  m.compensated_residual_vibration = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (run.t[k] < run.tip.end) continue;
+    m.rigid_input_residual_vibration =
+        std::max(m.rigid_input_residual_vibration, std::abs(run.tip_rigid[k] - fin) / scale);
+    m.compensated_residual_vibration =
+        std::max(m.compensated_residual_vibration, std::abs(run.tip_forward[k] - fin) / scale);
+  }
+  if (n > 0 && std::abs(run.hub[0]) > thr) {
+    run.warnings.push_back({"pre_actuation_truncated", "the hub already moves at t = 0 (|θ(0)| = " +
+                                                           formatNumber(std::abs(run.hub[0])) +
+                                                           " rad): increase tip_motion.delay"});
+  }
+  if (n > 0 && std::abs(run.hub[n - 1] - fin) > thr) {
+    run.warnings.push_back({"post_actuation_truncated",
+                            "the hub still moves at the end of the horizon: increase "
+                            "tip_motion.settle_time"});
+  }
+}
+
+}  // namespace
+
+Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  if (project.kind != io::ProjectKind::kArm) {
+    return fail(ErrorCode::kInvalidArgument, "runArm needs an arm project (kind \"arm\"), got \"" +
+                                                 std::string(io::projectKindName(project.kind)) +
+                                                 "\"");
+  }
+  if (auto r = project.arm.validate(); !r) return fail(r.error());
+  if (options.threads < 1 || options.threads > 64) {
+    return fail(ErrorCode::kInvalidArgument,
+                "threads must be in [1, 64], got " + std::to_string(options.threads));
+  }
+  ArmRun run;
+  run.project = project.arm;
+  run.name = project.name;
+  const arm::ArmProject& p = run.project;
+  progress(options, 0.0, "model");
+  auto model = arm::BeamModel::make(p.arm);
+  if (!model) return fail(model.error());
+  run.model = *model;
+  auto tip = arm::tipTrajectory(p.tip_motion, p.arm.l);
+  if (!tip) return fail(tip.error());
+  run.tip = *tip;
+  run.modes = run.model.modes(p.ilt.modes);
+  run.zeros = run.model.realZeros(p.ilt.removed_poles + 2);
+  const double T = p.tip_motion.T;
+  const double horizon = run.tip.end + p.tip_motion.settle_time;
+  const double steps = std::ceil(horizon / T - 1e-9);
+  if (!(steps < kMaxSamples)) {
+    return fail(ErrorCode::kInfeasible, "tip_motion.T = " + formatNumber(T) + " s gives " +
+                                            formatNumber(steps + 1) + " samples over " +
+                                            formatNumber(horizon) + " s; at most 2e5 are allowed");
+  }
+  const auto N = static_cast<Eigen::Index>(steps);
+  run.t.resize(N + 1);
+  for (Eigen::Index k = 0; k <= N; ++k) run.t[k] = static_cast<double>(k) * T;
+  std::vector<double> fine(static_cast<std::size_t>(2 * N + 1)), coarse(run.t.begin(), run.t.end());
+  for (Eigen::Index j = 0; j <= 2 * N; ++j)
+    fine[static_cast<std::size_t>(j)] = 0.5 * static_cast<double>(j) * T;
+  progress(options, 0.05, "model");
+  if (cancelled(options)) return cancelError();
+
+  arm::HubInversionOptions o;
+  o.ilt.a = p.ilt.a;
+  o.ilt.k = p.ilt.k;
+  o.ilt.m = p.ilt.m;
+  o.ilt.adaptive = p.ilt.adaptive;
+  o.ilt.tolerance = p.ilt.tolerance;
+  o.ilt.k_max = p.ilt.k_max;
+  o.ilt.threads = options.threads;
+  o.ilt.cancel = options.cancel;
+  o.removed_poles = p.ilt.removed_poles;
+  o.velocity_tolerance = 100.0 * p.ilt.tolerance;
+  o.velocity = false;
+  auto angle = invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.6);
+  if (!angle) return fail(angle.error());
+  o.angle = false;
+  o.velocity = true;
+  auto vel = invertChunked(run.model, run.tip, coarse, o, options, 0.6, 0.9);
+  if (!vel) return fail(vel.error());
+  run.removed_poles = angle->removed;
+  run.hub.resize(N + 1);
+  run.hub_error_estimate.resize(N + 1);
+  run.tip_target.resize(N + 1);
+  for (Eigen::Index k = 0; k <= N; ++k) {
+    run.hub[k] = angle->theta[2 * k];
+    run.hub_error_estimate[k] = angle->error_estimate[2 * k];
+    run.tip_target[k] = run.tip.value(run.t[k]);
+  }
+  run.hub_vel = vel->velocity;
+  run.hub_acc.resize(N + 1);
+  for (Eigen::Index k = 0; k <= N; ++k) {
+    const Eigen::Index a = std::max<Eigen::Index>(0, k - 1), b = std::min(N, k + 1);
+    run.hub_acc[k] =
+        b > a ? (run.hub_vel[b] - run.hub_vel[a]) / (static_cast<double>(b - a) * T) : 0.0;
+  }
+  run.motor = p.arm.gear_ratio * run.hub;
+
+  progress(options, 0.9, "forward");
+  if (cancelled(options)) return cancelError();
+  auto fwd = arm::modalTipResponse(run.model, run.modes, angle->theta, 0.5 * T);
+  if (!fwd) return fail(fwd.error());
+  Eigen::VectorXd rigid_in(2 * N + 1);
+  for (Eigen::Index j = 0; j <= 2 * N; ++j)
+    rigid_in[j] = run.tip.value(fine[static_cast<std::size_t>(j)]);
+  auto rigid = arm::modalTipResponse(run.model, run.modes, rigid_in, 0.5 * T);
+  if (!rigid) return fail(rigid.error());
+  run.tip_forward.resize(N + 1);
+  run.tip_rigid.resize(N + 1);
+  for (Eigen::Index k = 0; k <= N; ++k) {
+    run.tip_forward[k] = (*fwd)[2 * k];
+    run.tip_rigid[k] = (*rigid)[2 * k];
+  }
+
+  progress(options, 0.95, "metrics");
+  ArmMetrics& m = run.metrics;
+  m.ilt_a = p.ilt.a;
+  m.ilt_k = std::max(angle->k_reached, vel->k_reached);
+  m.ilt_m = p.ilt.m;
+  m.ilt_tolerance_met = angle->tolerance_met;
+  m.ilt_error_estimate = angle->max_error_estimate;
+  m.ilt_shift = angle->shift;
+  if (p.arm.c > 0) {
+    run.warnings.push_back(
+        {"ill_posed_inverse",
+         "damping c = " + formatNumber(p.arm.c) +
+             " s makes the exact inverse of a target with acceleration jumps ill-posed (1/G_tip "
+             "grows like exp(|s|^(1/4))); the result is regularised by the truncation at k = " +
+             std::to_string(m.ilt_k) + " terms and depends on it"});
+  }
+  if (p.ilt.adaptive && !m.ilt_tolerance_met) {
+    run.warnings.push_back(
+        {"ilt_tolerance_not_met",
+         "the inverse Laplace transform reached k = " + std::to_string(m.ilt_k) +
+             " (ilt.k_max) without meeting ilt.tolerance = " + formatNumber(p.ilt.tolerance) +
+             " rad; the largest error estimate is " + formatNumber(m.ilt_error_estimate) + " rad"});
+  }
+  if (auto wz = run.model.imaginaryZero()) {
+    run.warnings.push_back(
+        {"lightly_damped_zeros",
+         "J_p > 0 puts an undamped zero pair of G_tip at ±j" + formatNumber(*wz) +
+             " rad/s: the exact hub angle keeps oscillating at that frequency after the tip "
+             "stops"});
+  }
+  if (p.ilt.removed_poles == 0) {
+    run.warnings.push_back({"plain_procedure",
+                            "ilt.removed_poles = 0: the right-half-plane poles of 1/G_tip are "
+                            "not removed; the result is right only while R_1 e^a/2 is "
+                            "negligible (DESIGN.md §9.3)"});
+  }
+  computeMetrics(run);
+  run.compute_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  progress(options, 1.0, "metrics");
+  return run;
+}
+
+}  // namespace flexteach::pipeline

@@ -1,0 +1,248 @@
+// Runs `flexteach-cli arm` and `flexteach-cli ilt` as a user would: exit codes, the JSON report,
+// the CSV, and the messages on bad input; and the arm pipeline in process (runArm, the project
+// sections), which needs the whole core (test_arm links the arm area only).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "flexteach/io/project.hpp"
+#include "flexteach/pipeline/arm_report.hpp"
+#include "flexteach/pipeline/run_arm.hpp"
+
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;
+};
+
+const std::string kErr =
+    (std::filesystem::temp_directory_path() / "flexteach_cli_arm_err").string();
+
+CliRun runCli(const std::string& args) {
+  const std::string cmd = std::string(FLEXTEACH_CLI) + " " + args + " 2>" + kErr;
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+std::string stderrText() {
+  std::ifstream in(kErr);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string example(const char* name) {
+  return std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/" + name;
+}
+
+double pos(double x) { return x > 0 ? x : 0.0; }
+
+TEST(CliArm, PayloadExampleReportsTheSwingBackAndWritesTheCsv) {
+  const auto csv = std::filesystem::temp_directory_path() / "flexteach_arm.csv";
+  CliRun r = runCli("arm " + example("paper-arm-payload.json") + " --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << stderrText();
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["swing_back"].get<bool>());
+  EXPECT_LT(j["hub"]["min_velocity"].get<double>(), 0.0);
+  EXPECT_GT(j["hub"]["max"].get<double>(), 0.99);
+  EXPECT_LT(j["forward_check_max_error"].get<double>(), 1e-4);
+  EXPECT_GT(j["rigid_input_residual_vibration"].get<double>(), 1e-2);
+  ASSERT_GE(j["zeros"].size(), 1u);
+  EXPECT_GT(j["zeros"][0].get<double>(), 0.0);
+  EXPECT_EQ(j["ilt"]["removed_poles"].size(), 3u);
+  EXPECT_TRUE(j["warnings"].is_array());
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,tip_target,hub,hub_vel,hub_acc,motor,tip_forward");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, j["samples"].get<std::size_t>());
+  std::filesystem::remove(csv);
+}
+
+TEST(CliArm, UnloadedExampleHasTheCantileverFrequencies) {
+  CliRun r = runCli("arm " + example("paper-arm.json"));
+  ASSERT_EQ(r.status, 0) << stderrText();
+  const auto j = nlohmann::json::parse(r.out);
+  // f₁ = β₁²/(2π τ), τ² = ρ·12·l⁴/(E h²) for the paper's arm.
+  const double tau = std::sqrt(2700.0 * 12.0 / (70e9 * 0.002 * 0.002));
+  EXPECT_NEAR(j["natural_frequencies_hz"][0].get<double>(),
+              1.87510406871196 * 1.87510406871196 / (2 * M_PI * tau), 1e-9);
+  EXPECT_NEAR(j["pre_actuation_s"].get<double>(), 0.1, 0.02);
+  EXPECT_FALSE(j["swing_back"].get<bool>());
+}
+
+TEST(CliIlt, InvertsKnownPairsWithBothMethods) {
+  CliRun r = runCli("ilt --num 1 --den \"1 1\" --t 0.5,1,2");
+  ASSERT_EQ(r.status, 0) << stderrText();
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["f"].size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double t = j["t"][i].get<double>();
+    EXPECT_NEAR(j["f"][i].get<double>(), std::exp(-t), 1e-10);
+    EXPECT_GE(j["error_estimate"][i].get<double>(), 0.0);
+  }
+  CliRun tb = runCli("ilt --num 3 --den \"1 0 9\" --t 0.25,1 --method talbot");
+  ASSERT_EQ(tb.status, 0) << stderrText();
+  j = nlohmann::json::parse(tb.out);
+  EXPECT_NEAR(j["f"][1].get<double>(), std::sin(3.0), 1e-9);
+  // e^(−s)/s² → (t − 1)₊ with a larger k (delays converge algebraically).
+  CliRun d = runCli("ilt --num 1 --den \"1 0 0\" --delay 1 --t 0.5,2,3 --k 2000");
+  ASSERT_EQ(d.status, 0) << stderrText();
+  j = nlohmann::json::parse(d.out);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(j["f"][i].get<double>(), pos(j["t"][i].get<double>() - 1.0), 1e-5);
+  }
+}
+
+TEST(CliIlt, BadInputExitsTwoWithAClearMessage) {
+  CliRun zero = runCli("ilt --num 1 --den \"0 0\" --t 1");
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_NE(stderrText().find("den must not be the zero polynomial"), std::string::npos)
+      << stderrText();
+  CliRun word = runCli("ilt --num x --den 1,1 --t 1");
+  EXPECT_EQ(word.status, 2);
+  EXPECT_NE(stderrText().find("--num must be a list of finite numbers, got \"x\""),
+            std::string::npos);
+  CliRun neg_t = runCli("ilt --num 1 --den 1,1 --t -1");
+  EXPECT_EQ(neg_t.status, 2);
+  EXPECT_NE(stderrText().find("t[0] must be > 0 s, got -1"), std::string::npos) << stderrText();
+  CliRun method = runCli("ilt --num 1 --den 1,1 --t 1 --method euler");
+  EXPECT_EQ(method.status, 2);
+  CliRun a = runCli("ilt --num 1 --den 1,1 --t 1 --a 0");
+  EXPECT_EQ(a.status, 2);
+  EXPECT_NE(stderrText().find("ilt.a must be in [1, 40], got 0"), std::string::npos);
+  EXPECT_EQ(runCli("ilt --num 1 --t 1").status, 2);
+}
+
+TEST(CliArm, BadProjectExitsTwo) {
+  const auto bad = std::filesystem::temp_directory_path() / "flexteach_bad_arm.json";
+  std::ofstream(bad) << R"({"format":"flexteach-project","version":1,"kind":"arm",
+                           "arm":{"E":-1}})";
+  CliRun r = runCli("arm " + bad.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(stderrText().find("arm.E must be > 0 Pa, got -1"), std::string::npos) << stderrText();
+  std::ofstream(bad) << R"({"format":"flexteach-project","version":1,"kind":"arm",
+                           "tip_motion":{"distance":"far"}})";
+  EXPECT_EQ(runCli("arm " + bad.string()).status, 2);
+  EXPECT_EQ(runCli("arm " + example("paper-belt.json")).status, 2);
+  std::filesystem::remove(bad);
+}
+
+using namespace flexteach;
+
+TEST(ArmPipeline, PaperArmWithoutPayload) {
+  io::Project p;
+  p.kind = io::ProjectKind::kArm;
+  double last = -1.0;
+  pipeline::ArmRunOptions o;
+  o.progress = [&last](double f, std::string_view) {
+    EXPECT_GE(f, last);
+    last = f;
+  };
+  auto run = pipeline::runArm(p, o);
+  ASSERT_TRUE(run) << run.error().message;
+  EXPECT_EQ(last, 1.0);
+  const auto& m = run->metrics;
+  EXPECT_LT(m.forward_check_max_error, 1e-5);
+  EXPECT_NEAR(m.pre_actuation_s, 0.1, 0.02);  // P2: "0.1 sec before and after"
+  EXPECT_NEAR(m.post_actuation_s, 0.1, 0.02);
+  EXPECT_FALSE(m.swing_back);
+  EXPECT_GT(m.rigid_input_residual_vibration, 100 * m.compensated_residual_vibration);
+  EXPECT_NEAR(run->motor[run->motor.size() - 1], 5.0 * run->hub[run->hub.size() - 1], 1e-15);
+  EXPECT_NEAR(run->hub[run->hub.size() - 1], 1.0, 1e-5);
+  EXPECT_NEAR(
+      run->modes[0].omega / (2 * std::numbers::pi),
+      1.87510406871196 * 1.87510406871196 / std::sqrt(run->model.tau2()) / (2 * std::numbers::pi),
+      1e-9);
+  const auto j = pipeline::armReport(*run);
+  for (const char* key :
+       {"natural_frequencies_hz", "zeros", "hub", "pre_actuation_s", "post_actuation_s",
+        "forward_check_max_error", "rigid_input_residual_vibration", "ilt", "warnings"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"a", "k", "m", "removed_poles", "error_estimate"}) {
+    EXPECT_TRUE(j["ilt"].contains(key)) << key;
+  }
+}
+
+TEST(ArmPipeline, PayloadNeedsASwingBack) {
+  io::Project p;
+  p.kind = io::ProjectKind::kArm;
+  p.arm.arm.M_p = 0.1;
+  p.arm.tip_motion.settle_time = 1.0;
+  p.arm.tip_motion.T = 0.01;
+  auto run = pipeline::runArm(p);
+  ASSERT_TRUE(run) << run.error().message;
+  // First period 1/0.875 Hz > the 1 s motion: the hub velocity reverses (P2 Fig. 8).
+  EXPECT_GT(1.0 / (run->modes[0].omega / (2 * std::numbers::pi)), 1.0);
+  EXPECT_TRUE(run->metrics.swing_back);
+  EXPECT_LT(run->metrics.hub_min_velocity, -0.1);
+  EXPECT_LT(run->metrics.forward_check_max_error, 1e-4);
+}
+
+TEST(ArmPipeline, DampingWarnsAndBadInputFails) {
+  io::Project p;
+  p.kind = io::ProjectKind::kArm;
+  p.arm.arm.c = 1e-4;
+  p.arm.tip_motion.T = 0.02;
+  p.arm.ilt.k_max = 256;
+  auto run = pipeline::runArm(p);
+  ASSERT_TRUE(run) << run.error().message;
+  bool ill = false;
+  for (const auto& w : run->warnings) ill = ill || w.code == "ill_posed_inverse";
+  EXPECT_TRUE(ill);
+  io::Project belt;
+  EXPECT_EQ(pipeline::runArm(belt).error().code, ErrorCode::kInvalidArgument);
+  p.arm.arm.rho = -1;
+  EXPECT_EQ(pipeline::runArm(p).error().message, "arm.rho must be > 0 kg/m³, got -1");
+  std::atomic<bool> cancel{true};
+  pipeline::ArmRunOptions o;
+  o.cancel = &cancel;
+  io::Project ok;
+  ok.kind = io::ProjectKind::kArm;
+  EXPECT_EQ(pipeline::runArm(ok, o).error().code, ErrorCode::kCancelled);
+}
+
+TEST(ArmProject, RoundTripAndStrictKeys) {
+  io::Project p;
+  p.kind = io::ProjectKind::kArm;
+  p.arm.arm.M_p = 0.1;
+  p.arm.tip_motion.distance = 0.5;
+  p.arm.tip_motion.profile = arm::TipProfile::kRestToRest;
+  p.arm.ilt.adaptive = false;
+  const std::string text = io::serializeProject(p);
+  auto back = io::parseProject(text);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(io::serializeProject(*back), text);
+  EXPECT_EQ(back->arm.tip_motion.distance, 0.5);
+  auto typo = io::parseProject(R"({"format":"flexteach-project","version":1,"kind":"arm",
+                                   "tip_motion":{"durration":1}})");
+  ASSERT_FALSE(typo);
+  EXPECT_NE(typo.error().message.find("durration"), std::string::npos);
+  auto neg = io::parseProject(R"({"format":"flexteach-project","version":1,"kind":"arm",
+                                  "arm":{"J_p":-1}})");
+  ASSERT_FALSE(neg);
+  EXPECT_EQ(neg.error().message, "arm.J_p must be >= 0 kg·m², got -1");
+  for (const auto& e : io::embeddedExamples()) {
+    if (e.file_name.starts_with("paper-arm")) {
+      EXPECT_TRUE(io::parseProject(e.json)) << e.file_name;
+    }
+  }
+}
+
+}  // namespace

@@ -1,0 +1,92 @@
+#pragma once
+// The plot component: stacked, time-linked panels drawn with QCustomPlot from a PlotSpec, a
+// legend bar whose entries show or hide series groups, zoom (wheel: time; Ctrl+wheel: value) and
+// pan (drag), reset view (double-click or button), a cursor with the values of every visible
+// series at one time, spike markers whose labels avoid each other, PNG/PDF export. It is the
+// only code that creates QCustomPlot graphs.
+
+#include <map>
+#include <optional>
+#include <utility>
+
+#include <QWidget>
+
+#include "flexteach/ui/plot/plot_spec.hpp"
+
+class QCustomPlot;
+class QCPAxisRect;
+class QCPGraph;
+class QCPItemText;
+class QCPItemStraightLine;
+class QCPItemTracer;
+class QHBoxLayout;
+class QLabel;
+class QMouseEvent;
+class QToolButton;
+
+namespace flexteach::ui {
+
+class PlotPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PlotPanel(QWidget* parent = nullptr);
+  ~PlotPanel() override;
+
+  // Draws `spec`. The view (zoom) is kept when the user has zoomed and the panels are the same,
+  // so that an edit can be compared at the same place; otherwise the axes fit the data.
+  void setSpec(PlotSpec spec);
+  void clear();
+  [[nodiscard]] const PlotSpec& spec() const { return spec_; }
+
+  void setGroupVisible(const QString& group, bool visible);
+  [[nodiscard]] bool isGroupVisible(const QString& group) const;
+  void setPanelVisible(const QString& panel, bool visible);
+  [[nodiscard]] bool isPanelVisible(const QString& panel) const;
+  void resetView();
+
+  // The cursor readout at time t (as the mouse sets it); nullopt hides it.
+  void setCursorTime(std::optional<double> t);
+  [[nodiscard]] QString readoutText() const;  // all visible series at the cursor
+
+  bool exportPng(const QString& path, int width, int height);
+  bool exportPdf(const QString& path, int width, int height);
+
+  // For tests: what a graph holds, and the markers of a panel (x, y).
+  [[nodiscard]] std::optional<std::pair<QVector<double>, QVector<double>>> graphData(
+      const QString& panel, const QString& series) const;
+  [[nodiscard]] std::vector<std::pair<double, double>> markerPositions(const QString& panel) const;
+  [[nodiscard]] std::pair<double, double> timeRange() const;
+  [[nodiscard]] QCustomPlot* plot() const { return plot_; }
+
+ signals:
+  void cursorMoved(double t);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  struct PanelItems;
+  void rebuild();
+  void rebuildLegend();
+  void applyTheme();
+  void applyVisibility();
+  void layoutMarkerLabels();
+  void linkTimeAxes(QCPAxisRect* source);
+  void onMouseMove(QMouseEvent* event);
+  [[nodiscard]] QString panelReadout(const PanelItems& panel, double t) const;
+
+  QCustomPlot* plot_;
+  QWidget* legend_bar_;
+  QHBoxLayout* legend_layout_;
+  QLabel* cursor_label_;
+  PlotSpec spec_;
+  std::vector<PanelItems*> panels_;
+  std::map<QString, bool> group_visible_;
+  std::map<QString, bool> panel_visible_;
+  std::map<QString, QToolButton*> legend_buttons_;
+  std::optional<double> cursor_;
+  bool user_view_ = false;  // the user zoomed or panned since the last fit
+  bool syncing_ = false;
+};
+
+}  // namespace flexteach::ui

@@ -1,0 +1,56 @@
+#pragma once
+// What the plot component draws: stacked panels sharing one time axis, each with series and
+// markers. Presenters build a PlotSpec from a run; the PlotPanel only draws it.
+
+#include <vector>
+
+#include <QColor>
+#include <QString>
+#include <QVector>
+
+namespace flexteach::ui {
+
+struct SeriesStyle {
+  QColor color;
+  Qt::PenStyle pen = Qt::SolidLine;
+  double width = 1.6;
+};
+
+struct PlotSeries {
+  QString id;     // unique within its panel ("motor_vel")
+  QString group;  // legend entry that shows/hides it ("motor")
+  QString name;   // for the cursor readout ("θ̇_M")
+  QVector<double> x, y;
+  SeriesStyle style;
+};
+
+// A marked point (a velocity spike) with its label.
+struct PlotMarker {
+  double x = 0.0, y = 0.0;
+  QString label;  // may hold several lines
+  QColor color;
+};
+
+struct PlotPanelSpec {
+  QString id;       // "velocity"
+  QString y_label;  // with its unit: "velocity [rad/s]"
+  QString unit;     // for the readout: "rad/s"
+  std::vector<PlotSeries> series;
+  std::vector<PlotMarker> markers;
+  bool visible = true;
+};
+
+struct LegendEntry {
+  QString group;
+  QString label;
+  SeriesStyle style;
+  bool visible = true;  // initially shown
+};
+
+struct PlotSpec {
+  QString x_label;  // "time t [s]"
+  std::vector<PlotPanelSpec> panels;
+  std::vector<LegendEntry> legend;
+};
+
+}  // namespace flexteach::ui

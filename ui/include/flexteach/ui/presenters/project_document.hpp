@@ -1,0 +1,58 @@
+#pragma once
+// The open project: its value, file, modified state and undo stack. Every parameter edit is a
+// QUndoCommand; consecutive edits of one field in one editing session (a spin-box drag, the
+// wheel, a held arrow key) merge into one undo step. No widgets here: the views talk to it
+// through signals, and tests drive it directly.
+
+#include <string>
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include "flexteach/common/error.hpp"
+#include "flexteach/io/project.hpp"
+
+namespace flexteach::ui {
+
+class ProjectDocument : public QObject {
+  Q_OBJECT
+ public:
+  explicit ProjectDocument(QObject* parent = nullptr);
+
+  [[nodiscard]] const io::Project& project() const { return project_; }
+  [[nodiscard]] io::ProjectKind kind() const { return project_.kind; }
+  [[nodiscard]] QUndoStack* undoStack() { return &undo_; }
+  [[nodiscard]] const QString& filePath() const { return path_; }
+  [[nodiscard]] bool isModified() const { return !undo_.isClean(); }
+  // "name" for the title bar: the project's name, or the file's base name.
+  [[nodiscard]] QString displayName() const;
+  [[nodiscard]] double value(const std::string& key) const;
+
+  // An edit of one field (pushes an undo command). `session` identifies one editing gesture:
+  // edits of the same field with the same session merge into one undo step.
+  void setParameter(const std::string& key, double value, int session);
+
+  // Replaces the whole project (New, Open, an example). Clears the undo history.
+  void reset(io::Project project, const QString& path);
+  // Loads a file; on failure the current project stays and the error is returned.
+  Result<void> open(const QString& path);
+  Result<void> saveAs(const QString& path);
+  Result<void> save();
+
+ signals:
+  void valuesChanged();                       // a value changed (edit, undo, redo, reset)
+  void parameterChanged(const QString& key);  // one field changed (edit, undo, redo)
+  void projectReset();                        // a different project (its kind may differ)
+  void stateChanged();                        // title, path or modified mark changed
+
+ private:
+  friend class SetParameterCommand;
+  void apply(const std::string& key, double value);
+
+  io::Project project_;
+  QString path_;
+  QUndoStack undo_;
+};
+
+}  // namespace flexteach::ui

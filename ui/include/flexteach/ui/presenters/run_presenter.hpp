@@ -1,0 +1,107 @@
+#pragma once
+// Runs the pipeline for the current project off the GUI thread (QtConcurrent). Requests are
+// debounced, every run has a generation number and a result whose generation is not the latest
+// is dropped, and a superseded run is asked to stop through its std::atomic<bool>. The run
+// function is injected, so tests drive the presenter with a fake.
+
+#include <atomic>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <QObject>
+#include <QTimer>
+
+#include "flexteach/common/error.hpp"
+#include "flexteach/io/project.hpp"
+#include "flexteach/pipeline/run_belt.hpp"
+#include "flexteach/ui/presenters/arm_support.hpp"
+
+namespace flexteach::ui {
+
+// What one run produced: a belt run, an arm run, or an error.
+struct RunOutcome {
+  std::shared_ptr<const pipeline::BeltRun> belt;
+  std::shared_ptr<const ArmRunResult> arm;
+  std::optional<Error> error;
+  double seconds = 0.0;  // wall time of the run function
+};
+
+// Shared by the presenter and one run: the run checks `cancel` and may report its progress as a
+// fraction in [0, 1] (negative: unknown).
+struct RunControl {
+  std::atomic<bool> cancel{false};
+  std::atomic<double> progress{-1.0};
+};
+
+using RunFunction = std::function<RunOutcome(const io::Project&, RunControl& control)>;
+
+// The real pipeline: runBelt or runArm by the project's kind.
+RunFunction pipelineRunFunction();
+
+class RunPresenter : public QObject {
+  Q_OBJECT
+ public:
+  explicit RunPresenter(RunFunction run, QObject* parent = nullptr);
+  ~RunPresenter() override;  // cancels and waits for the runs still in flight
+
+  void setDebounce(int milliseconds) { debounce_.setInterval(milliseconds); }
+  [[nodiscard]] int debounce() const { return debounce_.interval(); }
+
+  // Asks for a run of `project` after the debounce interval; a newer request replaces it.
+  // Invalid parameters are reported through fieldErrorsChanged and nothing runs (the last valid
+  // result stays on screen).
+  void request(const io::Project& project);
+  // The same without the debounce delay.
+  void runNow(const io::Project& project);
+  // Stops the run in flight (its result is dropped).
+  void cancel();
+
+  // The latest request is not answered yet (waiting for the debounce or running).
+  [[nodiscard]] bool isBusy() const { return accepted_generation_ != generation_; }
+  [[nodiscard]] int runsInFlight() const { return in_flight_; }
+  [[nodiscard]] bool isRunning() const { return running_generation_ != 0; }
+  [[nodiscard]] quint64 generation() const { return generation_; }
+  [[nodiscard]] quint64 acceptedGeneration() const { return accepted_generation_; }
+  [[nodiscard]] const RunOutcome& lastResult() const { return last_; }
+  [[nodiscard]] const std::map<std::string, std::string>& fieldErrors() const { return errors_; }
+  [[nodiscard]] int droppedResults() const { return dropped_; }
+  // Progress of the current run in [0, 1], or negative when it is unknown or nothing runs.
+  [[nodiscard]] double progress() const;
+
+ signals:
+  void runStarted(quint64 generation);
+  void beltRunReady(std::shared_ptr<const flexteach::pipeline::BeltRun> run);
+  void armRunReady(std::shared_ptr<const flexteach::ui::ArmRunResult> run);
+  // The run failed (not for invalid fields, which go to fieldErrorsChanged). `field` is the
+  // parameter the message names, or empty.
+  void runFailed(const QString& message, const QString& field);
+  void fieldErrorsChanged();
+  void busyChanged(bool busy);
+  // Nothing is pending or running and the latest request has been answered (a result, an error
+  // or invalid fields). The screenshot mode waits for this.
+  void settled();
+
+ private:
+  void startPending();
+  void finish(quint64 generation, io::ProjectKind kind, RunOutcome outcome);
+  void setErrors(std::map<std::string, std::string> errors);
+  void updateBusy();
+
+  RunFunction run_;
+  QTimer debounce_;
+  std::optional<io::Project> pending_;
+  std::shared_ptr<RunControl> control_;
+  quint64 generation_ = 0;
+  quint64 running_generation_ = 0;
+  quint64 accepted_generation_ = 0;
+  int in_flight_ = 0;
+  int dropped_ = 0;
+  bool busy_ = false;
+  RunOutcome last_;
+  std::map<std::string, std::string> errors_;
+};
+
+}  // namespace flexteach::ui

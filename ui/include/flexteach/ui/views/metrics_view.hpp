@@ -1,0 +1,33 @@
+#pragma once
+// The metrics panel: a tree of sections (model, motion, spikes, load, accuracy, warnings) with
+// value and unit columns and an icon per severity. Passive: it shows the report it is given.
+
+#include <QWidget>
+
+#include "flexteach/ui/presenters/belt_view_model.hpp"
+
+class QTreeWidget;
+class QLabel;
+
+namespace flexteach::ui {
+
+class MetricsView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit MetricsView(QWidget* parent = nullptr);
+  void setReport(const MetricsReport& report);
+  // A run failed: the last report stays, marked as outdated, with the message above it.
+  void setProblem(const QString& message);
+  [[nodiscard]] const MetricsReport& report() const { return report_; }
+  [[nodiscard]] QTreeWidget* tree() const { return tree_; }
+
+ signals:
+  void copyRequested();
+
+ private:
+  QLabel* problem_;
+  QTreeWidget* tree_;
+  MetricsReport report_;
+};
+
+}  // namespace flexteach::ui

@@ -1,0 +1,58 @@
+#pragma once
+// The parameter panel, generated from the kind's metadata table: one row per field with its
+// name and symbol, an editor, the unit, and room for the core's message when the value is
+// invalid. Passive: it shows values and errors it is given and reports edits as signals.
+
+#include <map>
+#include <string>
+
+#include <QWidget>
+
+#include "flexteach/io/project.hpp"
+
+class QGridLayout;
+class QLabel;
+class QVBoxLayout;
+
+namespace flexteach::ui {
+
+struct ParamMeta;
+
+class ParameterPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParameterPanel(QWidget* parent = nullptr);
+
+  void setKind(io::ProjectKind kind);  // rebuilds the fields
+  [[nodiscard]] io::ProjectKind kind() const { return kind_; }
+  void setValue(const std::string& key, double value);  // NaN: an optional field not set
+  // Marks these fields with their messages and clears all others; key "" is a general message.
+  void setErrors(const std::map<std::string, std::string>& errors);
+  [[nodiscard]] QString errorText(const std::string& key) const;
+  // The editor of a field (a NumberSpinBox, QComboBox or, for optional fields, the spin box).
+  [[nodiscard]] QWidget* editor(const std::string& key) const;
+
+ signals:
+  // The user changed a field. Edits with the same session form one undo step.
+  void editRequested(const QString& key, double value, int session);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  struct Field;
+  void addField(const ParamMeta& meta, QWidget* group, QGridLayout* grid, int row);
+  void markField(Field& field, const QString& message);
+  int sessionOf(const std::string& key);
+  void newSession(const std::string& key);
+
+  io::ProjectKind kind_ = io::ProjectKind::kBelt;
+  QWidget* content_ = nullptr;
+  QVBoxLayout* content_layout_ = nullptr;
+  QLabel* general_error_ = nullptr;
+  std::map<std::string, Field*> fields_;
+  std::map<std::string, int> sessions_;
+  int next_session_ = 1;
+};
+
+}  // namespace flexteach::ui

@@ -1,0 +1,164 @@
+// MainWindow: menus and their actions.
+#include <qcustomplot.h>
+#include <QActionGroup>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include "flexteach/common/version.hpp"
+#include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/settings.hpp"
+#include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
+
+namespace flexteach::ui {
+
+namespace {
+
+QString exampleTitle(const io::ExampleProject& e) {
+  auto p = io::parseProject(e.json);
+  const QString file = QString::fromUtf8(e.file_name.data(), qsizetype(e.file_name.size()));
+  return p ? QString::fromStdString(p->name) + QStringLiteral("  (") + file + QLatin1Char(')')
+           : file;
+}
+
+}  // namespace
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("New &Belt Project"), QKeySequence::New, this,
+                  [this] { files_->newProject(io::ProjectKind::kBelt); });
+  file->addAction(tr("New &Arm Project"), QKeySequence(tr("Ctrl+Shift+N")), this,
+                  [this] { files_->newProject(io::ProjectKind::kArm); });
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] { files_->open(); });
+  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  QMenu* examples = file->addMenu(tr("E&xamples"));
+  for (const io::ExampleProject& e : io::embeddedExamples()) {
+    const QString name = QString::fromUtf8(e.file_name.data(), qsizetype(e.file_name.size()));
+    examples->addAction(exampleTitle(e), this, [this, name] {
+      if (files_->maybeSave()) files_->openExample(name);
+    });
+  }
+  file->addSeparator();
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { files_->save(); });
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { files_->saveAs(); });
+  file->addSeparator();
+  file->addAction(tr("Export Plots as &PNG…"), this,
+                  [this] { exportPlots(QStringLiteral("png")); });
+  file->addAction(tr("Export Plots as P&DF…"), this,
+                  [this] { exportPlots(QStringLiteral("pdf")); });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+  connect(files_, &FileController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
+  rebuildRecentMenu();
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("&Copy Metrics"), QKeySequence(tr("Ctrl+Shift+C")), this,
+                  &MainWindow::copyMetrics);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QMenu* panels = view->addMenu(tr("&Plot Panels"));
+  const std::pair<const char*, QString> kPanels[] = {
+      {"position", tr("Position")},
+      {"velocity", tr("Velocity")},
+      {"stretch_rate", tr("Belt stretch rate θ̇_M − θ̇_L")},
+      {"acceleration", tr("Acceleration")},
+      {"load_error", tr("Load error")},
+      {"torque", tr("Motor torque")}};
+  for (const auto& [id, label] : kPanels) {
+    QAction* a = panels->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(QString::fromLatin1(id) != QStringLiteral("torque"));
+    connect(a, &QAction::toggled, this, [this, panel = QString::fromLatin1(id)](bool on) {
+      plot_->setPanelVisible(panel, on);
+    });
+  }
+  view->addAction(tr("&Reset Plot View"), QKeySequence(tr("Ctrl+0")), plot_, &PlotPanel::resetView);
+  view->addSeparator();
+  for (auto* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  view->addSeparator();
+  QMenu* theme = view->addMenu(tr("&Theme"));
+  auto* group = new QActionGroup(this);
+  const std::pair<Theme, QString> kThemes[] = {{Theme::kLight, tr("&Light")},
+                                               {Theme::kDark, tr("&Dark")}};
+  for (const auto& [t, label] : kThemes) {
+    QAction* a = theme->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(savedTheme() == t);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [t = t] {
+      applyTheme(t);
+      saveTheme(t);
+    });
+  }
+
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run->addAction(tr("Run &Now"), QKeySequence(Qt::Key_F5), this,
+                 [this] { runner_->runNow(document_->project()); });
+  run->addAction(tr("&Cancel Run"), QKeySequence(Qt::Key_Escape), runner_, &RunPresenter::cancel);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About FlexTeach"), this, [this] {
+    QMessageBox::about(
+        this, tr("About FlexTeach"),
+        tr("<h3>FlexTeach %1</h3><p>Feed-forward commissioning of servo axes with flexible "
+           "transmissions: belt drives and flexible arms.</p><p>Taught data u = F·r with "
+           "F = H/G<sub>L</sub>, H = γ⁴/(s+γ)⁴, so that the load arrives without vibration."
+           "</p><p>SI units throughout: rad, s, N·m, kg·m², N·m/rad.</p>")
+            .arg(QString::fromLatin1(kVersionString)));
+  });
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList files = RecentFiles::list();
+  for (const QString& path : files) {
+    recent_menu_
+        ->addAction(QFileInfo(path).fileName(), this, [this, path] { files_->openRecent(path); })
+        ->setToolTip(path);
+  }
+  if (files.isEmpty()) recent_menu_->addAction(tr("(none)"))->setEnabled(false);
+  recent_menu_->addSeparator();
+  recent_menu_->addAction(tr("Clear List"), this, [this] {
+    RecentFiles::clear();
+    rebuildRecentMenu();
+  });
+}
+
+void MainWindow::exportPlots(const QString& format) {
+  const QString base = document_->filePath().isEmpty()
+                           ? QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
+                                 QStringLiteral("/plots")
+                           : QFileInfo(document_->filePath()).absolutePath() + QLatin1Char('/') +
+                                 QFileInfo(document_->filePath()).completeBaseName();
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Export plots"), base + QLatin1Char('.') + format,
+      format == QStringLiteral("pdf") ? tr("PDF (*.pdf)") : tr("PNG image (*.png)"));
+  if (path.isEmpty()) return;
+  const QSize size = plot_->plot()->size();
+  const bool ok = format == QStringLiteral("pdf")
+                      ? plot_->exportPdf(path, size.width(), size.height())
+                      : plot_->exportPng(path, size.width(), size.height());
+  if (!ok) {
+    QMessageBox::critical(this, tr("Export failed"), tr("Cannot write %1.").arg(path));
+    return;
+  }
+  statusBar()->showMessage(tr("Plots written to %1").arg(path), 4000);
+}
+
+}  // namespace flexteach::ui

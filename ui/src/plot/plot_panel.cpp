@@ -1,0 +1,298 @@
+#include "flexteach/ui/plot/plot_panel.hpp"
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "plot_panel_items.hpp"
+
+namespace flexteach::ui {
+
+using plot_detail::adapt;
+
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
+  legend_bar_ = new QWidget(this);
+  legend_layout_ = new QHBoxLayout(legend_bar_);
+  legend_layout_->setContentsMargins(6, 2, 6, 2);
+  legend_layout_->setSpacing(0);
+  // The legend may be clipped in a narrow window rather than widen it.
+  legend_bar_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  cursor_label_ = new QLabel(this);
+  cursor_label_->setObjectName(QStringLiteral("cursorLabel"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  layout->addWidget(legend_bar_);
+  layout->addWidget(plot_, 1);
+
+  plot_->setAutoAddPlottableToLegend(false);
+  plot_->setNoAntialiasingOnDrag(true);
+  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  plot_->plotLayout()->clear();
+  plot_->plotLayout()->setRowSpacing(6);
+  plot_->setMouseTracking(true);
+  connect(plot_, &QCustomPlot::afterLayout, this, &PlotPanel::layoutMarkerLabels);
+  connect(plot_, &QCustomPlot::mouseMove, this, &PlotPanel::onMouseMove);
+  connect(plot_, &QCustomPlot::mousePress, this, [this] { user_view_ = true; });
+  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] { resetView(); });
+  connect(plot_, &QCustomPlot::mouseWheel, this, [this](QWheelEvent* e) {
+    user_view_ = true;
+    const bool value_zoom = e->modifiers() & Qt::ControlModifier;
+    for (auto* p : panels_) p->rect->setRangeZoom(value_zoom ? Qt::Vertical : Qt::Horizontal);
+  });
+  rebuildLegend();
+  applyTheme();
+}
+
+PlotPanel::~PlotPanel() {
+  for (auto* p : panels_) delete p;
+}
+
+void PlotPanel::setSpec(PlotSpec spec) {
+  // Keep the user's view when the same panels are drawn again.
+  std::map<QString, QCPRange> y_ranges;
+  QCPRange x_range;
+  bool same_panels = spec.panels.size() == spec_.panels.size();
+  for (std::size_t i = 0; same_panels && i < spec.panels.size(); ++i) {
+    same_panels = spec.panels[i].id == spec_.panels[i].id;
+  }
+  const bool keep = user_view_ && same_panels && !panels_.empty();
+  if (keep) {
+    x_range = panels_.front()->rect->axis(QCPAxis::atBottom)->range();
+    for (auto* p : panels_) y_ranges[p->spec->id] = p->rect->axis(QCPAxis::atLeft)->range();
+  }
+  const bool legend_changed = [&] {
+    if (spec.legend.size() != spec_.legend.size()) return true;
+    for (std::size_t i = 0; i < spec.legend.size(); ++i) {
+      if (spec.legend[i].group != spec_.legend[i].group) return true;
+    }
+    return false;
+  }();
+  spec_ = std::move(spec);
+  for (const auto& e : spec_.legend) group_visible_.try_emplace(e.group, e.visible);
+  for (const auto& p : spec_.panels) panel_visible_.try_emplace(p.id, p.visible);
+  if (legend_changed) rebuildLegend();
+  rebuild();
+  if (keep) {
+    for (auto* p : panels_) {
+      p->rect->axis(QCPAxis::atBottom)->setRange(x_range);
+      if (auto it = y_ranges.find(p->spec->id); it != y_ranges.end()) {
+        p->rect->axis(QCPAxis::atLeft)->setRange(it->second);
+      }
+    }
+    plot_->replot();
+  } else {
+    resetView();
+  }
+}
+
+void PlotPanel::clear() { setSpec({}); }
+
+void PlotPanel::rebuild() {
+  for (auto* p : panels_) delete p;
+  panels_.clear();
+  plot_->clearItems();
+  plot_->clearPlottables();
+  plot_->plotLayout()->clear();
+  auto* margins = findChild<QCPMarginGroup*>();
+  if (!margins) margins = new QCPMarginGroup(plot_);
+  QFont label_font = font();
+  QFont marker_font = font();
+  if (font().pointSizeF() > 0) {
+    label_font.setPointSizeF(font().pointSizeF() * 0.95);
+    marker_font.setPointSizeF(font().pointSizeF() * 0.85);
+  }
+  int row = 0;
+  for (const PlotPanelSpec& ps : spec_.panels) {
+    if (!panel_visible_[ps.id]) continue;
+    auto* items = new PanelItems;
+    items->spec = &ps;
+    items->rect = new QCPAxisRect(plot_);
+    plot_->plotLayout()->addElement(row++, 0, items->rect);
+    items->rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    items->rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+    items->rect->setRangeZoom(Qt::Horizontal);
+    items->rect->setMinimumSize(100, 60);
+    QCPAxis* xa = items->rect->axis(QCPAxis::atBottom);
+    QCPAxis* ya = items->rect->axis(QCPAxis::atLeft);
+    ya->setLabel(ps.y_label);
+    ya->setLabelFont(label_font);
+    ya->setTickLabelFont(label_font);
+    xa->setTickLabelFont(label_font);
+    xa->setLabelFont(label_font);
+    ya->ticker()->setTickCount(4);
+    for (const PlotSeries& s : ps.series) {
+      QCPGraph* g = plot_->addGraph(xa, ya);
+      g->setName(s.name);
+      g->setData(s.x, s.y, true);
+      g->setAdaptiveSampling(true);
+      items->graphs.emplace_back(&s, g);
+    }
+    for (const PlotMarker& m : ps.markers) {
+      auto* tracer = new QCPItemTracer(plot_);
+      tracer->setClipAxisRect(items->rect);
+      tracer->position->setAxes(xa, ya);
+      tracer->position->setCoords(m.x, m.y);
+      tracer->setStyle(QCPItemTracer::tsCircle);
+      tracer->setSize(9);
+      items->markers.push_back(tracer);
+      auto* label = new QCPItemText(plot_);
+      label->setClipAxisRect(items->rect);
+      label->position->setType(QCPItemPosition::ptAbsolute);
+      label->position->setParentAnchor(tracer->position);
+      label->setText(m.label);
+      label->setFont(marker_font);
+      label->setPadding(QMargins(4, 2, 4, 2));
+      items->labels.push_back(label);
+    }
+    items->cursor_line = new QCPItemStraightLine(plot_);
+    items->cursor_line->setClipAxisRect(items->rect);
+    items->cursor_line->point1->setAxes(xa, ya);
+    items->cursor_line->point2->setAxes(xa, ya);
+    items->cursor_line->setVisible(false);
+    items->readout = new QCPItemText(plot_);
+    items->readout->setClipAxisRect(items->rect);
+    items->readout->position->setType(QCPItemPosition::ptAxisRectRatio);
+    items->readout->position->setAxisRect(items->rect);
+    items->readout->position->setCoords(0.005, 0.03);
+    items->readout->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    items->readout->setFont(marker_font);
+    items->readout->setPadding(QMargins(4, 2, 4, 2));
+    items->readout->setVisible(false);
+    connect(xa, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+            [this, rect = items->rect] { linkTimeAxes(rect); });
+    panels_.push_back(items);
+  }
+  for (std::size_t i = 0; i < panels_.size(); ++i) {
+    QCPAxis* xa = panels_[i]->rect->axis(QCPAxis::atBottom);
+    const bool last = i + 1 == panels_.size();
+    xa->setTickLabels(last);
+    xa->setLabel(last ? spec_.x_label : QString());
+  }
+  applyTheme();
+  applyVisibility();
+  setCursorTime(cursor_);
+}
+
+void PlotPanel::linkTimeAxes(QCPAxisRect* source) {
+  if (syncing_) return;
+  syncing_ = true;
+  const QCPRange range = source->axis(QCPAxis::atBottom)->range();
+  for (auto* p : panels_) {
+    if (p->rect != source) p->rect->axis(QCPAxis::atBottom)->setRange(range);
+  }
+  syncing_ = false;
+}
+
+void PlotPanel::resetView() {
+  user_view_ = false;
+  const auto [t0, t1] = timeRange();
+  for (auto* p : panels_) {
+    p->rect->axis(QCPAxis::atBottom)->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
+    QCPAxis* ya = p->rect->axis(QCPAxis::atLeft);
+    ya->rescale(true);
+    QCPRange r = ya->range();
+    double pad = 0.08 * r.size();
+    if (!(pad > 0)) pad = std::max(1e-12, 0.1 * std::abs(r.center()));
+    ya->setRange(r.lower - pad, r.upper + pad);
+  }
+  plot_->replot();
+}
+
+std::pair<double, double> PlotPanel::timeRange() const {
+  double t0 = 0.0, t1 = 0.0;
+  bool any = false;
+  for (const auto& p : spec_.panels) {
+    for (const auto& s : p.series) {
+      if (s.x.isEmpty()) continue;
+      t0 = any ? std::min(t0, s.x.front()) : s.x.front();
+      t1 = any ? std::max(t1, s.x.back()) : s.x.back();
+      any = true;
+    }
+  }
+  return {t0, t1};
+}
+
+void PlotPanel::setGroupVisible(const QString& group, bool visible) {
+  group_visible_[group] = visible;
+  if (auto it = legend_buttons_.find(group); it != legend_buttons_.end()) {
+    QSignalBlocker block(it->second);
+    it->second->setChecked(visible);
+  }
+  applyVisibility();
+  setCursorTime(cursor_);
+}
+
+bool PlotPanel::isGroupVisible(const QString& group) const {
+  auto it = group_visible_.find(group);
+  return it == group_visible_.end() || it->second;
+}
+
+void PlotPanel::setPanelVisible(const QString& panel, bool visible) {
+  panel_visible_[panel] = visible;
+  rebuild();
+  resetView();
+}
+
+bool PlotPanel::isPanelVisible(const QString& panel) const {
+  auto it = panel_visible_.find(panel);
+  return it == panel_visible_.end() || it->second;
+}
+
+void PlotPanel::applyVisibility() {
+  for (auto* p : panels_) {
+    for (auto& [s, g] : p->graphs) g->setVisible(isGroupVisible(s->group));
+  }
+  plot_->replot();
+}
+
+void PlotPanel::applyTheme() {
+  const auto theme = plot_detail::themeOf(palette());
+  plot_->setBackground(QBrush(theme.background));
+  for (auto* p : panels_) {
+    p->rect->setBackground(QBrush(theme.background));
+    for (QCPAxis* a : p->rect->axes()) plot_detail::styleAxis(a, theme);
+    for (auto& [s, g] : p->graphs) {
+      g->setPen(QPen(adapt(s->style.color, theme), s->style.width, s->style.pen));
+    }
+    for (std::size_t i = 0; i < p->markers.size(); ++i) {
+      const QColor c = adapt(p->spec->markers[i].color, theme);
+      p->markers[i]->setPen(QPen(c, 2));
+      p->markers[i]->setBrush(QBrush(theme.background));
+      p->labels[i]->setColor(c);
+      p->labels[i]->setPen(QPen(c, 1));
+      p->labels[i]->setBrush(QBrush(theme.readout_bg));
+    }
+    p->cursor_line->setPen(QPen(theme.zero, 1, Qt::DashLine));
+    p->readout->setColor(theme.text);
+    p->readout->setBrush(QBrush(theme.readout_bg));
+    p->readout->setPen(QPen(theme.grid));
+  }
+  for (const auto& e : spec_.legend) {
+    if (auto it = legend_buttons_.find(e.group); it != legend_buttons_.end()) {
+      it->second->setIcon(plot_detail::lineIcon(e.style, theme));
+    }
+  }
+}
+
+void PlotPanel::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::PaletteChange || event->type() == QEvent::FontChange) {
+    if (event->type() == QEvent::FontChange) rebuild();
+    applyTheme();
+    plot_->replot();
+  }
+}
+
+bool PlotPanel::exportPng(const QString& path, int width, int height) {
+  return plot_->savePng(path, width, height, 1.0, -1);
+}
+
+bool PlotPanel::exportPdf(const QString& path, int width, int height) {
+  return plot_->savePdf(path, width, height, QCP::epNoCosmetic);
+}
+
+}  // namespace flexteach::ui

@@ -1,0 +1,171 @@
+// PlotPanel: legend bar, cursor readout and the placement of the marker labels.
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QToolButton>
+#include <algorithm>
+
+#include "plot_panel_items.hpp"
+
+namespace flexteach::ui {
+
+void PlotPanel::rebuildLegend() {
+  while (QLayoutItem* item = legend_layout_->takeAt(0)) {
+    if (item->widget() && item->widget() != cursor_label_) item->widget()->deleteLater();
+    delete item;
+  }
+  legend_buttons_.clear();
+  const auto theme = plot_detail::themeOf(palette());
+  for (const LegendEntry& e : spec_.legend) {
+    auto* b = new QToolButton(legend_bar_);
+    b->setObjectName(QStringLiteral("legend_") + e.group);
+    b->setText(e.label);
+    b->setIcon(plot_detail::lineIcon(e.style, theme));
+    b->setIconSize(QSize(28, 14));
+    b->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    b->setCheckable(true);
+    b->setAutoRaise(true);
+    b->setChecked(isGroupVisible(e.group));
+    b->setToolTip(tr("Show or hide “%1” in every panel").arg(e.label));
+    connect(b, &QToolButton::toggled, this,
+            [this, group = e.group](bool on) { setGroupVisible(group, on); });
+    legend_layout_->addWidget(b);
+    legend_buttons_[e.group] = b;
+  }
+  legend_layout_->addStretch(1);
+  legend_layout_->addWidget(cursor_label_);
+  auto* reset = new QToolButton(legend_bar_);
+  reset->setObjectName(QStringLiteral("resetView"));
+  reset->setText(tr("Reset view"));
+  reset->setAutoRaise(true);
+  reset->setToolTip(
+      tr("Fit all panels to the data (or double-click a plot).\nWheel: zoom time · Ctrl+wheel: "
+         "zoom value · drag: pan"));
+  connect(reset, &QToolButton::clicked, this, &PlotPanel::resetView);
+  legend_layout_->addWidget(reset);
+}
+
+void PlotPanel::onMouseMove(QMouseEvent* event) {
+  for (auto* p : panels_) {
+    if (p->rect->rect().contains(event->pos())) {
+      const double t = p->rect->axis(QCPAxis::atBottom)->pixelToCoord(event->pos().x());
+      setCursorTime(t);
+      emit cursorMoved(t);
+      return;
+    }
+  }
+}
+
+QString PlotPanel::panelReadout(const PanelItems& panel, double t) const {
+  QStringList parts;
+  for (const auto& [s, g] : panel.graphs) {
+    if (!g->visible()) continue;
+    const qsizetype i = plot_detail::nearestIndex(s->x, t);
+    if (i < 0) continue;
+    parts << QStringLiteral("%1 %2").arg(s->name, QString::number(s->y[i], 'g', 6));
+  }
+  if (parts.isEmpty()) return {};
+  return parts.join(QStringLiteral("   ")) + QStringLiteral("  ") + panel.spec->unit;
+}
+
+void PlotPanel::setCursorTime(std::optional<double> t) {
+  cursor_ = t;
+  for (auto* p : panels_) {
+    const bool show = t.has_value();
+    p->cursor_line->setVisible(show);
+    p->readout->setVisible(show);
+    if (!show) continue;
+    p->cursor_line->point1->setCoords(*t, 0.0);
+    p->cursor_line->point2->setCoords(*t, 1.0);
+    const QString text = panelReadout(*p, *t);
+    p->readout->setText(text);
+    p->readout->setVisible(!text.isEmpty());
+  }
+  cursor_label_->setText(t ? tr("t = %1 s").arg(QString::number(*t, 'g', 7)) : QString());
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+QString PlotPanel::readoutText() const {
+  if (!cursor_) return {};
+  QStringList lines{QStringLiteral("t = %1 s").arg(QString::number(*cursor_, 'g', 7))};
+  for (auto* p : panels_) {
+    const QString text = panelReadout(*p, *cursor_);
+    if (!text.isEmpty()) lines << p->spec->y_label + QStringLiteral(": ") + text;
+  }
+  return lines.join(QLatin1Char('\n'));
+}
+
+// Labels sit above a marker in the lower half of the panel and below one in the upper half;
+// labels on the same side that would overlap are stacked further away.
+void PlotPanel::layoutMarkerLabels() {
+  for (auto* p : panels_) {
+    const QRect area = p->rect->rect();
+    struct Entry {
+      std::size_t index;
+      QPointF px;
+      QSizeF size;
+      bool above;
+    };
+    std::vector<Entry> entries;
+    for (std::size_t i = 0; i < p->labels.size(); ++i) {
+      const QPointF px = p->markers[i]->position->pixelPosition();
+      const QFontMetricsF fm(p->labels[i]->font());
+      const QSizeF size =
+          fm.boundingRect(QRectF(0, 0, 1000, 1000), Qt::AlignLeft, p->labels[i]->text()).size() +
+          QSizeF(8, 4);
+      entries.push_back({i, px, size, px.y() > area.center().y()});
+    }
+    std::sort(entries.begin(), entries.end(),
+              [](const Entry& a, const Entry& b) { return a.px.x() < b.px.x(); });
+    std::vector<QRectF> placed;
+    for (const Entry& e : entries) {
+      QCPItemText* label = p->labels[e.index];
+      double dy = 12.0;
+      QRectF box;
+      for (int attempt = 0; attempt < 6; ++attempt) {
+        const double top = e.above ? e.px.y() - dy - e.size.height() : e.px.y() + dy;
+        double left = e.px.x() - e.size.width() / 2.0;
+        left = std::clamp(
+            left, double(area.left()) + 2.0,
+            std::max(double(area.left()) + 2.0, double(area.right()) - e.size.width() - 2.0));
+        box = QRectF(QPointF(left, top), e.size);
+        const bool overlaps = std::any_of(placed.begin(), placed.end(), [&](const QRectF& r) {
+          return r.adjusted(-3, -2, 3, 2).intersects(box);
+        });
+        if (!overlaps) break;
+        dy += e.size.height() + 4.0;
+      }
+      placed.push_back(box);
+      label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+      label->position->setCoords(box.left() - e.px.x(), box.top() - e.px.y());
+    }
+  }
+}
+
+std::optional<std::pair<QVector<double>, QVector<double>>> PlotPanel::graphData(
+    const QString& panel, const QString& series) const {
+  for (auto* p : panels_) {
+    if (p->spec->id != panel) continue;
+    for (const auto& [s, g] : p->graphs) {
+      if (s->id != series) continue;
+      QVector<double> x, y;
+      for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
+        x.push_back(it->key);
+        y.push_back(it->value);
+      }
+      return std::make_pair(x, y);
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::pair<double, double>> PlotPanel::markerPositions(const QString& panel) const {
+  std::vector<std::pair<double, double>> out;
+  for (auto* p : panels_) {
+    if (p->spec->id != panel) continue;
+    for (auto* m : p->markers)
+      out.emplace_back(m->position->coords().x(), m->position->coords().y());
+  }
+  return out;
+}
+
+}  // namespace flexteach::ui

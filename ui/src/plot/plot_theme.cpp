@@ -1,0 +1,60 @@
+#include <QPainter>
+#include <QPixmap>
+#include <algorithm>
+
+#include "plot_panel_items.hpp"
+
+namespace flexteach::ui::plot_detail {
+
+Theme themeOf(const QPalette& palette) {
+  Theme t;
+  t.background = palette.color(QPalette::Base);
+  t.text = palette.color(QPalette::Text);
+  t.dark = t.background.lightness() < 128;
+  t.grid = t.text;
+  t.grid.setAlpha(t.dark ? 45 : 35);
+  t.zero = t.text;
+  t.zero.setAlpha(110);
+  t.readout_bg = t.background;
+  t.readout_bg.setAlpha(225);
+  return t;
+}
+
+QColor adapt(const QColor& color, const Theme& theme) {
+  if (!theme.dark || color.lightness() > 150) return color;
+  return color.lighter(150);
+}
+
+QIcon lineIcon(const SeriesStyle& style, const Theme& theme) {
+  QPixmap pm(28, 14);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(
+      QPen(adapt(style.color, theme), std::max(2.0, style.width + 0.4), style.pen, Qt::FlatCap));
+  p.drawLine(QPointF(1, 7), QPointF(27, 7));
+  return QIcon(pm);
+}
+
+void styleAxis(QCPAxis* axis, const Theme& theme) {
+  const QPen pen(theme.text, 1);
+  axis->setBasePen(pen);
+  axis->setTickPen(pen);
+  axis->setSubTickPen(pen);
+  axis->setTickLabelColor(theme.text);
+  axis->setLabelColor(theme.text);
+  axis->grid()->setPen(QPen(theme.grid, 1, Qt::SolidLine));
+  axis->grid()->setZeroLinePen(QPen(theme.zero, 1, Qt::SolidLine));
+  axis->grid()->setSubGridVisible(false);
+}
+
+qsizetype nearestIndex(const QVector<double>& x, double t) {
+  if (x.isEmpty()) return -1;
+  const auto it = std::lower_bound(x.begin(), x.end(), t);
+  if (it == x.begin()) return 0;
+  if (it == x.end()) return x.size() - 1;
+  const qsizetype i = it - x.begin();
+  return (t - x[i - 1] <= x[i] - t) ? i - 1 : i;
+}
+
+}  // namespace flexteach::ui::plot_detail

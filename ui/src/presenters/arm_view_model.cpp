@@ -1,0 +1,141 @@
+#include "flexteach/ui/presenters/arm_view_model.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "flexteach/ui/params/param_table.hpp"
+
+namespace flexteach::ui {
+
+namespace {
+
+QVector<double> toQVector(const Eigen::VectorXd& v) {
+  return QVector<double>(v.data(), v.data() + v.size());
+}
+
+struct Group {
+  const char* id;
+  const char* label;
+  SeriesStyle style;
+};
+
+const Group kTarget{"target", "tip target W_s/l", {QColor(0x70, 0x70, 0x70), Qt::DashLine, 1.6}};
+const Group kHub{"hub", "hub angle θ", {QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.8}};
+const Group kMotor{"motor", "motor angle n·θ", {QColor(0xe6, 0x7e, 0x22), Qt::SolidLine, 1.5}};
+const Group kForward{
+    "forward", "tip, forward check", {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.8}};
+const Group kRigid{
+    "rigid", "tip, rigid input θ = W_s/l", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.3}};
+const Group kEstimate{
+    "estimate", "ILT error estimate", {QColor(0x8e, 0x44, 0xad), Qt::SolidLine, 1.2}};
+
+PlotSeries series(const Group& g, QString id, QString name, const QVector<double>& t,
+                  const Eigen::VectorXd& y) {
+  return PlotSeries{std::move(id), QString::fromLatin1(g.id), std::move(name), t, toQVector(y),
+                    g.style};
+}
+
+}  // namespace
+
+PlotSpec armPlotSpec(const pipeline::ArmRun& run) {
+  const QVector<double> t = toQVector(run.t);
+  PlotSpec spec;
+  spec.x_label = QStringLiteral("time t [s]");
+  for (const Group* g : {&kTarget, &kForward, &kRigid, &kHub, &kMotor, &kEstimate}) {
+    spec.legend.push_back({QString::fromLatin1(g->id), QString::fromUtf8(g->label), g->style});
+  }
+  PlotPanelSpec tip{"tip", "tip W_s/l [rad]", "rad", {}, {}, true};
+  tip.series = {series(kRigid, "tip_rigid", "rigid", t, run.tip_rigid),
+                series(kTarget, "tip_target", "target", t, run.tip_target),
+                series(kForward, "tip_forward", "forward", t, run.tip_forward)};
+  PlotPanelSpec hub{"hub", "hub angle θ [rad]", "rad", {}, {}, true};
+  hub.series = {series(kTarget, "hub_target", "target", t, run.tip_target),
+                series(kHub, "hub", "θ", t, run.hub)};
+  PlotPanelSpec motor{"motor", "motor angle n·θ [rad]", "rad", {}, {}, true};
+  motor.series = {series(kMotor, "motor", "n·θ", t, run.motor)};
+  PlotPanelSpec vel{"hub_vel", "hub velocity θ̇ [rad/s]", "rad/s", {}, {}, true};
+  vel.series = {series(kHub, "hub_vel", "θ̇", t, run.hub_vel)};
+  PlotPanelSpec acc{"hub_acc", "hub acceleration θ̈ [rad/s²]", "rad/s²", {}, {}, true};
+  acc.series = {series(kHub, "hub_acc", "θ̈", t, run.hub_acc)};
+  PlotPanelSpec err{"tip_error", "tip error [rad]", "rad", {}, {}, true};
+  err.series = {series(kRigid, "tip_error_rigid", "rigid", t, run.tip_rigid - run.tip_target),
+                series(kForward, "tip_error", "forward", t, run.tip_forward - run.tip_target)};
+  PlotPanelSpec est{"ilt_error", "ILT error estimate [rad]", "rad", {}, {}, false};
+  est.series = {series(kEstimate, "hub_error_estimate", "est", t, run.hub_error_estimate)};
+  spec.panels = {std::move(tip), std::move(hub), std::move(motor), std::move(vel),
+                 std::move(acc), std::move(err), std::move(est)};
+  return spec;
+}
+
+MetricsReport armMetricsReport(const pipeline::ArmRun& run) {
+  MetricsReport report;
+  report.title = QString::fromStdString(run.name);
+  const auto& m = run.metrics;
+  auto add = [&](const QString& section, const QString& name, const QString& value,
+                 const QString& unit, Severity sev = Severity::kInfo) {
+    report.rows.push_back({section, name, value, unit, QString(), sev});
+  };
+  const QString model = QStringLiteral("Model");
+  for (std::size_t i = 0; i < run.modes.size() && i < 4; ++i) {
+    const auto& mode = run.modes[i];
+    add(model, QStringLiteral("Mode %1 frequency").arg(i + 1),
+        formatQuantity(mode.omega / (2 * std::numbers::pi)), QStringLiteral("Hz"));
+    if (mode.zeta > 0)
+      add(model, QStringLiteral("Mode %1 ζ").arg(i + 1), formatQuantity(mode.zeta), "1");
+  }
+  for (std::size_t i = 0; i < run.zeros.size() && i < 3; ++i) {
+    add(model, QStringLiteral("Zero pair %1 ±σ").arg(i + 1),
+        formatQuantity(run.zeros[i].positive) + QStringLiteral(" / ") +
+            formatQuantity(run.zeros[i].negative),
+        QStringLiteral("1/s"));
+  }
+  add(model, QStringLiteral("Removed RHP poles"), QString::number(run.removed_poles.size()), "");
+  const QString hub = QStringLiteral("Hub angle");
+  add(hub, QStringLiteral("θ min / max"),
+      formatQuantity(m.hub_min) + QStringLiteral(" / ") + formatQuantity(m.hub_max),
+      QStringLiteral("rad"));
+  add(hub, QStringLiteral("θ̇ min / max"),
+      formatQuantity(m.hub_min_velocity) + QStringLiteral(" / ") +
+          formatQuantity(m.hub_max_velocity),
+      QStringLiteral("rad/s"));
+  add(hub, QStringLiteral("Swing-back"),
+      m.swing_back ? QStringLiteral("yes") : QStringLiteral("no"), "",
+      m.swing_back ? Severity::kWarning : Severity::kInfo);
+  add(hub, QStringLiteral("Pre-actuation"), formatQuantity(m.pre_actuation_s), QStringLiteral("s"));
+  add(hub, QStringLiteral("Post-actuation"), formatQuantity(m.post_actuation_s),
+      QStringLiteral("s"));
+  const QString tip = QStringLiteral("Tip");
+  add(tip, QStringLiteral("Forward check max error"), formatQuantity(m.forward_check_max_error),
+      QStringLiteral("of final"));
+  add(tip, QStringLiteral("Residual vibration, computed θ"),
+      formatQuantity(m.compensated_residual_vibration), QStringLiteral("of final"),
+      Severity::kGood);
+  add(tip, QStringLiteral("Residual vibration, rigid input"),
+      formatQuantity(m.rigid_input_residual_vibration), QStringLiteral("of final"));
+  const QString ilt = QStringLiteral("Inverse Laplace transform");
+  add(ilt, QStringLiteral("a, k, m"),
+      QStringLiteral("%1, %2, %3").arg(formatQuantity(m.ilt_a)).arg(m.ilt_k).arg(m.ilt_m), "");
+  add(ilt, QStringLiteral("Error estimate"), formatQuantity(m.ilt_error_estimate),
+      QStringLiteral("rad"), m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
+  add(ilt, QStringLiteral("Tolerance met"),
+      m.ilt_tolerance_met ? QStringLiteral("yes") : QStringLiteral("no"), "",
+      m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
+  add(ilt, QStringLiteral("Run time"), formatQuantity(run.compute_seconds * 1e3), "ms");
+  const QString warnings = QStringLiteral("Warnings");
+  for (const Warning& w : run.warnings) {
+    add(warnings, QString::fromStdString(w.code), QString::fromStdString(w.message), "",
+        Severity::kWarning);
+  }
+  if (run.warnings.empty()) add(warnings, QStringLiteral("none"), "", "", Severity::kGood);
+  report.summary = QStringLiteral(
+                       "arm · k = %1 · forward check %2 · residual %3 (rigid input %4) · %5 "
+                       "warning(s)")
+                       .arg(m.ilt_k)
+                       .arg(formatQuantity(m.forward_check_max_error, 3),
+                            formatQuantity(m.compensated_residual_vibration, 3),
+                            formatQuantity(m.rigid_input_residual_vibration, 3),
+                            QString::number(run.warnings.size()));
+  return report;
+}
+
+}  // namespace flexteach::ui

@@ -1,0 +1,102 @@
+#include <cmath>
+
+#include "flexteach/ui/presenters/belt_view_model.hpp"
+
+namespace flexteach::ui {
+
+namespace {
+
+QVector<double> toQVector(const Eigen::VectorXd& v) {
+  return QVector<double>(v.data(), v.data() + v.size());
+}
+
+struct Group {
+  const char* id;
+  const char* label;
+  SeriesStyle style;
+};
+
+const Group kObjective{"objective", "objective r", {QColor(0x70, 0x70, 0x70), Qt::DashLine, 1.4}};
+const Group kTaught{"taught", "taught u", {QColor(0xe6, 0x7e, 0x22), Qt::SolidLine, 1.4}};
+const Group kMotor{"motor", "motor θ_M", {QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.8}};
+const Group kLoad{"load", "load θ_L", {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.8}};
+const Group kIdeal{"ideal", "ideal H·r", {QColor(0x8e, 0x44, 0xad), Qt::DotLine, 2.0}};
+const Group kMotorUnc{
+    "motor_unc", "motor (u = r)", {QColor(0x5d, 0xad, 0xe2), Qt::DashDotLine, 1.2}};
+const Group kLoadUnc{"load_unc", "load (u = r)", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.2}};
+const QColor kSpikeColor(0xc0, 0x1c, 0x28);
+
+PlotSeries series(const Group& g, QString id, QString name, const QVector<double>& t,
+                  const Eigen::VectorXd& y) {
+  return PlotSeries{std::move(id), QString::fromLatin1(g.id), std::move(name), t, toQVector(y),
+                    g.style};
+}
+
+QString spikeLabel(const analysis::Spike& s) {
+  return QStringLiteral("%1 rad/s\n@ %2 ms")
+      .arg((s.peak >= 0 ? QStringLiteral("+") : QString()) + QString::number(s.peak, 'g', 3),
+           QString::number(s.t_peak * 1e3, 'f', 1));
+}
+
+}  // namespace
+
+PlotSpec beltPlotSpec(const pipeline::BeltRun& run) {
+  const QVector<double> t = toQVector(run.t());
+  const auto& c = run.compensated;
+  const auto& u = run.uncompensated;
+  const auto& r = run.objective;
+  PlotSpec spec;
+  spec.x_label = QStringLiteral("time t [s]");
+  for (const Group* g : {&kObjective, &kTaught, &kMotor, &kLoad, &kIdeal, &kMotorUnc, &kLoadUnc}) {
+    spec.legend.push_back({QString::fromLatin1(g->id), QString::fromUtf8(g->label), g->style});
+  }
+
+  PlotPanelSpec pos{"position", "position [rad]", "rad", {}, {}, true};
+  pos.series = {series(kObjective, "r", "r", t, r.pos),
+                series(kTaught, "u", "u", t, c.u),
+                series(kIdeal, "load_ideal", "H·r", t, run.load_ideal),
+                series(kMotorUnc, "motor_pos_unc", "θ_M(unc)", t, u.motor_pos),
+                series(kLoadUnc, "load_pos_unc", "θ_L(unc)", t, u.load_pos),
+                series(kMotor, "motor_pos", "θ_M", t, c.motor_pos),
+                series(kLoad, "load_pos", "θ_L", t, c.load_pos)};
+
+  PlotPanelSpec vel{"velocity", "velocity [rad/s]", "rad/s", {}, {}, true};
+  vel.series = {series(kObjective, "r_vel", "ṙ", t, r.vel),
+                series(kMotorUnc, "motor_vel_unc", "θ̇_M(unc)", t, u.motor_vel),
+                series(kLoadUnc, "load_vel_unc", "θ̇_L(unc)", t, u.load_vel),
+                series(kLoad, "load_vel", "θ̇_L", t, c.load_vel),
+                series(kMotor, "motor_vel", "θ̇_M", t, c.motor_vel)};
+
+  PlotPanelSpec stretch{"stretch_rate", "θ̇_M − θ̇_L [rad/s]", "rad/s", {}, {}, true};
+  stretch.series = {series(kMotorUnc, "stretch_rate_unc", "unc", t, u.motor_vel - u.load_vel),
+                    series(kMotor, "stretch_rate", "θ̇_M − θ̇_L", t, c.motor_vel - c.load_vel)};
+
+  const double T = r.T > 0 ? r.T : 1.0;
+  for (const analysis::Spike& s : run.metrics.spikes) {
+    const auto k = static_cast<Eigen::Index>(std::llround(s.t_peak / T));
+    const double v = (k >= 0 && k < c.motor_vel.size()) ? c.motor_vel[k] : 0.0;
+    vel.markers.push_back({s.t_peak, v, spikeLabel(s), kSpikeColor});
+    stretch.markers.push_back({s.t_peak, s.peak, spikeLabel(s), kSpikeColor});
+  }
+
+  PlotPanelSpec acc{"acceleration", "acceleration [rad/s²]", "rad/s²", {}, {}, true};
+  acc.series = {series(kObjective, "r_acc", "r̈", t, r.acc),
+                series(kMotorUnc, "motor_acc_unc", "θ̈_M(unc)", t, u.motor_acc),
+                series(kLoadUnc, "load_acc_unc", "θ̈_L(unc)", t, u.load_acc),
+                series(kLoad, "load_acc", "θ̈_L", t, c.load_acc),
+                series(kMotor, "motor_acc", "θ̈_M", t, c.motor_acc)};
+
+  PlotPanelSpec err{"load_error", "load error θ_L − D [rad]", "rad", {}, {}, true};
+  err.series = {series(kLoadUnc, "load_error_unc", "e_L(unc)", t, u.load_error),
+                series(kLoad, "load_error", "e_L", t, c.load_error)};
+
+  PlotPanelSpec torque{"torque", "motor torque τ_M [N·m]", "N·m", {}, {}, false};
+  torque.series = {series(kMotorUnc, "motor_torque_unc", "τ_M(unc)", t, u.motor_torque),
+                   series(kMotor, "motor_torque", "τ_M", t, c.motor_torque)};
+
+  spec.panels = {std::move(pos), std::move(vel), std::move(stretch),
+                 std::move(acc), std::move(err), std::move(torque)};
+  return spec;
+}
+
+}  // namespace flexteach::ui

@@ -1,0 +1,130 @@
+#include "flexteach/ui/presenters/run_presenter.hpp"
+
+#include <QFutureWatcher>
+#include <QtConcurrent/QtConcurrentRun>
+#include <chrono>
+
+#include "flexteach/ui/params/param_table.hpp"
+
+namespace flexteach::ui {
+
+RunPresenter::RunPresenter(RunFunction run, QObject* parent)
+    : QObject(parent), run_(std::move(run)) {
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(120);
+  connect(&debounce_, &QTimer::timeout, this, &RunPresenter::startPending);
+}
+
+RunPresenter::~RunPresenter() {
+  if (control_) control_->cancel.store(true);
+  for (auto* watcher : findChildren<QFutureWatcher<RunOutcome>*>()) {
+    watcher->disconnect(this);
+    watcher->waitForFinished();
+  }
+}
+
+void RunPresenter::request(const io::Project& project) {
+  pending_ = project;
+  ++generation_;  // any result still running is stale from now on
+  debounce_.start();
+  updateBusy();
+}
+
+void RunPresenter::runNow(const io::Project& project) {
+  pending_ = project;
+  ++generation_;
+  debounce_.stop();
+  startPending();
+}
+
+void RunPresenter::cancel() {
+  debounce_.stop();
+  pending_.reset();
+  if (control_) control_->cancel.store(true);
+  ++generation_;
+  accepted_generation_ = generation_;
+  running_generation_ = 0;
+  updateBusy();
+  emit settled();
+}
+
+void RunPresenter::startPending() {
+  if (!pending_) return;
+  io::Project project = std::move(*pending_);
+  pending_.reset();
+  const quint64 generation = generation_;
+
+  if (control_) control_->cancel.store(true);  // the previous run is superseded
+  auto errors = validationErrors(project);
+  if (!errors.empty()) {
+    setErrors(std::move(errors));
+    accepted_generation_ = generation;
+    updateBusy();
+    emit settled();
+    return;
+  }
+  setErrors({});
+
+  auto control = std::make_shared<RunControl>();
+  control_ = control;
+  running_generation_ = generation;
+  auto* watcher = new QFutureWatcher<RunOutcome>(this);
+  const io::ProjectKind kind = project.kind;
+  connect(watcher, &QFutureWatcher<RunOutcome>::finished, this, [this, watcher, generation, kind] {
+    --in_flight_;
+    RunOutcome outcome = watcher->result();
+    watcher->deleteLater();
+    finish(generation, kind, std::move(outcome));
+  });
+  ++in_flight_;
+  // The worker owns copies of everything it reads: it never touches `this`.
+  watcher->setFuture(QtConcurrent::run([run = run_, project = std::move(project), control] {
+    const auto t0 = std::chrono::steady_clock::now();
+    RunOutcome outcome = run(project, *control);
+    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return outcome;
+  }));
+  updateBusy();
+  emit runStarted(generation);
+}
+
+void RunPresenter::finish(quint64 generation, io::ProjectKind kind, RunOutcome outcome) {
+  if (generation != generation_) {  // a newer request exists: drop this result
+    ++dropped_;
+    return;
+  }
+  running_generation_ = 0;
+  accepted_generation_ = generation;
+  last_ = outcome;
+  if (outcome.error) {
+    const std::string field = fieldOfMessage(kind, outcome.error->message);
+    if (outcome.error->code != ErrorCode::kCancelled) {
+      emit runFailed(QString::fromStdString(outcome.error->message), QString::fromStdString(field));
+    }
+  } else if (outcome.belt) {
+    emit beltRunReady(outcome.belt);
+  } else if (outcome.arm) {
+    emit armRunReady(outcome.arm);
+  }
+  updateBusy();
+  emit settled();
+}
+
+double RunPresenter::progress() const {
+  return (control_ && isRunning()) ? control_->progress.load() : -1.0;
+}
+
+void RunPresenter::setErrors(std::map<std::string, std::string> errors) {
+  if (errors == errors_) return;
+  errors_ = std::move(errors);
+  emit fieldErrorsChanged();
+}
+
+void RunPresenter::updateBusy() {
+  const bool busy = isBusy();
+  if (busy == busy_) return;
+  busy_ = busy;
+  emit busyChanged(busy);
+}
+
+}  // namespace flexteach::ui

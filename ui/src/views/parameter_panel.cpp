@@ -1,0 +1,223 @@
+#include "flexteach/ui/views/parameter_panel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QEvent>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QScrollArea>
+#include <QStyle>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "flexteach/ui/params/param_table.hpp"
+#include "flexteach/ui/views/number_spin_box.hpp"
+
+namespace flexteach::ui {
+
+struct ParameterPanel::Field {
+  const ParamMeta* meta = nullptr;
+  NumberSpinBox* spin = nullptr;
+  QComboBox* combo = nullptr;
+  QCheckBox* check = nullptr;
+  QLabel* message = nullptr;
+  QWidget* editor = nullptr;
+};
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  outer->addWidget(scroll);
+  content_ = new QWidget(scroll);
+  content_layout_ = new QVBoxLayout(content_);
+  content_layout_->setContentsMargins(6, 6, 6, 6);
+  scroll->setWidget(content_);
+  setKind(io::ProjectKind::kBelt);
+}
+
+void ParameterPanel::setKind(io::ProjectKind kind) {
+  kind_ = kind;
+  for (auto& [key, f] : fields_) delete f;
+  fields_.clear();
+  while (QLayoutItem* item = content_layout_->takeAt(0)) {
+    if (item->widget()) {
+      item->widget()->hide();
+      item->widget()->deleteLater();
+    }
+    delete item;
+  }
+  general_error_ = new QLabel(content_);
+  general_error_->setObjectName(QStringLiteral("generalError"));
+  general_error_->setWordWrap(true);
+  general_error_->setStyleSheet(QStringLiteral("color: #d32f2f;"));
+  general_error_->hide();
+  content_layout_->addWidget(general_error_);
+
+  QString current;
+  QGroupBox* group = nullptr;
+  QGridLayout* grid = nullptr;
+  int row = 0;
+  for (const ParamMeta& meta : paramTable(kind)) {
+    if (meta.group != current) {
+      current = meta.group;
+      group = new QGroupBox(current, content_);
+      grid = new QGridLayout(group);
+      grid->setColumnStretch(1, 1);
+      grid->setHorizontalSpacing(6);
+      grid->setVerticalSpacing(3);
+      content_layout_->addWidget(group);
+      row = 0;
+    }
+    addField(meta, group, grid, row);
+    row += 2;
+  }
+  content_layout_->addStretch(1);
+}
+
+void ParameterPanel::addField(const ParamMeta& meta, QWidget* group, QGridLayout* grid, int row) {
+  auto* f = new Field;
+  f->meta = &meta;
+  const QString tip = fullTooltip(meta);
+  const QString text = meta.symbol.isEmpty() ? meta.name : meta.name + "&nbsp; " + meta.symbol;
+  auto* label = new QLabel(text, group);
+  label->setTextFormat(Qt::RichText);
+  label->setToolTip(tip);
+  const std::string key = meta.key;
+  const QString qkey = QString::fromStdString(key);
+  if (meta.type == ParamType::kChoice) {
+    f->combo = new QComboBox(group);
+    f->combo->addItems(meta.choice_labels);
+    f->combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    f->combo->setMinimumContentsLength(8);
+    connect(f->combo, qOverload<int>(&QComboBox::activated), this,
+            [this, qkey](int index) { emit editRequested(qkey, index, -1); });
+    f->editor = f->combo;
+  } else {
+    f->spin = new NumberSpinBox(group);
+    f->spin->setFixedStep(meta.step);
+    f->spin->setZeroStep(meta.max > 0 ? meta.max * 1e-3 : 1e-3);
+    f->spin->installEventFilter(this);
+    f->spin->setProperty("paramKey", qkey);
+    connect(f->spin, &QDoubleSpinBox::valueChanged, this,
+            [this, key, qkey](double v) { emit editRequested(qkey, v, sessionOf(key)); });
+    connect(f->spin, &QAbstractSpinBox::editingFinished, this, [this, key] { newSession(key); });
+    f->editor = f->spin;
+    if (meta.type == ParamType::kOptional) {
+      f->check = new QCheckBox(group);
+      f->check->setToolTip(tr("Check this limit"));
+      const QSignalBlocker block(f->spin);  // a starting value, not an edit
+      f->spin->setValue(std::sqrt(meta.min * meta.max));
+      connect(f->check, &QCheckBox::toggled, this, [this, f, qkey](bool on) {
+        f->spin->setEnabled(on);
+        emit editRequested(qkey, on ? f->spin->value() : std::nan(""), -1);
+      });
+    }
+  }
+  f->editor->setToolTip(tip);
+  f->editor->setObjectName(qkey);
+  auto* unit = new QLabel(meta.unit, group);
+  unit->setMinimumWidth(58);
+  f->message = new QLabel(group);
+  f->message->setWordWrap(true);
+  f->message->setObjectName(qkey + QStringLiteral(".message"));
+  f->message->setStyleSheet(QStringLiteral("color: #d32f2f;"));
+  f->message->hide();
+  grid->addWidget(label, row, 0);
+  if (f->check) {
+    auto* box = new QWidget(group);
+    auto* h = new QHBoxLayout(box);
+    h->setContentsMargins(0, 0, 0, 0);
+    h->addWidget(f->check);
+    h->addWidget(f->spin, 1);
+    grid->addWidget(box, row, 1);
+  } else {
+    grid->addWidget(f->editor, row, 1);
+  }
+  grid->addWidget(unit, row, 2);
+  grid->addWidget(f->message, row + 1, 0, 1, 3);
+  fields_[key] = f;
+}
+
+void ParameterPanel::setValue(const std::string& key, double value) {
+  auto it = fields_.find(key);
+  if (it == fields_.end()) return;
+  Field& f = *it->second;
+  if (f.combo) {
+    QSignalBlocker block(f.combo);
+    f.combo->setCurrentIndex(static_cast<int>(std::lround(value)));
+  } else {
+    QSignalBlocker block(f.spin);
+    if (f.check) {
+      QSignalBlocker block_check(f.check);
+      f.check->setChecked(!std::isnan(value));
+      f.spin->setEnabled(!std::isnan(value));
+      if (!std::isnan(value)) f.spin->setValue(value);
+    } else if (f.spin->value() != value) {
+      f.spin->setValue(value);
+    }
+  }
+}
+
+void ParameterPanel::setErrors(const std::map<std::string, std::string>& errors) {
+  for (auto& [key, f] : fields_) {
+    auto it = errors.find(key);
+    markField(*f, it == errors.end() ? QString() : QString::fromStdString(it->second));
+  }
+  QStringList general;
+  for (const auto& [key, message] : errors) {
+    if (!fields_.count(key)) general << QString::fromStdString(message);
+  }
+  general_error_->setText(general.join(QLatin1Char('\n')));
+  general_error_->setVisible(!general.isEmpty());
+}
+
+void ParameterPanel::markField(Field& f, const QString& message) {
+  const bool invalid = !message.isEmpty();
+  f.message->setText(QStringLiteral("⚠ ") + message);
+  f.message->setVisible(invalid);
+  QPalette pal = f.editor->parentWidget()->palette();
+  if (invalid) {
+    const QColor base = pal.color(QPalette::Base);
+    const QColor tint =
+        base.lightness() < 128 ? QColor(0x6a, 0x1b, 0x1b) : QColor(0xff, 0xd6, 0xd6);
+    pal.setColor(QPalette::Base, tint);
+  }
+  f.editor->setPalette(pal);
+  f.editor->setProperty("invalid", invalid);
+}
+
+QString ParameterPanel::errorText(const std::string& key) const {
+  if (key.empty()) return general_error_->isVisibleTo(this) ? general_error_->text() : QString();
+  auto it = fields_.find(key);
+  if (it == fields_.end() || it->second->message->isHidden()) return {};
+  return it->second->message->text().mid(2);
+}
+
+QWidget* ParameterPanel::editor(const std::string& key) const {
+  auto it = fields_.find(key);
+  return it == fields_.end() ? nullptr : it->second->editor;
+}
+
+int ParameterPanel::sessionOf(const std::string& key) {
+  auto [it, inserted] = sessions_.try_emplace(key, 0);
+  if (inserted) it->second = next_session_++;
+  return it->second;
+}
+
+void ParameterPanel::newSession(const std::string& key) { sessions_[key] = next_session_++; }
+
+bool ParameterPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (event->type() == QEvent::FocusIn || event->type() == QEvent::FocusOut) {
+    const QVariant key = watched->property("paramKey");
+    if (key.isValid()) newSession(key.toString().toStdString());
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+}  // namespace flexteach::ui
