@@ -3,9 +3,9 @@
 // Exit codes: 0 success, 1 computation failed, 2 bad input (project file or options).
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <functional>
 #include <string>
 
 #include "flexteach/common/error.hpp"

@@ -34,7 +34,8 @@ std::string stderrText() {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-const std::string kPaper = std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-belt.json";
+const std::string kPaper =
+    std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-belt.json";
 
 TEST(Cli, HelpExplainsCommands) {
   CliRun r = runCli("--help");
