@@ -53,6 +53,10 @@ function(flexteach_add_test_dir name dir)
   target_compile_definitions(${name} PRIVATE
     FLEXTEACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   flexteach_target_settings(${name})
+  if(FLEXTEACH_SANITIZE)
+    # GCC 12 reports a false -Wmaybe-uninitialized inside <regex> at -O1 with the sanitizers.
+    target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
 endfunction()
