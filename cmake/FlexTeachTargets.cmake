@@ -52,6 +52,7 @@ function(flexteach_add_test_dir name dir)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     FLEXTEACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   flexteach_target_settings(${name})
   if(FLEXTEACH_SANITIZE)
     # GCC 12 reports a false -Wmaybe-uninitialized inside <regex> at -O1 with the sanitizers.

@@ -15,45 +15,21 @@
 #include "flexteach/io/project.hpp"
 #include "flexteach/pipeline/arm_report.hpp"
 #include "flexteach/pipeline/run_arm.hpp"
+#include "support/cli_runner.hpp"
 
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
-
-const std::string kErr =
-    (std::filesystem::temp_directory_path() / "flexteach_cli_arm_err").string();
-
-CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(FLEXTEACH_CLI) + " " + args + " 2>" + kErr;
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-std::string stderrText() {
-  std::ifstream in(kErr);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::string example(const char* name) {
-  return std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/" + name;
-}
+using flexteach::test::CliResult;
+using flexteach::test::example;
+using flexteach::test::runCli;
 
 double pos(double x) { return x > 0 ? x : 0.0; }
 
 TEST(CliArm, PayloadExampleReportsTheSwingBackAndWritesTheCsv) {
-  const auto csv = std::filesystem::temp_directory_path() / "flexteach_arm.csv";
-  CliRun r = runCli("arm " + example("paper-arm-payload.json") + " --csv " + csv.string());
-  ASSERT_EQ(r.status, 0) << stderrText();
+  const flexteach::test::TempDir tmp;
+  const auto csv = tmp / "arm.csv";
+  CliResult r = runCli("arm " + example("paper-arm-payload.json") + " --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["swing_back"].get<bool>());
   EXPECT_LT(j["hub"]["min_velocity"].get<double>(), 0.0);
@@ -75,8 +51,8 @@ TEST(CliArm, PayloadExampleReportsTheSwingBackAndWritesTheCsv) {
 }
 
 TEST(CliArm, UnloadedExampleHasTheCantileverFrequencies) {
-  CliRun r = runCli("arm " + example("paper-arm.json"));
-  ASSERT_EQ(r.status, 0) << stderrText();
+  CliResult r = runCli("arm " + example("paper-arm.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   // f₁ = β₁²/(2π τ), τ² = ρ·12·l⁴/(E h²) for the paper's arm.
   const double tau = std::sqrt(2700.0 * 12.0 / (70e9 * 0.002 * 0.002));
@@ -87,8 +63,8 @@ TEST(CliArm, UnloadedExampleHasTheCantileverFrequencies) {
 }
 
 TEST(CliIlt, InvertsKnownPairsWithBothMethods) {
-  CliRun r = runCli("ilt --num 1 --den \"1 1\" --t 0.5,1,2");
-  ASSERT_EQ(r.status, 0) << stderrText();
+  CliResult r = runCli("ilt --num 1 --den \"1 1\" --t 0.5,1,2");
+  ASSERT_EQ(r.status, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["f"].size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -96,13 +72,13 @@ TEST(CliIlt, InvertsKnownPairsWithBothMethods) {
     EXPECT_NEAR(j["f"][i].get<double>(), std::exp(-t), 1e-10);
     EXPECT_GE(j["error_estimate"][i].get<double>(), 0.0);
   }
-  CliRun tb = runCli("ilt --num 3 --den \"1 0 9\" --t 0.25,1 --method talbot");
-  ASSERT_EQ(tb.status, 0) << stderrText();
+  CliResult tb = runCli("ilt --num 3 --den \"1 0 9\" --t 0.25,1 --method talbot");
+  ASSERT_EQ(tb.status, 0) << tb.err;
   j = nlohmann::json::parse(tb.out);
   EXPECT_NEAR(j["f"][1].get<double>(), std::sin(3.0), 1e-9);
   // e^(−s)/s² → (t − 1)₊ with a larger k (delays converge algebraically).
-  CliRun d = runCli("ilt --num 1 --den \"1 0 0\" --delay 1 --t 0.5,2,3 --k 2000");
-  ASSERT_EQ(d.status, 0) << stderrText();
+  CliResult d = runCli("ilt --num 1 --den \"1 0 0\" --delay 1 --t 0.5,2,3 --k 2000");
+  ASSERT_EQ(d.status, 0) << d.err;
   j = nlohmann::json::parse(d.out);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_NEAR(j["f"][i].get<double>(), pos(j["t"][i].get<double>() - 1.0), 1e-5);
@@ -110,32 +86,31 @@ TEST(CliIlt, InvertsKnownPairsWithBothMethods) {
 }
 
 TEST(CliIlt, BadInputExitsTwoWithAClearMessage) {
-  CliRun zero = runCli("ilt --num 1 --den \"0 0\" --t 1");
+  CliResult zero = runCli("ilt --num 1 --den \"0 0\" --t 1");
   EXPECT_EQ(zero.status, 2);
-  EXPECT_NE(stderrText().find("den must not be the zero polynomial"), std::string::npos)
-      << stderrText();
-  CliRun word = runCli("ilt --num x --den 1,1 --t 1");
+  EXPECT_NE(zero.err.find("den must not be the zero polynomial"), std::string::npos) << zero.err;
+  CliResult word = runCli("ilt --num x --den 1,1 --t 1");
   EXPECT_EQ(word.status, 2);
-  EXPECT_NE(stderrText().find("--num must be a list of finite numbers, got \"x\""),
-            std::string::npos);
-  CliRun neg_t = runCli("ilt --num 1 --den 1,1 --t -1");
+  EXPECT_NE(word.err.find("--num must be a list of finite numbers, got \"x\""), std::string::npos);
+  CliResult neg_t = runCli("ilt --num 1 --den 1,1 --t -1");
   EXPECT_EQ(neg_t.status, 2);
-  EXPECT_NE(stderrText().find("t[0] must be > 0 s, got -1"), std::string::npos) << stderrText();
-  CliRun method = runCli("ilt --num 1 --den 1,1 --t 1 --method euler");
+  EXPECT_NE(neg_t.err.find("t[0] must be > 0 s, got -1"), std::string::npos) << neg_t.err;
+  CliResult method = runCli("ilt --num 1 --den 1,1 --t 1 --method euler");
   EXPECT_EQ(method.status, 2);
-  CliRun a = runCli("ilt --num 1 --den 1,1 --t 1 --a 0");
+  CliResult a = runCli("ilt --num 1 --den 1,1 --t 1 --a 0");
   EXPECT_EQ(a.status, 2);
-  EXPECT_NE(stderrText().find("ilt.a must be in [1, 40], got 0"), std::string::npos);
+  EXPECT_NE(a.err.find("ilt.a must be in [1, 40], got 0"), std::string::npos);
   EXPECT_EQ(runCli("ilt --num 1 --t 1").status, 2);
 }
 
 TEST(CliArm, BadProjectExitsTwo) {
-  const auto bad = std::filesystem::temp_directory_path() / "flexteach_bad_arm.json";
+  const flexteach::test::TempDir tmp;
+  const auto bad = tmp / "bad_arm.json";
   std::ofstream(bad) << R"({"format":"flexteach-project","version":1,"kind":"arm",
                            "arm":{"E":-1}})";
-  CliRun r = runCli("arm " + bad.string());
+  CliResult r = runCli("arm " + bad.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(stderrText().find("arm.E must be > 0 Pa, got -1"), std::string::npos) << stderrText();
+  EXPECT_NE(r.err.find("arm.E must be > 0 Pa, got -1"), std::string::npos) << r.err;
   std::ofstream(bad) << R"({"format":"flexteach-project","version":1,"kind":"arm",
                            "tip_motion":{"distance":"far"}})";
   EXPECT_EQ(runCli("arm " + bad.string()).status, 2);

@@ -1,8 +1,6 @@
 // flexteach-cli export, run as a user would: every format from the paper's project, the JSON
 // summary, and exit 2 with a clear message (nothing written) when the export is rejected.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -13,46 +11,20 @@
 #include <regex>
 #include <sstream>
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-  int status = -1;
-  std::string out, err;
-};
+using flexteach::test::CliResult;
+using flexteach::test::slurp;
+using flexteach::test::TempDir;
 
-const fs::path kErr =
-    fs::temp_directory_path() / ("flexteach_export_err_" + std::to_string(::getpid()));
-
-CliResult cli(const std::string& args) {
-  const std::string cmd = std::string(FLEXTEACH_CLI) + " " + args + " 2>" + kErr.string();
-  CliResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream in(kErr);
-  r.err.assign(std::istreambuf_iterator<char>(in), {});
-  return r;
-}
-
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+CliResult cli(const std::string& args) { return flexteach::test::runCli(args); }
 
 const std::string kPaper =
     std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-belt.json";
-
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("flexteach_cli_export_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-};
 
 TEST(CliExport, HelpNamesEveryFormat) {
   CliResult r = cli("export --help");
@@ -75,7 +47,7 @@ TEST(CliExport, EveryFormatFromThePaperProject) {
       {"c", "--unit counts --counts-per-rev 10000"},
       {"mat", ""}};
   for (const auto& [format, extra] : cases) {
-    const fs::path out = tmp.dir / ("u." + format);
+    const fs::path out = tmp / ("u." + format);
     CliResult r =
         cli("export " + kPaper + " --format " + format + " --out " + out.string() + " " + extra);
     ASSERT_EQ(r.status, 0) << format << ": " << r.err;
@@ -92,7 +64,7 @@ TEST(CliExport, EveryFormatFromThePaperProject) {
 
 TEST(CliExport, GalilFinalCountIsTheSumOfTheIncrementsInTheFile) {
   TempDir tmp;
-  const fs::path out = tmp.dir / "u.dmc";
+  const fs::path out = tmp / "u.dmc";
   CliResult r = cli("export " + kPaper + " --format galil --out " + out.string() +
                     " --unit counts --counts-per-rev 10000 --gear-ratio 3 --galil-tm 125 --invert");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -115,7 +87,7 @@ TEST(CliExport, GalilFinalCountIsTheSumOfTheIncrementsInTheFile) {
 
 TEST(CliExport, ArmMotorAngleIsGearRatioTimesHub) {
   TempDir tmp;
-  const fs::path out = tmp.dir / "motor.csv";
+  const fs::path out = tmp / "motor.csv";
   const std::string arm = std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-arm.json";
   CliResult m = cli("export " + arm + " --format csv --signal motor --out " + out.string());
   ASSERT_EQ(m.status, 0) << m.err;
@@ -129,7 +101,7 @@ TEST(CliExport, ArmMotorAngleIsGearRatioTimesHub) {
 
 TEST(CliExport, RejectedExportsExitTwoAndWriteNothing) {
   TempDir tmp;
-  const fs::path out = tmp.dir / "old.txt";
+  const fs::path out = tmp / "old.txt";
   std::ofstream(out) << "old\n";
   const std::string base = "export " + kPaper + " --out " + out.string() + " ";
   struct Case {

@@ -9,47 +9,31 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/cli_runner.hpp"
+
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;
-};
-
-CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(FLEXTEACH_CLI) + " " + args + " 2>/tmp/flexteach_cli_err";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-std::string stderrText() {
-  std::ifstream in("/tmp/flexteach_cli_err");
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+using flexteach::test::CliResult;
+using flexteach::test::example;
+using flexteach::test::runCli;
 
 const std::string kPaper =
     std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-belt.json";
 
 TEST(Cli, HelpExplainsCommands) {
-  CliRun r = runCli("--help");
+  CliResult r = runCli("--help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("plan"), std::string::npos);
-  CliRun rp = runCli("plan --help");
+  CliResult rp = runCli("plan --help");
   EXPECT_EQ(rp.status, 0);
   EXPECT_NE(rp.out.find("--csv"), std::string::npos);
 }
 
 TEST(Cli, PlanReportsThePaperMove) {
-  const auto csv = std::filesystem::temp_directory_path() / "flexteach_plan.csv";
-  CliRun r = runCli("plan " + kPaper + " --csv " + csv.string());
-  ASSERT_EQ(r.status, 0) << stderrText();
+  const flexteach::test::TempDir tmp;
+  const auto csv = tmp / "plan.csv";
+  CliResult r = runCli("plan " + kPaper + " --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["kind"], "trapezoid");
   EXPECT_NEAR(j["move_time"].get<double>(), 6.28 / 24.0 + 24.0 / 4314.0, 1e-12);
@@ -73,16 +57,16 @@ TEST(Cli, PlanReportsThePaperMove) {
 }
 
 TEST(Cli, BadProjectExitsTwoWithMessage) {
-  const auto bad = std::filesystem::temp_directory_path() / "flexteach_bad.json";
+  const flexteach::test::TempDir tmp;
+  const auto bad = tmp / "bad.json";
   std::ofstream(bad) << R"({"format":"flexteach-project","version":1,"kind":"belt",
                            "drive":{"J_L":-1e-5}})";
-  CliRun r = runCli("plan " + bad.string());
+  CliResult r = runCli("plan " + bad.string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(stderrText().find("drive.J_L must be > 0 kg·m², got -1e-05"), std::string::npos)
-      << stderrText();
-  CliRun missing = runCli("plan /nonexistent/project.json");
+  EXPECT_NE(r.err.find("drive.J_L must be > 0 kg·m², got -1e-05"), std::string::npos) << r.err;
+  CliResult missing = runCli("plan /nonexistent/project.json");
   EXPECT_EQ(missing.status, 2);
-  CliRun noargs = runCli("plan");
+  CliResult noargs = runCli("plan");
   EXPECT_EQ(noargs.status, 2);
   std::filesystem::remove(bad);
 }
@@ -92,9 +76,10 @@ TEST(Cli, BadProjectExitsTwoWithMessage) {
 namespace {
 
 TEST(Cli, BeltReportsThePaperCase) {
-  const auto csv = std::filesystem::temp_directory_path() / "flexteach_belt.csv";
-  CliRun r = runCli("belt " + kPaper + " --csv " + csv.string());
-  ASSERT_EQ(r.status, 0) << stderrText();
+  const flexteach::test::TempDir tmp;
+  const auto csv = tmp / "belt.csv";
+  CliResult r = runCli("belt " + kPaper + " --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["poles"].size(), 4u);
   EXPECT_GT(j["resonance_hz"].get<double>(), 300.0);
@@ -115,12 +100,12 @@ TEST(Cli, BeltReportsThePaperCase) {
 }
 
 TEST(Cli, BeltCompensationOverride) {
-  CliRun r = runCli("belt " + kPaper + " --compensation zoh");
-  ASSERT_EQ(r.status, 0) << stderrText();
+  CliResult r = runCli("belt " + kPaper + " --compensation zoh");
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["compensation"]["method"], "zoh");
   EXPECT_GT(j["compensation"]["max_abs_difference_to_exact"].get<double>(), 0.0);
-  CliRun bad = runCli("belt " + kPaper + " --compensation magic");
+  CliResult bad = runCli("belt " + kPaper + " --compensation magic");
   EXPECT_EQ(bad.status, 2);
 }
 

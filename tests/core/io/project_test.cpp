@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "flexteach/io/project.hpp"
+#include "support/temp_dir.hpp"
 
 namespace flexteach::io {
 namespace {
@@ -90,8 +91,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"{" HDR R"(,"drive":{"Kp":NaN}})", ErrorCode::kParse, "malformed JSON"},
         BadCase{"{" HDR R"(,"drive":{"J_l":1}})", ErrorCode::kParse, "unknown key drive.J_l"},
         BadCase{"{" HDR R"(,"motor":{}})", ErrorCode::kParse, "unknown key motor"},
-        BadCase{"{" HDR R"(,"drive":{"Kp":"15"}})", ErrorCode::kParse,
-                "drive.Kp must be a number"},
+        BadCase{"{" HDR R"(,"drive":{"Kp":"15"}})", ErrorCode::kParse, "drive.Kp must be a number"},
         BadCase{"{" HDR R"(,"motion":{"T":0}})", ErrorCode::kInvalidArgument, "motion.T"},
         BadCase{"{" HDR R"(,"motion":{"profile":"fast"}})", ErrorCode::kInvalidArgument,
                 "motion.profile"},
@@ -110,11 +110,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"format":"flexteach-project","version":1,"dri)", ErrorCode::kParse,
                 "malformed JSON"},
         BadCase{"[1,2]", ErrorCode::kParse, "must be a JSON object"}),
-    [](const ::testing::TestParamInfo<BadCase>& param_info) { return std::to_string(param_info.index); });
+    [](const ::testing::TestParamInfo<BadCase>& param_info) {
+      return std::to_string(param_info.index);
+    });
 
 TEST(Project, SaveIsAtomicAndLoadable) {
-  const auto dir = std::filesystem::temp_directory_path() / "flexteach_project_test";
-  std::filesystem::create_directories(dir);
+  const test::TempDir tmp;
+  const auto& dir = tmp.path();
   const auto path = dir / "p.json";
   Project p = defaultProject();
   p.name = "saved";
@@ -126,7 +128,6 @@ TEST(Project, SaveIsAtomicAndLoadable) {
   auto missing = loadProject(dir / "missing.json");
   ASSERT_FALSE(missing);
   EXPECT_EQ(missing.error().code, ErrorCode::kIo);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
