@@ -1,0 +1,87 @@
+// The belt preview's plot spec and metrics report, from a hand-made run (no pipeline).
+#include <gtest/gtest.h>
+
+#include "flexteach/ui/presenters/belt_view_model.hpp"
+
+namespace flexteach::ui {
+namespace {
+
+pipeline::BeltRun smallRun() {
+  pipeline::BeltRun run;
+  run.name = "test";
+  const int n = 5;
+  run.objective.T = 0.001;
+  run.objective.t = Eigen::VectorXd::LinSpaced(n, 0.0, 0.004);
+  run.objective.pos = Eigen::VectorXd::LinSpaced(n, 0.0, 1.0);
+  run.objective.vel = Eigen::VectorXd::Constant(n, 2.0);
+  run.objective.acc = Eigen::VectorXd::Zero(n);
+  run.load_ideal = run.objective.pos;
+  for (auto* s : {&run.compensated, &run.uncompensated}) {
+    s->u = s->motor_pos = s->load_pos = run.objective.pos;
+    s->motor_vel = Eigen::VectorXd::LinSpaced(n, 1.0, 5.0);
+    s->load_vel = Eigen::VectorXd::Constant(n, 1.0);
+    s->motor_acc = s->load_acc = s->motor_torque = s->load_error = Eigen::VectorXd::Zero(n);
+  }
+  analysis::Spike spike;
+  spike.switch_time = 0.0;
+  spike.t_peak = 0.002;
+  spike.peak = 2.0;
+  spike.predicted_peak = 1.9;
+  run.metrics.spikes = {spike};
+  run.metrics.settling = {{1e-3, 0.25}, {1e-5, std::nullopt}};
+  run.model.has_belt_mode = true;
+  run.model.resonance_hz = 389.5;
+  run.model.poles = {{-10.0, 0.0}, {-5.0, 2447.0}, {-5.0, -2447.0}, {-900.0, 0.0}};
+  run.warnings = {{"motor_torque_limit", "motor torque 1.2 N·m exceeds the limit 1 N·m"}};
+  return run;
+}
+
+const PlotPanelSpec* panel(const PlotSpec& spec, const QString& id) {
+  for (const auto& p : spec.panels) {
+    if (p.id == id) return &p;
+  }
+  return nullptr;
+}
+
+TEST(BeltViewModel, PanelsHoldTheRunsSeriesWithUnits) {
+  const auto run = smallRun();
+  const PlotSpec spec = beltPlotSpec(run);
+  for (const QString id :
+       {"position", "velocity", "stretch_rate", "acceleration", "load_error", "torque"}) {
+    const PlotPanelSpec* p = panel(spec, id);
+    ASSERT_NE(p, nullptr) << id.toStdString();
+    EXPECT_TRUE(p->y_label.contains('[')) << "no unit on " << id.toStdString();
+    for (const auto& s : p->series) EXPECT_EQ(s.x.size(), 5);
+  }
+  EXPECT_TRUE(spec.x_label.contains("[s]"));
+  const PlotPanelSpec* stretch = panel(spec, "stretch_rate");
+  EXPECT_EQ(stretch->series.back().y, (QVector<double>{0.0, 1.0, 2.0, 3.0, 4.0}));
+  ASSERT_EQ(stretch->markers.size(), 1u);
+  EXPECT_EQ(stretch->markers[0].x, 0.002);
+  EXPECT_EQ(stretch->markers[0].y, 2.0);
+  EXPECT_TRUE(stretch->markers[0].label.contains("+2 rad/s"))
+      << stretch->markers[0].label.toStdString();
+  EXPECT_TRUE(stretch->markers[0].label.contains("2.0 ms"));
+  const PlotPanelSpec* vel = panel(spec, "velocity");
+  ASSERT_EQ(vel->markers.size(), 1u);
+  EXPECT_EQ(vel->markers[0].y, 3.0);  // on the motor velocity at t_peak
+  EXPECT_FALSE(panel(spec, "torque")->visible);
+}
+
+TEST(BeltViewModel, MetricsListSpikesSettlingAndWarnings) {
+  const MetricsReport report = beltMetricsReport(smallRun());
+  const QString text = metricsText(report);
+  EXPECT_TRUE(text.contains("Belt resonance f = 389.5 Hz")) << text.toStdString();
+  EXPECT_TRUE(text.contains("Poles p2,3 = −5 ± j2447 rad/s")) << text.toStdString();
+  EXPECT_TRUE(text.contains("Spike 1 (switch 0.00 ms) = 2 rad/s at 2.00 ms")) << text.toStdString();
+  EXPECT_TRUE(text.contains("ideal peak (closed form) = 1.9 rad/s"));
+  EXPECT_TRUE(text.contains("Settling to 1e-5 rad = not settled\n"));
+  EXPECT_TRUE(text.contains("motor torque 1.2 N·m exceeds the limit"));
+  bool warned = false;
+  for (const auto& r : report.rows) warned |= r.severity == Severity::kWarning;
+  EXPECT_TRUE(warned);
+  EXPECT_TRUE(report.summary.contains("1 warning"));
+}
+
+}  // namespace
+}  // namespace flexteach::ui

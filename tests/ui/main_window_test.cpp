@@ -1,0 +1,235 @@
+// The main window with the real pipeline, driven through its widgets on the offscreen platform.
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QTemporaryDir>
+#include <fstream>
+
+#include "flexteach/pipeline/run_belt.hpp"
+#include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/settings.hpp"
+#include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
+#include "flexteach/ui/views/metrics_view.hpp"
+#include "flexteach/ui/views/number_spin_box.hpp"
+#include "flexteach/ui/views/parameter_panel.hpp"
+#include "ui_test_support.hpp"
+
+namespace flexteach::ui {
+namespace {
+
+using test::waitFor;
+
+QVector<double> toQ(const Eigen::VectorXd& v) { return QVector<double>(v.begin(), v.end()); }
+
+// The metrics as text without the wall-clock "Run time" row, which differs from run to run.
+QString resultText(const MetricsReport& report) {
+  MetricsReport r = report;
+  std::erase_if(r.rows,
+                [](const MetricRow& row) { return row.name == QStringLiteral("Run time"); });
+  return metricsText(r);
+}
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<MainWindow>(io::defaultProject());
+    window_->runPresenter()->setDebounce(0);
+    window_->resize(1200, 800);
+    window_->show();
+    ASSERT_TRUE(waitIdle());
+  }
+  void TearDown() override {
+    window_->document()->undoStack()->setClean();  // no "save changes?" on close
+    window_.reset();
+  }
+  bool waitIdle() {
+    return waitFor([this] {
+      auto* r = window_->runPresenter();
+      return !r->isBusy() && r->runsInFlight() == 0;
+    });
+  }
+  // Types into a field as a user does: select, type, Enter.
+  void type(const std::string& key, const QString& text) {
+    auto* spin = qobject_cast<NumberSpinBox*>(window_->parameterPanel()->editor(key));
+    ASSERT_NE(spin, nullptr) << key;
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClicks(spin, text);
+    QTest::keyClick(spin, Qt::Key_Return);
+  }
+  QVector<double> graph(const QString& panel, const QString& series) {
+    auto d = window_->plotPanel()->graphData(panel, series);
+    return d ? d->second : QVector<double>{};
+  }
+  std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(MainWindowTest, EachExampleShowsTheCoresRunAndSpikes) {
+  int belt_examples = 0;
+  for (const io::ExampleProject& e : io::embeddedExamples()) {
+    auto project = io::parseProject(e.json);
+    ASSERT_TRUE(project) << e.file_name;
+    if (project->kind != io::ProjectKind::kBelt) continue;
+    ++belt_examples;
+    ASSERT_TRUE(window_->files()->openExample(QString::fromUtf8(e.file_name.data())));
+    ASSERT_TRUE(waitIdle());
+    auto core = pipeline::runBelt(*project);
+    ASSERT_TRUE(core) << core.error().message;
+    const auto& c = core->compensated;
+    EXPECT_EQ(graph("position", "r"), toQ(core->objective.pos)) << e.file_name;
+    EXPECT_EQ(graph("position", "u"), toQ(c.u));
+    EXPECT_EQ(graph("position", "load_ideal"), toQ(core->load_ideal));
+    EXPECT_EQ(graph("velocity", "motor_vel"), toQ(c.motor_vel));
+    EXPECT_EQ(graph("velocity", "load_vel_unc"), toQ(core->uncompensated.load_vel));
+    EXPECT_EQ(graph("acceleration", "motor_acc"), toQ(c.motor_acc));
+    EXPECT_EQ(graph("load_error", "load_error"), toQ(c.load_error));
+    auto t = window_->plotPanel()->graphData("velocity", "motor_vel");
+    ASSERT_TRUE(t);
+    EXPECT_EQ(t->first, toQ(core->t()));
+    const auto markers = window_->plotPanel()->markerPositions("stretch_rate");
+    ASSERT_EQ(markers.size(), core->metrics.spikes.size());
+    EXPECT_FALSE(markers.empty());
+    for (std::size_t i = 0; i < markers.size(); ++i) {
+      EXPECT_EQ(markers[i].first, core->metrics.spikes[i].t_peak);
+      EXPECT_EQ(markers[i].second, core->metrics.spikes[i].peak);
+    }
+    EXPECT_EQ(window_->plotPanel()->markerPositions("velocity").size(), markers.size());
+  }
+  EXPECT_GE(belt_examples, 1);
+}
+
+TEST_F(MainWindowTest, AnEditReRunsAndUndoRestoresTheOldRun) {
+  const QVector<double> before = graph("velocity", "motor_vel");
+  const QString metrics_before = resultText(window_->metricsView()->report());
+  const quint64 generation = window_->runPresenter()->acceptedGeneration();
+  type("compensation.gamma", "200");
+  ASSERT_TRUE(waitIdle());
+  EXPECT_EQ(window_->document()->project().belt.compensation.gamma, 200.0);
+  EXPECT_GT(window_->runPresenter()->acceptedGeneration(), generation);
+  EXPECT_NE(graph("velocity", "motor_vel"), before);
+  EXPECT_NE(resultText(window_->metricsView()->report()), metrics_before);
+  EXPECT_TRUE(window_->isWindowModified());
+
+  QAction* undo = nullptr;
+  for (QAction* a : window_->findChildren<QAction*>()) {
+    if (a->shortcut() == QKeySequence(QKeySequence::Undo)) undo = a;
+  }
+  ASSERT_NE(undo, nullptr);
+  undo->trigger();
+  ASSERT_TRUE(waitIdle());
+  EXPECT_EQ(window_->document()->project().belt.compensation.gamma, 130.0);
+  auto* spin =
+      qobject_cast<NumberSpinBox*>(window_->parameterPanel()->editor("compensation.gamma"));
+  EXPECT_EQ(spin->text(), "130");
+  EXPECT_EQ(graph("velocity", "motor_vel"), before);
+  EXPECT_EQ(resultText(window_->metricsView()->report()), metrics_before);
+  EXPECT_FALSE(window_->isWindowModified());
+}
+
+TEST_F(MainWindowTest, ASpinBoxDragIsOneUndoStep) {
+  auto* spin = qobject_cast<NumberSpinBox*>(window_->parameterPanel()->editor("drive.J_L"));
+  spin->setFocus();
+  for (int i = 0; i < 5; ++i) QTest::keyClick(spin, Qt::Key_Up);
+  ASSERT_TRUE(waitIdle());
+  EXPECT_GT(window_->document()->project().belt.drive.J_L, 2.0e-5);
+  EXPECT_EQ(window_->document()->undoStack()->count(), 1);
+  window_->document()->undoStack()->undo();
+  EXPECT_EQ(window_->document()->project().belt.drive.J_L, 2.0e-5);
+}
+
+TEST_F(MainWindowTest, AnInvalidValueIsShownAtTheFieldAndTheLastRunStays) {
+  const QVector<double> before = graph("velocity", "motor_vel");
+  const quint64 accepted = window_->runPresenter()->acceptedGeneration();
+  type("drive.J_L", "-1e-5");
+  ASSERT_TRUE(waitIdle());
+  EXPECT_EQ(window_->document()->project().belt.drive.J_L, -1e-5);
+  EXPECT_EQ(window_->parameterPanel()->errorText("drive.J_L"),
+            "drive.J_L must be > 0 kg·m², got -1e-05");
+  EXPECT_TRUE(window_->parameterPanel()->editor("drive.J_L")->property("invalid").toBool());
+  EXPECT_EQ(graph("velocity", "motor_vel"), before);
+  EXPECT_FALSE(window_->metricsView()->report().rows.empty());
+  EXPECT_TRUE(window_->statusText().contains("drive.J_L"));
+  EXPECT_NE(window_->runPresenter()->lastResult().belt, nullptr);
+  (void)accepted;
+  type("drive.J_L", "2e-5");
+  ASSERT_TRUE(waitIdle());
+  EXPECT_TRUE(window_->parameterPanel()->errorText("drive.J_L").isEmpty());
+}
+
+TEST_F(MainWindowTest, SaveAsThenOpenGivesTheSameProject) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("mine.json");
+  type("drive.K_L", "40");
+  ASSERT_TRUE(waitIdle());
+  const std::string saved = io::serializeProject(window_->document()->project());
+  ASSERT_TRUE(window_->files()->saveAsPath(path));
+  EXPECT_FALSE(window_->isWindowModified());
+  EXPECT_TRUE(window_->windowTitle().contains("mine.json"));
+  EXPECT_EQ(RecentFiles::list().value(0), path);
+  type("drive.K_L", "45");
+  window_->document()->undoStack()->setClean();
+  ASSERT_TRUE(window_->files()->openPath(path));
+  ASSERT_TRUE(waitIdle());
+  EXPECT_EQ(io::serializeProject(window_->document()->project()), saved);
+  EXPECT_EQ(window_->document()->undoStack()->count(), 0);
+}
+
+TEST_F(MainWindowTest, ACorruptFileShowsAnErrorAndKeepsTheProject) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("broken.json");
+  std::ofstream(path.toStdString()) << R"({"format": "flexteach-project", "version": 1, "kind": )"
+                                       R"("belt", "drive": {"Kp": "fast"}})";
+  type("drive.Kp", "16");
+  ASSERT_TRUE(waitIdle());
+  const std::string before = io::serializeProject(window_->document()->project());
+  EXPECT_FALSE(window_->files()->openPath(path));
+  auto* box = window_->findChild<QMessageBox*>("errorDialog");
+  ASSERT_NE(box, nullptr);
+  EXPECT_TRUE(box->isVisible());
+  EXPECT_TRUE(box->text().contains("broken.json")) << box->text().toStdString();
+  EXPECT_TRUE(box->text().contains("drive.Kp")) << box->text().toStdString();
+  EXPECT_EQ(io::serializeProject(window_->document()->project()), before);
+  box->accept();
+}
+
+TEST_F(MainWindowTest, MetricsAreCopiedAsText) {
+  window_->copyMetrics();
+  const QString text = QApplication::clipboard()->text();
+  EXPECT_TRUE(text.contains("Velocity spikes")) << text.toStdString();
+  EXPECT_TRUE(text.contains("Belt resonance f = ")) << text.toStdString();
+  EXPECT_TRUE(text.contains("Residual vibration, compensated = ")) << text.toStdString();
+}
+
+}  // namespace
+}  // namespace flexteach::ui
+
+namespace flexteach::ui {
+namespace {
+
+TEST_F(MainWindowTest, TheArmExampleShowsHubTipAndRigidInput) {
+  ASSERT_TRUE(window_->files()->openExample("paper-arm.json"));
+  EXPECT_NE(window_->parameterPanel()->editor("arm.E"), nullptr);
+  EXPECT_EQ(window_->parameterPanel()->editor("drive.J_L"), nullptr);
+  ASSERT_TRUE(waitFor(
+      [this] {
+        auto* r = window_->runPresenter();
+        return !r->isBusy() && r->runsInFlight() == 0;
+      },
+      120000));
+  auto arm = window_->runPresenter()->lastResult().arm;
+  ASSERT_NE(arm, nullptr) << window_->statusText().toStdString();
+  EXPECT_EQ(graph("hub", "hub"), toQ(arm->hub));
+  EXPECT_EQ(graph("tip", "tip_forward"), toQ(arm->tip_forward));
+  EXPECT_EQ(graph("tip", "tip_rigid"), toQ(arm->tip_rigid));
+  EXPECT_EQ(graph("motor", "motor"), toQ(arm->motor));
+  EXPECT_TRUE(resultText(window_->metricsView()->report()).contains("Forward check"));
+}
+
+}  // namespace
+}  // namespace flexteach::ui

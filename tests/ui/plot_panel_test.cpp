@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <qcustomplot.h>
+#include <QFileInfo>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QToolButton>
+
+#include "flexteach/ui/plot/plot_panel.hpp"
+
+namespace flexteach::ui {
+namespace {
+
+PlotSpec twoPanels() {
+  PlotSpec spec;
+  spec.x_label = "time t [s]";
+  spec.legend = {{"a", "series a", {Qt::blue}, true}, {"b", "series b", {Qt::red}, true}};
+  QVector<double> t{0.0, 0.1, 0.2, 0.3};
+  PlotPanelSpec p1{"pos", "position [rad]", "rad", {}, {}, true};
+  p1.series = {{"a_pos", "a", "a", t, {0.0, 1.0, 2.0, 3.0}, {Qt::blue}},
+               {"b_pos", "b", "b", t, {0.0, 0.5, 1.0, 1.5}, {Qt::red}}};
+  p1.markers = {{0.1, 1.0, "+1 rad\n@ 100 ms", Qt::red}, {0.12, 1.1, "close by", Qt::red}};
+  PlotPanelSpec p2{"vel", "velocity [rad/s]", "rad/s", {}, {}, true};
+  p2.series = {{"a_vel", "a", "ȧ", t, {10.0, 10.0, 10.0, 10.0}, {Qt::blue}}};
+  spec.panels = {p1, p2};
+  return spec;
+}
+
+TEST(PlotPanel, DrawsTheSeriesItIsGiven) {
+  PlotPanel panel;
+  panel.resize(800, 500);
+  panel.setSpec(twoPanels());
+  auto data = panel.graphData("pos", "b_pos");
+  ASSERT_TRUE(data);
+  EXPECT_EQ(data->first, (QVector<double>{0.0, 0.1, 0.2, 0.3}));
+  EXPECT_EQ(data->second, (QVector<double>{0.0, 0.5, 1.0, 1.5}));
+  EXPECT_FALSE(panel.graphData("pos", "nope"));
+  EXPECT_EQ(panel.plot()->axisRectCount(), 2);
+  EXPECT_EQ(panel.plot()->graphCount(), 3);
+  const auto markers = panel.markerPositions("pos");
+  ASSERT_EQ(markers.size(), 2u);
+  EXPECT_DOUBLE_EQ(markers[0].first, 0.1);
+}
+
+TEST(PlotPanel, TimeAxesAreLinkedAndResetFitsTheData) {
+  PlotPanel panel;
+  panel.resize(800, 500);
+  panel.setSpec(twoPanels());
+  QCPAxis* top = panel.plot()->axisRect(0)->axis(QCPAxis::atBottom);
+  QCPAxis* bottom = panel.plot()->axisRect(1)->axis(QCPAxis::atBottom);
+  EXPECT_DOUBLE_EQ(bottom->range().lower, 0.0);
+  EXPECT_DOUBLE_EQ(bottom->range().upper, 0.3);
+  top->setRange(0.1, 0.2);
+  EXPECT_DOUBLE_EQ(bottom->range().lower, 0.1);
+  EXPECT_DOUBLE_EQ(bottom->range().upper, 0.2);
+  panel.resetView();
+  EXPECT_DOUBLE_EQ(top->range().upper, 0.3);
+}
+
+TEST(PlotPanel, TheLegendShowsAndHidesAGroupInEveryPanel) {
+  PlotPanel panel;
+  panel.setSpec(twoPanels());
+  auto* button = panel.findChild<QToolButton*>("legend_a");
+  ASSERT_NE(button, nullptr);
+  EXPECT_TRUE(button->isChecked());
+  button->click();
+  EXPECT_FALSE(panel.isGroupVisible("a"));
+  int visible = 0;
+  for (int i = 0; i < panel.plot()->graphCount(); ++i) visible += panel.plot()->graph(i)->visible();
+  EXPECT_EQ(visible, 1);
+  panel.setSpec(twoPanels());  // a new run keeps the choice
+  EXPECT_FALSE(panel.isGroupVisible("a"));
+  panel.setGroupVisible("a", true);
+  EXPECT_TRUE(button->isChecked());
+}
+
+TEST(PlotPanel, TheCursorReadsEverySeriesAtOneTime) {
+  PlotPanel panel;
+  panel.setSpec(twoPanels());
+  panel.setCursorTime(0.21);
+  const QString text = panel.readoutText();
+  EXPECT_TRUE(text.contains("t = 0.21 s")) << text.toStdString();
+  EXPECT_TRUE(text.contains("a 2   b 1  rad")) << text.toStdString();
+  EXPECT_TRUE(text.contains("ȧ 10  rad/s")) << text.toStdString();
+  panel.setCursorTime(std::nullopt);
+  EXPECT_TRUE(panel.readoutText().isEmpty());
+}
+
+TEST(PlotPanel, ExportsPngAndPdf) {
+  QTemporaryDir dir;
+  PlotPanel panel;
+  panel.resize(640, 480);
+  panel.setSpec(twoPanels());
+  ASSERT_TRUE(panel.exportPng(dir.filePath("p.png"), 640, 400));
+  EXPECT_EQ(QImage(dir.filePath("p.png")).size(), QSize(640, 400));
+  ASSERT_TRUE(panel.exportPdf(dir.filePath("p.pdf"), 640, 400));
+  EXPECT_GT(QFileInfo(dir.filePath("p.pdf")).size(), 1000);
+}
+
+TEST(PlotPanel, APanelCanBeHidden) {
+  PlotPanel panel;
+  panel.setSpec(twoPanels());
+  panel.setPanelVisible("vel", false);
+  EXPECT_EQ(panel.plot()->axisRectCount(), 1);
+  EXPECT_FALSE(panel.graphData("vel", "a_vel"));
+  panel.setPanelVisible("vel", true);
+  EXPECT_TRUE(panel.graphData("vel", "a_vel"));
+}
+
+}  // namespace
+}  // namespace flexteach::ui

@@ -1,0 +1,129 @@
+// The run presenter without any view: debouncing, stale results, invalid fields, cancelling.
+#include <gtest/gtest.h>
+
+#include <QSemaphore>
+#include <QSignalSpy>
+#include <atomic>
+
+#include "flexteach/ui/presenters/run_presenter.hpp"
+#include "ui_test_support.hpp"
+
+namespace flexteach::ui {
+namespace {
+
+using test::waitFor;
+
+// A fake pipeline: the run's name records the J_L it was computed for.
+RunOutcome fakeRun(const io::Project& p) {
+  auto run = std::make_shared<pipeline::BeltRun>();
+  run->name = std::to_string(p.belt.drive.J_L);
+  run->metrics.move_time = p.belt.drive.J_L;
+  RunOutcome out;
+  out.belt = run;
+  return out;
+}
+
+io::Project withJL(double j) {
+  io::Project p = io::defaultProject();
+  p.belt.drive.J_L = j;
+  return p;
+}
+
+TEST(RunPresenter, RequestsWithinTheDebounceIntervalRunOnce) {
+  std::atomic<int> calls{0};
+  RunPresenter presenter([&](const io::Project& p, RunControl&) {
+    ++calls;
+    return fakeRun(p);
+  });
+  presenter.setDebounce(30);
+  QSignalSpy ready(&presenter, &RunPresenter::beltRunReady);
+  QSignalSpy settled(&presenter, &RunPresenter::settled);
+  for (int i = 1; i <= 5; ++i) presenter.request(withJL(i * 1e-5));
+  EXPECT_TRUE(presenter.isBusy());
+  ASSERT_TRUE(waitFor([&] { return settled.count() > 0; }));
+  EXPECT_EQ(calls.load(), 1);
+  ASSERT_EQ(ready.count(), 1);
+  auto run = ready.at(0).at(0).value<std::shared_ptr<const pipeline::BeltRun>>();
+  EXPECT_EQ(run->metrics.move_time, 5e-5);  // the last request won
+  EXPECT_FALSE(presenter.isBusy());
+}
+
+TEST(RunPresenter, AStaleResultIsDroppedAndItsRunCancelled) {
+  QSemaphore release_first;
+  std::atomic<bool> first_saw_cancel{false};
+  RunPresenter presenter([&](const io::Project& p, RunControl& control) {
+    if (p.belt.drive.J_L == 1e-5) {
+      release_first.acquire();
+      first_saw_cancel = control.cancel.load();
+    }
+    return fakeRun(p);
+  });
+  QSignalSpy ready(&presenter, &RunPresenter::beltRunReady);
+  presenter.runNow(withJL(1e-5));  // blocks in the worker
+  presenter.runNow(withJL(2e-5));  // supersedes it
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 1; }));
+  release_first.release();
+  ASSERT_TRUE(waitFor([&] { return presenter.droppedResults() == 1; }));
+  EXPECT_TRUE(first_saw_cancel.load());
+  ASSERT_EQ(ready.count(), 1);
+  EXPECT_EQ(ready.at(0).at(0).value<std::shared_ptr<const pipeline::BeltRun>>()->metrics.move_time,
+            2e-5);
+  EXPECT_EQ(presenter.lastResult().belt->metrics.move_time, 2e-5);
+}
+
+TEST(RunPresenter, InvalidFieldsAreReportedAndNothingRuns) {
+  std::atomic<int> calls{0};
+  RunPresenter presenter([&](const io::Project& p, RunControl&) {
+    ++calls;
+    return fakeRun(p);
+  });
+  QSignalSpy errors(&presenter, &RunPresenter::fieldErrorsChanged);
+  QSignalSpy settled(&presenter, &RunPresenter::settled);
+  presenter.runNow(withJL(-1e-5));
+  EXPECT_EQ(errors.count(), 1);
+  EXPECT_EQ(settled.count(), 1);
+  ASSERT_EQ(presenter.fieldErrors().count("drive.J_L"), 1u);
+  EXPECT_EQ(presenter.fieldErrors().at("drive.J_L"), "drive.J_L must be > 0 kg·m², got -1e-05");
+  EXPECT_EQ(calls.load(), 0);
+  presenter.runNow(withJL(1e-5));  // fixed: the errors clear and it runs
+  EXPECT_EQ(errors.count(), 2);
+  EXPECT_TRUE(presenter.fieldErrors().empty());
+  ASSERT_TRUE(waitFor([&] { return settled.count() == 2; }));
+  EXPECT_EQ(calls.load(), 1);
+}
+
+TEST(RunPresenter, ACoreErrorNamesItsField) {
+  RunPresenter presenter([](const io::Project&, RunControl&) {
+    RunOutcome out;
+    out.error = Error{ErrorCode::kInfeasible, "motion.T = 1 s is not shorter than the move"};
+    return out;
+  });
+  QSignalSpy failed(&presenter, &RunPresenter::runFailed);
+  presenter.runNow(io::defaultProject());
+  ASSERT_TRUE(waitFor([&] { return failed.count() == 1; }));
+  EXPECT_EQ(failed.at(0).at(1).toString(), "motion.T");
+}
+
+TEST(RunPresenter, CancelStopsTheRunAndDropsItsResult) {
+  QSemaphore started, release;
+  std::atomic<bool> saw_cancel{false};
+  RunPresenter presenter([&](const io::Project& p, RunControl& control) {
+    started.release();
+    release.acquire();
+    saw_cancel = control.cancel.load();
+    return fakeRun(p);
+  });
+  QSignalSpy ready(&presenter, &RunPresenter::beltRunReady);
+  presenter.runNow(io::defaultProject());
+  started.acquire();
+  EXPECT_TRUE(presenter.isBusy());
+  presenter.cancel();
+  EXPECT_FALSE(presenter.isBusy());
+  release.release();
+  ASSERT_TRUE(waitFor([&] { return presenter.droppedResults() == 1; }));
+  EXPECT_TRUE(saw_cancel.load());
+  EXPECT_EQ(ready.count(), 0);
+}
+
+}  // namespace
+}  // namespace flexteach::ui
