@@ -1,0 +1,76 @@
+#pragma once
+// Measured logs from drives and scopes: delimited text (CSV and its many dialects) and TwinCAT
+// Scope's CSV export, parsed into numeric columns for preview and import (issue 6).
+//
+// Detection
+// - Encoding: UTF-8 (with or without BOM); any byte sequence that is not valid UTF-8 is read as
+//   Windows-1252. NUL bytes are an error, except a run of NULs at the very end (a file
+//   preallocated and cut short by a crash), which is dropped with a warning.
+// - Delimiter (tab, ';', ',', space) and decimal separator ('.' or ',') by field-count
+//   consistency: the combination giving the longest run of rows with the same number (>= 2) of
+//   numeric fields wins; ties go to tab, ';', ',', space in that order. Blank lines are skipped.
+// - The data block starts at that run and must continue, row by row, to the end of the file
+//   (an optional final "EOF" line is accepted): a ragged, truncated or non-numeric row anywhere
+//   after its start is an error naming the line and column, and so are numeric rows of another
+//   width just before it. Nothing is returned on error.
+// - Column names come from the nearest non-blank line above the block when it has as many
+//   fields; units from "name [unit]" or "name (unit)".
+// - TwinCAT Scope: a channel header block with rows "Name<d>ch1<d>Name<d>ch2…" above data in
+//   column pairs (time in ms, value). Pairs with identical time columns are merged into one
+//   "time" column; otherwise each channel keeps its own "<channel> time" column.
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "flexteach/common/error.hpp"
+#include "flexteach/common/warning.hpp"
+
+namespace flexteach::io {
+
+enum class LogFormat { kDelimited, kTwinCatScope };
+std::string_view logFormatName(LogFormat format);  // "csv", "twincat-scope"
+
+struct LogColumn {
+  std::string name;            // header text without the unit; "column 3" when none
+  std::string unit;            // as written ("ms", "°", "rad"), "" when not given
+  std::vector<double> values;  // one per data row
+};
+
+struct LogTable {
+  LogFormat format = LogFormat::kDelimited;
+  std::string encoding;  // "utf-8", "utf-8-bom" or "cp1252"
+  char delimiter = ',';  // '\t', ';', ',' or ' ' (runs of blanks)
+  bool decimal_comma = false;
+  std::size_t header_line = 0;      // 1-based line of the column names, 0: none
+  std::size_t first_data_line = 0;  // 1-based
+  std::size_t last_data_line = 0;   // 1-based
+  std::vector<std::pair<std::string, std::string>> metadata;  // "key<d>value" lines above
+  std::vector<LogColumn> columns;
+  std::vector<Warning> warnings;
+  [[nodiscard]] std::size_t rows() const { return columns.empty() ? 0 : columns[0].values.size(); }
+};
+
+struct LogParseOptions {
+  std::optional<char> delimiter;          // force one of '\t', ';', ',', ' '
+  std::optional<bool> decimal_comma;      // force the decimal separator
+  std::size_t max_line_bytes = 1u << 20;  // longer lines are an error (not a text log)
+  std::size_t max_file_bytes = 1u << 30;  // readLog refuses larger files
+  [[nodiscard]] Result<void> validate() const;
+};
+
+// Parses a whole log held in memory. Errors (kParse), each naming the line (1-based) and, where
+// it applies, the column (1-based character position) and field: empty file, NUL byte, overlong
+// line, no block of at least two numeric columns, ragged/truncated/non-numeric row.
+Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options = {});
+// Reads the file and parses it; messages start with the file name. kIo when it cannot be read.
+Result<LogTable> readLog(const std::filesystem::path& path, const LogParseOptions& options = {});
+
+// Splits "motor pos [rad]" or "t (ms)" into name and unit; no unit: {text, ""}.
+std::pair<std::string, std::string> splitNameAndUnit(std::string_view header);
+
+}  // namespace flexteach::io

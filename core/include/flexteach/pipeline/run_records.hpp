@@ -1,0 +1,19 @@
+#pragma once
+// Adapters from pipeline results to experiment-log records (storage/records.hpp), so that the
+// GUI ("save run to log") and `flexteach-cli log add` store the same thing.
+
+#include "flexteach/io/project.hpp"
+#include "flexteach/pipeline/run_belt.hpp"
+#include "flexteach/storage/records.hpp"
+
+namespace flexteach::pipeline {
+
+// A belt run as a RunRecord: kind "belt", name = run.name (or the project's), the canonical
+// project JSON, parameters (method, gamma, target, T, distance, v_max, a_max), metrics =
+// beltReport(run), status "warnings" when run.warnings is not empty, and every series sampled at
+// dt = T from t0 = 0: r, r_vel, r_acc [rad, rad/s, rad/s²], load_ideal, and for "comp_" and
+// "uncomp_" each of u, motor_pos/vel/acc, load_pos/vel/acc, motor_torque, load_error (SI units).
+// Values are copied bit for bit. Never fails.
+storage::RunRecord beltRunRecord(const io::Project& project, const BeltRun& run);
+
+}  // namespace flexteach::pipeline

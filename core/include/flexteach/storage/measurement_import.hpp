@@ -1,0 +1,51 @@
+#pragma once
+// From a parsed measured log (io/log_import.hpp) to a measurement of the experiment log: the
+// user maps columns to time, motor position and load position, with unit scaling to SI.
+// Presenter flow: io::readLog → show the table → guessChannelMap → let the user edit it →
+// makeMeasurement → ExperimentLog::addMeasurement. All functions are pure (any thread).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "flexteach/common/error.hpp"
+#include "flexteach/io/log_import.hpp"
+#include "flexteach/storage/records.hpp"
+
+namespace flexteach::storage {
+
+struct ChannelSpec {
+  std::string column{};           // column name (exact, then case-insensitive) or "#N" / "N"
+  std::optional<double> scale{};  // factor to SI (s or rad); empty: from the column's unit
+};
+
+struct ChannelMap {
+  ChannelSpec time{};                  // required; s, ms, us, µs, ns
+  std::optional<ChannelSpec> motor{};  // motor position: rad, mrad, deg, °, rev
+  std::optional<ChannelSpec> load{};   // load position
+  // Errors (kInvalidArgument): empty time column, no position channel, scale not finite > 0.
+  [[nodiscard]] Result<void> validate() const;
+};
+
+// Index of a column by name or 1-based number. Errors: kInvalidArgument listing the columns.
+Result<std::size_t> findColumn(const io::LogTable& table, std::string_view name_or_number);
+
+// Factor from `unit` to SI (time: s; otherwise rad). Errors: kInvalidArgument for an unknown
+// unit (the message lists the known ones); "" gives 1 (caller warns).
+Result<double> unitScale(std::string_view unit, bool is_time);
+
+// A first guess for the preview: time = a column named "t"/"time…" or with a time unit, else
+// the first; motor/load = names containing "motor"/"mot" and "load"/"last"; else columns 2, 3.
+ChannelMap guessChannelMap(const io::LogTable& table);
+
+// The measurement for run_id: series "t" [s] always, "motor_pos" / "load_pos" [rad] as mapped,
+// all with t0 = first time and dt = the sample period when uniform (|Δt − dt| <= 1e-6·dt for
+// every step), else dt = 0. channel_map records columns, units and scales used; source_hash is
+// "fnv1a64:…" of source_bytes. Errors: those of validate() and findColumn, unknown units,
+// fewer than 2 rows, time not strictly increasing (kInvalidArgument naming the data line).
+Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTable& table,
+                                          const ChannelMap& map, const std::string& source_name,
+                                          std::string_view source_bytes);
+
+}  // namespace flexteach::storage

@@ -1,0 +1,54 @@
+#include "flexteach/pipeline/run_records.hpp"
+
+#include "flexteach/pipeline/reports.hpp"
+
+namespace flexteach::pipeline {
+
+namespace {
+
+void add(storage::RunRecord& r, const std::string& name, const std::string& unit, double dt,
+         const Eigen::VectorXd& v) {
+  r.series.push_back({name, unit, dt, 0.0, std::vector<double>(v.data(), v.data() + v.size())});
+}
+
+void addBeltSeries(storage::RunRecord& r, const std::string& prefix, double dt,
+                   const BeltSeries& s) {
+  add(r, prefix + "u", "rad", dt, s.u);
+  add(r, prefix + "motor_pos", "rad", dt, s.motor_pos);
+  add(r, prefix + "motor_vel", "rad/s", dt, s.motor_vel);
+  add(r, prefix + "motor_acc", "rad/s²", dt, s.motor_acc);
+  add(r, prefix + "load_pos", "rad", dt, s.load_pos);
+  add(r, prefix + "load_vel", "rad/s", dt, s.load_vel);
+  add(r, prefix + "load_acc", "rad/s²", dt, s.load_acc);
+  add(r, prefix + "motor_torque", "N·m", dt, s.motor_torque);
+  add(r, prefix + "load_error", "rad", dt, s.load_error);
+}
+
+}  // namespace
+
+storage::RunRecord beltRunRecord(const io::Project& project, const BeltRun& run) {
+  storage::RunRecord r;
+  r.kind = "belt";
+  r.name = run.name.empty() ? project.name : run.name;
+  r.notes = project.notes;
+  r.project_json = io::serializeProject(project);
+  const auto& m = run.project.motion;
+  nlohmann::json comp = nlohmann::json::parse(io::serializeProject(project), nullptr, false);
+  r.parameters = {{"T", m.T}, {"distance", m.distance}, {"v_max", m.v_max}, {"a_max", m.a_max}};
+  if (comp.is_object() && comp.contains("compensation")) {
+    r.parameters["compensation"] = comp["compensation"];
+  }
+  r.metrics = beltReport(run);
+  if (!r.metrics.is_object()) r.metrics = {{"report", r.metrics}};
+  r.status = run.warnings.empty() ? storage::RunStatus::kOk : storage::RunStatus::kWarnings;
+  const double dt = m.T;
+  add(r, "r", "rad", dt, run.objective.pos);
+  add(r, "r_vel", "rad/s", dt, run.objective.vel);
+  add(r, "r_acc", "rad/s²", dt, run.objective.acc);
+  add(r, "load_ideal", "rad", dt, run.load_ideal);
+  addBeltSeries(r, "comp_", dt, run.compensated);
+  addBeltSeries(r, "uncomp_", dt, run.uncompensated);
+  return r;
+}
+
+}  // namespace flexteach::pipeline
