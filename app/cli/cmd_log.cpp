@@ -7,6 +7,8 @@
 #include "commands.hpp"
 #include "flexteach/io/csv_writer.hpp"
 #include "flexteach/io/log_import.hpp"
+#include "flexteach/pipeline/compare_measurement.hpp"
+#include "flexteach/pipeline/run_arm.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/pipeline/run_records.hpp"
 #include "flexteach/storage/experiment_log.hpp"
@@ -20,7 +22,8 @@ struct LogOptions {
   std::string db;
   std::string project, file, name, notes, csv, series, map, scale;
   std::vector<std::string> tags;
-  std::int64_t id = 0, limit = 0;
+  std::int64_t id = 0, limit = 0, measurement = 0;
+  double max_offset = analysis::CompareParams{}.max_offset_s;
   storage::RunFilter filter;
   std::string text, tag, kind, from, to;
   bool trash = false, preview = false, json = true;
@@ -34,6 +37,13 @@ Result<storage::ExperimentLog> openLog(const LogOptions& o) {
     path = *def;
   }
   return storage::ExperimentLog::open(path);
+}
+
+// A database that cannot be opened or created where --db (or the default) points is bad input
+// (exit 2), like a project file that cannot be read; other failures keep reportError's code.
+int reportOpenError(const Error& error) {
+  const int code = reportError(error);
+  return error.code == ErrorCode::kIo ? kExitBadInput : code;
 }
 
 // "time=COL,motor=COL" → pairs. Errors name the bad item.
@@ -129,18 +139,21 @@ nlohmann::json previewJson(const io::LogTable& t, const storage::ChannelMap& map
 int runAdd(const LogOptions& o) {
   auto project = loadProjectOrReport(o.project);
   if (!project) return kExitBadInput;
-  if (project->kind != io::ProjectKind::kBelt) {
-    return reportError(Error{ErrorCode::kUnsupported,
-                             "log add stores belt projects; arm runs are not supported yet"});
+  storage::RunRecord record;
+  if (project->kind == io::ProjectKind::kArm) {
+    auto run = pipeline::runArm(*project);
+    if (!run) return reportError(run.error());
+    record = pipeline::armRunRecord(*project, *run);
+  } else {
+    auto run = pipeline::runBelt(*project);
+    if (!run) return reportError(run.error());
+    record = pipeline::beltRunRecord(*project, *run);
   }
-  auto run = pipeline::runBelt(*project);
-  if (!run) return reportError(run.error());
-  storage::RunRecord record = pipeline::beltRunRecord(*project, *run);
   if (!o.name.empty()) record.name = o.name;
   if (!o.notes.empty()) record.notes = o.notes;
   record.tags = o.tags;
   auto log = openLog(o);
-  if (!log) return reportError(log.error());
+  if (!log) return reportOpenError(log.error());
   auto id = log->addRun(record);
   if (!id) return reportError(id.error());
   printJson({{"id", *id}, {"series", record.series.size()}, {"db", log->path().string()}});
@@ -162,7 +175,7 @@ int runImport(const LogOptions& o) {
                                     std::filesystem::path(o.file).filename().string(), bytes);
   if (!m) return reportError(m.error());
   auto log = openLog(o);
-  if (!log) return reportError(log.error());
+  if (!log) return reportOpenError(log.error());
   auto id = log->addMeasurement(*m);
   if (!id) return reportError(id.error());
   printJson({{"measurement_id", *id},
@@ -174,7 +187,7 @@ int runImport(const LogOptions& o) {
 
 int runSeries(const LogOptions& o) {
   auto log = openLog(o);
-  if (!log) return reportError(log.error());
+  if (!log) return reportOpenError(log.error());
   auto s = log->loadSeries(o.id, o.series);
   if (!s) return reportError(s.error());
   const auto n = static_cast<Eigen::Index>(s->values.size());
@@ -188,6 +201,34 @@ int runSeries(const LogOptions& o) {
   return kExitOk;
 }
 
+int runCompare(const LogOptions& o) {
+  analysis::CompareParams params;
+  params.max_offset_s = o.max_offset;
+  if (auto v = params.validate(); !v) return reportError(v.error());
+  auto log = openLog(o);
+  if (!log) return reportOpenError(log.error());
+  auto run = log->loadRun(o.id, true);
+  if (!run) return reportError(run.error());
+  std::int64_t mid = o.measurement;
+  if (mid == 0) {
+    auto list = log->listMeasurements(o.id);
+    if (!list) return reportError(list.error());
+    if (list->empty()) {
+      return reportError(Error{ErrorCode::kInvalidArgument,
+                               "run " + std::to_string(o.id) +
+                                   " has no measurements; import one with `log import " +
+                                   std::to_string(o.id) + " FILE`"});
+    }
+    mid = list->back().id;  // listed by id: the last one is the latest
+  }
+  auto m = log->loadMeasurement(mid);
+  if (!m) return reportError(m.error());
+  auto c = pipeline::compareMeasurement(*run, *m, params);
+  if (!c) return reportError(c.error());
+  printJson(pipeline::toJson(*c));
+  return kExitOk;
+}
+
 }  // namespace
 
 void registerLog(CLI::App& app, Action& action) {
@@ -195,7 +236,8 @@ void registerLog(CLI::App& app, Action& action) {
   CLI::App* log = app.add_subcommand(
       "log",
       "Experiment log (SQLite, default $XDG_DATA_HOME/FlexTeach/experiments.sqlite): add "
-      "runs, list, show, export series, import measured logs, check and back up.");
+      "runs, list, show, export series, import measured logs and compare them with the run, "
+      "check and back up.");
   log->add_option("--db", o->db, "database file (created when missing)");
   log->require_subcommand(1);
   auto set = [&action, o](std::function<int(const LogOptions&)> f) {
@@ -204,14 +246,15 @@ void registerLog(CLI::App& app, Action& action) {
   auto with_db = [o, set](std::function<int(storage::ExperimentLog&, const LogOptions&)> f) {
     return set([f](const LogOptions& opts) -> int {
       auto lg = openLog(opts);
-      if (!lg) return reportError(lg.error());
+      if (!lg) return reportOpenError(lg.error());
       return f(*lg, opts);
     });
   };
 
   CLI::App* add = log->add_subcommand(
       "add",
-      "Run a belt project and store the run (project, parameters, metrics, all series). "
+      "Run a belt or arm project and store the run (project, parameters, metrics, all "
+      "series). "
       "Prints {id, series, db}.");
   add->alias("record");
   add->add_option("project", o->project, "project file (JSON)")->required();
@@ -283,6 +326,19 @@ void registerLog(CLI::App& app, Action& action) {
                   "factor to SI per role, e.g. time=0.001,motor=1.5708e-4 (default: from units)");
   imp->add_flag("--preview", o->preview, "parse and print the preview only");
   imp->callback(set(runImport));
+
+  CLI::App* compare = log->add_subcommand(
+      "compare",
+      "Compare a measurement with its run's simulation: time offset (cross-correlation of the "
+      "velocities), RMS and max error before and after aligning, peak velocities and spikes "
+      "(JSON).");
+  compare->add_option("id", o->id, "run id")->required();
+  compare->add_option("--measurement", o->measurement,
+                      "measurement id (default: the run's latest; see `log show`)");
+  compare->add_option("--max-offset", o->max_offset, "bound of the offset search, s (0 … 10)")
+      ->capture_default_str();
+  compare->add_flag("--json", o->json, "JSON output (the default)");
+  compare->callback(set(runCompare));
 
   CLI::App* check = log->add_subcommand(
       "check",

@@ -1,5 +1,6 @@
 #include "flexteach/pipeline/run_records.hpp"
 
+#include "flexteach/pipeline/arm_report.hpp"
 #include "flexteach/pipeline/reports.hpp"
 
 namespace flexteach::pipeline {
@@ -48,6 +49,39 @@ storage::RunRecord beltRunRecord(const io::Project& project, const BeltRun& run)
   add(r, "load_ideal", "rad", dt, run.load_ideal);
   addBeltSeries(r, "comp_", dt, run.compensated);
   addBeltSeries(r, "uncomp_", dt, run.uncompensated);
+  return r;
+}
+
+storage::RunRecord armRunRecord(const io::Project& project, const ArmRun& run) {
+  storage::RunRecord r;
+  r.kind = "arm";
+  r.name = run.name.empty() ? project.name : run.name;
+  r.notes = project.notes;
+  r.project_json = io::serializeProject(project);
+  const arm::ArmParams& a = run.project.arm;
+  const arm::TipMotion& m = run.project.tip_motion;
+  r.parameters = {{"T", m.T},
+                  {"profile", std::string(arm::tipProfileName(m.profile))},
+                  {"duration", m.duration},
+                  {"delay", m.delay},
+                  {"distance", m.distance ? nlohmann::json(*m.distance) : nlohmann::json()},
+                  {"gear_ratio", a.gear_ratio},
+                  {"M_p", a.M_p},
+                  {"J_p", a.J_p},
+                  {"c", a.c},
+                  {"l", a.l}};
+  r.metrics = armReport(run);
+  if (!r.metrics.is_object()) r.metrics = {{"report", r.metrics}};
+  r.status = run.warnings.empty() ? storage::RunStatus::kOk : storage::RunStatus::kWarnings;
+  const double dt = m.T;
+  add(r, "tip_target", "rad", dt, run.tip_target);
+  add(r, "tip_forward", "rad", dt, run.tip_forward);
+  add(r, "tip_rigid", "rad", dt, run.tip_rigid);
+  add(r, "hub", "rad", dt, run.hub);
+  add(r, "hub_vel", "rad/s", dt, run.hub_vel);
+  add(r, "hub_acc", "rad/s²", dt, run.hub_acc);
+  add(r, "motor", "rad", dt, run.motor);
+  add(r, "hub_error_estimate", "rad", dt, run.hub_error_estimate);
   return r;
 }
 

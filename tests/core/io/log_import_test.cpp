@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "support/temp_dir.hpp"
+
 namespace flexteach::io {
 namespace {
 
@@ -148,7 +150,8 @@ TEST(LogImport, EmptyNulHugeAndNonNumericFilesAreErrors) {
 }
 
 TEST(LogImport, ReadLogPrefixesTheFileName) {
-  const auto path = std::filesystem::temp_directory_path() / "flexteach_log_import_bad.csv";
+  const test::TempDir tmp;
+  const auto path = tmp / "flexteach_log_import_bad.csv";
   {
     std::ofstream out(path, std::ios::binary);
     out << "t,x\n0,1\n1\n";

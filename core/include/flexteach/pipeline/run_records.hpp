@@ -3,6 +3,7 @@
 // GUI ("save run to log") and `flexteach-cli log add` store the same thing.
 
 #include "flexteach/io/project.hpp"
+#include "flexteach/pipeline/run_arm.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/storage/records.hpp"
 
@@ -15,5 +16,14 @@ namespace flexteach::pipeline {
 // "uncomp_" each of u, motor_pos/vel/acc, load_pos/vel/acc, motor_torque, load_error (SI units).
 // Values are copied bit for bit. Never fails.
 storage::RunRecord beltRunRecord(const io::Project& project, const BeltRun& run);
+
+// An arm run as a RunRecord: kind "arm", name = run.name (or the project's), the canonical
+// project JSON, parameters (T, profile, duration, delay, distance, gear_ratio, M_p, J_p, c, l),
+// metrics = armReport(run) (arm_report.hpp), status "warnings" when run.warnings is not empty,
+// and every series sampled at dt = T from t0 = 0 (the names of the arm's CSV and .mat export):
+// tip_target, tip_forward, tip_rigid [W_s/l, stored as "rad"], hub, hub_vel, hub_acc
+// [rad, rad/s, rad/s²], motor [rad, gear_ratio·θ], hub_error_estimate [rad].
+// Values are copied bit for bit. Never fails.
+storage::RunRecord armRunRecord(const io::Project& project, const ArmRun& run);
 
 }  // namespace flexteach::pipeline
