@@ -1,5 +1,5 @@
 // flexteach: the commissioning GUI.
-//   flexteach [PROJECT.json] [--screenshot FILE.png] [--size WxH]
+//   flexteach [PROJECT.json] [--screenshot FILE.png] [--size WxH] [--dark] [--db FILE]
 // With --screenshot the window is rendered offscreen once the first run has finished (the run
 // presenter says so; no fixed delay), saved as PNG, and the program exits 0.
 #include <QApplication>
@@ -11,8 +11,10 @@
 
 #include "flexteach/common/version.hpp"
 #include "flexteach/io/project.hpp"
+#include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/presenters/experiments_presenter.hpp"
 
 namespace {
 
@@ -43,7 +45,11 @@ int main(int argc, char** argv) {
   QCommandLineOption screenshot("screenshot", "render offscreen, save a PNG and exit", "file");
   QCommandLineOption size("size", "window size for --screenshot, WxH", "WxH", "1400x900");
   QCommandLineOption dark("dark", "use the dark palette (also remembered from the View menu)");
-  parser.addOptions({screenshot, size, dark});
+  QCommandLineOption db("db",
+                        "experiment log database (default: the remembered one, else "
+                        "$XDG_DATA_HOME/FlexTeach/experiments.sqlite)",
+                        "file");
+  parser.addOptions({screenshot, size, dark, db});
   parser.process(app);
 
   const bool shot = parser.isSet(screenshot);
@@ -72,7 +78,8 @@ int main(int argc, char** argv) {
     }
     project = *loaded;
   }
-  flexteach::ui::MainWindow window(project);
+  flexteach::ui::MainWindow window(project, nullptr, flexteach::ui::pipelineRunFunction(),
+                                   parser.value(db));
   if (!shot) {
     window.show();
     return QApplication::exec();
@@ -84,11 +91,17 @@ int main(int argc, char** argv) {
   int status = 1;
   const QString path = parser.value(screenshot);
   auto* runner = window.runPresenter();
-  QObject::connect(runner, &flexteach::ui::RunPresenter::settled, &app, [&] {
-    if (runner->isBusy()) return;
+  // Saved once the run has settled and the experiment log's table has arrived.
+  bool settled = false;
+  QObject::connect(runner, &flexteach::ui::RunPresenter::settled, &app, [&] { settled = true; });
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, &app, [&] {
+    if (!settled || runner->isBusy() || window.experiments()->presenter()->pending() > 0) return;
+    poll.stop();
     status = saveScreenshot(window, path);
     QApplication::exit(status);
   });
+  poll.start(20);
   QTimer::singleShot(120000, &app, [] {
     std::cerr << "flexteach: the run did not finish within 120 s\n";
     QApplication::exit(1);

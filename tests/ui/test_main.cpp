@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("FlexTeachTest"));
   QApplication::setApplicationName(QStringLiteral("test_ui"));
   QTemporaryDir settings_dir;
+  // The experiment log the main window opens by default lives there too, never in $HOME.
+  qputenv("XDG_DATA_HOME", settings_dir.path().toUtf8());
   QSettings::setDefaultFormat(QSettings::IniFormat);
   QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir.path());
   return RUN_ALL_TESTS();

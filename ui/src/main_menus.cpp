@@ -12,6 +12,8 @@
 #include <QUndoStack>
 
 #include "flexteach/common/version.hpp"
+#include "flexteach/ui/app/experiments_controller.hpp"
+#include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
@@ -50,6 +52,8 @@ void MainWindow::createMenus() {
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { files_->save(); });
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { files_->saveAs(); });
   file->addSeparator();
+  file->addAction(tr("&Export Taught Data…"), QKeySequence(tr("Ctrl+E")), exporter_,
+                  &ExportController::showDialog);
   file->addAction(tr("Export Plots as &PNG…"), this,
                   [this] { exportPlots(QStringLiteral("png")); });
   file->addAction(tr("Export Plots as P&DF…"), this,
@@ -72,21 +76,18 @@ void MainWindow::createMenus() {
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QMenu* panels = view->addMenu(tr("&Plot Panels"));
-  const std::pair<const char*, QString> kPanels[] = {
-      {"position", tr("Position")},
-      {"velocity", tr("Velocity")},
-      {"stretch_rate", tr("Belt stretch rate θ̇_M − θ̇_L")},
-      {"acceleration", tr("Acceleration")},
-      {"load_error", tr("Load error")},
-      {"torque", tr("Motor torque")}};
-  for (const auto& [id, label] : kPanels) {
-    QAction* a = panels->addAction(label);
-    a->setCheckable(true);
-    a->setChecked(QString::fromLatin1(id) != QStringLiteral("torque"));
-    connect(a, &QAction::toggled, this, [this, panel = QString::fromLatin1(id)](bool on) {
-      plot_->setPanelVisible(panel, on);
-    });
-  }
+  // Built from the panels on screen, so belt and arm projects each list their own.
+  connect(panels, &QMenu::aboutToShow, this, [this, panels] {
+    panels->clear();
+    for (const PlotPanelSpec& p : plot_->spec().panels) {
+      QAction* a = panels->addAction(p.y_label);
+      a->setCheckable(true);
+      a->setChecked(plot_->isPanelVisible(p.id));
+      connect(a, &QAction::toggled, this,
+              [this, id = p.id](bool on) { plot_->setPanelVisible(id, on); });
+    }
+    if (panels->isEmpty()) panels->addAction(tr("(no run yet)"))->setEnabled(false);
+  });
   view->addAction(tr("&Reset Plot View"), QKeySequence(tr("Ctrl+0")), plot_, &PlotPanel::resetView);
   view->addSeparator();
   for (auto* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
@@ -110,6 +111,8 @@ void MainWindow::createMenus() {
   run->addAction(tr("Run &Now"), QKeySequence(Qt::Key_F5), this,
                  [this] { runner_->runNow(document_->project()); });
   run->addAction(tr("&Cancel Run"), QKeySequence(Qt::Key_Escape), runner_, &RunPresenter::cancel);
+
+  experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About FlexTeach"), this, [this] {

@@ -12,18 +12,22 @@
 #include <QTimer>
 #include <QToolButton>
 
+#include "flexteach/ui/app/experiments_controller.hpp"
+#include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
 #include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/arm_view_model.hpp"
 #include "flexteach/ui/presenters/belt_view_model.hpp"
+#include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/metrics_view.hpp"
 #include "flexteach/ui/views/parameter_panel.hpp"
 
 namespace flexteach::ui {
 
-MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run)
+MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
+                       const QString& database)
     : QMainWindow(parent),
       document_(new ProjectDocument(this)),
       runner_(new RunPresenter(std::move(run), this)),
@@ -45,6 +49,9 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run)
   auto* right =
       dock(metrics_, tr("Metrics"), QStringLiteral("metricsDock"), Qt::RightDockWidgetArea);
   resizeDocks({left, right}, {340, 390}, Qt::Horizontal);
+  experiments_ = new ExperimentsController(this, document_, runner_, database);
+  resizeDocks({experiments_->dock()}, {190}, Qt::Vertical);
+  exporter_ = new ExportController(this, runner_, experiments_->presenter());
 
   status_ = new QLabel(this);
   progress_ = new QProgressBar(this);
@@ -88,6 +95,12 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run)
   connect(runner_, &RunPresenter::busyChanged, this, &MainWindow::setBusy);
   connect(cancel_, &QToolButton::clicked, runner_, &RunPresenter::cancel);
   connect(metrics_, &MetricsView::copyRequested, this, &MainWindow::copyMetrics);
+  connect(experiments_->presenter(), &ExperimentsPresenter::overlaysChanged, this,
+          &MainWindow::redrawLastRun);
+  connect(experiments_, &ExperimentsController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+  connect(exporter_, &ExportController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 8000); });
 
   createMenus();
   QSettings settings;
@@ -125,8 +138,16 @@ void MainWindow::showValues() {
   }
 }
 
+void MainWindow::redrawLastRun() {
+  const RunOutcome& last = runner_->lastResult();
+  if (last.belt) showBeltRun(last.belt);
+  if (last.arm) showArmRun(last.arm);
+}
+
 void MainWindow::showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run) {
-  plot_->setSpec(beltPlotSpec(*run));
+  PlotSpec spec = beltPlotSpec(*run);
+  addOverlays(spec, experiments_->presenter()->overlays());
+  plot_->setSpec(std::move(spec));
   if (fit_next_) plot_->resetView();
   fit_next_ = false;
   const MetricsReport report = beltMetricsReport(*run);
@@ -137,7 +158,9 @@ void MainWindow::showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run
 }
 
 void MainWindow::showArmRun(const std::shared_ptr<const ArmRunResult>& run) {
-  plot_->setSpec(armPlotSpec(*run));
+  PlotSpec spec = armPlotSpec(*run);
+  addOverlays(spec, experiments_->presenter()->overlays());
+  plot_->setSpec(std::move(spec));
   if (fit_next_) plot_->resetView();
   fit_next_ = false;
   const MetricsReport report = armMetricsReport(*run);

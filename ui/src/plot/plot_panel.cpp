@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "flow_layout.hpp"
 #include "plot_panel_items.hpp"
 
 namespace flexteach::ui {
@@ -15,17 +16,31 @@ using plot_detail::adapt;
 
 PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
   legend_bar_ = new QWidget(this);
-  legend_layout_ = new QHBoxLayout(legend_bar_);
+  legend_layout_ = new FlowLayout(legend_bar_);
   legend_layout_->setContentsMargins(6, 2, 6, 2);
-  legend_layout_->setSpacing(0);
-  // The legend may be clipped in a narrow window rather than widen it.
-  legend_bar_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  // The legend wraps onto more rows in a narrow window rather than widen it or cut labels.
+  QSizePolicy legend_policy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  legend_policy.setHeightForWidth(true);
+  legend_bar_->setSizePolicy(legend_policy);
   cursor_label_ = new QLabel(this);
   cursor_label_->setObjectName(QStringLiteral("cursorLabel"));
+  auto* reset = new QToolButton(this);
+  reset->setObjectName(QStringLiteral("resetView"));
+  reset->setText(tr("Reset view"));
+  reset->setAutoRaise(true);
+  reset->setToolTip(
+      tr("Fit all panels to the data (or double-click a plot).\nWheel: zoom time · Ctrl+wheel: "
+         "zoom value · drag: pan"));
+  connect(reset, &QToolButton::clicked, this, &PlotPanel::resetView);
+  auto* top = new QHBoxLayout;
+  top->setContentsMargins(0, 0, 6, 0);
+  top->addWidget(legend_bar_, 1);
+  top->addWidget(cursor_label_);
+  top->addWidget(reset, 0, Qt::AlignTop);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
-  layout->addWidget(legend_bar_);
+  layout->addLayout(top);
   layout->addWidget(plot_, 1);
 
   plot_->setAutoAddPlottableToLegend(false);
@@ -115,7 +130,7 @@ void PlotPanel::rebuild() {
     items->rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
     items->rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
     items->rect->setRangeZoom(Qt::Horizontal);
-    items->rect->setMinimumSize(100, 60);
+    items->rect->setMinimumSize(100, 36);  // small windows still fit every panel
     QCPAxis* xa = items->rect->axis(QCPAxis::atBottom);
     QCPAxis* ya = items->rect->axis(QCPAxis::atLeft);
     ya->setLabel(ps.y_label);

@@ -10,7 +10,7 @@ namespace flexteach::ui {
 
 void PlotPanel::rebuildLegend() {
   while (QLayoutItem* item = legend_layout_->takeAt(0)) {
-    if (item->widget() && item->widget() != cursor_label_) item->widget()->deleteLater();
+    if (item->widget()) item->widget()->deleteLater();
     delete item;
   }
   legend_buttons_.clear();
@@ -31,17 +31,6 @@ void PlotPanel::rebuildLegend() {
     legend_layout_->addWidget(b);
     legend_buttons_[e.group] = b;
   }
-  legend_layout_->addStretch(1);
-  legend_layout_->addWidget(cursor_label_);
-  auto* reset = new QToolButton(legend_bar_);
-  reset->setObjectName(QStringLiteral("resetView"));
-  reset->setText(tr("Reset view"));
-  reset->setAutoRaise(true);
-  reset->setToolTip(
-      tr("Fit all panels to the data (or double-click a plot).\nWheel: zoom time · Ctrl+wheel: "
-         "zoom value · drag: pan"));
-  connect(reset, &QToolButton::clicked, this, &PlotPanel::resetView);
-  legend_layout_->addWidget(reset);
 }
 
 void PlotPanel::onMouseMove(QMouseEvent* event) {

@@ -19,6 +19,8 @@ class QActionGroup;
 
 namespace flexteach::ui {
 
+class ExperimentsController;
+class ExportController;
 class FileController;
 class MetricsView;
 class ParameterPanel;
@@ -28,8 +30,9 @@ class ProjectDocument;
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
+  // `database`: the experiment log to open (default: the remembered one, else the platform's).
   explicit MainWindow(io::Project project, QWidget* parent = nullptr,
-                      RunFunction run = pipelineRunFunction());
+                      RunFunction run = pipelineRunFunction(), const QString& database = {});
   ~MainWindow() override;
 
   [[nodiscard]] ProjectDocument* document() const { return document_; }
@@ -38,6 +41,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] PlotPanel* plotPanel() const { return plot_; }
   [[nodiscard]] ParameterPanel* parameterPanel() const { return params_; }
   [[nodiscard]] MetricsView* metricsView() const { return metrics_; }
+  [[nodiscard]] ExperimentsController* experiments() const { return experiments_; }
+  [[nodiscard]] ExportController* exporter() const { return exporter_; }
   [[nodiscard]] QString statusText() const;
 
   void copyMetrics();
@@ -55,6 +60,7 @@ class MainWindow : public QMainWindow {
   void showArmRun(const std::shared_ptr<const ArmRunResult>& run);
   void showRunError(const QString& message, const QString& field);
   void showFieldErrors();
+  void redrawLastRun();  // after the overlays changed
   void setBusy(bool busy);
 
   ProjectDocument* document_;
@@ -63,6 +69,8 @@ class MainWindow : public QMainWindow {
   PlotPanel* plot_;
   ParameterPanel* params_;
   MetricsView* metrics_;
+  ExperimentsController* experiments_ = nullptr;
+  ExportController* exporter_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;
   QToolButton* cancel_;

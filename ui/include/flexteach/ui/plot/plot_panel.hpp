@@ -77,7 +77,7 @@ class PlotPanel : public QWidget {
 
   QCustomPlot* plot_;
   QWidget* legend_bar_;
-  QHBoxLayout* legend_layout_;
+  QLayout* legend_layout_;
   QLabel* cursor_label_;
   PlotSpec spec_;
   std::vector<PanelItems*> panels_;

@@ -1,0 +1,53 @@
+#pragma once
+// The Export dialog's state: the export settings (remembered in QSettings), the run to export,
+// the preview of the first lines with the totals a controller is checked against, and the
+// export itself (atomic write, io/export). Qt-free numerics stay in the core.
+
+#include <optional>
+
+#include <QObject>
+#include <QString>
+
+#include "flexteach/io/export/export_params.hpp"
+#include "flexteach/io/export/exporter.hpp"
+#include "flexteach/ui/presenters/run_presenter.hpp"
+
+namespace flexteach::ui {
+
+struct ExportPreview {
+  QString text;    // the first lines of the file ("" for binary formats)
+  QString totals;  // samples, cycle, final value/count, peak increment, warnings
+  QString error;   // why this export would be rejected; "" when it would be written
+};
+
+class ExportPresenter : public QObject {
+  Q_OBJECT
+ public:
+  explicit ExportPresenter(RunOutcome run, QObject* parent = nullptr);
+
+  [[nodiscard]] const io::exporting::ExportParams& params() const { return params_; }
+  void setParams(const io::exporting::ExportParams& params);  // re-renders the preview
+  [[nodiscard]] const ExportPreview& preview() const { return preview_; }
+  [[nodiscard]] QString suggestedFileName() const;  // project name + the format's extension
+  [[nodiscard]] bool isArm() const { return static_cast<bool>(run_.arm); }
+
+  // Writes the file (atomic). On success remembers the settings and returns the summary.
+  Result<io::exporting::ExportSummary> exportTo(const QString& path);
+
+  // The settings last used (QSettings "export/…"), or the defaults.
+  [[nodiscard]] static io::exporting::ExportParams rememberedParams();
+  static void rememberParams(const io::exporting::ExportParams& params);
+
+ signals:
+  void previewChanged();
+
+ private:
+  [[nodiscard]] Result<io::exporting::ExportData> data() const;
+  void render();
+
+  RunOutcome run_;
+  io::exporting::ExportParams params_;
+  ExportPreview preview_;
+};
+
+}  // namespace flexteach::ui

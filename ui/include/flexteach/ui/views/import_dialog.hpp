@@ -1,0 +1,38 @@
+#pragma once
+// Import of a measured log: the parsed file (format, encoding, delimiter, units) in a preview,
+// and the mapping of its columns to time, motor position and load position, with a scale to SI
+// for each (empty: from the column's unit). Passive: the table and the first guess come in, the
+// channel map goes out.
+
+#include <QDialog>
+
+#include "flexteach/io/log_import.hpp"
+#include "flexteach/storage/measurement_import.hpp"
+
+class QComboBox;
+class QLabel;
+class QLineEdit;
+
+namespace flexteach::ui {
+
+class ImportDialog : public QDialog {
+  Q_OBJECT
+ public:
+  ImportDialog(const QString& file, const io::LogTable& table, const storage::ChannelMap& guess,
+               QWidget* parent = nullptr);
+
+  // The mapping as chosen; validated by the caller (storage::ChannelMap::validate).
+  [[nodiscard]] storage::ChannelMap channelMap() const;
+  [[nodiscard]] QComboBox* columnBox(int channel) const { return columns_[channel]; }
+  [[nodiscard]] QLineEdit* scaleField(int channel) const { return scales_[channel]; }
+
+ private:
+  void updateHint(int channel);
+
+  const io::LogTable& table_;
+  QComboBox* columns_[3];  // time, motor, load
+  QLineEdit* scales_[3];
+  QLabel* hints_[3];
+};
+
+}  // namespace flexteach::ui

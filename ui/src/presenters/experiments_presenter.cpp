@@ -1,0 +1,312 @@
+#include "flexteach/ui/presenters/experiments_presenter.hpp"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QFuture>
+#include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+#include "flexteach/pipeline/run_records.hpp"
+#include "flexteach/storage/experiment_log.hpp"
+#include "flexteach/ui/presenters/experiments_overlay.hpp"
+
+namespace flexteach::ui {
+
+namespace {
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+}  // namespace
+
+void addOverlays(PlotSpec& spec, const std::vector<PlotOverlay>& overlays) {
+  for (const PlotOverlay& o : overlays) {
+    bool used = false;
+    for (const auto& [panel_id, series] : o.curves) {
+      for (PlotPanelSpec& panel : spec.panels) {
+        if (panel.id != panel_id) continue;
+        panel.series.push_back(series);
+        used = true;
+      }
+    }
+    if (used) spec.legend.push_back(o.legend);
+  }
+}
+
+ExperimentsPresenter::ExperimentsPresenter(QObject* parent) : QObject(parent) {
+  pool_.setMaxThreadCount(1);  // one connection, one query at a time
+  pool_.setExpiryTimeout(-1);
+}
+
+ExperimentsPresenter::~ExperimentsPresenter() { pool_.waitForDone(); }
+
+template <typename T, typename Work, typename Done>
+void ExperimentsPresenter::submit(Work work, Done done) {
+  if (!log_) {
+    emit failed(tr("No experiment database is open (Experiments → Database…)"));
+    return;
+  }
+  ++pending_;
+  std::shared_ptr<storage::ExperimentLog> log = log_;
+  QFuture<T> future = QtConcurrent::run(
+      &pool_, [log, work = std::move(work)]() mutable -> T { return work(*log); });
+  future.then(this, [this, done = std::move(done)](T result) mutable {
+    --pending_;
+    done(std::move(result));
+  });
+}
+
+void ExperimentsPresenter::openDatabase(const QString& path) {
+  ++pending_;
+  const std::string file = QDir::cleanPath(path).toStdString();
+  using Opened = Result<std::shared_ptr<storage::ExperimentLog>>;
+  QFuture<Opened> future = QtConcurrent::run(&pool_, [file]() -> Opened {
+    auto log = storage::ExperimentLog::open(file);
+    if (!log) return tl::unexpected(log.error());
+    return std::make_shared<storage::ExperimentLog>(std::move(*log));
+  });
+  future.then(this, [this, path](Opened opened) {
+    --pending_;
+    if (!opened) {
+      emit failed(tr("Cannot open the experiment database %1: %2")
+                      .arg(QDir::toNativeSeparators(path), qs(opened.error().message)));
+      return;
+    }
+    log_ = std::move(*opened);
+    path_ = path;
+    runs_.clear();
+    overlays_.clear();
+    comparison_.clear();
+    emit databaseChanged(path_);
+    emit overlaysChanged();
+    refresh();
+  });
+}
+
+void ExperimentsPresenter::setFilter(const storage::RunFilter& filter) {
+  filter_ = filter;
+  refresh();
+}
+
+void ExperimentsPresenter::refresh() {
+  const quint64 generation = ++list_generation_;
+  submit<Result<std::vector<storage::RunSummary>>>(
+      [filter = filter_](storage::ExperimentLog& log) { return log.listRuns(filter); },
+      [this, generation](Result<std::vector<storage::RunSummary>> runs) {
+        if (generation != list_generation_) return;  // a newer filter is on its way
+        if (!runs) {
+          emit failed(qs(runs.error().message));
+          return;
+        }
+        runs_ = std::move(*runs);
+        emit runsChanged();
+      });
+}
+
+void ExperimentsPresenter::saveRun(const RunOutcome& outcome) {
+  if (!outcome.belt && !outcome.arm) {
+    emit failed(tr("There is no valid run to save"));
+    return;
+  }
+  std::shared_ptr<const void> key = outcome.belt;
+  if (!key) key = outcome.arm;
+  submit<Result<std::int64_t>>(
+      [belt = outcome.belt, arm = outcome.arm](storage::ExperimentLog& log) {
+        return log.addRun(runRecord(belt, arm));
+      },
+      [this, key](Result<std::int64_t> id) {
+        if (!id) {
+          emit failed(tr("The run was not saved: %1").arg(qs(id.error().message)));
+          return;
+        }
+        saved_run_ = key;
+        saved_run_id_ = *id;
+        emit runSaved(*id);
+        emit info(tr("Run #%1 saved to the experiment log").arg(*id));
+        refresh();
+      });
+}
+
+void ExperimentsPresenter::openRun(std::int64_t id) {
+  submit<Result<io::Project>>(
+      [id](storage::ExperimentLog& log) -> Result<io::Project> {
+        auto run = log.loadRun(id, /*with_series=*/false);
+        if (!run) return tl::unexpected(run.error());
+        if (!run->project_json) {
+          return fail(ErrorCode::kInvalidArgument,
+                      "run " + std::to_string(id) + " has no project to open");
+        }
+        return io::parseProject(*run->project_json);
+      },
+      [this, id](Result<io::Project> project) {
+        if (!project) {
+          emit failed(tr("Cannot open run #%1: %2").arg(id).arg(qs(project.error().message)));
+          return;
+        }
+        emit projectRestored(*project, id);
+      });
+}
+
+void ExperimentsPresenter::modifyAndRefresh(
+    std::function<Result<void>(storage::ExperimentLog&)> change) {
+  submit<Result<void>>(std::move(change), [this](Result<void> done) {
+    if (!done) emit failed(qs(done.error().message));
+    refresh();
+  });
+}
+
+void ExperimentsPresenter::setNotes(std::int64_t id, const QString& notes) {
+  modifyAndRefresh(
+      [id, n = notes.toStdString()](storage::ExperimentLog& log) { return log.setNotes(id, n); });
+}
+
+void ExperimentsPresenter::setTags(std::int64_t id, const QStringList& tags) {
+  std::vector<std::string> t;
+  for (const QString& tag : tags) {
+    if (!tag.trimmed().isEmpty()) t.push_back(tag.trimmed().toStdString());
+  }
+  modifyAndRefresh([id, t](storage::ExperimentLog& log) { return log.setTags(id, t); });
+}
+
+void ExperimentsPresenter::trashRuns(const std::vector<std::int64_t>& ids) {
+  modifyAndRefresh([ids](storage::ExperimentLog& log) -> Result<void> {
+    for (std::int64_t id : ids) {
+      if (auto r = log.trashRun(id); !r) return r;
+    }
+    return {};
+  });
+}
+
+void ExperimentsPresenter::restoreRuns(const std::vector<std::int64_t>& ids) {
+  modifyAndRefresh([ids](storage::ExperimentLog& log) -> Result<void> {
+    for (std::int64_t id : ids) {
+      if (auto r = log.restoreRun(id); !r) return r;
+    }
+    return {};
+  });
+}
+
+void ExperimentsPresenter::emptyTrash() {
+  submit<Result<std::int64_t>>(
+      [](storage::ExperimentLog& log) { return log.emptyTrash(); },
+      [this](Result<std::int64_t> n) {
+        if (!n) {
+          emit failed(qs(n.error().message));
+        } else {
+          emit info(tr("%n run(s) deleted for good", nullptr, static_cast<int>(*n)));
+        }
+        refresh();
+      });
+}
+
+Result<io::LogTable> ExperimentsPresenter::previewLog(const QString& file) {
+  return io::readLog(file.toStdString());
+}
+
+void ExperimentsPresenter::importMeasurement(std::int64_t run_id, const QString& file,
+                                             const storage::ChannelMap& map) {
+  const std::string path = file.toStdString();
+  const std::string source_name = QFileInfo(file).fileName().toStdString();
+  submit<Result<std::int64_t>>(
+      [run_id, path, source_name, map](storage::ExperimentLog& log) -> Result<std::int64_t> {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return fail(ErrorCode::kIo, "cannot read " + path);
+        const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+        auto table = io::parseLog(bytes);
+        if (!table) return tl::unexpected(table.error());
+        auto m = storage::makeMeasurement(run_id, *table, map, source_name, bytes);
+        if (!m) return tl::unexpected(m.error());
+        return log.addMeasurement(*m);
+      },
+      [this, run_id](Result<std::int64_t> id) {
+        if (!id) {
+          emit failed(tr("Nothing was imported: %1").arg(qs(id.error().message)));
+          return;
+        }
+        emit measurementImported(run_id, *id);
+        emit info(tr("Measurement #%1 imported onto run #%2").arg(*id).arg(run_id));
+        refresh();
+        overlayRuns({run_id});
+      });
+}
+
+void ExperimentsPresenter::overlayRuns(const std::vector<std::int64_t>& ids) {
+  submit<Result<OverlayBundle>>(
+      [ids](storage::ExperimentLog& log) { return loadOverlays(log, ids); },
+      [this](Result<OverlayBundle> bundle) {
+        if (!bundle) {
+          emit failed(tr("Cannot overlay: %1").arg(qs(bundle.error().message)));
+          return;
+        }
+        overlays_ = std::move(bundle->overlays);
+        comparison_ = std::move(bundle->comparison);
+        emit overlaysChanged();
+      });
+}
+
+void ExperimentsPresenter::clearOverlays() {
+  overlays_.clear();
+  comparison_.clear();
+  emit overlaysChanged();
+}
+
+std::optional<std::int64_t> ExperimentsPresenter::savedRunId(const RunOutcome& run) const {
+  const void* key =
+      run.belt ? static_cast<const void*>(run.belt.get()) : static_cast<const void*>(run.arm.get());
+  if (key != nullptr && key == saved_run_.get()) return saved_run_id_;
+  return std::nullopt;
+}
+
+void ExperimentsPresenter::recordExport(const RunOutcome& run,
+                                        const storage::ExportRecord& record) {
+  if (!log_) return;  // exporting never needs the log
+  storage::ExportRecord r = record;
+  r.run_id = savedRunId(run);
+  submit<Result<std::int64_t>>(
+      [r](storage::ExperimentLog& log) { return log.recordExport(r); },
+      [this](Result<std::int64_t> id) {
+        if (!id) {
+          emit failed(
+              tr("The export was written but not recorded: %1").arg(qs(id.error().message)));
+          return;
+        }
+        emit exportRecorded(*id);
+      });
+}
+
+void ExperimentsPresenter::backup(const QString& destination) {
+  submit<Result<void>>(
+      [dest = destination.toStdString()](storage::ExperimentLog& log) -> Result<void> {
+        if (auto r = log.backup(dest); !r) return r;
+        auto recorded = log.recordExport({.what = "backup", .destination = dest});
+        if (!recorded) return tl::unexpected(recorded.error());
+        return {};
+      },
+      [this, destination](Result<void> done) {
+        if (!done) {
+          emit failed(tr("Backup failed: %1").arg(qs(done.error().message)));
+          return;
+        }
+        emit info(tr("Copy of the experiment log saved to %1")
+                      .arg(QDir::toNativeSeparators(destination)));
+      });
+}
+
+void ExperimentsPresenter::check() {
+  submit<Result<storage::CheckReport>>(
+      [](storage::ExperimentLog& log) { return log.check(); },
+      [this](Result<storage::CheckReport> report) {
+        if (!report) {
+          emit failed(tr("The check could not run: %1").arg(qs(report.error().message)));
+        } else if (report->ok) {
+          emit info(tr("Experiment log is intact: integrity ok, %1 series checksums verified")
+                        .arg(report->series_checked));
+        } else {
+          emit failed(
+              tr("The experiment log is damaged: %1").arg(qs(storage::toJson(*report).dump(1))));
+        }
+      });
+}
+
+}  // namespace flexteach::ui

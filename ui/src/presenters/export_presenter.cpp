@@ -1,0 +1,163 @@
+#include "flexteach/ui/presenters/export_presenter.hpp"
+
+#include <QRegularExpression>
+#include <QSettings>
+
+#include "flexteach/pipeline/export_run.hpp"
+
+namespace flexteach::ui {
+
+namespace ex = io::exporting;
+
+namespace {
+
+constexpr int kPreviewLines = 40;
+
+QString firstLines(const std::string& text, int lines) {
+  std::size_t end = 0;
+  for (int i = 0; i < lines; ++i) {
+    const std::size_t nl = text.find('\n', end);
+    if (nl == std::string::npos) return QString::fromStdString(text);
+    end = nl + 1;
+  }
+  QString out = QString::fromStdString(text.substr(0, end));
+  if (end < text.size()) out += QObject::tr("… (%1 more bytes)").arg(text.size() - end);
+  return out;
+}
+
+QString totalsText(const ex::ExportSummary& s) {
+  QStringList parts;
+  parts << QObject::tr("%1 samples at %2 ms (T = %3 ms, resampling %4)")
+               .arg(s.samples)
+               .arg(s.cycle * 1e3, 0, 'g', 6)
+               .arg(s.source_T * 1e3, 0, 'g', 6)
+               .arg(QString::fromStdString(s.resampling));
+  parts << QObject::tr("final value %1 %2")
+               .arg(s.final_value, 0, 'g', 10)
+               .arg(QString::fromStdString(s.unit));
+  if (s.final_count) parts << QObject::tr("final count %1").arg(*s.final_count);
+  if (s.peak_increment)
+    parts << QObject::tr("peak increment %1 counts/cycle").arg(*s.peak_increment);
+  if (s.max_remainder)
+    parts << QObject::tr("max remainder %1 count").arg(*s.max_remainder, 0, 'g', 3);
+  QString text = parts.join(QStringLiteral(" · "));
+  for (const Warning& w : s.warnings)
+    text += QStringLiteral("\n⚠ ") + QString::fromStdString(w.message);
+  return text;
+}
+
+}  // namespace
+
+ExportPresenter::ExportPresenter(RunOutcome run, QObject* parent)
+    : QObject(parent), run_(std::move(run)), params_(rememberedParams()) {
+  if (run_.arm && params_.signal == ex::SignalKind::kTaught)
+    params_.signal = ex::SignalKind::kMotor;
+  if (!run_.arm && params_.signal == ex::SignalKind::kMotor)
+    params_.signal = ex::SignalKind::kTaught;
+  render();
+}
+
+void ExportPresenter::setParams(const ex::ExportParams& params) {
+  params_ = params;
+  render();
+}
+
+Result<ex::ExportData> ExportPresenter::data() const {
+  io::Project project;
+  if (run_.belt) {
+    project.kind = io::ProjectKind::kBelt;
+    project.name = run_.belt->name;
+    project.belt = run_.belt->project;
+    return pipeline::beltExportData(project, *run_.belt, params_.signal);
+  }
+  if (run_.arm) {
+    project.kind = io::ProjectKind::kArm;
+    project.name = run_.arm->name;
+    project.arm = run_.arm->project;
+    return pipeline::armExportData(project, *run_.arm, params_.signal);
+  }
+  return fail(ErrorCode::kInvalidArgument, "there is no valid run to export");
+}
+
+void ExportPresenter::render() {
+  preview_ = {};
+  auto d = data();
+  if (!d) {
+    preview_.error = QString::fromStdString(d.error().message);
+  } else if (auto ok = params_.validate(); !ok) {
+    preview_.error = QString::fromStdString(ok.error().message);
+  } else {
+    auto rendered = ex::makeExporter(params_.format)->render(*d, params_);
+    if (rendered) {
+      preview_.text = firstLines(rendered->text, kPreviewLines);
+      preview_.totals = totalsText(rendered->summary);
+    } else if (rendered.error().code == ErrorCode::kUnsupported) {
+      preview_.text = tr("(binary file: no text preview)");
+    } else {
+      preview_.error = QString::fromStdString(rendered.error().message);
+    }
+  }
+  emit previewChanged();
+}
+
+QString ExportPresenter::suggestedFileName() const {
+  QString name = QString::fromStdString(run_.belt  ? run_.belt->name
+                                        : run_.arm ? run_.arm->name
+                                                   : "");
+  name = name.simplified().replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")),
+                                   QStringLiteral("-"));
+  if (name.isEmpty()) name = QStringLiteral("taught-data");
+  return name + QString::fromLatin1(ex::makeExporter(params_.format)->extension().data());
+}
+
+Result<ex::ExportSummary> ExportPresenter::exportTo(const QString& path) {
+  auto d = data();
+  if (!d) return tl::unexpected(d.error());
+  auto summary = ex::exportToFile(*d, params_, path.toStdString());
+  if (summary) rememberParams(params_);
+  return summary;
+}
+
+ex::ExportParams ExportPresenter::rememberedParams() {
+  QSettings s;
+  ex::ExportParams p;
+  auto text = [&](const char* key) {
+    return s.value(QStringLiteral("export/") + key).toString().toStdString();
+  };
+  if (auto f = ex::parseFormat(text("format"))) p.format = *f;
+  if (auto u = ex::parseUnit(text("unit"))) p.unit = *u;
+  if (auto k = ex::parseSignalKind(text("signal"))) p.signal = *k;
+  p.counts_per_rev = s.value(QStringLiteral("export/counts_per_rev"), p.counts_per_rev).toDouble();
+  p.gear_ratio = s.value(QStringLiteral("export/gear_ratio"), p.gear_ratio).toDouble();
+  p.pulley_radius = s.value(QStringLiteral("export/pulley_radius"), p.pulley_radius).toDouble();
+  p.invert = s.value(QStringLiteral("export/invert"), p.invert).toBool();
+  if (s.contains(QStringLiteral("export/cycle")))
+    p.cycle = s.value(QStringLiteral("export/cycle")).toDouble();
+  p.galil.tm_us = s.value(QStringLiteral("export/galil_tm_us"), p.galil.tm_us).toDouble();
+  p.cia402.relative = s.value(QStringLiteral("export/cia402_relative"), p.cia402.relative).toBool();
+  p.pvt.segment_time =
+      s.value(QStringLiteral("export/pvt_segment_time"), p.pvt.segment_time).toDouble();
+  return p;
+}
+
+void ExportPresenter::rememberParams(const ex::ExportParams& p) {
+  QSettings s;
+  s.setValue(QStringLiteral("export/format"), QString::fromLatin1(ex::formatName(p.format).data()));
+  s.setValue(QStringLiteral("export/unit"), QString::fromLatin1(ex::unitName(p.unit).data()));
+  s.setValue(QStringLiteral("export/signal"),
+             QString::fromLatin1(ex::signalKindName(p.signal).data()));
+  s.setValue(QStringLiteral("export/counts_per_rev"), p.counts_per_rev);
+  s.setValue(QStringLiteral("export/gear_ratio"), p.gear_ratio);
+  s.setValue(QStringLiteral("export/pulley_radius"), p.pulley_radius);
+  s.setValue(QStringLiteral("export/invert"), p.invert);
+  if (p.cycle) {
+    s.setValue(QStringLiteral("export/cycle"), *p.cycle);
+  } else {
+    s.remove(QStringLiteral("export/cycle"));
+  }
+  s.setValue(QStringLiteral("export/galil_tm_us"), p.galil.tm_us);
+  s.setValue(QStringLiteral("export/cia402_relative"), p.cia402.relative);
+  s.setValue(QStringLiteral("export/pvt_segment_time"), p.pvt.segment_time);
+}
+
+}  // namespace flexteach::ui

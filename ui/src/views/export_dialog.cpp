@@ -1,0 +1,174 @@
+#include "flexteach/ui/views/export_dialog.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFontDatabase>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "flexteach/ui/presenters/export_presenter.hpp"
+
+namespace flexteach::ui {
+
+namespace ex = io::exporting;
+
+namespace {
+
+QDoubleSpinBox* number(QWidget* parent, double lo, double hi, int decimals, const QString& suffix,
+                       const QString& tip) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setRange(lo, hi);
+  s->setDecimals(decimals);
+  s->setSuffix(suffix);
+  s->setToolTip(tip);
+  s->setKeyboardTracking(false);
+  return s;
+}
+
+}  // namespace
+
+ExportDialog::ExportDialog(ExportPresenter* presenter, QWidget* parent)
+    : QDialog(parent), presenter_(presenter) {
+  setWindowTitle(tr("Export Taught Data"));
+  setObjectName(QStringLiteral("exportDialog"));
+  format_ = new QComboBox(this);
+  const std::pair<ex::Format, QString> formats[] = {
+      {ex::Format::kCsv, tr("Neutral CSV (metadata, %.17g)")},
+      {ex::Format::kJson, tr("JSON (metadata + arrays)")},
+      {ex::Format::kCia402, tr("CiA 402 position table (CSP / IP, INT32)")},
+      {ex::Format::kGalil, tr("Galil contour mode (CM / DT / CD)")},
+      {ex::Format::kPvt, tr("PVT table (position, velocity, time)")},
+      {ex::Format::kPmac, tr("Delta Tau PMAC PVT program")},
+      {ex::Format::kLinuxCnc, tr("LinuxCNC halstreamer rows")},
+      {ex::Format::kCHeader, tr("C header (firmware array)")},
+      {ex::Format::kMat, tr("MATLAB .mat v5 (every series)")}};
+  for (const auto& [f, label] : formats) format_->addItem(label, static_cast<int>(f));
+  signal_ = new QComboBox(this);
+  if (presenter_->isArm()) {
+    signal_->addItem(tr("motor angle n·θ"), static_cast<int>(ex::SignalKind::kMotor));
+    signal_->addItem(tr("hub angle θ"), static_cast<int>(ex::SignalKind::kTaught));
+    signal_->addItem(tr("tip target W/l"), static_cast<int>(ex::SignalKind::kObjective));
+  } else {
+    signal_->addItem(tr("taught data u"), static_cast<int>(ex::SignalKind::kTaught));
+    signal_->addItem(tr("objective r"), static_cast<int>(ex::SignalKind::kObjective));
+  }
+  unit_ = new QComboBox(this);
+  for (ex::Unit u : {ex::Unit::kRad, ex::Unit::kDeg, ex::Unit::kMm, ex::Unit::kCounts}) {
+    unit_->addItem(QString::fromLatin1(ex::unitName(u).data()), static_cast<int>(u));
+  }
+  counts_ = number(this, 0, 1e9, 0, tr(" counts/rev"), tr("Encoder counts per revolution"));
+  gear_ = number(this, 1e-6, 1e6, 6, QString(),
+                 tr("Encoder revolutions per revolution of the exported angle"));
+  radius_ = number(this, 0, 10, 6, tr(" m"), tr("Pulley radius, for mm (arc length)"));
+  invert_ = new QCheckBox(tr("Invert sign (export −θ)"), this);
+  cycle_ = number(this, 0, 1000, 4, tr(" ms"),
+                  tr("Controller cycle; 0 = the servo period T (no resampling)"));
+  cycle_->setSpecialValueText(tr("T (no resampling)"));
+  galil_tm_ = number(this, 31.25, 20000, 2, tr(" µs"), tr("Galil servo sample time TM"));
+  relative_ = new QCheckBox(tr("CiA 402 targets relative to the start"), this);
+  segment_ = number(this, 0.001, 4095, 3, tr(" ms"), tr("PVT / PMAC segment time"));
+
+  auto* form = new QFormLayout;
+  form->addRow(tr("Format:"), format_);
+  form->addRow(tr("Signal:"), signal_);
+  form->addRow(tr("Unit:"), unit_);
+  form->addRow(tr("Counts per revolution:"), counts_);
+  form->addRow(tr("Gear ratio:"), gear_);
+  form->addRow(tr("Pulley radius:"), radius_);
+  form->addRow(QString(), invert_);
+  form->addRow(tr("Controller cycle:"), cycle_);
+  form->addRow(tr("Galil TM:"), galil_tm_);
+  form->addRow(QString(), relative_);
+  form->addRow(tr("PVT segment time:"), segment_);
+
+  preview_ = new QPlainTextEdit(this);
+  preview_->setReadOnly(true);
+  preview_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  preview_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  totals_ = new QLabel(this);
+  totals_->setWordWrap(true);
+  totals_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
+  export_ = buttons->addButton(tr("Export…"), QDialogButtonBox::AcceptRole);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  connect(export_, &QPushButton::clicked, this, &ExportDialog::exportRequested);
+
+  auto* columns = new QHBoxLayout;
+  columns->addLayout(form);
+  auto* right = new QVBoxLayout;
+  right->addWidget(new QLabel(tr("Preview (first lines):"), this));
+  right->addWidget(preview_, 1);
+  right->addWidget(totals_);
+  columns->addLayout(right, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(columns, 1);
+  layout->addWidget(buttons);
+  resize(1000, 600);
+
+  // Controls from the presenter's (remembered) settings, then keep them in step.
+  const ex::ExportParams& p = presenter_->params();
+  format_->setCurrentIndex(format_->findData(static_cast<int>(p.format)));
+  signal_->setCurrentIndex(std::max(0, signal_->findData(static_cast<int>(p.signal))));
+  unit_->setCurrentIndex(unit_->findData(static_cast<int>(p.unit)));
+  counts_->setValue(p.counts_per_rev);
+  gear_->setValue(p.gear_ratio);
+  radius_->setValue(p.pulley_radius);
+  invert_->setChecked(p.invert);
+  cycle_->setValue(p.cycle ? *p.cycle * 1e3 : 0.0);
+  galil_tm_->setValue(p.galil.tm_us);
+  relative_->setChecked(p.cia402.relative);
+  segment_->setValue(p.pvt.segment_time * 1e3);
+  for (QComboBox* c : {format_, signal_, unit_}) {
+    connect(c, &QComboBox::currentIndexChanged, this, &ExportDialog::pushParams);
+  }
+  for (QDoubleSpinBox* s : {counts_, gear_, radius_, cycle_, galil_tm_, segment_}) {
+    connect(s, &QDoubleSpinBox::valueChanged, this, &ExportDialog::pushParams);
+  }
+  for (QCheckBox* c : {invert_, relative_}) {
+    connect(c, &QCheckBox::toggled, this, &ExportDialog::pushParams);
+  }
+  connect(presenter_, &ExportPresenter::previewChanged, this, &ExportDialog::showPreview);
+  pushParams();
+}
+
+void ExportDialog::pushParams() {
+  ex::ExportParams p = presenter_->params();
+  p.format = static_cast<ex::Format>(format_->currentData().toInt());
+  p.signal = static_cast<ex::SignalKind>(signal_->currentData().toInt());
+  p.unit = static_cast<ex::Unit>(unit_->currentData().toInt());
+  p.counts_per_rev = counts_->value();
+  p.gear_ratio = gear_->value();
+  p.pulley_radius = radius_->value();
+  p.invert = invert_->isChecked();
+  p.cycle = cycle_->value() > 0 ? std::optional<double>(cycle_->value() * 1e-3) : std::nullopt;
+  p.galil.tm_us = galil_tm_->value();
+  p.cia402.relative = relative_->isChecked();
+  p.pvt.segment_time = segment_->value() * 1e-3;
+  const bool counts = p.unit == ex::Unit::kCounts;
+  counts_->setEnabled(counts);
+  gear_->setEnabled(counts);
+  radius_->setEnabled(p.unit == ex::Unit::kMm);
+  galil_tm_->setEnabled(p.format == ex::Format::kGalil);
+  relative_->setEnabled(p.format == ex::Format::kCia402);
+  segment_->setEnabled(p.format == ex::Format::kPvt || p.format == ex::Format::kPmac);
+  presenter_->setParams(p);
+}
+
+void ExportDialog::showPreview() {
+  const ExportPreview& p = presenter_->preview();
+  preview_->setPlainText(p.text);
+  totals_->setText(p.error.isEmpty() ? p.totals : QStringLiteral("⛔ ") + p.error);
+  export_->setEnabled(p.error.isEmpty());
+}
+
+QString ExportDialog::previewText() const { return preview_->toPlainText(); }
+QString ExportDialog::totalsText() const { return totals_->text(); }
+
+}  // namespace flexteach::ui
