@@ -8,9 +8,9 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
-#include <QToolBar>
 #include <QTableWidget>
 #include <QTimeZone>
+#include <QToolBar>
 #include <QVBoxLayout>
 
 namespace flexteach::ui {

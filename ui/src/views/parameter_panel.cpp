@@ -41,6 +41,10 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   setKind(io::ProjectKind::kBelt);
 }
 
+ParameterPanel::~ParameterPanel() {
+  for (auto& [key, f] : fields_) delete f;  // the widgets are Qt children; the records are ours
+}
+
 void ParameterPanel::setKind(io::ProjectKind kind) {
   kind_ = kind;
   for (auto& [key, f] : fields_) delete f;

@@ -22,6 +22,7 @@ class ParameterPanel : public QWidget {
   Q_OBJECT
  public:
   explicit ParameterPanel(QWidget* parent = nullptr);
+  ~ParameterPanel() override;
 
   void setKind(io::ProjectKind kind);  // rebuilds the fields
   [[nodiscard]] io::ProjectKind kind() const { return kind_; }
