@@ -16,11 +16,11 @@ PlotSpec twoPanels() {
   spec.x_label = "time t [s]";
   spec.legend = {{"a", "series a", {Qt::blue}, true}, {"b", "series b", {Qt::red}, true}};
   QVector<double> t{0.0, 0.1, 0.2, 0.3};
-  PlotPanelSpec p1{"pos", "position [rad]", "rad", {}, {}, true};
+  PlotPanelSpec p1{"pos", "position [rad]", "rad", {}, {}, true, {}};
   p1.series = {{"a_pos", "a", "a", t, {0.0, 1.0, 2.0, 3.0}, {Qt::blue}},
                {"b_pos", "b", "b", t, {0.0, 0.5, 1.0, 1.5}, {Qt::red}}};
   p1.markers = {{0.1, 1.0, "+1 rad\n@ 100 ms", Qt::red}, {0.12, 1.1, "close by", Qt::red}};
-  PlotPanelSpec p2{"vel", "velocity [rad/s]", "rad/s", {}, {}, true};
+  PlotPanelSpec p2{"vel", "velocity [rad/s]", "rad/s", {}, {}, true, {}};
   p2.series = {{"a_vel", "a", "ȧ", t, {10.0, 10.0, 10.0, 10.0}, {Qt::blue}}};
   spec.panels = {p1, p2};
   return spec;

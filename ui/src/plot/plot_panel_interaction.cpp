@@ -1,4 +1,5 @@
 // PlotPanel: legend bar, cursor readout and the placement of the marker labels.
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QToolButton>
@@ -86,6 +87,18 @@ QString PlotPanel::readoutText() const {
 // Labels sit above a marker in the lower half of the panel and below one in the upper half;
 // labels on the same side that would overlap are stacked further away.
 void PlotPanel::layoutMarkerLabels() {
+  // The rotated y label runs along the panel: a short panel gets the short label (elided if
+  // even that does not fit) instead of text that runs into its neighbours.
+  for (auto* p : panels_) {
+    QCPAxis* y = p->rect->axis(QCPAxis::atLeft);
+    const QFontMetrics fm(y->labelFont());
+    const int room = p->rect->outerRect().height() - 4;
+    const QString& full = p->spec->y_label;
+    const QString& brief = p->spec->y_short.isEmpty() ? full : p->spec->y_short;
+    QString label = fm.horizontalAdvance(full) <= room ? full : brief;
+    if (fm.horizontalAdvance(label) > room) label = fm.elidedText(brief, Qt::ElideMiddle, room);
+    if (y->label() != label) y->setLabel(label);
+  }
   for (auto* p : panels_) {
     const QRect area = p->rect->rect();
     struct Entry {

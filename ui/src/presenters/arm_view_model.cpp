@@ -44,23 +44,28 @@ PlotSpec armPlotSpec(const pipeline::ArmRun& run) {
   for (const Group* g : {&kTarget, &kForward, &kRigid, &kHub, &kMotor, &kEstimate}) {
     spec.legend.push_back({QString::fromLatin1(g->id), QString::fromUtf8(g->label), g->style});
   }
-  PlotPanelSpec tip{"tip", "tip W_s/l [rad]", "rad", {}, {}, true};
+  PlotPanelSpec tip{"tip", "tip W_s/l [rad]", "rad", {}, {}, true, QStringLiteral("W/l [rad]")};
   tip.series = {series(kRigid, "tip_rigid", "rigid", t, run.tip_rigid),
                 series(kTarget, "tip_target", "target", t, run.tip_target),
                 series(kForward, "tip_forward", "forward", t, run.tip_forward)};
-  PlotPanelSpec hub{"hub", "hub angle θ [rad]", "rad", {}, {}, true};
+  PlotPanelSpec hub{"hub", "hub angle θ [rad]", "rad", {}, {}, true, QStringLiteral("θ [rad]")};
   hub.series = {series(kTarget, "hub_target", "target", t, run.tip_target),
                 series(kHub, "hub", "θ", t, run.hub)};
-  PlotPanelSpec motor{"motor", "motor angle n·θ [rad]", "rad", {}, {}, true};
+  PlotPanelSpec motor{"motor", "motor angle n·θ [rad]",    "rad", {}, {},
+                      true,    QStringLiteral("n·θ [rad]")};
   motor.series = {series(kMotor, "motor", "n·θ", t, run.motor)};
-  PlotPanelSpec vel{"hub_vel", "hub velocity θ̇ [rad/s]", "rad/s", {}, {}, true};
+  PlotPanelSpec vel{"hub_vel", "hub velocity θ̇ [rad/s]",   "rad/s", {}, {},
+                    true,      QStringLiteral("θ̇ [rad/s]")};
   vel.series = {series(kHub, "hub_vel", "θ̇", t, run.hub_vel)};
-  PlotPanelSpec acc{"hub_acc", "hub acceleration θ̈ [rad/s²]", "rad/s²", {}, {}, true};
+  PlotPanelSpec acc{"hub_acc", "hub acceleration θ̈ [rad/s²]", "rad/s²", {}, {},
+                    true,      QStringLiteral("θ̈ [rad/s²]")};
   acc.series = {series(kHub, "hub_acc", "θ̈", t, run.hub_acc)};
-  PlotPanelSpec err{"tip_error", "tip error [rad]", "rad", {}, {}, true};
+  PlotPanelSpec err{
+      "tip_error", "tip error [rad]", "rad", {}, {}, true, QStringLiteral("e_tip [rad]")};
   err.series = {series(kRigid, "tip_error_rigid", "rigid", t, run.tip_rigid - run.tip_target),
                 series(kForward, "tip_error", "forward", t, run.tip_forward - run.tip_target)};
-  PlotPanelSpec est{"ilt_error", "ILT error estimate [rad]", "rad", {}, {}, false};
+  PlotPanelSpec est{"ilt_error", "ILT error estimate [rad]",  "rad", {}, {},
+                    false,       QStringLiteral("est. [rad]")};
   est.series = {series(kEstimate, "hub_error_estimate", "est", t, run.hub_error_estimate)};
   spec.panels = {std::move(tip), std::move(hub), std::move(motor), std::move(vel),
                  std::move(acc), std::move(err), std::move(est)};

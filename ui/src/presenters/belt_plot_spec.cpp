@@ -51,7 +51,7 @@ PlotSpec beltPlotSpec(const pipeline::BeltRun& run) {
     spec.legend.push_back({QString::fromLatin1(g->id), QString::fromUtf8(g->label), g->style});
   }
 
-  PlotPanelSpec pos{"position", "position [rad]", "rad", {}, {}, true};
+  PlotPanelSpec pos{"position", "position [rad]", "rad", {}, {}, true, QStringLiteral("θ [rad]")};
   pos.series = {series(kObjective, "r", "r", t, r.pos),
                 series(kTaught, "u", "u", t, c.u),
                 series(kIdeal, "load_ideal", "H·r", t, run.load_ideal),
@@ -60,14 +60,16 @@ PlotSpec beltPlotSpec(const pipeline::BeltRun& run) {
                 series(kMotor, "motor_pos", "θ_M", t, c.motor_pos),
                 series(kLoad, "load_pos", "θ_L", t, c.load_pos)};
 
-  PlotPanelSpec vel{"velocity", "velocity [rad/s]", "rad/s", {}, {}, true};
+  PlotPanelSpec vel{"velocity", "velocity [rad/s]",         "rad/s", {}, {},
+                    true,       QStringLiteral("θ̇ [rad/s]")};
   vel.series = {series(kObjective, "r_vel", "ṙ", t, r.vel),
                 series(kMotorUnc, "motor_vel_unc", "θ̇_M(unc)", t, u.motor_vel),
                 series(kLoadUnc, "load_vel_unc", "θ̇_L(unc)", t, u.load_vel),
                 series(kLoad, "load_vel", "θ̇_L", t, c.load_vel),
                 series(kMotor, "motor_vel", "θ̇_M", t, c.motor_vel)};
 
-  PlotPanelSpec stretch{"stretch_rate", "θ̇_M − θ̇_L [rad/s]", "rad/s", {}, {}, true};
+  PlotPanelSpec stretch{"stretch_rate", "θ̇_M − θ̇_L [rad/s]",         "rad/s", {}, {},
+                        true,           QStringLiteral("Δθ̇ [rad/s]")};
   stretch.series = {series(kMotorUnc, "stretch_rate_unc", "unc", t, u.motor_vel - u.load_vel),
                     series(kMotor, "stretch_rate", "θ̇_M − θ̇_L", t, c.motor_vel - c.load_vel)};
 
@@ -79,18 +81,21 @@ PlotSpec beltPlotSpec(const pipeline::BeltRun& run) {
     stretch.markers.push_back({s.t_peak, s.peak, spikeLabel(s), kSpikeColor});
   }
 
-  PlotPanelSpec acc{"acceleration", "acceleration [rad/s²]", "rad/s²", {}, {}, true};
+  PlotPanelSpec acc{"acceleration", "acceleration [rad/s²]",     "rad/s²", {}, {},
+                    true,           QStringLiteral("θ̈ [rad/s²]")};
   acc.series = {series(kObjective, "r_acc", "r̈", t, r.acc),
                 series(kMotorUnc, "motor_acc_unc", "θ̈_M(unc)", t, u.motor_acc),
                 series(kLoadUnc, "load_acc_unc", "θ̈_L(unc)", t, u.load_acc),
                 series(kLoad, "load_acc", "θ̈_L", t, c.load_acc),
                 series(kMotor, "motor_acc", "θ̈_M", t, c.motor_acc)};
 
-  PlotPanelSpec err{"load_error", "load error θ_L − D [rad]", "rad", {}, {}, true};
+  PlotPanelSpec err{"load_error", "load error θ_L − D [rad]", "rad", {}, {},
+                    true,         QStringLiteral("e_L [rad]")};
   err.series = {series(kLoadUnc, "load_error_unc", "e_L(unc)", t, u.load_error),
                 series(kLoad, "load_error", "e_L", t, c.load_error)};
 
-  PlotPanelSpec torque{"torque", "motor torque τ_M [N·m]", "N·m", {}, {}, false};
+  PlotPanelSpec torque{"torque", "motor torque τ_M [N·m]",   "N·m", {}, {},
+                       false,    QStringLiteral("τ_M [N·m]")};
   torque.series = {series(kMotorUnc, "motor_torque_unc", "τ_M(unc)", t, u.motor_torque),
                    series(kMotor, "motor_torque", "τ_M", t, c.motor_torque)};
 

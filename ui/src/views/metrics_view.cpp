@@ -37,8 +37,6 @@ MetricsView::MetricsView(QWidget* parent) : QWidget(parent) {
   tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
   tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
   tree_->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
-  tree_->setWordWrap(true);  // long quantity names wrap instead of being cut
-  tree_->setTextElideMode(Qt::ElideNone);
   layout->addWidget(tree_, 1);
 }
 

@@ -38,6 +38,7 @@ struct PlotPanelSpec {
   std::vector<PlotSeries> series;
   std::vector<PlotMarker> markers;
   bool visible = true;
+  QString y_short;  // shown instead of y_label when the panel is too short for it ("θ [rad]")
 };
 
 struct LegendEntry {
