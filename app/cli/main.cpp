@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   registerIlt(app, action);
   registerExport(app, action);
   registerLog(app, action);
+  registerCompareShapers(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,181 @@
+#include "flexteach/pipeline/compare_shapers.hpp"
+
+#include <cmath>
+
+#include "flexteach/analysis/belt_analysis.hpp"
+#include "flexteach/belt/belt_model.hpp"
+#include "flexteach/common/validate.hpp"
+#include "flexteach/compensation/compensator.hpp"
+#include "flexteach/simulation/belt_simulation.hpp"
+#include "flexteach/trajectory/planner.hpp"
+#include "flexteach/tuning/input_shaper.hpp"
+
+namespace flexteach::pipeline {
+
+namespace {
+
+constexpr double kSettleExtra = 2.0;  // s simulated after the longest reference has settled
+
+Eigen::VectorXd extended(const Eigen::VectorXd& u, Eigen::Index n) {
+  Eigen::VectorXd out(n);
+  out.head(u.size()) = u;
+  out.tail(n - u.size()).setConstant(u[u.size() - 1]);
+  return out;
+}
+
+struct Reference {
+  std::string method;
+  double duration = 0.0;
+  Eigen::VectorXd u;
+};
+
+}  // namespace
+
+Result<void> ShaperComparisonParams::validate() const {
+  if (!std::isfinite(tolerance) || tolerance <= 0) {
+    return fail(ErrorCode::kInvalidArgument,
+                "compare.tolerance must be > 0 rad, got " + formatNumber(tolerance));
+  }
+  if (!std::isfinite(robustness_range) || robustness_range <= 0 || robustness_range > 0.9) {
+    return fail(ErrorCode::kInvalidArgument, "compare.robustness_range must be in (0, 0.9], got " +
+                                                 formatNumber(robustness_range));
+  }
+  if (robustness_points < 3 || robustness_points > 401 || robustness_points % 2 == 0) {
+    return fail(ErrorCode::kInvalidArgument,
+                "compare.robustness_points must be odd in [3, 401], got " +
+                    std::to_string(robustness_points));
+  }
+  if (!std::isfinite(threshold_ratio) || threshold_ratio <= 0 || threshold_ratio >= 1) {
+    return fail(ErrorCode::kInvalidArgument,
+                "compare.threshold_ratio must be in (0, 1), got " + formatNumber(threshold_ratio));
+  }
+  return {};
+}
+
+Result<ShaperComparison> compareShapers(const io::Project& project,
+                                        const ShaperComparisonParams& params) {
+  if (project.kind != io::ProjectKind::kBelt) {
+    return fail(ErrorCode::kInvalidArgument, "compare-shapers needs a belt project");
+  }
+  if (auto v = project.belt.validate(); !v) return fail(v.error());
+  if (auto v = params.validate(); !v) return fail(v.error());
+  auto r = trajectory::planTrajectory(project.belt.motion);
+  if (!r) return fail(r.error());
+  auto model = belt::makeBeltModel(project.belt.drive);
+  if (!model) return fail(model.error());
+  if (!model->has_belt_mode) {
+    return fail(ErrorCode::kInvalidArgument,
+                "the belt is overdamped (all four poles real): there is no mode to shape");
+  }
+  ShaperComparison out;
+  out.params = params;
+  out.mode_hz = model->resonance_hz;
+  out.mode_zeta = model->resonance_zeta;
+  const double T = r->T;
+  const double D = r->exact.finalPosition();
+
+  std::vector<tuning::InputShaper> shapers;
+  double longest = 0.0;
+  for (tuning::ShaperType type : tuning::kAllShapers) {
+    auto s = tuning::designShaper(
+        {type, model->resonance_hz, model->resonance_zeta, params.vibration_tolerance});
+    if (!s) return fail(s.error());
+    longest = std::max(longest, s->duration());
+    shapers.push_back(std::move(*s));
+  }
+  const Eigen::Index n =
+      r->t.size() + static_cast<Eigen::Index>(std::ceil((longest + kSettleExtra) / T));
+
+  std::vector<Reference> refs;
+  refs.push_back({"none", 0.0, extended(r->pos, n)});
+  const auto& cp = project.belt.compensation;
+  auto ff =
+      compensation::exactTaughtData(compensation::makeCompensator(*model, cp.gamma, cp.target), *r);
+  if (!ff) return fail(ff.error());
+  refs.push_back({"feed-forward", 0.0, extended(ff->u, n)});
+  for (const auto& s : shapers) {
+    refs.push_back({std::string(tuning::shaperName(s.type)), s.duration(),
+                    tuning::shapeObjective(s, r->exact, T, n)});
+  }
+
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(n, 0.0, T * static_cast<double>(n - 1));
+  const belt::BeltParams& p = project.belt.drive;
+  std::vector<Eigen::Index> holds;
+  for (const Reference& ref : refs) {
+    auto resp = simulation::simulateNumeric(*model, ref.u, T);
+    if (!resp) return fail(resp.error());
+    ShaperComparisonRow row;
+    row.method = ref.method;
+    row.shaper_duration = ref.duration;
+    const Eigen::Index hold = analysis::holdIndex(ref.u, D);
+    holds.push_back(hold);
+    row.reference_end = t[hold];
+    const auto settle = analysis::settlingTimes(t, resp->load_pos.array() - D, {params.tolerance});
+    if (!settle.empty() && settle[0].time) row.settling_time = *settle[0].time;
+    row.residual_vibration =
+        analysis::residualEnvelope(*model, resp->stateRelativeTo(hold, ref.u[n - 1]));
+    const Eigen::VectorXd torque =
+        p.Kp * p.Kv * ((ref.u - resp->load_pos) - resp->stretch) - p.Kv * resp->motor_vel;
+    row.peak_torque = torque.cwiseAbs().maxCoeff();
+    out.rows.push_back(std::move(row));
+  }
+
+  // Robustness: the same references on plants with K_L·(1 + e).
+  const int m = params.robustness_points;
+  std::vector<std::vector<bool>> within(refs.size(),
+                                        std::vector<bool>(static_cast<std::size_t>(m)));
+  std::vector<double> errors(static_cast<std::size_t>(m));
+  for (int j = 0; j < m; ++j) {
+    const double e = params.robustness_range * (2.0 * j / (m - 1) - 1.0);
+    errors[static_cast<std::size_t>(j)] = e;
+    belt::BeltParams q = p;
+    q.K_L *= 1.0 + e;
+    auto plant = belt::makeBeltModel(q);
+    if (!plant) return fail(plant.error());
+    std::vector<double> residual(refs.size());
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+      auto resp = simulation::simulateNumeric(*plant, refs[i].u, T);
+      if (!resp) return fail(resp.error());
+      residual[i] =
+          analysis::residualEnvelope(*plant, resp->stateRelativeTo(holds[i], refs[i].u[n - 1]));
+    }
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+      within[i][static_cast<std::size_t>(j)] = residual[i] <= params.threshold_ratio * residual[0];
+    }
+  }
+  const int mid = m / 2;
+  for (std::size_t i = 0; i < refs.size(); ++i) {
+    ShaperComparisonRow& row = out.rows[i];
+    if (!within[i][static_cast<std::size_t>(mid)]) continue;  // not even the nominal plant
+    int lo = mid, hi = mid;
+    while (lo > 0 && within[i][static_cast<std::size_t>(lo - 1)]) --lo;
+    while (hi < m - 1 && within[i][static_cast<std::size_t>(hi + 1)]) ++hi;
+    row.band_low = errors[static_cast<std::size_t>(lo)];
+    row.band_high = errors[static_cast<std::size_t>(hi)];
+    row.band_at_range_edge = lo == 0 || hi == m - 1;
+  }
+  return out;
+}
+
+nlohmann::json toJson(const ShaperComparison& c) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& r : c.rows) {
+    rows.push_back(
+        {{"method", r.method},
+         {"shaper_duration_s", r.shaper_duration},
+         {"reference_end_s", r.reference_end},
+         {"settling_time_s", r.settling_time ? nlohmann::json(*r.settling_time) : nullptr},
+         {"residual_vibration_rad", r.residual_vibration},
+         {"peak_torque_Nm", r.peak_torque},
+         {"K_L_error_band", {r.band_low, r.band_high}},
+         {"band_at_range_edge", r.band_at_range_edge}});
+  }
+  return {{"mode_hz", c.mode_hz},
+          {"mode_zeta", c.mode_zeta},
+          {"tolerance_rad", c.params.tolerance},
+          {"robustness_range", c.params.robustness_range},
+          {"threshold_ratio", c.params.threshold_ratio},
+          {"rows", rows}};
+}
+
+}  // namespace flexteach::pipeline
