@@ -37,10 +37,8 @@ void registerPlan(CLI::App& app, Action& action) {
       auto tr = trajectory::planTrajectory(project->belt.motion);
       if (!tr) return reportError(tr.error());
       if (!opts->csv.empty()) {
-        auto w = io::writeCsv(opts->csv, {{"t", &tr->t},
-                                          {"r", &tr->pos},
-                                          {"r_vel", &tr->vel},
-                                          {"r_acc", &tr->acc}});
+        auto w = io::writeCsv(
+            opts->csv, {{"t", &tr->t}, {"r", &tr->pos}, {"r_vel", &tr->vel}, {"r_acc", &tr->acc}});
         if (!w) return reportError(w.error());
       }
       printJson(pipeline::planReport(*tr));

@@ -22,10 +22,10 @@ using Action = std::function<int()>;
 
 void registerPlan(CLI::App& app, Action& action);
 void registerBelt(CLI::App& app, Action& action);
-void registerArm(CLI::App& app, Action& action);     // cmd_arm.cpp
-void registerIlt(CLI::App& app, Action& action);     // cmd_ilt.cpp
-void registerExport(CLI::App& app, Action& action);  // cmd_export.cpp
-void registerLog(CLI::App& app, Action& action);     // cmd_log.cpp (experiment log)
+void registerArm(CLI::App& app, Action& action);             // cmd_arm.cpp
+void registerIlt(CLI::App& app, Action& action);             // cmd_ilt.cpp
+void registerExport(CLI::App& app, Action& action);          // cmd_export.cpp
+void registerLog(CLI::App& app, Action& action);             // cmd_log.cpp (experiment log)
 void registerCompareShapers(CLI::App& app, Action& action);  // cmd_shapers.cpp
 
 // Loads a project; on error prints "flexteach-cli: <message>" to stderr and returns nullopt.

@@ -7,17 +7,28 @@ namespace flexteach {
 
 std::string_view errorCodeName(ErrorCode code) {
   switch (code) {
-    case ErrorCode::kInvalidArgument: return "invalid_argument";
-    case ErrorCode::kInfeasible: return "infeasible";
-    case ErrorCode::kUnstable: return "unstable";
-    case ErrorCode::kNotConverged: return "not_converged";
-    case ErrorCode::kParse: return "parse";
-    case ErrorCode::kIo: return "io";
-    case ErrorCode::kVersion: return "version";
-    case ErrorCode::kCorrupt: return "corrupt";
-    case ErrorCode::kUnsupported: return "unsupported";
-    case ErrorCode::kCancelled: return "cancelled";
-    case ErrorCode::kInternal: return "internal";
+    case ErrorCode::kInvalidArgument:
+      return "invalid_argument";
+    case ErrorCode::kInfeasible:
+      return "infeasible";
+    case ErrorCode::kUnstable:
+      return "unstable";
+    case ErrorCode::kNotConverged:
+      return "not_converged";
+    case ErrorCode::kParse:
+      return "parse";
+    case ErrorCode::kIo:
+      return "io";
+    case ErrorCode::kVersion:
+      return "version";
+    case ErrorCode::kCorrupt:
+      return "corrupt";
+    case ErrorCode::kUnsupported:
+      return "unsupported";
+    case ErrorCode::kCancelled:
+      return "cancelled";
+    case ErrorCode::kInternal:
+      return "internal";
   }
   return "internal";
 }

@@ -40,8 +40,8 @@ Result<Project> parseProject(std::string_view json_text) {
   std::string format;
   if (auto x = r.string("format", format); !x) return fail(x.error());
   if (format != "flexteach-project") {
-    return fail(ErrorCode::kParse,
-                "format must be \"flexteach-project\", got \"" + format + "\" (not a project file)");
+    return fail(ErrorCode::kParse, "format must be \"flexteach-project\", got \"" + format +
+                                       "\" (not a project file)");
   }
   int version = 0;
   if (auto x = r.integer("version", version); !x) return fail(x.error());

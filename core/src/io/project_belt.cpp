@@ -83,8 +83,12 @@ Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
     auto r = ObjectReader::make(*drive, "drive");
     if (!r) return fail(r.error());
     belt::BeltParams& d = out.drive;
-    for (auto [key, field] : {std::pair{"Kp", &d.Kp}, {"Kv", &d.Kv}, {"J_M", &d.J_M},
-                              {"J_L", &d.J_L}, {"K_L", &d.K_L}, {"D_L", &d.D_L}}) {
+    for (auto [key, field] : {std::pair{"Kp", &d.Kp},
+                              {"Kv", &d.Kv},
+                              {"J_M", &d.J_M},
+                              {"J_L", &d.J_L},
+                              {"K_L", &d.K_L},
+                              {"D_L", &d.D_L}}) {
       if (auto x = r->number(key, *field); !x) return x;
     }
     if (auto x = r->finish(); !x) return x;
@@ -100,7 +104,7 @@ Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
 
 void writeBeltSections(const BeltProject& in, json& root) {
   const belt::BeltParams& d = in.drive;
-  root["drive"] = {{"Kp", d.Kp}, {"Kv", d.Kv}, {"J_M", d.J_M},
+  root["drive"] = {{"Kp", d.Kp},   {"Kv", d.Kv},   {"J_M", d.J_M},
                    {"J_L", d.J_L}, {"K_L", d.K_L}, {"D_L", d.D_L}};
   const trajectory::MotionParams& m = in.motion;
   json motion = {{"distance", m.distance},

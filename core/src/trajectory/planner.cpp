@@ -61,9 +61,12 @@ void appendMove(Builder& b, const MoveProfile& m, double p_start, double T, Prof
 
 std::string_view profileKindName(ProfileKind kind) {
   switch (kind) {
-    case ProfileKind::kEmpty: return "empty";
-    case ProfileKind::kTriangle: return "triangle";
-    case ProfileKind::kTrapezoid: return "trapezoid";
+    case ProfileKind::kEmpty:
+      return "empty";
+    case ProfileKind::kTriangle:
+      return "triangle";
+    case ProfileKind::kTrapezoid:
+      return "trapezoid";
   }
   return "empty";
 }

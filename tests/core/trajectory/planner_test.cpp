@@ -8,8 +8,7 @@
 namespace flexteach::trajectory {
 namespace {
 
-MotionParams single(double D, double v, double a, double T, ProfileMode mode,
-                    double settle = 0.0) {
+MotionParams single(double D, double v, double a, double T, ProfileMode mode, double settle = 0.0) {
   MotionParams p;
   p.distance = D;
   p.v_max = v;

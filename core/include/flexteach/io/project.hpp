@@ -31,8 +31,8 @@ struct Project {
   ProjectKind kind = ProjectKind::kBelt;
   std::string name = "Untitled";
   std::string notes;
-  BeltProject belt;    // used when kind == kBelt
-  arm::ArmProject arm; // used when kind == kArm
+  BeltProject belt;     // used when kind == kBelt
+  arm::ArmProject arm;  // used when kind == kArm
   [[nodiscard]] Result<void> validate() const;
 };
 

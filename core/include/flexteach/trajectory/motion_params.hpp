@@ -15,10 +15,10 @@ enum class ProfileMode { kExact, kGrid };
 
 // One move of a sequence. Limits left empty take the motion's v_max / a_max.
 struct MoveSpec {
-  double distance = 0.0;          // rad, signed
-  std::optional<double> v_max;    // rad/s
-  std::optional<double> a_max;    // rad/s²
-  double dwell = 0.0;             // s, rest after this move (before the next one)
+  double distance = 0.0;        // rad, signed
+  std::optional<double> v_max;  // rad/s
+  std::optional<double> a_max;  // rad/s²
+  double dwell = 0.0;           // s, rest after this move (before the next one)
 };
 
 // Optional limits of the motor, checked against taught data and simulated motor.
@@ -30,15 +30,15 @@ struct MotorLimits {
 };
 
 struct MotionParams {
-  double distance = 6.28;      // rad (ignored when `moves` is not empty)
-  double v_max = 24.0;         // rad/s
-  double a_max = 4314.0;       // rad/s²
-  double T = 0.00025;          // s, servo period
+  double distance = 6.28;  // rad (ignored when `moves` is not empty)
+  double v_max = 24.0;     // rad/s
+  double a_max = 4314.0;   // rad/s²
+  double T = 0.00025;      // s, servo period
   ProfileMode profile = ProfileMode::kExact;
-  double settle_time = 0.3;    // s, appended after the last move, held at the target
-  std::vector<MoveSpec> moves; // optional sequence; empty means one move of `distance`
+  double settle_time = 0.3;     // s, appended after the last move, held at the target
+  std::vector<MoveSpec> moves;  // optional sequence; empty means one move of `distance`
   MotorLimits motor_limits;
-  std::optional<double> j_max; // rad/s³, reserved for the S-curve objective
+  std::optional<double> j_max;  // rad/s³, reserved for the S-curve objective
 
   // Checks every field; the message names the field (prefix `motion.`), value and range.
   [[nodiscard]] Result<void> validate() const;

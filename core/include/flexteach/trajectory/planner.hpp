@@ -77,15 +77,15 @@ Result<MoveProfile> planMove(double distance, double v_max, double a_max, double
                              ProfileMode mode);
 
 struct Trajectory {
-  double T = 0.0;                  // s
-  PiecewiseQuadratic exact;        // the continuous objective
-  std::vector<MoveProfile> moves;  // with their start times
+  double T = 0.0;                          // s
+  PiecewiseQuadratic exact;                // the continuous objective
+  std::vector<MoveProfile> moves;          // with their start times
   ProfileKind kind = ProfileKind::kEmpty;  // of the single move; trapezoid if any move is one
-  double move_time = 0.0;          // s, end of the last move
-  std::size_t motion_samples = 0;  // N: first sample index with the motion finished
-  Eigen::VectorXd t, pos, vel, acc;  // samples k = 0 … N + N_extra at t = kT
-  double peak_velocity = 0.0;      // rad/s, max |ṙ| of the exact profile
-  double peak_acceleration = 0.0;  // rad/s², max |r̈|
+  double move_time = 0.0;                  // s, end of the last move
+  std::size_t motion_samples = 0;          // N: first sample index with the motion finished
+  Eigen::VectorXd t, pos, vel, acc;        // samples k = 0 … N + N_extra at t = kT
+  double peak_velocity = 0.0;              // rad/s, max |ṙ| of the exact profile
+  double peak_acceleration = 0.0;          // rad/s², max |r̈|
   [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(t.size()); }
   [[nodiscard]] std::vector<Switch> switches() const { return exact.switches(); }
 };
