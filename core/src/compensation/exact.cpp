@@ -1,4 +1,6 @@
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "flexteach/common/validate.hpp"
 #include "flexteach/compensation/compensator.hpp"
@@ -120,6 +122,19 @@ Result<ExactResponse> ExactResponse::make(const Compensator& f,
       out.terms_.push_back(lti::PoleTerm{p, 1, {res}});
     }
   }
+  // The derivative coefficients c^(d), exactly as transient() forms them.
+  for (const auto& term : out.terms_) {
+    DerivativeCoeffs dc{term.pole, {term.coeffs, term.coeffs, term.coeffs}};
+    const std::size_t m = term.coeffs.size();
+    for (int d = 1; d < 3; ++d) {
+      std::vector<Complex>& c = dc.c[d];
+      c = dc.c[d - 1];
+      for (std::size_t i = 0; i < m; ++i) {
+        c[i] = term.pole * c[i] + (i + 1 < m ? c[i + 1] : Complex(0));
+      }
+    }
+    out.derivatives_.push_back(std::move(dc));
+  }
   return out;
 }
 
@@ -155,10 +170,37 @@ trajectory::State ExactResponse::evaluate(double t) const {
                       f_[0] * r.acc};
   for (const auto& s : switches_) {
     if (s.t > t) break;
+    // transient(tau, 0 … 2) with the same operations in the same order (bit-identical), one
+    // exponential per term instead of three, the coefficients precomputed, no allocation, and
+    // the divisions by 0! = 1! = 1 and 2! = 2 replaced by their exact equivalents (the per-call
+    // std::vector copy and the repeated work cost most of exactTaughtData's time,
+    // bench/README.md).
     const double tau = t - s.t;
-    y.pos += s.delta_a * transient(tau, 0);
-    y.vel += s.delta_a * transient(tau, 1);
-    y.acc += s.delta_a * transient(tau, 2);
+    double phi[3] = {0.0, 0.0, 0.0};
+    for (const auto& term : derivatives_) {
+      const std::size_t m = term.c[0].size();
+      Complex poly[3] = {Complex(0), Complex(0), Complex(0)};
+      Complex pow_term(1);
+      double fact = 1.0;
+      for (std::size_t i = 0; i < m; ++i) {
+        if (i > 0) {
+          pow_term *= tau;
+          fact *= static_cast<double>(i);
+        }
+        for (int d = 0; d < 3; ++d) {
+          const Complex x = term.c[d][i] * pow_term;
+          poly[d] += fact == 1.0 ? x : fact == 2.0 ? x * 0.5 : x / fact;
+        }
+      }
+      const Complex e = std::exp(term.pole * tau);
+      for (int d = 0; d < 3; ++d) {
+        const Complex v = e * poly[d];
+        phi[d] += term.pole.imag() > 0 ? 2.0 * v.real() : v.real();
+      }
+    }
+    y.pos += s.delta_a * phi[0];
+    y.vel += s.delta_a * phi[1];
+    y.acc += s.delta_a * phi[2];
   }
   return y;
 }

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <utility>
 
 #include "flexteach/analysis/belt_analysis.hpp"
 #include "flexteach/common/validate.hpp"
@@ -19,20 +21,30 @@ const std::vector<double> kSettleTolerances = {1e-3, 1e-4, 1e-5};
 bool cancelled(const BeltRunOptions& o) { return o.cancel && o.cancel->load(); }
 tl::unexpected<Error> cancelError() { return fail(ErrorCode::kCancelled, "run cancelled"); }
 
-BeltSeries makeSeries(const belt::BeltParams& p, const Eigen::VectorXd& u,
-                      const simulation::BeltResponse& r, double D) {
+// Moves the response's series into the run (copies would double the peak memory of a long run,
+// bench/README.md); the stretch and stretch rate stay in r.
+BeltSeries makeSeries(const belt::BeltParams& p, Eigen::VectorXd u, simulation::BeltResponse& r,
+                      double D) {
   BeltSeries s;
-  s.u = u;
-  s.motor_pos = r.motor_pos;
-  s.motor_vel = r.motor_vel;
-  s.motor_acc = r.motor_acc;
-  s.load_pos = r.load_pos;
-  s.load_vel = r.load_vel;
-  s.load_acc = r.load_acc;
   // τ_M = Kp Kv (u − θ_M) − Kv θ̇_M, with u − θ_M formed against the load to keep the stretch.
   s.motor_torque = p.Kp * p.Kv * ((u - r.load_pos) - r.stretch) - p.Kv * r.motor_vel;
   s.load_error = r.load_pos.array() - D;
+  s.u = std::move(u);
+  s.motor_pos = std::move(r.motor_pos);
+  s.motor_vel = std::move(r.motor_vel);
+  s.motor_acc = std::move(r.motor_acc);
+  s.load_pos = std::move(r.load_pos);
+  s.load_vel = std::move(r.load_vel);
+  s.load_acc = std::move(r.load_acc);
   return s;
+}
+
+// BeltResponse::stateRelativeTo on a run's series (whose positions and velocities were moved
+// out of the response) and the response's stretch.
+Eigen::Vector4d stateRelativeTo(const BeltSeries& s, const Eigen::VectorXd& stretch, Eigen::Index k,
+                                double position) {
+  const double load = s.load_pos[k] - position;
+  return Eigen::Vector4d(load + stretch[k], s.motor_vel[k], load, s.load_vel[k]);
 }
 
 // The taught data for the chosen method, and max|u − u_exact| for the discrete ones.
@@ -54,7 +66,7 @@ Result<Taught> taughtData(const compensation::Compensator& f, const trajectory::
   auto exact = compensation::exactTaughtData(f, r);
   if (!exact) return fail(exact.error());
   if (method == compensation::Method::kExact) {
-    out.u = exact->u;
+    out.u = std::move(exact->u);
     out.max_abs_vel = exact->u_vel.cwiseAbs().maxCoeff();
     out.max_abs_acc = exact->u_acc.cwiseAbs().maxCoeff();
     return out;
@@ -139,27 +151,70 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
   const compensation::Compensator f = compensation::makeCompensator(run.model, cp.gamma, cp.target);
   auto taught = taughtData(f, r, method);
   if (!taught) return fail(taught.error());
-  auto ideal = compensation::exactTaughtData(compensation::makeFilter(cp.gamma), r);
-  if (!ideal) return fail(ideal.error());
-  run.load_ideal = ideal->u;
+  {
+    auto ideal = compensation::exactTaughtData(compensation::makeFilter(cp.gamma), r);
+    if (!ideal) return fail(ideal.error());
+    run.load_ideal = std::move(ideal->u);
+  }
   if (cancelled(options)) return cancelError();
 
-  // Simulations.
+  // The closed-form spikes of the ideally compensated load, to compare with (load target only).
+  std::optional<Eigen::VectorXd> ideal_dev;
+  if (method != compensation::Method::kNone && cp.target == compensation::Target::kLoad) {
+    auto dev = compensation::exactTaughtData(
+        compensation::makeIdealSpikeFilter(run.project.drive, cp.gamma), r);
+    if (!dev) return fail(dev.error());
+    ideal_dev = std::move(dev->u);
+  }
+
+  // Simulations and metrics, in an order that keeps few series alive at once (the peak memory
+  // of a long run, bench/README.md): the analytic run and the spike filter are freed once used,
+  // the responses' series are moved into the run.
+  analysis::BeltMetrics& m = run.metrics;
+  const Eigen::Index n = r.t.size();
+  const auto n_motion = static_cast<Eigen::Index>(std::min<std::size_t>(r.motion_samples, n - 1));
   auto numeric = simulation::simulateNumeric(run.model, taught->u, T);
   if (!numeric) return fail(numeric.error());
-  auto analytic = simulation::simulateAnalytic(run.model, taught->u, T);
-  if (!analytic) return fail(analytic.error());
-  auto plain = simulation::simulateNumeric(run.model, r.pos, T);
-  if (!plain) return fail(plain.error());
-  run.compensated = makeSeries(run.project.drive, taught->u, *numeric, D);
-  run.uncompensated = makeSeries(run.project.drive, r.pos, *plain, D);
+  {
+    auto analytic = simulation::simulateAnalytic(run.model, taught->u, T);
+    if (!analytic) return fail(analytic.error());
+    m.numerical_vs_analytical_position =
+        std::max((numeric->load_pos - analytic->load_pos).cwiseAbs().maxCoeff(),
+                 (numeric->motor_pos - analytic->motor_pos).cwiseAbs().maxCoeff());
+    m.numerical_vs_analytical_velocity =
+        std::max((numeric->load_vel - analytic->load_vel).cwiseAbs().maxCoeff(),
+                 (numeric->motor_vel - analytic->motor_vel).cwiseAbs().maxCoeff());
+  }
+  m.spikes =
+      analysis::findSpikes(r.t, numeric->stretch_rate, r.switches(),
+                           cp.spike_window_gamma / cp.gamma, ideal_dev ? &*ideal_dev : nullptr);
+  ideal_dev.reset();
+  numeric->stretch_rate.resize(0);
+  run.compensated = makeSeries(run.project.drive, std::move(taught->u), *numeric, D);
+  const BeltSeries& c = run.compensated;
+  // Residual vibration: once u is constant the belt mode vibrates freely about u's final value.
+  const Eigen::Index hold = analysis::holdIndex(c.u, D);
+  m.t_hold = r.t[hold];
+  const double u_hold = c.u[n - 1];
+  m.residual_vibration_compensated =
+      analysis::residualEnvelope(run.model, stateRelativeTo(c, numeric->stretch, hold, u_hold));
+  // The state at the end, for the settling check below; then the stretch is freed.
+  const double end_envelope =
+      analysis::residualEnvelope(run.model, stateRelativeTo(c, numeric->stretch, n - 1, u_hold));
+  const double end_stretch = std::abs(numeric->stretch[n - 1]);
+  numeric->stretch.resize(0);
+  if (cancelled(options)) return cancelError();
+  {
+    auto plain = simulation::simulateNumeric(run.model, r.pos, T);
+    if (!plain) return fail(plain.error());
+    plain->stretch_rate.resize(0);
+    run.uncompensated = makeSeries(run.project.drive, r.pos, *plain, D);
+    m.residual_vibration_uncompensated = analysis::residualEnvelope(
+        run.model, stateRelativeTo(run.uncompensated, plain->stretch, n_motion, D));
+  }
   if (cancelled(options)) return cancelError();
 
   // Metrics.
-  analysis::BeltMetrics& m = run.metrics;
-  const BeltSeries& c = run.compensated;
-  const Eigen::Index n = r.t.size();
-  const auto n_motion = static_cast<Eigen::Index>(std::min<std::size_t>(r.motion_samples, n - 1));
   m.move_time = r.move_time;
   m.samples = static_cast<std::size_t>(n);
   m.taught_min = c.u.minCoeff();
@@ -174,39 +229,10 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
   m.load_final_error = c.load_error[n - 1];
   m.load_max_tracking_error_vs_r = (c.load_pos - r.pos).cwiseAbs().maxCoeff();
   m.load_max_tracking_error_vs_Hr = (c.load_pos - run.load_ideal).cwiseAbs().maxCoeff();
-  m.numerical_vs_analytical_position =
-      std::max((numeric->load_pos - analytic->load_pos).cwiseAbs().maxCoeff(),
-               (numeric->motor_pos - analytic->motor_pos).cwiseAbs().maxCoeff());
-  m.numerical_vs_analytical_velocity =
-      std::max((numeric->load_vel - analytic->load_vel).cwiseAbs().maxCoeff(),
-               (numeric->motor_vel - analytic->motor_vel).cwiseAbs().maxCoeff());
-
-  // The closed-form spikes of the ideally compensated load, to compare with (load target only).
-  std::optional<Eigen::VectorXd> ideal_dev;
-  if (method != compensation::Method::kNone && cp.target == compensation::Target::kLoad) {
-    auto dev = compensation::exactTaughtData(
-        compensation::makeIdealSpikeFilter(run.project.drive, cp.gamma), r);
-    if (!dev) return fail(dev.error());
-    ideal_dev = std::move(dev->u);
-  }
-  m.spikes =
-      analysis::findSpikes(r.t, numeric->stretch_rate, r.switches(),
-                           cp.spike_window_gamma / cp.gamma, ideal_dev ? &*ideal_dev : nullptr);
-
-  // Residual vibration: once u is constant the belt mode vibrates freely about u's final value.
-  const Eigen::Index hold = analysis::holdIndex(c.u, D);
-  m.t_hold = r.t[hold];
-  const double u_hold = c.u[n - 1];
-  m.residual_vibration_compensated =
-      analysis::residualEnvelope(run.model, numeric->stateRelativeTo(hold, u_hold));
-  m.residual_vibration_uncompensated =
-      analysis::residualEnvelope(run.model, plain->stateRelativeTo(n_motion, D));
 
   // Settling: hold u for up to kSettleHorizon after the run when the run is too short to tell.
   m.settling = analysis::settlingTimes(r.t, c.load_error, kSettleTolerances);
-  const double end_bound =
-      analysis::residualEnvelope(run.model, numeric->stateRelativeTo(n - 1, u_hold)) +
-      std::abs(c.load_error[n - 1]) + std::abs(numeric->stretch[n - 1]);
+  const double end_bound = end_envelope + std::abs(c.load_error[n - 1]) + end_stretch;
   if (end_bound > kSettleTolerances.back() * 0.5) {
     const auto extra = static_cast<Eigen::Index>(std::ceil(kSettleHorizon / T));
     Eigen::VectorXd u_ext(n + extra);

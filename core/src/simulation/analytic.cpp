@@ -1,4 +1,5 @@
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "flexteach/common/validate.hpp"
@@ -70,15 +71,15 @@ Result<BeltResponse> simulateAnalytic(const belt::BeltModel& model, const Eigen:
   if (!sm) return fail(sm.error().withContext("motor step response"));
   auto sl = lti::stepResponse(model.G_L);
   if (!sl) return fail(sl.error().withContext("load step response"));
-  const Superposition motor = superpose(*sm, u, T);
-  const Superposition load = superpose(*sl, u, T);
-  BeltResponse out;
-  out.motor_pos = motor.value[0];
-  out.motor_vel = motor.value[1];
-  out.motor_acc = motor.value[2];
-  out.load_pos = load.value[0];
-  out.load_vel = load.value[1];
-  out.load_acc = load.value[2];
+  Superposition motor = superpose(*sm, u, T);
+  Superposition load = superpose(*sl, u, T);
+  BeltResponse out;  // moved, not copied: the peak memory of a long run (bench/README.md)
+  out.motor_pos = std::move(motor.value[0]);
+  out.motor_vel = std::move(motor.value[1]);
+  out.motor_acc = std::move(motor.value[2]);
+  out.load_pos = std::move(load.value[0]);
+  out.load_vel = std::move(load.value[1]);
+  out.load_acc = std::move(load.value[2]);
   out.stretch = out.motor_pos - out.load_pos;
   out.stretch_rate = out.motor_vel - out.load_vel;
   return out;

@@ -49,6 +49,13 @@ class ExactResponse {
   std::vector<trajectory::Switch> switches_;
   Eigen::Vector3d f_ = Eigen::Vector3d::Zero();
   std::vector<lti::PoleTerm> terms_;  // poles of F (Im >= 0 only; conjugates via 2 Re)
+  // Per term: the coefficients of φ, φ', φ'' (c^(d) of transient()), computed once by make() so
+  // that evaluate() neither allocates nor repeats them per sample.
+  struct DerivativeCoeffs {
+    lti::Complex pole;
+    std::vector<lti::Complex> c[3];
+  };
+  std::vector<DerivativeCoeffs> derivatives_;
 };
 
 // u(kT) from the closed form, with its exact velocity and acceleration.
