@@ -10,7 +10,7 @@ FLEXTEACH_PACKAGES=(
   qt6-base-dev libqcustomplot-dev libgl-dev
   libeigen3-dev libsqlite3-dev nlohmann-json3-dev libcli11-dev libexpected-dev
   libgtest-dev libgmock-dev libbenchmark-dev libmatio-dev
-  xvfb xauth fonts-dejavu-core
+  xvfb xauth fonts-dejavu-core poppler-utils
 )
 
 flexteach_install_packages() {

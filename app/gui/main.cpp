@@ -1,7 +1,9 @@
 // flexteach: the commissioning GUI.
 //   flexteach [PROJECT.json] [--screenshot FILE.png] [--size WxH] [--dark] [--db FILE]
+//             [--report FILE.pdf]
 // With --screenshot the window is rendered offscreen once the first run has finished (the run
-// presenter says so; no fixed delay), saved as PNG, and the program exits 0.
+// presenter says so; no fixed delay), saved as PNG, and the program exits 0. --report waits the
+// same way and writes the commissioning report (PDF) instead.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
@@ -12,6 +14,7 @@
 #include "flexteach/common/version.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
+#include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
@@ -22,6 +25,15 @@ int saveScreenshot(flexteach::ui::MainWindow& window, const QString& path) {
   QApplication::processEvents();  // let layouts settle after the result arrived
   if (!window.grab().save(path, "PNG")) {
     std::cerr << "flexteach: cannot write " << path.toStdString() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int saveReport(flexteach::ui::MainWindow& window, const QString& path) {
+  auto pages = window.reporter()->writeTo(path);
+  if (!pages) {
+    std::cerr << "flexteach: " << pages.error().message << "\n";
     return 1;
   }
   return 0;
@@ -49,10 +61,13 @@ int main(int argc, char** argv) {
                         "experiment log database (default: the remembered one, else "
                         "$XDG_DATA_HOME/FlexTeach/experiments.sqlite)",
                         "file");
-  parser.addOptions({screenshot, size, dark, db});
+  QCommandLineOption report("report", "run offscreen, write the commissioning report (PDF), exit",
+                            "file");
+  parser.addOptions({screenshot, size, dark, db, report});
   parser.process(app);
 
-  const bool shot = parser.isSet(screenshot);
+  const bool to_report = parser.isSet(report);
+  const bool shot = parser.isSet(screenshot) || to_report;
   QSize window_size(1400, 900);
   if (parser.isSet(size)) {
     const auto m = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(parser.value(size));
@@ -89,7 +104,7 @@ int main(int argc, char** argv) {
   window.resize(window_size);
   window.show();
   int status = 1;
-  const QString path = parser.value(screenshot);
+  const QString path = to_report ? parser.value(report) : parser.value(screenshot);
   auto* runner = window.runPresenter();
   // Saved once the run has settled and the experiment log's table has arrived.
   bool settled = false;
@@ -98,7 +113,7 @@ int main(int argc, char** argv) {
   QObject::connect(&poll, &QTimer::timeout, &app, [&] {
     if (!settled || runner->isBusy() || window.experiments()->presenter()->pending() > 0) return;
     poll.stop();
-    status = saveScreenshot(window, path);
+    status = to_report ? saveReport(window, path) : saveScreenshot(window, path);
     QApplication::exit(status);
   });
   poll.start(20);

@@ -15,6 +15,7 @@
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
@@ -54,6 +55,8 @@ void MainWindow::createMenus() {
   file->addSeparator();
   file->addAction(tr("&Export Taught Data…"), QKeySequence(tr("Ctrl+E")), exporter_,
                   &ExportController::showDialog);
+  file->addAction(tr("Export Repor&t…"), QKeySequence(tr("Ctrl+Shift+R")), reporter_,
+                  &ReportController::showDialog);
   file->addAction(tr("Export Plots as &PNG…"), this,
                   [this] { exportPlots(QStringLiteral("png")); });
   file->addAction(tr("Export Plots as P&DF…"), this,

@@ -60,6 +60,18 @@ bool ExportController::exportTo(ExportDialog& dialog, const QString& path) {
       tr("Exported %1 samples to %2").arg(summary->samples).arg(QDir::toNativeSeparators(path));
   if (summary->final_count) text += tr(" (final count %1)").arg(*summary->final_count);
   emit message(text);
+  auto sv = [](std::string_view v) { return QString::fromUtf8(v.data(), qsizetype(v.size())); };
+  QString description =
+      tr("%1 (signal %2): %3 — %4 samples, cycle %5 s, scale %6 %7/rad, resampling %8")
+          .arg(sv(ex::formatName(summary->format)),
+               sv(ex::signalKindName(dialog.presenter()->params().signal)),
+               QFileInfo(path).fileName())
+          .arg(summary->samples)
+          .arg(summary->cycle)
+          .arg(summary->scale, 0, 'g', 12)
+          .arg(QString::fromStdString(summary->unit), QString::fromStdString(summary->resampling));
+  if (summary->final_count) description += tr(", final count %1").arg(*summary->final_count);
+  emit exported(description);
   return true;
 }
 

@@ -26,6 +26,7 @@ class MetricsView;
 class ParameterPanel;
 class PlotPanel;
 class ProjectDocument;
+class ReportController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] MetricsView* metricsView() const { return metrics_; }
   [[nodiscard]] ExperimentsController* experiments() const { return experiments_; }
   [[nodiscard]] ExportController* exporter() const { return exporter_; }
+  [[nodiscard]] ReportController* reporter() const { return reporter_; }
   [[nodiscard]] QString statusText() const;
 
   void copyMetrics();
@@ -71,6 +73,7 @@ class MainWindow : public QMainWindow {
   MetricsView* metrics_;
   ExperimentsController* experiments_ = nullptr;
   ExportController* exporter_ = nullptr;
+  ReportController* reporter_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;
   QToolButton* cancel_;

@@ -25,6 +25,8 @@ class ExportController : public QObject {
 
  signals:
   void message(const QString& text);
+  // A file was written: format, file, samples, cycle, unit and scale, final count (the report).
+  void exported(const QString& description);
   void dialogOpened(flexteach::ui::ExportDialog* dialog);  // for tests
 
  private:

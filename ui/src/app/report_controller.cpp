@@ -1,0 +1,95 @@
+#include "flexteach/ui/app/report_controller.hpp"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+
+#include "flexteach/ui/app/export_controller.hpp"
+#include "flexteach/ui/presenters/experiments_presenter.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
+#include "flexteach/ui/presenters/run_presenter.hpp"
+#include "flexteach/ui/report/report_writer.hpp"
+
+namespace flexteach::ui {
+
+namespace {
+
+std::shared_ptr<const void> runKey(const RunOutcome& run) {
+  if (run.belt) return run.belt;
+  return run.arm;
+}
+
+}  // namespace
+
+ReportController::ReportController(QWidget* window, ProjectDocument* document, RunPresenter* runner,
+                                   ExperimentsPresenter* experiments, ExportController* exporter)
+    : QObject(window),
+      window_(window),
+      document_(document),
+      runner_(runner),
+      experiments_(experiments) {
+  if (exporter) {
+    connect(exporter, &ExportController::exported, this, [this](const QString& description) {
+      exports_.emplace_back(runKey(runner_->lastResult()), description);
+    });
+  }
+}
+
+ReportInput ReportController::input() const {
+  ReportInput in;
+  in.project = document_->project();
+  in.run = runner_->lastResult();
+  const auto key = runKey(in.run);
+  for (const auto& [run, description] : exports_) {
+    if (key && run == key) in.exports << description;
+  }
+  if (experiments_) {
+    in.comparison = experiments_->comparisonText();
+    in.overlays = &experiments_->overlays();
+  }
+  return in;
+}
+
+QString ReportController::suggestedFileName() const {
+  const QString file = document_->filePath();
+  const QString base = file.isEmpty()
+                           ? QStringLiteral("report")
+                           : QFileInfo(file).completeBaseName() + QStringLiteral("-report");
+  return base + QStringLiteral(".pdf");
+}
+
+Result<int> ReportController::writeTo(const QString& path) {
+  return writeReport(reportContent(input()), path);
+}
+
+void ReportController::showDialog() {
+  if (!runner_->lastResult().belt && !runner_->lastResult().arm) {
+    QMessageBox::information(window_, tr("Export Report"),
+                             tr("There is no valid run to report yet."));
+    return;
+  }
+  QSettings settings;
+  const QString folder =
+      settings
+          .value(QStringLiteral("report/folder"),
+                 document_->filePath().isEmpty() ? QDir::homePath()
+                                                 : QFileInfo(document_->filePath()).absolutePath())
+          .toString();
+  const QString path = QFileDialog::getSaveFileName(
+      window_, tr("Export Report"), QDir(folder).filePath(suggestedFileName()), tr("PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  settings.setValue(QStringLiteral("report/folder"), QFileInfo(path).absolutePath());
+  const auto pages = writeTo(path);
+  if (!pages) {
+    QMessageBox::warning(
+        window_, tr("Export Report"),
+        tr("The report was not written:\n%1").arg(QString::fromStdString(pages.error().message)));
+    return;
+  }
+  emit message(
+      tr("Report written to %1 (%n page(s))", nullptr, *pages).arg(QDir::toNativeSeparators(path)));
+}
+
+}  // namespace flexteach::ui
