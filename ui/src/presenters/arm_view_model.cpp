@@ -1,4 +1,5 @@
 #include "flexteach/ui/presenters/arm_view_model.hpp"
+#include "plot_series.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -9,15 +10,9 @@ namespace flexteach::ui {
 
 namespace {
 
-QVector<double> toQVector(const Eigen::VectorXd& v) {
-  return QVector<double>(v.data(), v.data() + v.size());
-}
-
-struct Group {
-  const char* id;
-  const char* label;
-  SeriesStyle style;
-};
+using plot_series::Group;
+using plot_series::series;
+using plot_series::toQVector;
 
 const Group kTarget{"target", "tip target W_s/l", {QColor(0x70, 0x70, 0x70), Qt::DashLine, 1.6}};
 const Group kHub{"hub", "hub angle θ", {QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.8}};
@@ -28,12 +23,6 @@ const Group kRigid{
     "rigid", "tip, rigid input θ = W_s/l", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.3}};
 const Group kEstimate{
     "estimate", "ILT error estimate", {QColor(0x8e, 0x44, 0xad), Qt::SolidLine, 1.2}};
-
-PlotSeries series(const Group& g, QString id, QString name, const QVector<double>& t,
-                  const Eigen::VectorXd& y) {
-  return PlotSeries{std::move(id), QString::fromLatin1(g.id), std::move(name), t, toQVector(y),
-                    g.style};
-}
 
 }  // namespace
 

@@ -1,20 +1,15 @@
 #include <cmath>
 
 #include "flexteach/ui/presenters/belt_view_model.hpp"
+#include "plot_series.hpp"
 
 namespace flexteach::ui {
 
 namespace {
 
-QVector<double> toQVector(const Eigen::VectorXd& v) {
-  return QVector<double>(v.data(), v.data() + v.size());
-}
-
-struct Group {
-  const char* id;
-  const char* label;
-  SeriesStyle style;
-};
+using plot_series::Group;
+using plot_series::series;
+using plot_series::toQVector;
 
 const Group kObjective{"objective", "objective r", {QColor(0x70, 0x70, 0x70), Qt::DashLine, 1.4}};
 const Group kTaught{"taught", "taught u", {QColor(0xe6, 0x7e, 0x22), Qt::SolidLine, 1.4}};
@@ -25,12 +20,6 @@ const Group kMotorUnc{
     "motor_unc", "motor (u = r)", {QColor(0x5d, 0xad, 0xe2), Qt::DashDotLine, 1.2}};
 const Group kLoadUnc{"load_unc", "load (u = r)", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.2}};
 const QColor kSpikeColor(0xc0, 0x1c, 0x28);
-
-PlotSeries series(const Group& g, QString id, QString name, const QVector<double>& t,
-                  const Eigen::VectorXd& y) {
-  return PlotSeries{std::move(id), QString::fromLatin1(g.id), std::move(name), t, toQVector(y),
-                    g.style};
-}
 
 QString spikeLabel(const analysis::Spike& s) {
   return QStringLiteral("%1 rad/s\n@ %2 ms")

@@ -1,0 +1,29 @@
+#pragma once
+// What the belt and arm plot specs build their series from: a legend group (id, label, style)
+// and a series of that group from core samples.
+
+#include <Eigen/Core>
+#include <QString>
+#include <QVector>
+
+#include "flexteach/ui/plot/plot_spec.hpp"
+
+namespace flexteach::ui::plot_series {
+
+inline QVector<double> toQVector(const Eigen::VectorXd& v) {
+  return QVector<double>(v.data(), v.data() + v.size());
+}
+
+struct Group {
+  const char* id;
+  const char* label;
+  SeriesStyle style;
+};
+
+inline PlotSeries series(const Group& g, QString id, QString name, const QVector<double>& t,
+                         const Eigen::VectorXd& y) {
+  return PlotSeries{std::move(id), QString::fromLatin1(g.id), std::move(name), t, toQVector(y),
+                    g.style};
+}
+
+}  // namespace flexteach::ui::plot_series
