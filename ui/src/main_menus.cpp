@@ -17,6 +17,7 @@
 #include "flexteach/ui/app/file_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
+#include "flexteach/ui/app/shapers_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
@@ -114,6 +115,8 @@ void MainWindow::createMenus() {
   run->addAction(tr("Run &Now"), QKeySequence(Qt::Key_F5), this,
                  [this] { runner_->runNow(document_->project()); });
   run->addAction(tr("&Cancel Run"), QKeySequence(Qt::Key_Escape), runner_, &RunPresenter::cancel);
+  run->addSeparator();
+  run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog);
 
   experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));
 

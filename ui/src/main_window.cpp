@@ -16,6 +16,7 @@
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
+#include "flexteach/ui/app/shapers_controller.hpp"
 #include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/arm_view_model.hpp"
@@ -53,6 +54,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   experiments_ = new ExperimentsController(this, document_, runner_, database);
   resizeDocks({experiments_->dock()}, {190}, Qt::Vertical);
   exporter_ = new ExportController(this, runner_, experiments_->presenter());
+  shapers_ = new ShapersController(this, document_);
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
 
   status_ = new QLabel(this);
@@ -100,6 +102,8 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   connect(experiments_->presenter(), &ExperimentsPresenter::overlaysChanged, this,
           &MainWindow::redrawLastRun);
   connect(experiments_, &ExperimentsController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+  connect(shapers_, &ShapersController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(exporter_, &ExportController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });

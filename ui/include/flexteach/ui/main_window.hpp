@@ -21,6 +21,7 @@ namespace flexteach::ui {
 
 class ExperimentsController;
 class ExportController;
+class ShapersController;
 class FileController;
 class MetricsView;
 class ParameterPanel;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] MetricsView* metricsView() const { return metrics_; }
   [[nodiscard]] ExperimentsController* experiments() const { return experiments_; }
   [[nodiscard]] ExportController* exporter() const { return exporter_; }
+  [[nodiscard]] ShapersController* shapers() const { return shapers_; }
   [[nodiscard]] ReportController* reporter() const { return reporter_; }
   [[nodiscard]] QString statusText() const;
 
@@ -73,6 +75,7 @@ class MainWindow : public QMainWindow {
   MetricsView* metrics_;
   ExperimentsController* experiments_ = nullptr;
   ExportController* exporter_ = nullptr;
+  ShapersController* shapers_ = nullptr;
   ReportController* reporter_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;
