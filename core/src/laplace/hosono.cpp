@@ -5,8 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
-#include "parallel.hpp"
 
 namespace flexteach::laplace {
 
@@ -179,7 +179,7 @@ Result<IltResult> hosonoInvert(const Transform& F, const std::vector<double>& t,
   std::vector<Error> errors(t.size());
   std::vector<char> failed(t.size(), 0);
   std::atomic<bool> stop{false};
-  detail::parallelFor(t.size(), options.threads, [&](std::size_t i) {
+  parallelFor(t.size(), options.threads, [&](std::size_t i) {
     if (stop.load(std::memory_order_relaxed)) return;
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
       errors[i] = Error{ErrorCode::kCancelled, "inverse Laplace transform cancelled"};

@@ -5,8 +5,8 @@
 #include <numbers>
 #include <string>
 
+#include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
-#include "parallel.hpp"
 
 namespace flexteach::laplace {
 
@@ -78,7 +78,7 @@ Result<IltResult> talbotInvert(const Transform& F, const std::vector<double>& t,
   std::vector<char> bad(t.size(), 0);
   std::vector<Complex> where(t.size());
   std::atomic<bool> cancelled{false};
-  detail::parallelFor(t.size(), options.threads, [&](std::size_t i) {
+  parallelFor(t.size(), options.threads, [&](std::size_t i) {
     if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
       cancelled = true;
       return;

@@ -1,13 +1,14 @@
 #pragma once
-// Internal: a simple parallel loop over indices on a few std::threads (static interleaving).
-// The body must not throw; each index is visited exactly once.
+// A simple parallel loop over indices on a few std::threads (static interleaving).
+// The body must not throw; each index is visited exactly once. threads <= 1 or fewer than 8
+// indices: serial, in order. Used by the ILT (time points) and the batch studies (pipeline runs).
 
 #include <algorithm>
 #include <cstddef>
 #include <thread>
 #include <vector>
 
-namespace flexteach::laplace::detail {
+namespace flexteach {
 
 template <typename Body>
 void parallelFor(std::size_t count, int threads, Body&& body) {
@@ -28,4 +29,4 @@ void parallelFor(std::size_t count, int threads, Body&& body) {
   for (auto& th : pool) th.join();
 }
 
-}  // namespace flexteach::laplace::detail
+}  // namespace flexteach

@@ -1,0 +1,193 @@
+// Auto-γ: the recommended filter pole under the drive's limits, against analytic optima.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "flexteach/analysis/belt_analysis.hpp"
+#include "flexteach/pipeline/run_belt.hpp"
+#include "flexteach/pipeline/tune_gamma.hpp"
+
+namespace flexteach::pipeline {
+namespace {
+
+double spikeHeightOf(const BeltRun& run) {
+  double h = 0.0;
+  for (const auto& s : run.metrics.spikes) h = std::max(h, std::abs(s.peak));
+  return h;
+}
+
+// The ZOH staircase adds a ripple to the motor's velocity of about Kp·Kv·v·T/(2 J_M)·T, 2.5 % of
+// the spike at T = 250 µs, 0.5 % at 50 µs: a finer period makes the continuous prediction the
+// reference.
+constexpr double kFineT = 5e-5;
+
+// A long acceleration phase (t_a = 0.12 s ≫ 12/γ) and no load damping: every switch is an
+// isolated jump of ±a_max and the spike of the ideally compensated motor is exactly
+// (J_L/K_L)·a_max·γ·27e⁻³/6 (analysis::predictedSpikePeak), linear in γ.
+io::Project slowBelt() {
+  io::Project p = io::defaultProject();
+  p.belt.drive.D_L = 0.0;
+  p.belt.motion.a_max = 200.0;
+  p.belt.motion.motor_limits = {};
+  p.belt.motion.T = kFineT;
+  return p;
+}
+
+Result<BeltRun> runAt(io::Project p, double gamma) {
+  p.belt.compensation.gamma = gamma;
+  return runBelt(p);
+}
+
+TEST(TuneGamma, ASpikeLimitBindsAtTheAnalyticGamma) {
+  const io::Project p = slowBelt();
+  const double per_gamma = analysis::predictedSpikePeak(p.belt.drive, 1.0, p.belt.motion.a_max);
+  const double expected_gamma = 400.0;
+  TuneParams tp;
+  tp.limits = TuneLimits{};
+  tp.limits->spike = per_gamma * expected_gamma;
+  tp.gamma_min = 100;
+  tp.gamma_max = 1000;
+  tp.scan_points = 11;
+  auto r = tuneGamma(p, tp);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r->recommended) << r->reason;
+  EXPECT_NEAR(r->recommended->gamma, expected_gamma, 1e-2 * expected_gamma);
+  EXPECT_TRUE(r->recommended->feasible());
+  EXPECT_FALSE(r->at_scan_edge);
+  // Checked on a fresh simulated run, not on the study's own numbers.
+  auto run = runAt(p, r->recommended->gamma);
+  ASSERT_TRUE(run);
+  EXPECT_LE(spikeHeightOf(*run), *tp.limits->spike);
+  EXPECT_DOUBLE_EQ(spikeHeightOf(*run), r->recommended->spike_height);
+}
+
+TEST(TuneGamma, TheRecommendationFitsATorqueLimitAndSettlesFirst) {
+  io::Project p = io::defaultProject();
+  p.belt.motion.motor_limits = {};
+  p.belt.motion.motor_limits.torque = 0.02;  // N·m: γ = 130 needs 0.0295, u = r 0.0127
+  auto r = tuneGamma(p);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r->recommended) << r->reason;
+  const TunePoint& best = *r->recommended;
+  auto run = runAt(p, best.gamma);
+  ASSERT_TRUE(run);
+  EXPECT_LE(run->metrics.motor_max_abs_torque, 0.02);
+  for (const auto& w : run->warnings) EXPECT_NE(w.code, "motor_torque_limit") << w.message;
+  ASSERT_TRUE(best.settling_time);
+  for (const auto& pt : r->scan) {
+    if (pt.feasible() && pt.settling_time) {
+      EXPECT_LE(*best.settling_time, *pt.settling_time);
+    }
+  }
+  // The limit binds: a slightly larger γ breaks it.
+  auto above = runAt(p, best.gamma * 1.01);
+  ASSERT_TRUE(above);
+  EXPECT_GT(above->metrics.motor_max_abs_torque, 0.02 * 0.999);
+  EXPECT_LT(best.gamma, 130.0);
+  ASSERT_TRUE(r->project_point);
+  EXPECT_FALSE(r->project_point->feasible());
+}
+
+TEST(TuneGamma, AMarginLowersEveryLimit) {
+  io::Project p = io::defaultProject();
+  p.belt.motion.motor_limits = {};
+  p.belt.motion.motor_limits.torque = 0.02;
+  TuneParams tp;
+  tp.margin = 0.1;
+  auto r = tuneGamma(p, tp);
+  ASSERT_TRUE(r && r->recommended);
+  EXPECT_DOUBLE_EQ(*r->limits.torque, 0.018);
+  EXPECT_LE(r->recommended->peak_torque, 0.018);
+}
+
+TEST(TuneGamma, AVelocityLimitBelowTheObjectiveNeedsAGentleGamma) {
+  // The objective cruises at 24 rad/s; only a γ slow enough to smooth the velocity pulse (the
+  // load then lags the objective) keeps the taught data and the motor under 20 rad/s.
+  io::Project p = io::defaultProject();
+  p.belt.motion.motor_limits = {};
+  p.belt.motion.motor_limits.velocity = 20.0;
+  auto r = tuneGamma(p);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r->recommended) << r->reason;
+  EXPECT_LE(std::max(r->recommended->taught_peak_velocity, r->recommended->motor_peak_velocity),
+            20.0);
+  EXPECT_LT(r->recommended->gamma, 20.0);
+  // In a range of fast filters none fits, and the reason names the limit.
+  TuneParams tp;
+  tp.gamma_min = 100;
+  tp.gamma_max = 1000;
+  tp.scan_points = 5;
+  r = tuneGamma(p, tp);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_FALSE(r->recommended);
+  EXPECT_NE(r->reason.find("velocity"), std::string::npos) << r->reason;
+}
+
+TEST(TuneGamma, WithoutLimitsTheScanEdgeIsReportedAsSuch) {
+  io::Project p = io::defaultProject();
+  p.belt.motion.motor_limits = {};
+  TuneParams tp;
+  tp.scan_points = 9;
+  auto r = tuneGamma(p, tp);
+  ASSERT_TRUE(r && r->recommended);
+  EXPECT_TRUE(r->at_scan_edge);
+  EXPECT_DOUBLE_EQ(r->recommended->gamma, r->scan.back().gamma);
+}
+
+TEST(TuneGamma, BadParametersNameTheField) {
+  TuneParams tp;
+  tp.tolerance = std::nan("");
+  auto r = tuneGamma(io::defaultProject(), tp);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("tune.tolerance"), std::string::npos) << r.error().message;
+  tp = {};
+  tp.gamma_min = 100;
+  tp.gamma_max = 50;
+  r = tuneGamma(io::defaultProject(), tp);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("tune.gamma_max"), std::string::npos);
+  tp = {};
+  tp.limits = TuneLimits{};
+  tp.limits->torque = -1;
+  r = tuneGamma(io::defaultProject(), tp);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("tune.limits.torque"), std::string::npos);
+}
+
+TEST(TuneGamma, CancelStopsTheStudy) {
+  std::atomic<bool> cancel{true};
+  auto r = tuneGamma(io::defaultProject(), {}, {}, &cancel);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kCancelled);
+}
+
+TEST(TuneGamma, ProgressCountsEveryRun) {
+  std::atomic<int> last{0};
+  TuneParams tp;
+  tp.scan_points = 9;
+  auto r = tuneGamma(io::defaultProject(), tp,
+                     [&](int done, int) { last = std::max(last.load(), done); });
+  ASSERT_TRUE(r);
+  EXPECT_EQ(last.load(), static_cast<int>(r->scan.size() + r->refinement.size()) + 1);
+}
+
+TEST(MaxLimits, TheLargestAccelerationUnderASpikeLimitIsAnalytic) {
+  const io::Project p = slowBelt();
+  const double gamma = 400.0, a_expected = 300.0;
+  TuneParams tp;
+  tp.limits = TuneLimits{};
+  tp.limits->spike = analysis::predictedSpikePeak(p.belt.drive, gamma, a_expected);
+  auto r = maxLimits(p, gamma, tp);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r->max_a_max);
+  EXPECT_NEAR(*r->max_a_max, a_expected, 1e-2 * a_expected);
+  EXPECT_FALSE(r->a_max_unbounded);
+  // A larger v_max shortens the cruise until the two −a_max switches merge into one −2·a_max
+  // spike: bounded, below √(D·a_max) where the cruise vanishes.
+  ASSERT_TRUE(r->max_v_max);
+  EXPECT_GT(*r->max_v_max, p.belt.motion.v_max);
+  EXPECT_LT(*r->max_v_max, std::sqrt(p.belt.motion.distance * p.belt.motion.a_max));
+}
+
+}  // namespace
+}  // namespace flexteach::pipeline
