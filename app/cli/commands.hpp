@@ -27,6 +27,8 @@ void registerIlt(CLI::App& app, Action& action);             // cmd_ilt.cpp
 void registerExport(CLI::App& app, Action& action);          // cmd_export.cpp
 void registerLog(CLI::App& app, Action& action);             // cmd_log.cpp (experiment log)
 void registerCompareShapers(CLI::App& app, Action& action);  // cmd_shapers.cpp
+void registerTune(CLI::App& app, Action& action);            // cmd_tune.cpp
+void registerRobustness(CLI::App& app, Action& action);      // cmd_tune.cpp
 
 // Loads a project; on error prints "flexteach-cli: <message>" to stderr and returns nullopt.
 std::optional<io::Project> loadProjectOrReport(const std::string& path);

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   registerExport(app, action);
   registerLog(app, action);
   registerCompareShapers(app, action);
+  registerTune(app, action);
+  registerRobustness(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,235 @@
+// flexteach-cli tune and robustness (issue 9): the filter pole γ chosen under the drive's limits,
+// and the feed-forward's sensitivity to model errors. Both can store the study in the
+// experiment log (--save / --db).
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "flexteach/common/validate.hpp"
+#include "flexteach/pipeline/robustness.hpp"
+#include "flexteach/pipeline/study_records.hpp"
+#include "flexteach/pipeline/tune_gamma.hpp"
+#include "flexteach/storage/experiment_log.hpp"
+
+namespace flexteach::cli {
+
+namespace {
+
+struct StudyStore {
+  bool save = false;
+  std::string db;
+  void addOptions(CLI::App* cmd) {
+    cmd->add_flag("--save", save, "store the study in the experiment log");
+    cmd->add_option("--db", db, "experiment log database (implies --save; default: the user's)");
+  }
+  // Stores the record when asked; adds {"log": {"id", "db"}} to the report.
+  int store(const storage::RunRecord& record, nlohmann::json& report) const {
+    if (!save && db.empty()) return kExitOk;
+    std::filesystem::path path = db;
+    if (path.empty()) {
+      auto def = storage::defaultDatabasePath();
+      if (!def) return reportError(def.error());
+      path = *def;
+    }
+    auto log = storage::ExperimentLog::open(path);
+    if (!log) return reportError(log.error());
+    auto id = log->addRun(record);
+    if (!id) return reportError(id.error());
+    report["log"] = {{"id", *id}, {"db", log->path().string()}};
+    return kExitOk;
+  }
+};
+
+std::string orDash(const std::optional<double>& x) { return x ? formatNumber(*x) : "—"; }
+
+void printTuneText(const pipeline::TuneResult& r) {
+  std::printf("γ scan %s … %s rad/s, %zu + %zu runs, settling tolerance %s rad\n",
+              formatNumber(r.params.gamma_min).c_str(), formatNumber(r.params.gamma_max).c_str(),
+              r.scan.size(), r.refinement.size(), formatNumber(r.params.tolerance).c_str());
+  std::printf(
+      "limits: velocity %s rad/s, acceleration %s rad/s², torque %s N·m, torque rate %s "
+      "N·m/s, spike %s rad/s\n",
+      orDash(r.limits.velocity).c_str(), orDash(r.limits.acceleration).c_str(),
+      orDash(r.limits.torque).c_str(), orDash(r.limits.torque_rate).c_str(),
+      orDash(r.limits.spike).c_str());
+  auto line = [](const char* label, const pipeline::TunePoint& p) {
+    std::printf(
+        "%-12s γ %-10s settles %-10s s  torque %-10s N·m  taught v %-9s rad/s  a %-9s "
+        "rad/s²  spike %-9s rad/s%s\n",
+        label, formatNumber(p.gamma).c_str(), orDash(p.settling_time).c_str(),
+        formatNumber(p.peak_torque).c_str(), formatNumber(p.taught_peak_velocity).c_str(),
+        formatNumber(p.taught_peak_acceleration).c_str(), formatNumber(p.spike_height).c_str(),
+        p.feasible() ? "" : "  (breaks a limit)");
+  };
+  if (r.project_point) line("project", *r.project_point);
+  if (r.recommended) line("recommended", *r.recommended);
+  std::printf("%s\n", r.reason.c_str());
+}
+
+// "-20:20" (percent) → {-0.2, 0.2}.
+Result<std::pair<double, double>> parseRange(const std::string& text) {
+  const auto colon = text.find(':');
+  auto bad = [&] {
+    return fail(ErrorCode::kInvalidArgument,
+                "--range must be LOW:HIGH in percent (e.g. -20:20), got \"" + text + "\"");
+  };
+  if (colon == std::string::npos) return bad();
+  try {
+    std::size_t a = 0, b = 0;
+    const std::string lo = text.substr(0, colon), hi = text.substr(colon + 1);
+    const double l = std::stod(lo, &a), h = std::stod(hi, &b);
+    if (a != lo.size() || b != hi.size()) return bad();
+    return std::pair{l / 100.0, h / 100.0};
+  } catch (const std::exception&) {
+    return bad();
+  }
+}
+
+}  // namespace
+
+void registerTune(CLI::App& app, Action& action) {
+  struct Options {
+    std::string project;
+    pipeline::TuneParams params;
+    std::optional<double> v, a, torque, rate, spike;
+    bool json = false, max_limits = false;
+    StudyStore store;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "tune",
+      "Choose the filter pole γ of H = γ⁴/(s+γ)⁴: the γ whose compensated load settles first "
+      "while the taught data and the simulated motor stay within every limit (the project's "
+      "motion.motor_limits unless given here). Every figure comes from a full simulated run. "
+      "Prints a summary, or the whole study with --json (SI units).");
+  cmd->add_option("project", o->project, "belt project file (JSON)")->required();
+  cmd->add_option("--tolerance", o->params.tolerance, "load settling tolerance [rad] (1e-4)");
+  cmd->add_option("--gamma-min", o->params.gamma_min, "scan start [rad/s] (2 / move time)");
+  cmd->add_option("--gamma-max", o->params.gamma_max, "scan end [rad/s] (min(0.2π/T, 10 ω_belt))");
+  cmd->add_option("--points", o->params.scan_points, "log-spaced scan points (41)");
+  cmd->add_option("--margin", o->params.margin, "lower every limit by this fraction (0)");
+  cmd->add_option("--max-velocity", o->v, "motor velocity limit [rad/s]");
+  cmd->add_option("--max-acceleration", o->a, "motor acceleration limit [rad/s²]");
+  cmd->add_option("--max-torque", o->torque, "motor torque limit [N·m]");
+  cmd->add_option("--max-torque-rate", o->rate, "motor torque-rate limit [N·m/s]");
+  cmd->add_option("--max-spike", o->spike, "motor velocity spike limit [rad/s]");
+  cmd->add_option("--threads", o->params.threads, "worker threads (0: all cores)");
+  cmd->add_flag("--max-limits", o->max_limits,
+                "also find the largest a_max and v_max that fit at the recommended γ");
+  cmd->add_flag("--json", o->json, "print the whole study as JSON");
+  o->store.addOptions(cmd);
+  cmd->callback([o, &action] {
+    action = [o]() -> int {
+      auto p = loadProjectOrReport(o->project);
+      if (!p) return kExitBadInput;
+      if (o->v || o->a || o->torque || o->rate || o->spike) {
+        pipeline::TuneLimits l;
+        const auto& m = p->belt.motion.motor_limits;
+        l.velocity = o->v ? o->v : m.velocity;
+        l.acceleration = o->a ? o->a : m.acceleration;
+        l.torque = o->torque ? o->torque : m.torque;
+        l.torque_rate = o->rate;
+        l.spike = o->spike;
+        o->params.limits = l;
+      }
+      auto r = pipeline::tuneGamma(*p, o->params);
+      if (!r) return reportError(r.error());
+      nlohmann::json report = pipeline::toJson(*r);
+      if (o->max_limits && r->recommended) {
+        auto ml = pipeline::maxLimits(*p, r->recommended->gamma, o->params);
+        if (!ml) return reportError(ml.error());
+        report["max_limits"] = pipeline::toJson(*ml);
+      }
+      if (int rc = o->store.store(pipeline::tuneRecord(*p, *r), report); rc != kExitOk) return rc;
+      if (o->json) {
+        printJson(report);
+      } else {
+        printTuneText(*r);
+        if (report.contains("max_limits")) {
+          const auto& ml = report["max_limits"];
+          auto num = [](const nlohmann::json& x) {
+            return x.is_number() ? formatNumber(x.get<double>()) : std::string("none");
+          };
+          std::printf("at this γ: a_max up to %s rad/s²%s, v_max up to %s rad/s%s\n",
+                      num(ml["max_a_max_rad_s2"]).c_str(),
+                      ml["a_max_unbounded"].get<bool>() ? " (or more)" : "",
+                      num(ml["max_v_max_rad_s"]).c_str(),
+                      ml["v_max_unbounded"].get<bool>() ? " (or more)" : "");
+        }
+        if (report.contains("log")) {
+          std::printf("stored as run %s in %s\n", report["log"]["id"].dump().c_str(),
+                      report["log"]["db"].get<std::string>().c_str());
+        }
+      }
+      return r->recommended ? kExitOk : kExitFailed;
+    };
+  });
+}
+
+void registerRobustness(CLI::App& app, Action& action) {
+  struct Options {
+    std::string project, range = "-20:20";
+    std::vector<std::string> params = {"K_L"}, mc_params;
+    pipeline::RobustnessParams rp;
+    double spread_percent = 10.0;
+    StudyStore store;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "robustness",
+      "Apply the taught data designed on the project's model to plants whose parameters differ "
+      "by a relative error: residual vibration, final error, spike height and peak torque over a "
+      "grid of one or two parameters, the error band that keeps the residual vibration below "
+      "a fraction of the uncompensated one, and optionally Monte Carlo over several parameters. "
+      "Prints JSON (SI units; errors relative).");
+  cmd->add_option("project", o->project, "belt project file (JSON)")->required();
+  cmd->add_option("--param", o->params, "K_L, J_L, D_L, J_M, Kp or Kv; once or twice (K_L)");
+  cmd->add_option("--range", o->range, "error range LOW:HIGH in percent (-20:20)");
+  cmd->add_option("--points", o->rp.points, "grid points per parameter (41)");
+  cmd->add_option("--threshold", o->rp.threshold_ratio,
+                  "band threshold, fraction of the uncompensated residual (0.05)");
+  cmd->add_option("--monte-carlo", o->rp.monte_carlo, "Monte Carlo samples (0)");
+  cmd->add_option("--mc-param", o->mc_params, "parameters varied by Monte Carlo (K_L J_L D_L J_M)");
+  cmd->add_option("--spread", o->spread_percent, "Monte Carlo uniform error ± percent (10)");
+  cmd->add_option("--seed", o->rp.seed, "Monte Carlo seed (1)");
+  cmd->add_flag(
+      "--no-grid", [o](std::int64_t) { o->params.clear(); }, "Monte Carlo only");
+  cmd->add_option("--threads", o->rp.threads, "worker threads (0: all cores)");
+  o->store.addOptions(cmd);
+  cmd->callback([o, &action] {
+    action = [o]() -> int {
+      auto range = parseRange(o->range);
+      if (!range) return reportError(range.error());
+      o->rp.range_low = range->first;
+      o->rp.range_high = range->second;
+      o->rp.spread = o->spread_percent / 100.0;
+      o->rp.grid.clear();
+      for (const auto& name : o->params) {
+        auto p = pipeline::parsePlantParam(name);
+        if (!p) return reportError(p.error());
+        o->rp.grid.push_back(*p);
+      }
+      if (!o->mc_params.empty()) {
+        o->rp.monte_carlo_params.clear();
+        for (const auto& name : o->mc_params) {
+          auto p = pipeline::parsePlantParam(name);
+          if (!p) return reportError(p.error());
+          o->rp.monte_carlo_params.push_back(*p);
+        }
+      }
+      auto project = loadProjectOrReport(o->project);
+      if (!project) return kExitBadInput;
+      auto r = pipeline::robustness(*project, o->rp);
+      if (!r) return reportError(r.error());
+      nlohmann::json report = pipeline::toJson(*r);
+      if (int rc = o->store.store(pipeline::robustnessRecord(*project, *r), report);
+          rc != kExitOk) {
+        return rc;
+      }
+      printJson(report);
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace flexteach::cli
