@@ -18,6 +18,7 @@
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/app/shapers_controller.hpp"
+#include "flexteach/ui/app/study_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
@@ -116,6 +117,8 @@ void MainWindow::createMenus() {
                  [this] { runner_->runNow(document_->project()); });
   run->addAction(tr("&Cancel Run"), QKeySequence(Qt::Key_Escape), runner_, &RunPresenter::cancel);
   run->addSeparator();
+  run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune);
+  run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness);
   run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog);
 
   experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));

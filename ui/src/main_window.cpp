@@ -17,6 +17,7 @@
 #include "flexteach/ui/app/file_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/shapers_controller.hpp"
+#include "flexteach/ui/app/study_controller.hpp"
 #include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/arm_view_model.hpp"
@@ -55,6 +56,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   resizeDocks({experiments_->dock()}, {190}, Qt::Vertical);
   exporter_ = new ExportController(this, runner_, experiments_->presenter());
   shapers_ = new ShapersController(this, document_);
+  studies_ = new StudyController(this, document_, experiments_->presenter());
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
 
   status_ = new QLabel(this);
@@ -104,6 +106,8 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   connect(experiments_, &ExperimentsController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(shapers_, &ShapersController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+  connect(studies_, &StudyController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(exporter_, &ExportController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });

@@ -123,7 +123,7 @@ ParamTable makeBeltTable() {
   method.choice_labels = {"exact (closed form)", "ZOH", "FOH", "Tustin", "none (u = r)"};
   t.push_back(method);
   t.push_back(makeNumber(
-      "compensation.gamma", comp, "Filter pole", "γ", "rad/s", 10, 5000, c.gamma,
+      "compensation.gamma", comp, "Filter pole", "γ", "rad/s", 1, 5000, c.gamma,
       "The four coincident poles of H(s) = γ⁴/(s+γ)⁴ lie at −γ. A larger γ follows r more "
       "closely but makes larger motor velocity spikes (ideal peak (J_L/K_L)·ΔA·γ·27e⁻³/6).",
       [](const io::Project& p) { return p.belt.compensation.gamma; },

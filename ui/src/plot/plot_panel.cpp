@@ -6,6 +6,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "flow_layout.hpp"
 #include "plot_panel_items.hpp"
@@ -138,6 +139,14 @@ void PlotPanel::rebuild() {
     ya->setTickLabelFont(label_font);
     xa->setTickLabelFont(label_font);
     xa->setLabelFont(label_font);
+    if (spec_.x_log) {
+      xa->setScaleType(QCPAxis::stLogarithmic);
+      xa->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+    }
+    if (ps.y_log) {
+      ya->setScaleType(QCPAxis::stLogarithmic);
+      ya->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+    }
     ya->ticker()->setTickCount(4);
     for (const PlotSeries& s : ps.series) {
       QCPGraph* g = plot_->addGraph(xa, ya);
@@ -210,6 +219,12 @@ void PlotPanel::resetView() {
     QCPAxis* ya = p->rect->axis(QCPAxis::atLeft);
     ya->rescale(true);
     QCPRange r = ya->range();
+    if (ya->scaleType() == QCPAxis::stLogarithmic) {
+      // Multiplicative padding; a flat curve gets a decade either side.
+      const double f = r.upper > r.lower ? std::pow(r.upper / r.lower, 0.08) : 10.0;
+      if (r.lower > 0) ya->setRange(r.lower / f, r.upper * f);
+      continue;
+    }
     double pad = 0.08 * r.size();
     if (!(pad > 0)) pad = std::max(1e-12, 0.1 * std::abs(r.center()));
     ya->setRange(r.lower - pad, r.upper + pad);

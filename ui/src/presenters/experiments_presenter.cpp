@@ -104,6 +104,23 @@ void ExperimentsPresenter::refresh() {
       });
 }
 
+void ExperimentsPresenter::saveRecord(storage::RunRecord record) {
+  const std::string kind = record.kind;
+  submit<Result<std::int64_t>>(
+      [record = std::move(record)](storage::ExperimentLog& log) { return log.addRun(record); },
+      [this, kind](Result<std::int64_t> id) {
+        if (!id) {
+          emit failed(tr("The study was not saved: %1").arg(qs(id.error().message)));
+          return;
+        }
+        emit runSaved(*id);
+        emit info(tr("Study #%1 (%2) saved to the experiment log")
+                      .arg(*id)
+                      .arg(QString::fromStdString(kind)));
+        refresh();
+      });
+}
+
 void ExperimentsPresenter::saveRun(const RunOutcome& outcome) {
   if (!outcome.belt && !outcome.arm) {
     emit failed(tr("There is no valid run to save"));

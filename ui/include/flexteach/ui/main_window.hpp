@@ -22,6 +22,7 @@ namespace flexteach::ui {
 class ExperimentsController;
 class ExportController;
 class ShapersController;
+class StudyController;
 class FileController;
 class MetricsView;
 class ParameterPanel;
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ExperimentsController* experiments() const { return experiments_; }
   [[nodiscard]] ExportController* exporter() const { return exporter_; }
   [[nodiscard]] ShapersController* shapers() const { return shapers_; }
+  [[nodiscard]] StudyController* studies() const { return studies_; }
   [[nodiscard]] ReportController* reporter() const { return reporter_; }
   [[nodiscard]] QString statusText() const;
 
@@ -76,6 +78,7 @@ class MainWindow : public QMainWindow {
   ExperimentsController* experiments_ = nullptr;
   ExportController* exporter_ = nullptr;
   ShapersController* shapers_ = nullptr;
+  StudyController* studies_ = nullptr;
   ReportController* reporter_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;

@@ -59,6 +59,8 @@ class ExperimentsPresenter : public QObject {
 
   // Stores the run (project, parameters, metrics, every series): runSaved(id).
   void saveRun(const RunOutcome& outcome);
+  // Stores any record (a study: tune, robustness): runSaved(id).
+  void saveRecord(storage::RunRecord record);
   // Reads the run's project: projectRestored(project, id); a run without one fails.
   void openRun(std::int64_t id);
   void setNotes(std::int64_t id, const QString& notes);

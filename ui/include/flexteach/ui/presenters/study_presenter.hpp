@@ -1,0 +1,69 @@
+#pragma once
+// State of the batch studies (Run → Tune γ…, Run → Robustness…): runs pipeline::tuneGamma or
+// pipeline::robustness on a snapshot of the project off the GUI thread (both cores, progress
+// reported, cancellable), drops a result whose project has changed since (stale), keeps the
+// latest result and what the dialogs show of it, applies the recommended γ to the project (an
+// undoable edit) and stores a study in the experiment log.
+
+#include <atomic>
+#include <memory>
+#include <optional>
+
+#include <QObject>
+#include <QString>
+
+#include "flexteach/pipeline/robustness.hpp"
+#include "flexteach/pipeline/tune_gamma.hpp"
+#include "flexteach/storage/records.hpp"
+
+namespace flexteach::ui {
+
+class ProjectDocument;
+
+class StudyPresenter : public QObject {
+  Q_OBJECT
+ public:
+  explicit StudyPresenter(ProjectDocument* document, QObject* parent = nullptr);
+  ~StudyPresenter() override;
+
+  // Starts a study on the project as it is now (cancelling one that runs). Belt projects only:
+  // failed() otherwise.
+  void runTune(const pipeline::TuneParams& params);
+  void runRobustness(const pipeline::RobustnessParams& params);
+  void cancel();
+  [[nodiscard]] bool isBusy() const { return busy_; }
+
+  [[nodiscard]] const std::optional<pipeline::TuneResult>& tuneResult() const { return tune_; }
+  [[nodiscard]] const std::optional<pipeline::RobustnessResult>& robustnessResult() const {
+    return robustness_;
+  }
+
+  // Sets compensation.gamma to the recommendation (one undo step); false when there is none or
+  // the project has changed kind since.
+  bool applyRecommendedGamma();
+  // The latest result of each kind as an experiment-log record (kind "tune" / "robustness").
+  [[nodiscard]] std::optional<storage::RunRecord> tuneRecord() const;
+  [[nodiscard]] std::optional<storage::RunRecord> robustnessRecord() const;
+
+ signals:
+  void busyChanged(bool busy);
+  void progress(int done, int total);
+  void tuneFinished();        // tuneResult() holds the new result
+  void robustnessFinished();  // robustnessResult() holds the new result
+  void failed(const QString& message);
+  void cancelled();
+
+ private:
+  template <typename T, typename Work, typename Done>
+  void start(Work work, Done done);
+
+  ProjectDocument* document_;
+  std::shared_ptr<std::atomic<bool>> cancel_;
+  quint64 generation_ = 0;
+  bool busy_ = false;
+  io::Project tune_project_, robustness_project_;  // what each result was computed on
+  std::optional<pipeline::TuneResult> tune_;
+  std::optional<pipeline::RobustnessResult> robustness_;
+};
+
+}  // namespace flexteach::ui

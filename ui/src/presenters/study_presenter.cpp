@@ -1,0 +1,110 @@
+#include "flexteach/ui/presenters/study_presenter.hpp"
+
+#include <QFuture>
+#include <QMetaObject>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "flexteach/pipeline/study_records.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
+
+namespace flexteach::ui {
+
+StudyPresenter::StudyPresenter(ProjectDocument* document, QObject* parent)
+    : QObject(parent), document_(document) {}
+
+StudyPresenter::~StudyPresenter() {
+  if (cancel_) cancel_->store(true);  // the worker stops soon; its result is dropped
+}
+
+template <typename T, typename Work, typename Done>
+void StudyPresenter::start(Work work, Done done) {
+  if (document_->kind() != io::ProjectKind::kBelt) {
+    emit failed(tr("The tuning and robustness studies work on belt projects."));
+    return;
+  }
+  if (cancel_) cancel_->store(true);
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  const quint64 generation = ++generation_;
+  if (!busy_) {
+    busy_ = true;
+    emit busyChanged(true);
+  }
+  // Progress arrives on a worker thread: forwarded through the event loop, dropped when stale.
+  QPointer<StudyPresenter> self(this);
+  pipeline::StudyProgress report = [self, generation](int d, int total) {
+    QMetaObject::invokeMethod(
+        self.data(),
+        [self, generation, d, total] {
+          if (self && self->generation_ == generation) emit self->progress(d, total);
+        },
+        Qt::QueuedConnection);
+  };
+  QFuture<T> future =
+      QtConcurrent::run([work = std::move(work), project = document_->project(), report,
+                         cancel = cancel_] { return work(project, report, cancel.get()); });
+  future.then(this, [this, generation, project = document_->project(),
+                     done = std::move(done)](T result) mutable {
+    if (generation != generation_) return;  // a newer study replaced this one
+    busy_ = false;
+    emit busyChanged(false);
+    if (!result) {
+      if (result.error().code == ErrorCode::kCancelled) {
+        emit cancelled();
+      } else {
+        emit failed(QString::fromStdString(result.error().message));
+      }
+      return;
+    }
+    done(std::move(project), std::move(*result));
+  });
+}
+
+void StudyPresenter::runTune(const pipeline::TuneParams& params) {
+  start<Result<pipeline::TuneResult>>(
+      [params](const io::Project& p, const pipeline::StudyProgress& report,
+               const std::atomic<bool>* cancel) {
+        return pipeline::tuneGamma(p, params, report, cancel);
+      },
+      [this](io::Project project, pipeline::TuneResult result) {
+        tune_project_ = std::move(project);
+        tune_ = std::move(result);
+        emit tuneFinished();
+      });
+}
+
+void StudyPresenter::runRobustness(const pipeline::RobustnessParams& params) {
+  start<Result<pipeline::RobustnessResult>>(
+      [params](const io::Project& p, const pipeline::StudyProgress& report,
+               const std::atomic<bool>* cancel) {
+        return pipeline::robustness(p, params, report, cancel);
+      },
+      [this](io::Project project, pipeline::RobustnessResult result) {
+        robustness_project_ = std::move(project);
+        robustness_ = std::move(result);
+        emit robustnessFinished();
+      });
+}
+
+void StudyPresenter::cancel() {
+  if (cancel_) cancel_->store(true);
+}
+
+bool StudyPresenter::applyRecommendedGamma() {
+  if (!tune_ || !tune_->recommended || document_->kind() != io::ProjectKind::kBelt) return false;
+  // Session −1: its own undo step, never merged with a typed edit.
+  document_->setParameter("compensation.gamma", tune_->recommended->gamma, -1);
+  return true;
+}
+
+std::optional<storage::RunRecord> StudyPresenter::tuneRecord() const {
+  if (!tune_) return std::nullopt;
+  return pipeline::tuneRecord(tune_project_, *tune_);
+}
+
+std::optional<storage::RunRecord> StudyPresenter::robustnessRecord() const {
+  if (!robustness_) return std::nullopt;
+  return pipeline::robustnessRecord(robustness_project_, *robustness_);
+}
+
+}  // namespace flexteach::ui
