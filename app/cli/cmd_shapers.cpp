@@ -4,12 +4,14 @@
 
 #include "commands.hpp"
 #include "flexteach/pipeline/compare_shapers.hpp"
+#include "flexteach/pipeline/study_records.hpp"
 
 namespace flexteach::cli {
 
 void registerCompareShapers(CLI::App& app, Action& action) {
   auto opts = std::make_shared<pipeline::ShaperComparisonParams>();
   auto project = std::make_shared<std::string>();
+  auto store = std::make_shared<StudyStore>();
   CLI::App* cmd = app.add_subcommand(
       "compare-shapers",
       "Compare input shaping (ZV, ZVD, EI, MZV designed on the model's belt mode) with the "
@@ -24,13 +26,18 @@ void registerCompareShapers(CLI::App& app, Action& action) {
   cmd->add_option("--threshold", opts->threshold_ratio,
                   "band threshold, fraction of the uncompensated residual (default 0.05)");
   cmd->add_option("--ei-tolerance", opts->vibration_tolerance, "EI shaper's V (default 0.05)");
-  cmd->callback([opts, project, &action] {
-    action = [opts, project]() -> int {
+  store->addOptions(cmd);
+  cmd->callback([opts, project, store, &action] {
+    action = [opts, project, store]() -> int {
       auto p = loadProjectOrReport(*project);
       if (!p) return kExitBadInput;
       auto c = pipeline::compareShapers(*p, *opts);
       if (!c) return reportError(c.error());
-      printJson(pipeline::toJson(*c));
+      nlohmann::json report = pipeline::toJson(*c);
+      if (int rc = store->store(pipeline::shaperComparisonRecord(*p, *c), report); rc != kExitOk) {
+        return rc;
+      }
+      printJson(report);
       return kExitOk;
     };
   });

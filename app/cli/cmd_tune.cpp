@@ -15,31 +15,6 @@ namespace flexteach::cli {
 
 namespace {
 
-struct StudyStore {
-  bool save = false;
-  std::string db;
-  void addOptions(CLI::App* cmd) {
-    cmd->add_flag("--save", save, "store the study in the experiment log");
-    cmd->add_option("--db", db, "experiment log database (implies --save; default: the user's)");
-  }
-  // Stores the record when asked; adds {"log": {"id", "db"}} to the report.
-  int store(const storage::RunRecord& record, nlohmann::json& report) const {
-    if (!save && db.empty()) return kExitOk;
-    std::filesystem::path path = db;
-    if (path.empty()) {
-      auto def = storage::defaultDatabasePath();
-      if (!def) return reportError(def.error());
-      path = *def;
-    }
-    auto log = storage::ExperimentLog::open(path);
-    if (!log) return reportError(log.error());
-    auto id = log->addRun(record);
-    if (!id) return reportError(id.error());
-    report["log"] = {{"id", *id}, {"db", log->path().string()}};
-    return kExitOk;
-  }
-};
-
 std::string orDash(const std::optional<double>& x) { return x ? formatNumber(*x) : "—"; }
 
 void printTuneText(const pipeline::TuneResult& r) {
@@ -86,6 +61,27 @@ Result<std::pair<double, double>> parseRange(const std::string& text) {
 }
 
 }  // namespace
+
+void StudyStore::addOptions(CLI::App* cmd) {
+  cmd->add_flag("--save", save, "store the study in the experiment log");
+  cmd->add_option("--db", db, "experiment log database (implies --save; default: the user's)");
+}
+
+int StudyStore::store(const storage::RunRecord& record, nlohmann::json& report) const {
+  if (!save && db.empty()) return kExitOk;
+  std::filesystem::path path = db;
+  if (path.empty()) {
+    auto def = storage::defaultDatabasePath();
+    if (!def) return reportError(def.error());
+    path = *def;
+  }
+  auto log = storage::ExperimentLog::open(path);
+  if (!log) return reportError(log.error());
+  auto id = log->addRun(record);
+  if (!id) return reportError(id.error());
+  report["log"] = {{"id", *id}, {"db", log->path().string()}};
+  return kExitOk;
+}
 
 void registerTune(CLI::App& app, Action& action) {
   struct Options {

@@ -10,6 +10,7 @@
 
 #include "flexteach/common/error.hpp"
 #include "flexteach/io/project.hpp"
+#include "flexteach/storage/records.hpp"
 
 namespace flexteach::cli {
 
@@ -29,6 +30,15 @@ void registerLog(CLI::App& app, Action& action);             // cmd_log.cpp (exp
 void registerCompareShapers(CLI::App& app, Action& action);  // cmd_shapers.cpp
 void registerTune(CLI::App& app, Action& action);            // cmd_tune.cpp
 void registerRobustness(CLI::App& app, Action& action);      // cmd_tune.cpp
+
+// --save / --db FILE of the studies (tune, robustness, compare-shapers): store the study in the
+// experiment log and add {"log": {"id", "db"}} to the report (cmd_tune.cpp).
+struct StudyStore {
+  bool save = false;
+  std::string db;
+  void addOptions(CLI::App* cmd);
+  [[nodiscard]] int store(const storage::RunRecord& record, nlohmann::json& report) const;
+};
 
 // Loads a project; on error prints "flexteach-cli: <message>" to stderr and returns nullopt.
 std::optional<io::Project> loadProjectOrReport(const std::string& path);

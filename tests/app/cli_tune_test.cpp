@@ -39,6 +39,27 @@ TEST(CliTune, RecommendsAGammaUnderATorqueLimitAndStoresTheStudy) {
   EXPECT_EQ(run->series[0].values.size(), 21u);
 }
 
+// Issue 9's acceptance: on both belt examples, with their own motor limits, the recommendation
+// fits them (the figures are from the simulated run of that γ).
+TEST(CliTune, BothBeltExamplesGetAGammaWithinTheirMotorLimits) {
+  for (const char* name : {"paper-belt.json", "soft-belt.json"}) {
+    SCOPED_TRACE(name);
+    auto r = runCli("tune " + example(name) + " --points 21 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    const auto& best = j["recommended"];
+    ASSERT_TRUE(best.is_object()) << j["reason"];
+    EXPECT_TRUE(best["feasible"].get<bool>());
+    const double v_lim = j["limits"]["velocity_rad_s"].get<double>();
+    const double t_lim = j["limits"]["torque_Nm"].get<double>();
+    EXPECT_LE(best["taught_peak_velocity_rad_s"].get<double>(), v_lim);
+    EXPECT_LE(best["motor_peak_velocity_rad_s"].get<double>(), v_lim);
+    EXPECT_LE(best["peak_torque_Nm"].get<double>(), t_lim);
+    EXPECT_GT(best["gamma_rad_s"].get<double>(), 130.0);  // faster than the paper's choice
+    EXPECT_FALSE(j["at_scan_edge"].get<bool>());
+  }
+}
+
 TEST(CliTune, TheSummaryNamesTheBindingLimit) {
   auto r = runCli("tune " + example("soft-belt.json") + " --max-torque 0.02 --points 11");
   ASSERT_EQ(r.status, 0) << r.err;

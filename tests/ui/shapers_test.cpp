@@ -8,6 +8,7 @@
 
 #include "flexteach/ui/app/shapers_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/presenters/shaper_comparison_view_model.hpp"
 #include "ui_test_support.hpp"
@@ -47,6 +48,13 @@ TEST(ShaperTable, TheMenuRunsOffTheGuiThreadAndShowsTheTable) {
   ASSERT_NE(table, nullptr);
   EXPECT_EQ(table->rowCount(), 6);
   EXPECT_EQ(table->item(1, 0)->text(), QStringLiteral("feed-forward"));
+  // The robustness curves: every method's residual on the K_L-error grid, from the core.
+  auto* plot = table->window()->findChild<PlotPanel*>(QStringLiteral("shaperPlot"));
+  ASSERT_NE(plot, nullptr);
+  const auto ff = plot->graphData(QStringLiteral("residual"), QStringLiteral("feed-forward"));
+  ASSERT_TRUE(ff);
+  EXPECT_EQ(ff->first.size(), 31);
+  EXPECT_TRUE(plot->graphData(QStringLiteral("residual"), QStringLiteral("ZV")));
   table->window()->close();
   window.document()->undoStack()->setClean();
 }

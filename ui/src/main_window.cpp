@@ -55,7 +55,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   experiments_ = new ExperimentsController(this, document_, runner_, database);
   resizeDocks({experiments_->dock()}, {190}, Qt::Vertical);
   exporter_ = new ExportController(this, runner_, experiments_->presenter());
-  shapers_ = new ShapersController(this, document_);
+  shapers_ = new ShapersController(this, document_, experiments_->presenter());
   studies_ = new StudyController(this, document_, experiments_->presenter());
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
 

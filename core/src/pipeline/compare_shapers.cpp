@@ -141,8 +141,10 @@ Result<ShaperComparison> compareShapers(const io::Project& project,
     }
     for (std::size_t i = 0; i < refs.size(); ++i) {
       within[i][static_cast<std::size_t>(j)] = residual[i] <= params.threshold_ratio * residual[0];
+      out.rows[i].residuals.push_back(residual[i]);
     }
   }
+  out.errors = errors;
   const int mid = m / 2;
   for (std::size_t i = 0; i < refs.size(); ++i) {
     ShaperComparisonRow& row = out.rows[i];
@@ -168,13 +170,15 @@ nlohmann::json toJson(const ShaperComparison& c) {
          {"residual_vibration_rad", r.residual_vibration},
          {"peak_torque_Nm", r.peak_torque},
          {"K_L_error_band", {r.band_low, r.band_high}},
-         {"band_at_range_edge", r.band_at_range_edge}});
+         {"band_at_range_edge", r.band_at_range_edge},
+         {"residuals_rad", r.residuals}});
   }
   return {{"mode_hz", c.mode_hz},
           {"mode_zeta", c.mode_zeta},
           {"tolerance_rad", c.params.tolerance},
           {"robustness_range", c.params.robustness_range},
           {"threshold_ratio", c.params.threshold_ratio},
+          {"K_L_errors", c.errors},
           {"rows", rows}};
 }
 

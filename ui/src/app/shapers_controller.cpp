@@ -1,5 +1,7 @@
 #include "flexteach/ui/app/shapers_controller.hpp"
 
+#include <functional>
+
 #include <QApplication>
 #include <QClipboard>
 #include <QDialog>
@@ -13,6 +15,9 @@
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include "flexteach/pipeline/study_records.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/presenters/shaper_comparison_view_model.hpp"
 
@@ -20,7 +25,8 @@ namespace flexteach::ui {
 
 namespace {
 
-void showTable(QWidget* parent, const ShaperTable& t) {
+void showTable(QWidget* parent, const ShaperTable& t, const PlotSpec& plot_spec,
+               std::function<void()> save) {
   auto* dialog = new QDialog(parent);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   dialog->setObjectName(QStringLiteral("shaperDialog"));
@@ -40,26 +46,36 @@ void showTable(QWidget* parent, const ShaperTable& t) {
     }
   }
   table->resizeColumnsToContents();
+  auto* plot = new PlotPanel(dialog);
+  plot->setObjectName(QStringLiteral("shaperPlot"));
+  plot->setSpec(plot_spec);
   auto* note = new QLabel(t.note, dialog);
   note->setWordWrap(true);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
   QPushButton* copy = buttons->addButton(QObject::tr("Copy"), QDialogButtonBox::ActionRole);
   QObject::connect(copy, &QPushButton::clicked, dialog,
                    [text = shaperTableText(t)] { QApplication::clipboard()->setText(text); });
+  if (save) {
+    QPushButton* store =
+        buttons->addButton(QObject::tr("Save to Log"), QDialogButtonBox::ActionRole);
+    QObject::connect(store, &QPushButton::clicked, dialog, std::move(save));
+  }
   QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
   auto* layout = new QVBoxLayout(dialog);
   layout->addWidget(title);
   layout->addWidget(table, 1);
+  layout->addWidget(plot, 2);
   layout->addWidget(note);
   layout->addWidget(buttons);
-  dialog->resize(900, 360);
+  dialog->resize(960, 720);
   dialog->show();
 }
 
 }  // namespace
 
-ShapersController::ShapersController(QWidget* window, ProjectDocument* document)
-    : QObject(window), window_(window), document_(document) {}
+ShapersController::ShapersController(QWidget* window, ProjectDocument* document,
+                                     ExperimentsPresenter* experiments)
+    : QObject(window), window_(window), document_(document), experiments_(experiments) {}
 
 void ShapersController::showDialog() {
   if (busy_) return;
@@ -73,7 +89,7 @@ void ShapersController::showDialog() {
   using Out = Result<pipeline::ShaperComparison>;
   QFuture<Out> future = QtConcurrent::run(
       [project = document_->project()] { return pipeline::compareShapers(project); });
-  future.then(this, [this](Out result) {
+  future.then(this, [this, project = document_->project()](Out result) {
     busy_ = false;
     emit finished(static_cast<bool>(result));
     if (!result) {
@@ -82,7 +98,13 @@ void ShapersController::showDialog() {
       return;
     }
     emit message(tr("Input shaper comparison done"));
-    showTable(window_, shaperTable(*result));
+    std::function<void()> save;
+    if (experiments_) {
+      save = [this, record = pipeline::shaperComparisonRecord(project, *result)] {
+        experiments_->saveRecord(record);
+      };
+    }
+    showTable(window_, shaperTable(*result), shaperRobustnessPlot(*result), std::move(save));
   });
 }
 

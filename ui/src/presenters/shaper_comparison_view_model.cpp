@@ -1,6 +1,7 @@
 #include "flexteach/ui/presenters/shaper_comparison_view_model.hpp"
 
 #include <QObject>
+#include <algorithm>
 
 namespace flexteach::ui {
 
@@ -51,6 +52,45 @@ QString shaperTableText(const ShaperTable& t) {
   QStringList lines{t.title, t.headers.join(QLatin1Char('\t'))};
   for (const QStringList& r : t.rows) lines << r.join(QLatin1Char('\t'));
   return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
+}
+
+PlotSpec shaperRobustnessPlot(const pipeline::ShaperComparison& c) {
+  static const QColor kColors[] = {QColor(0xd6, 0x3a, 0x2f), QColor(0x1f, 0x6f, 0xc5),
+                                   QColor(0x2a, 0x9d, 0x3f), QColor(0xe6, 0x7e, 0x22),
+                                   QColor(0x8e, 0x44, 0xad), QColor(0x16, 0xa0, 0x85)};
+  PlotSpec spec;
+  spec.x_label = QObject::tr("belt stiffness error K_L (plant / model − 1) [%]");
+  PlotPanelSpec ps;
+  ps.id = QStringLiteral("residual");
+  ps.y_label = QObject::tr("residual vibration [rad]");
+  ps.y_short = QStringLiteral("res. [rad]");
+  ps.unit = QStringLiteral("rad");
+  ps.y_log = true;
+  QVector<double> x;
+  for (double e : c.errors) x.push_back(100.0 * e);
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    const auto& row = c.rows[i];
+    if (row.residuals.size() != c.errors.size()) continue;
+    QVector<double> y;
+    for (double v : row.residuals) y.push_back(std::max(v, 1e-300));
+    const QString id = QString::fromStdString(row.method);
+    const SeriesStyle style{kColors[i % 6], i == 0 ? Qt::DashLine : Qt::SolidLine, 1.6};
+    ps.series.push_back({id, id, id, x, y, style});
+    spec.legend.push_back({id, id, style, true});
+    if (i == 0) {
+      QVector<double> thr;
+      for (double v : row.residuals) thr.push_back(std::max(v * c.params.threshold_ratio, 1e-300));
+      const SeriesStyle dashed{QColor(0x70, 0x70, 0x70), Qt::DotLine, 1.4};
+      ps.series.push_back({QStringLiteral("threshold"), QStringLiteral("threshold"),
+                           QObject::tr("threshold"), x, thr, dashed});
+      spec.legend.push_back(
+          {QStringLiteral("threshold"),
+           QObject::tr("band threshold (%1 × none)").arg(c.params.threshold_ratio, 0, 'g', 3),
+           dashed, true});
+    }
+  }
+  spec.panels.push_back(std::move(ps));
+  return spec;
 }
 
 }  // namespace flexteach::ui

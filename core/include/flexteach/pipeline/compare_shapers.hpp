@@ -37,12 +37,14 @@ struct ShaperComparisonRow {
   double peak_torque = 0.0;                // N·m, max |τ_M|
   double band_low = 0.0, band_high = 0.0;  // relative K_L errors bounding the band around 0
   bool band_at_range_edge = false;         // the band reaches the scanned range
+  std::vector<double> residuals;           // rad, residual vibration at each robustness error
 };
 
 struct ShaperComparison {
   double mode_hz = 0.0, mode_zeta = 0.0;  // the belt mode the shapers are designed on
   ShaperComparisonParams params;
   std::vector<ShaperComparisonRow> rows;  // none, feed-forward, then the shapers
+  std::vector<double> errors;             // relative K_L errors of the robustness grid (increasing)
 };
 
 // Errors: those of runBelt's inputs, params invalid, a model without an oscillatory belt mode

@@ -1,6 +1,7 @@
 #pragma once
 // Run → Compare Input Shapers…: runs pipeline::compareShapers on the project on screen off the
-// GUI thread and shows the table (copyable) in a dialog.
+// GUI thread and shows the table (copyable) and the robustness curves in a dialog; Save to Log
+// stores the comparison (kind "shapers") through the experiment log's presenter.
 
 #include <QObject>
 
@@ -11,12 +12,14 @@ class QWidget;
 
 namespace flexteach::ui {
 
+class ExperimentsPresenter;
 class ProjectDocument;
 
 class ShapersController : public QObject {
   Q_OBJECT
  public:
-  ShapersController(QWidget* window, ProjectDocument* document);
+  ShapersController(QWidget* window, ProjectDocument* document,
+                    ExperimentsPresenter* experiments = nullptr);
 
   void showDialog();  // starts the study; the dialog opens when it is done
   [[nodiscard]] bool isBusy() const { return busy_; }
@@ -28,6 +31,7 @@ class ShapersController : public QObject {
  private:
   QWidget* window_;
   ProjectDocument* document_;
+  ExperimentsPresenter* experiments_;
   bool busy_ = false;
 };
 

@@ -38,7 +38,7 @@ struct PlotPanelSpec {
   std::vector<PlotSeries> series;
   std::vector<PlotMarker> markers;
   bool visible = true;
-  QString y_short;  // shown instead of y_label when the panel is too short for it ("θ [rad]")
+  QString y_short;     // shown instead of y_label when the panel is too short for it ("θ [rad]")
   bool y_log = false;  // logarithmic value axis (values must be > 0)
 };
 
@@ -50,7 +50,7 @@ struct LegendEntry {
 };
 
 struct PlotSpec {
-  QString x_label;  // "time t [s]"
+  QString x_label;     // "time t [s]"
   bool x_log = false;  // logarithmic shared x axis (values must be > 0)
   std::vector<PlotPanelSpec> panels;
   std::vector<LegendEntry> legend;

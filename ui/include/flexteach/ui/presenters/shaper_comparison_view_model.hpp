@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "flexteach/pipeline/compare_shapers.hpp"
+#include "flexteach/ui/plot/plot_spec.hpp"
 
 namespace flexteach::ui {
 
@@ -19,5 +20,9 @@ struct ShaperTable {
 
 ShaperTable shaperTable(const pipeline::ShaperComparison& comparison);
 QString shaperTableText(const ShaperTable& table);  // tab-separated, for the clipboard
+
+// The robustness curves: residual vibration (log axis) against the K_L error for every method,
+// with the band threshold (threshold_ratio × the uncompensated residual on the same plant).
+PlotSpec shaperRobustnessPlot(const pipeline::ShaperComparison& comparison);
 
 }  // namespace flexteach::ui
