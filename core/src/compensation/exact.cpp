@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -205,17 +208,221 @@ trajectory::State ExactResponse::evaluate(double t) const {
   return y;
 }
 
+namespace {
+
+// How often sample() recomputes each pole's sums from the switches with std::exp instead of
+// advancing them: the recursion's rounding grows about one ulp per step, so this bounds the
+// drift to ~kReseedInterval ulps of a transient (far below 1e-12 of |y|), and costs one
+// exponential per switch every kReseedInterval samples instead of one every sample.
+constexpr Eigen::Index kReseedInterval = 64;
+constexpr std::size_t kMaxMultiplicity = 4;  // the 4-fold pole of (s+γ)⁴; R's roots are simple
+
+double realPart(double x) { return x; }
+double realPart(const Complex& x) { return x.real(); }
+
+// One pole term's contribution Σ_{t_j <= t_k} Δa_j φ^(d)(t_k − t_j) at every sample, added to
+// the sinks' series. With S_l(k) = Σ_j Δa_j τ^l/l! e^{pτ} (τ = t_k − t_j) the contribution is
+// Σ_l c^(d)_l S_l(k), and since τ grows by exactly T from one sample to the next,
+//   S_l(k+1) = e^{pT} Σ_{i<=l} T^{l−i}/(l−i)! S_i(k)   (binomial theorem)
+// plus the terms of the switches passed in (t_k, t_{k+1}]: O(m²) per sample whatever the number
+// of switches, and no exponential per sample. S depends only on the pole, the multiplicity and
+// the switches, so the responses that share a pole (runBelt's F, H and ideal-spike filter all
+// have just the 4-fold pole at −γ) share one recursion: one sink each. Scalar is double for a
+// real pole (the complex arithmetic with zero imaginary parts gives the same values at half the
+// cost); M is the multiplicity, a template parameter so that the loops over it unroll.
+struct Sink {
+  const std::vector<Complex> (*coeffs)[3];  // c^(d), d = 0, 1, 2
+  double* out[3];                           // y, ẏ, ÿ to add to (null: not wanted)
+};
+
+template <typename Scalar, std::size_t M>
+void addTerm(Scalar pole, double weight, const std::vector<Sink>& sinks,
+             const std::vector<trajectory::Switch>& switches, double T, Eigen::Index n) {
+  constexpr std::size_t m = M;
+  struct Coeffs {
+    Scalar c[3][M];
+    double* const* out;
+  };
+  std::vector<Coeffs> targets(sinks.size());
+  for (std::size_t s = 0; s < sinks.size(); ++s) {
+    targets[s].out = sinks[s].out;
+    for (int d = 0; d < 3; ++d) {
+      for (std::size_t i = 0; i < m; ++i) {
+        if constexpr (std::is_same_v<Scalar, double>) {
+          targets[s].c[d][i] = (*sinks[s].coeffs)[d][i].real();
+        } else {
+          targets[s].c[d][i] = (*sinks[s].coeffs)[d][i];
+        }
+      }
+    }
+  }
+  double tpow[M];  // T^j / j!
+  tpow[0] = 1.0;
+  for (std::size_t j = 1; j < m; ++j) tpow[j] = tpow[j - 1] * T / static_cast<double>(j);
+  const Scalar decay = std::exp(pole * T);
+  // Adds switch s's terms at time t (exactly, with its own exponential).
+  auto addSwitch = [&](Scalar(&S)[M], const trajectory::Switch& s, double t) {
+    const double tau = t - s.t;
+    const Scalar e = s.delta_a * std::exp(pole * tau);
+    double p = 1.0;
+    for (std::size_t l = 0; l < m; ++l) {
+      if (l > 0) p *= tau / static_cast<double>(l);
+      S[l] += e * p;
+    }
+  };
+  Scalar S[M] = {};
+  std::size_t passed = 0;  // switches with t_j <= t_k
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double tk = static_cast<double>(k) * T;
+    if (k % kReseedInterval == 0) {
+      for (auto& x : S) x = Scalar(0);
+      passed = 0;
+    } else {
+      for (std::size_t l = m; l-- > 0;) {  // from the top: S_l needs the old S_0 … S_l
+        Scalar acc = S[l];
+        for (std::size_t i = 0; i < l; ++i) acc += tpow[l - i] * S[i];
+        S[l] = decay * acc;
+      }
+    }
+    for (; passed < switches.size() && switches[passed].t <= tk; ++passed) {
+      addSwitch(S, switches[passed], tk);
+    }
+    for (const Coeffs& t : targets) {
+      for (int d = 0; d < 3; ++d) {
+        if (t.out[d] == nullptr) continue;
+        Scalar v = t.c[d][0] * S[0];
+        for (std::size_t l = 1; l < m; ++l) v += t.c[d][l] * S[l];
+        t.out[d][k] += weight * realPart(v);
+      }
+    }
+  }
+}
+
+bool sameSwitches(const std::vector<trajectory::Switch>& a,
+                  const std::vector<trajectory::Switch>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+    return x.t == y.t && x.delta_a == y.delta_a;
+  });
+}
+
+}  // namespace
+
+void ExactResponse::sample(const trajectory::Trajectory& r, Eigen::VectorXd* pos,
+                           Eigen::VectorXd* vel, Eigen::VectorXd* acc) const {
+  const SampleTarget target{this, pos, vel, acc};
+  sampleTogether(r, std::span<const SampleTarget>(&target, 1));
+}
+
+void ExactResponse::sampleTogether(const trajectory::Trajectory& r,
+                                   std::span<const SampleTarget> targets) {
+  const double T = r.T;
+  const Eigen::Index n = r.t.size();
+  struct Group {
+    Complex pole;
+    std::size_t multiplicity;
+    std::vector<Sink> sinks;
+  };
+  std::vector<Group> groups;
+  const std::vector<trajectory::Switch>* switches = nullptr;
+  for (const SampleTarget& target : targets) {
+    const ExactResponse& resp = *target.response;
+    Eigen::VectorXd* series[3] = {target.pos, target.vel, target.acc};
+    bool recursive = true;
+    for (const auto& term : resp.derivatives_) {
+      recursive &= term.c[0].size() <= kMaxMultiplicity;
+    }
+    if (switches && !sameSwitches(*switches, resp.switches_)) recursive = false;
+    if (!recursive) {  // not reached in this project: a 5-fold pole, or another objective
+      for (Eigen::VectorXd* v : series) {
+        if (v) v->resize(n);
+      }
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const trajectory::State y = resp.evaluate(static_cast<double>(k) * T);
+        if (target.pos) (*target.pos)[k] = y.pos;
+        if (target.vel) (*target.vel)[k] = y.vel;
+        if (target.acc) (*target.acc)[k] = y.acc;
+      }
+      continue;
+    }
+    switches = &resp.switches_;
+    // The objective's part f0 r + f1 ṙ + f2 r̈, as evaluate() forms it, from the samples of r
+    // (the planner's r.pos etc. are r_.evaluate(kT), without the per-sample segment search).
+    const Eigen::Vector3d& f = resp.f_;
+    if (target.pos) target.pos->noalias() = f[0] * r.pos + f[1] * r.vel + f[2] * r.acc;
+    if (target.vel) target.vel->noalias() = f[0] * r.vel + f[1] * r.acc;
+    if (target.acc) target.acc->noalias() = f[0] * r.acc;
+    Sink sink{nullptr, {}};
+    for (int d = 0; d < 3; ++d) sink.out[d] = series[d] ? series[d]->data() : nullptr;
+    for (const auto& term : resp.derivatives_) {
+      sink.coeffs = &term.c;
+      const std::size_t m = term.c[0].size();
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
+        return x.pole == term.pole && x.multiplicity == m;
+      });
+      if (g == groups.end()) g = groups.insert(groups.end(), Group{term.pole, m, {}});
+      g->sinks.push_back(sink);
+    }
+  }
+  if (switches == nullptr) return;
+  for (const Group& g : groups) {
+    auto add = [&]<std::size_t M>() {
+      if (g.pole.imag() == 0.0) {
+        addTerm<double, M>(g.pole.real(), 1.0, g.sinks, *switches, T, n);
+      } else {  // Im p > 0: its conjugate is counted through 2 Re
+        addTerm<Complex, M>(g.pole, 2.0, g.sinks, *switches, T, n);
+      }
+    };
+    switch (g.multiplicity) {
+      case 1:
+        add.template operator()<1>();
+        break;
+      case 2:
+        add.template operator()<2>();
+        break;
+      case 3:
+        add.template operator()<3>();
+        break;
+      default:
+        add.template operator()<4>();
+        break;  // <= kMaxMultiplicity, checked above
+    }
+  }
+}
+
 Result<TaughtData> exactTaughtData(const Compensator& f, const trajectory::Trajectory& r) {
   auto resp = ExactResponse::make(f, r.exact);
   if (!resp) return fail(resp.error());
-  const Eigen::Index n = r.t.size();
-  TaughtData out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const trajectory::State y = resp->evaluate(r.t[k]);
-    out.u[k] = y.pos;
-    out.u_vel[k] = y.vel;
-    out.u_acc[k] = y.acc;
+  TaughtData out;
+  resp->sample(r, &out.u, &out.u_vel, &out.u_acc);
+  return out;
+}
+
+Result<Eigen::VectorXd> exactResponseSamples(const Compensator& f,
+                                             const trajectory::Trajectory& r) {
+  auto resp = ExactResponse::make(f, r.exact);
+  if (!resp) return fail(resp.error());
+  Eigen::VectorXd y;
+  resp->sample(r, &y, nullptr, nullptr);
+  return y;
+}
+
+Result<std::vector<TaughtData>> exactSamples(std::span<const ExactRequest> requests,
+                                             const trajectory::Trajectory& r) {
+  std::vector<ExactResponse> responses;
+  responses.reserve(requests.size());
+  for (const ExactRequest& q : requests) {
+    auto resp = ExactResponse::make(q.f, r.exact);
+    if (!resp) return fail(resp.error());
+    responses.push_back(std::move(*resp));
   }
+  std::vector<TaughtData> out(requests.size());
+  std::vector<ExactResponse::SampleTarget> targets;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const bool d = requests[i].derivatives;
+    targets.push_back(
+        {&responses[i], &out[i].u, d ? &out[i].u_vel : nullptr, d ? &out[i].u_acc : nullptr});
+  }
+  ExactResponse::sampleTogether(r, targets);
   return out;
 }
 

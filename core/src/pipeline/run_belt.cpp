@@ -54,8 +54,10 @@ struct Taught {
   std::optional<double> vs_exact;
 };
 
+// `exact` is exactTaughtData(f, r) (computed by the caller together with H·r), unused for
+// method none.
 Result<Taught> taughtData(const compensation::Compensator& f, const trajectory::Trajectory& r,
-                          compensation::Method method) {
+                          compensation::Method method, compensation::TaughtData* exact) {
   Taught out;
   if (method == compensation::Method::kNone) {
     out.u = r.pos;
@@ -63,8 +65,6 @@ Result<Taught> taughtData(const compensation::Compensator& f, const trajectory::
     out.max_abs_acc = r.peak_acceleration;
     return out;
   }
-  auto exact = compensation::exactTaughtData(f, r);
-  if (!exact) return fail(exact.error());
   if (method == compensation::Method::kExact) {
     out.u = std::move(exact->u);
     out.max_abs_vel = exact->u_vel.cwiseAbs().maxCoeff();
@@ -76,15 +76,16 @@ Result<Taught> taughtData(const compensation::Compensator& f, const trajectory::
                                                                 : lti::Hold::kTustin;
   auto u = compensation::discreteTaughtData(f, r, hold);
   if (!u) return fail(u.error());
-  out.u = *u;
   out.vs_exact = (*u - exact->u).cwiseAbs().maxCoeff();
+  out.u = std::move(*u);
   // The sampled sequence is what the servo gets: its peaks by differences.
-  const Eigen::Index n = u->size();
+  const Eigen::VectorXd& v = out.u;
+  const Eigen::Index n = v.size();
   for (Eigen::Index k = 1; k < n; ++k) {
-    out.max_abs_vel = std::max(out.max_abs_vel, std::abs((*u)[k] - (*u)[k - 1]) / r.T);
+    out.max_abs_vel = std::max(out.max_abs_vel, std::abs(v[k] - v[k - 1]) / r.T);
     if (k + 1 < n) {
-      out.max_abs_acc = std::max(out.max_abs_acc,
-                                 std::abs((*u)[k + 1] - 2 * (*u)[k] + (*u)[k - 1]) / (r.T * r.T));
+      out.max_abs_acc =
+          std::max(out.max_abs_acc, std::abs(v[k + 1] - 2 * v[k] + v[k - 1]) / (r.T * r.T));
     }
   }
   return out;
@@ -147,25 +148,27 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
   run.model = std::move(*model);
   if (cancelled(options)) return cancelError();
 
-  // Compensation and the ideal load H·r.
+  // The closed forms, in one pass over the samples (they share the pole at −γ, whose recursion
+  // is then advanced once, exact.cpp): the exact F·r (not for method none), the ideal load H·r,
+  // and the closed-form spikes of the ideally compensated load to compare with (load target
+  // only). H·r and the spikes without derivatives: those are not used.
   const compensation::Compensator f = compensation::makeCompensator(run.model, cp.gamma, cp.target);
-  auto taught = taughtData(f, r, method);
+  const bool with_f = method != compensation::Method::kNone;
+  const bool with_dev = with_f && cp.target == compensation::Target::kLoad;
+  std::vector<compensation::ExactRequest> requests{{compensation::makeFilter(cp.gamma), false}};
+  if (with_f) requests.push_back({f, method == compensation::Method::kExact});
+  if (with_dev) {
+    requests.push_back({compensation::makeIdealSpikeFilter(run.project.drive, cp.gamma), false});
+  }
+  auto exact = compensation::exactSamples(requests, r);
+  if (!exact) return fail(exact.error());
+  run.load_ideal = std::move((*exact)[0].u);
+  auto taught = taughtData(f, r, method, with_f ? &(*exact)[1] : nullptr);
   if (!taught) return fail(taught.error());
-  {
-    auto ideal = compensation::exactTaughtData(compensation::makeFilter(cp.gamma), r);
-    if (!ideal) return fail(ideal.error());
-    run.load_ideal = std::move(ideal->u);
-  }
-  if (cancelled(options)) return cancelError();
-
-  // The closed-form spikes of the ideally compensated load, to compare with (load target only).
   std::optional<Eigen::VectorXd> ideal_dev;
-  if (method != compensation::Method::kNone && cp.target == compensation::Target::kLoad) {
-    auto dev = compensation::exactTaughtData(
-        compensation::makeIdealSpikeFilter(run.project.drive, cp.gamma), r);
-    if (!dev) return fail(dev.error());
-    ideal_dev = std::move(dev->u);
-  }
+  if (with_dev) ideal_dev = std::move((*exact)[2].u);
+  exact->clear();  // the derivatives of F·r are no longer needed
+  if (cancelled(options)) return cancelError();
 
   // Simulations and metrics, in an order that keeps few series alive at once (the peak memory
   // of a long run, bench/README.md): the analytic run and the spike filter are freed once used,

@@ -134,6 +134,38 @@ TEST(ExactCompensation, FilterAloneGivesHr) {
   EXPECT_NEAR(resp->evaluate(r.move_time + 1.0).pos, 3.0, 1e-12);
 }
 
+// The sampled recursion (exactTaughtData, ExactResponse::sample) against evaluate() per sample:
+// equal to rounding (1e-12 of the series' scale) for both targets and the filter alone, on the
+// paper's T and on a fine grid (many recursion steps between reseeds and switches).
+TEST(ExactCompensation, SampledRecursionMatchesEvaluate) {
+  const auto m = paperModel();
+  for (double T : {2.5e-4, 5.67e-6}) {
+    const auto r = plan(6.28, 24, 4314, T);
+    for (const Compensator& f :
+         {makeCompensator(m, 130.0, Target::kLoad), makeCompensator(m, 130.0, Target::kMotor),
+          makeFilter(130.0), makeIdealSpikeFilter(m.params, 130.0)}) {
+      auto resp = ExactResponse::make(f, r.exact);
+      ASSERT_TRUE(resp) << resp.error().message;
+      auto sampled = exactTaughtData(f, r);
+      ASSERT_TRUE(sampled);
+      auto positions = exactResponseSamples(f, r);
+      ASSERT_TRUE(positions);
+      ASSERT_EQ(sampled->u.size(), r.t.size());
+      double scale[3] = {sampled->u.cwiseAbs().maxCoeff(), sampled->u_vel.cwiseAbs().maxCoeff(),
+                         sampled->u_acc.cwiseAbs().maxCoeff()};
+      double worst[3] = {0, 0, 0};
+      for (Eigen::Index k = 0; k < r.t.size(); ++k) {
+        const auto y = resp->evaluate(r.t[k]);
+        worst[0] = std::max(worst[0], std::abs(y.pos - sampled->u[k]));
+        worst[1] = std::max(worst[1], std::abs(y.vel - sampled->u_vel[k]));
+        worst[2] = std::max(worst[2], std::abs(y.acc - sampled->u_acc[k]));
+        ASSERT_EQ((*positions)[k], sampled->u[k]) << k;
+      }
+      for (int d = 0; d < 3; ++d) EXPECT_LE(worst[d], 1e-12 * scale[d]) << "T " << T << " d " << d;
+    }
+  }
+}
+
 // Discrete variants converge to the exact u: ZOH to first order in T, FOH and Tustin to second.
 TEST(DiscreteCompensation, ConvergenceOrders) {
   const auto m = paperModel();

@@ -6,6 +6,7 @@
 //   the filter H: P = 1, R = 1                   (gives the ideal load H·r)
 
 #include <Eigen/Core>
+#include <span>
 
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/error.hpp"
@@ -40,6 +41,22 @@ class ExactResponse {
   static Result<ExactResponse> make(const Compensator& f, const trajectory::PiecewiseQuadratic& r);
   // y, ẏ, ÿ at t (s); ÿ is right-continuous at a switch.
   [[nodiscard]] trajectory::State evaluate(double t) const;
+  // y (and ẏ, ÿ where the pointer is not null) at r's samples t_k = k·r.T, written into the
+  // series (resized). `r` is the sampled trajectory whose r.exact made this response. The same
+  // values as evaluate(t_k) up to a few ulps of the transients, ~10× faster: each pole's sum
+  // over the switches is advanced from sample to sample instead of re-evaluating an
+  // exponential per switch per sample (exact.cpp).
+  void sample(const trajectory::Trajectory& r, Eigen::VectorXd* pos, Eigen::VectorXd* vel,
+              Eigen::VectorXd* acc) const;
+  struct SampleTarget {
+    const ExactResponse* response;
+    Eigen::VectorXd *pos, *vel, *acc;  // null: not wanted
+  };
+  // sample() for several responses of the same objective r in one pass: a pole shared by
+  // several of them (runBelt's F, H and ideal-spike filter have only the pole at −γ) is
+  // advanced once for all.
+  static void sampleTogether(const trajectory::Trajectory& r,
+                             std::span<const SampleTarget> targets);
   [[nodiscard]] const Eigen::Vector3d& taylor() const { return f_; }  // f0, f1, f2
   // φ and its derivatives at 0+: continuity of y needs f2 + φ(0) = 0 and f1 + φ'(0) = 0.
   [[nodiscard]] double transient(double tau, int derivative) const;
@@ -63,6 +80,16 @@ struct TaughtData {
   Eigen::VectorXd u, u_vel, u_acc;  // rad, rad/s, rad/s²
 };
 Result<TaughtData> exactTaughtData(const Compensator& f, const trajectory::Trajectory& r);
+// Only y(kT) = (F·r)(kT), for the series that need no derivatives (H·r, the ideal spikes).
+Result<Eigen::VectorXd> exactResponseSamples(const Compensator& f, const trajectory::Trajectory& r);
+// Several of the above on the same objective in one pass (ExactResponse::sampleTogether): one
+// TaughtData per request, in order, with u_vel and u_acc left empty unless `derivatives`.
+struct ExactRequest {
+  Compensator f;
+  bool derivatives = false;
+};
+Result<std::vector<TaughtData>> exactSamples(std::span<const ExactRequest> requests,
+                                             const trajectory::Trajectory& r);
 
 // State space of F (balanced chain z_i = y_H^(i−1)/γ^(i−1) when R = 1).
 Result<lti::StateSpace> compensatorStateSpace(const Compensator& f);
