@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "flexteach/common/process_tuning.hpp"
 #include "flexteach/common/version.hpp"
 
 namespace flexteach::cli {
@@ -35,6 +36,7 @@ void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 }  // namespace flexteach::cli
 
 int main(int argc, char** argv) {
+  flexteach::tuneHeapForLargeSeries();  // keep freed series warm (process_tuning.hpp)
   using namespace flexteach::cli;
   CLI::App app{
       "flexteach-cli: plan minimum-time moves, compute the feed-forward taught data of belt "

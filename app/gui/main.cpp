@@ -11,6 +11,7 @@
 #include <QTimer>
 #include <iostream>
 
+#include "flexteach/common/process_tuning.hpp"
 #include "flexteach/common/version.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
@@ -42,6 +43,9 @@ int saveReport(flexteach::ui::MainWindow& window, const QString& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Before anything allocates: every edit reruns the pipeline, whose series then reuse the
+  // previous run's memory instead of faulting in fresh pages (process_tuning.hpp).
+  flexteach::tuneHeapForLargeSeries();
   QApplication app(argc, argv);
   QApplication::setApplicationName("FlexTeach");
   QApplication::setOrganizationName("FlexTeach");
