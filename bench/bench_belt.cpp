@@ -74,8 +74,11 @@ Fixture makeFixture(std::int64_t n) {
 }
 
 // Runs body once per iteration, records the peak heap growth of the worst iteration.
+// One untimed call first (up to N = 1e6): otherwise a call longer than --benchmark_min_time is
+// timed once, cold, and the warm-heap rows would measure fresh pages, not the reused heap.
 template <typename Body>
 void measure(benchmark::State& state, Eigen::Index n, Body&& body) {
+  if (n <= 1000002) body();
   std::int64_t peak = 0;
   for (auto _ : state) {
     const flexteach::bench::PeakScope scope;

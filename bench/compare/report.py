@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Prints the table of bench/run: benchmark, figure, target, pass/fail, from the results in
 DIR (bench_belt.json, bench_laplace.json: Google Benchmark JSON; compare.jsonl: the comparison
-scripts). Every figure is measured in this run; ratios compare figures of the same run."""
+scripts; bench_gui.jsonl: bench_gui's lines, when the GUI was built). Every figure is measured in this run; ratios compare figures of the same run."""
 import json
 import os
 import sys
@@ -115,8 +115,22 @@ def main(d):
             for r in c["mpmath"]:
                 row(f"  mpmath {r['method']} dps={r['dps']} pair={c['pair']}",
                     f"{r['ratio']:.0f}x, error {r['max_error']:.1e}", "(figure)", None)
-    row("GUI edit-to-frame (paper case)", "not measured: needs ui/ (GUI engineer)", "<= 16 ms",
-        None)
+    gui_path = os.path.join(d, "bench_gui.jsonl")
+    gui = ([json.loads(l) for l in open(gui_path) if l.strip()]
+           if os.path.exists(gui_path) else [])
+    if not gui:
+        row("GUI edit-to-frame (paper case)", "not measured (bench_gui did not run)",
+            "<= 16 ms median", None)
+    for g in gui:
+        fig = (f"median {g['median_ms']:.1f} ms, p95 {g['p95_ms']:.1f} ms over {g['edits']} edits"
+               f" (run itself {g['mean_run_ms']:.2f} ms; heap {g.get('heap', 'tuned')})")
+        if g["debounce_ms"] > 0:
+            # As shipped: the presenter's debounce is part of what the user waits for.
+            row(f"GUI edit-to-frame (paper case, debounce {g['debounce_ms']} ms as shipped)", fig,
+                "<= 16 ms median", g["median_ms"] <= 16.0)
+        else:
+            row("GUI edit-to-frame (paper case, debounce 0)", fig, "<= 16 ms median",
+                g["median_ms"] <= 16.0)
 
     w = [max(len(r[i]) for r in rows) for i in range(4)]
     head = ("benchmark", "figure", "target", "result")

@@ -1,0 +1,174 @@
+// GUI edit-to-frame benchmark (issue 8): the real MainWindow on the paper's project, offscreen.
+// 100 times: edit compensation.gamma (alternating between two values) through the signal the
+// parameter table emits (ParameterPanel::editRequested, i.e. the same path as typing into the
+// field), then run the event loop until the plot has been replotted with the new run
+// (RunPresenter::beltRunReady for this edit's generation, then QCustomPlot::afterReplot), and
+// record the wall time from the edit to that replot.
+//
+// Two passes: with the window's own debounce (what a user sees: the presenter waits its debounce
+// interval after the last edit before it runs), and with the debounce set to 0 (the latency of
+// the run plus the redraw alone). Prints one JSON object per pass on stdout (read by
+// bench/compare/report.py): median and 95th percentile in ms, and the mean run time the
+// presenter measured. Run with QT_QPA_PLATFORM=offscreen (set here when unset).
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "flexteach/common/process_tuning.hpp"
+#include "flexteach/io/project.hpp"
+#include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
+#include "flexteach/ui/presenters/run_presenter.hpp"
+#include "flexteach/ui/views/parameter_panel.hpp"
+#include "qcustomplot.h"
+
+namespace {
+
+using namespace flexteach;
+
+constexpr int kEdits = 100;
+constexpr int kTimeoutMs = 30000;  // per edit: a hung run fails the benchmark instead of hanging
+const char* const kKey = "compensation.gamma";
+constexpr double kGammaA = 140.0, kGammaB = 130.0;  // rad/s; the paper's is 130
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(pos);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+// Runs the event loop until `done` holds (checked after every replot and run result) or the
+// timeout; false on timeout.
+template <typename Pred>
+bool waitUntil(ui::MainWindow& window, Pred done) {
+  QEventLoop loop;
+  auto check = [&] {
+    if (done()) loop.quit();
+  };
+  const auto c1 = QObject::connect(window.plotPanel()->plot(), &QCustomPlot::afterReplot, &loop,
+                                   check, Qt::DirectConnection);
+  const auto c2 = QObject::connect(window.runPresenter(), &ui::RunPresenter::settled, &loop, check);
+  QTimer timeout;
+  timeout.setSingleShot(true);
+  bool timed_out = false;
+  QObject::connect(&timeout, &QTimer::timeout, &loop, [&] {
+    timed_out = true;
+    loop.quit();
+  });
+  timeout.start(kTimeoutMs);
+  if (!done()) loop.exec();
+  QObject::disconnect(c1);
+  QObject::disconnect(c2);
+  return !timed_out;
+}
+
+struct Pass {
+  std::vector<double> ms;
+  double run_seconds = 0.0;  // sum of the presenter's run times
+};
+
+bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
+  auto* runner = window.runPresenter();
+  runner->setDebounce(debounce_ms);
+  int session = 1000;
+  for (int i = 0; i < kEdits; ++i) {
+    const double value = i % 2 == 0 ? kGammaA : kGammaB;
+    // Set by the first replot after the presenter accepted this edit's result. The window
+    // replots synchronously inside its beltRunReady slot, after the presenter stored the result.
+    const quint64 before = runner->acceptedGeneration();
+    bool replotted = false;
+    const auto c_replot =
+        QObject::connect(window.plotPanel()->plot(), &QCustomPlot::afterReplot, &window, [&] {
+          const auto& last = runner->lastResult().belt;
+          if (runner->acceptedGeneration() > before && last &&
+              last->project.compensation.gamma == value) {
+            replotted = true;
+          }
+        });
+    QElapsedTimer timer;
+    timer.start();
+    // The parameter table's signal: MainWindow forwards it to ProjectDocument::setParameter,
+    // whose valuesChanged makes the presenter request a run.
+    emit window.parameterPanel()->editRequested(QString::fromLatin1(kKey), value, ++session);
+    const bool ok = waitUntil(window, [&] { return replotted; });
+    const double ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+    QObject::disconnect(c_replot);
+    if (!ok) {
+      std::fprintf(stderr, "bench_gui: edit %d (gamma = %g) was not replotted within %d ms\n", i,
+                   value, kTimeoutMs);
+      return false;
+    }
+    out.ms.push_back(ms);
+    out.run_seconds += runner->lastResult().seconds;
+    // Let the window finish what the result triggered (metrics, status) before the next edit.
+    QApplication::processEvents();
+  }
+  return true;
+}
+
+void print(const char* name, int debounce_ms, bool default_heap, const Pass& p) {
+  std::printf(
+      "{\"benchmark\": \"%s\", \"debounce_ms\": %d, \"heap\": \"%s\", \"edits\": %zu, "
+      "\"median_ms\": %.3f, \"p95_ms\": %.3f, \"min_ms\": %.3f, \"max_ms\": %.3f, "
+      "\"mean_run_ms\": %.3f}\n",
+      name, debounce_ms, default_heap ? "glibc default" : "tuned", p.ms.size(),
+      percentile(p.ms, 0.5), percentile(p.ms, 0.95), *std::min_element(p.ms.begin(), p.ms.end()),
+      *std::max_element(p.ms.begin(), p.ms.end()),
+      1e3 * p.run_seconds / static_cast<double>(p.ms.size()));
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // As the GUI's main does; FLEXTEACH_BENCH_DEFAULT_HEAP=1 measures glibc's default heap.
+  const bool default_heap = std::getenv("FLEXTEACH_BENCH_DEFAULT_HEAP") != nullptr;
+  if (!default_heap) flexteach::tuneHeapForLargeSeries();
+  if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  QApplication app(argc, argv);
+  // Neither the user's settings nor their experiment log are read or written.
+  QApplication::setOrganizationName("FlexTeach-bench");
+  QApplication::setApplicationName("FlexTeach-bench");
+  QTemporaryDir dir;
+  if (!dir.isValid()) {
+    std::fprintf(stderr, "bench_gui: no temporary directory\n");
+    return 1;
+  }
+  ui::MainWindow window(io::defaultProject(), nullptr, ui::pipelineRunFunction(),
+                        dir.filePath(QStringLiteral("experiments.sqlite")));
+  window.setAttribute(Qt::WA_DontShowOnScreen);
+  window.resize(1400, 900);
+  window.show();
+  const int shipped_debounce = window.runPresenter()->debounce();
+  // The first run (the window starts one for its project) and its replot.
+  if (!waitUntil(window, [&] {
+        auto* r = window.runPresenter();
+        return !r->isBusy() && r->runsInFlight() == 0 && r->lastResult().belt != nullptr;
+      })) {
+    std::fprintf(stderr, "bench_gui: the first run did not finish\n");
+    return 1;
+  }
+  QApplication::processEvents();
+
+  int status = 0;
+  for (const int debounce : {shipped_debounce, 0}) {
+    Pass p;
+    if (!measure(window, debounce, p)) {
+      status = 1;
+      break;
+    }
+    print("gui_edit_to_frame", debounce, default_heap, p);
+  }
+  window.document()->undoStack()->setClean();  // no "save changes?" on the way out
+  return status;
+}
