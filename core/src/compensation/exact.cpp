@@ -88,59 +88,83 @@ Result<ExactResponse> ExactResponse::make(const Compensator& f,
   {
     std::vector<Complex> n0(num.coefficients().begin(), num.coefficients().end());
     std::vector<Complex> d0(den.coefficients().begin(), den.coefficients().end());
-    const auto q = seriesDivide(n0, d0, 3);
-    out.f_ << q[0].real(), q[1].real(), q[2].real();
+    const auto q = seriesDivide(n0, d0, 4);
+    out.f_ << q[0].real(), q[1].real(), q[2].real(), q[3].real();
   }
-  // The 4-fold pole at −γ: coefficients of G(s) = γ⁴ P(s) / (s³ R(s)) expanded at −γ.
-  {
-    const Polynomial s3R = Polynomial({0.0, 0.0, 0.0, 1.0}) * f.R;
-    const auto g_series = seriesDivide(taylorAt(num, Complex(-g)), taylorAt(s3R, Complex(-g)), 4);
+  auto roots =
+      f.R.degree() > 0 ? f.R.roots() : Result<std::vector<Complex>>(std::vector<Complex>{});
+  if (!roots) return fail(roots.error());
+  for (std::size_t i = 0; i < roots->size(); ++i) {
+    for (std::size_t j = i + 1; j < roots->size(); ++j) {
+      if (std::abs((*roots)[j] - (*roots)[i]) <= 1e-9 * std::abs((*roots)[i])) {
+        return fail(ErrorCode::kUnsupported,
+                    "compensation.target = motor needs distinct zeros of G_M; the load is "
+                    "critically damped (D_L² = 4 J_L K_L)");
+      }
+    }
+  }
+  const Polynomial dR = f.R.derivative();
+  // The pole terms of γ⁴ P(s) / ((s+γ)⁴ s^n R(s)), n = 3 (acceleration jumps) or 4 (jerk).
+  auto poleTerms = [&](int n) {
+    std::vector<lti::PoleTerm> terms;
+    // The 4-fold pole at −γ: coefficients of γ⁴ P(s) / (s^n R(s)) expanded at −γ.
+    std::vector<double> sn(static_cast<std::size_t>(n) + 1, 0.0);
+    sn.back() = 1.0;
+    const Polynomial snR = Polynomial(sn) * f.R;
+    const auto g_series = seriesDivide(taylorAt(num, Complex(-g)), taylorAt(snR, Complex(-g)), 4);
     lti::PoleTerm t;
     t.pole = Complex(-g);
     t.multiplicity = 4;
     t.coeffs.resize(4);
     for (int i = 0; i < 4; ++i) t.coeffs[static_cast<std::size_t>(i)] = g_series[3 - i];
-    out.terms_.push_back(t);
-  }
-  // Simple poles at the roots of R (motor target): residue γ⁴P(p) / ((p+γ)⁴ p³ R'(p)).
-  if (f.R.degree() > 0) {
-    auto roots = f.R.roots();
-    if (!roots) return fail(roots.error());
-    const Polynomial dR = f.R.derivative();
-    for (std::size_t i = 0; i < roots->size(); ++i) {
-      const Complex p = (*roots)[i];
-      for (std::size_t j = i + 1; j < roots->size(); ++j) {
-        if (std::abs((*roots)[j] - p) <= 1e-9 * std::abs(p)) {
-          return fail(ErrorCode::kUnsupported,
-                      "compensation.target = motor needs distinct zeros of G_M; the load is "
-                      "critically damped (D_L² = 4 J_L K_L)");
-        }
-      }
+    terms.push_back(t);
+    // Simple poles at the roots of R (motor target): residue γ⁴P(p) / ((p+γ)⁴ p^n R'(p)).
+    for (const Complex p : *roots) {
       if (p.imag() < 0) continue;  // its conjugate is counted through 2 Re
       const Complex pg = p + g;
-      const Complex res = num.evaluate(p) / (pg * pg * pg * pg * p * p * p * dR.evaluate(p));
-      out.terms_.push_back(lti::PoleTerm{p, 1, {res}});
+      Complex pn = p * p * p;
+      if (n == 4) pn *= p;
+      const Complex res = num.evaluate(p) / (pg * pg * pg * pg * pn * dR.evaluate(p));
+      terms.push_back(lti::PoleTerm{p, 1, {res}});
     }
-  }
+    return terms;
+  };
   // The derivative coefficients c^(d), exactly as transient() forms them.
-  for (const auto& term : out.terms_) {
-    DerivativeCoeffs dc{term.pole, {term.coeffs, term.coeffs, term.coeffs}};
-    const std::size_t m = term.coeffs.size();
-    for (int d = 1; d < 3; ++d) {
-      std::vector<Complex>& c = dc.c[d];
-      c = dc.c[d - 1];
-      for (std::size_t i = 0; i < m; ++i) {
-        c[i] = term.pole * c[i] + (i + 1 < m ? c[i + 1] : Complex(0));
+  auto derivatives = [](const std::vector<lti::PoleTerm>& terms) {
+    std::vector<DerivativeCoeffs> out_d;
+    for (const auto& term : terms) {
+      DerivativeCoeffs dc{term.pole, {term.coeffs, term.coeffs, term.coeffs}};
+      const std::size_t m = term.coeffs.size();
+      for (int d = 1; d < 3; ++d) {
+        std::vector<Complex>& c = dc.c[d];
+        c = dc.c[d - 1];
+        for (std::size_t i = 0; i < m; ++i) {
+          c[i] = term.pole * c[i] + (i + 1 < m ? c[i + 1] : Complex(0));
+        }
       }
+      out_d.push_back(std::move(dc));
     }
-    out.derivatives_.push_back(std::move(dc));
-  }
+    return out_d;
+  };
+  out.terms_ = poleTerms(3);
+  out.derivatives_ = derivatives(out.terms_);
+  out.jerk_terms_ = poleTerms(4);
+  out.jerk_derivatives_ = derivatives(out.jerk_terms_);
   return out;
 }
 
 double ExactResponse::transient(double tau, int derivative) const {
+  return transientOf(terms_, tau, derivative);
+}
+
+double ExactResponse::jerkTransient(double tau, int derivative) const {
+  return transientOf(jerk_terms_, tau, derivative);
+}
+
+double ExactResponse::transientOf(const std::vector<lti::PoleTerm>& terms, double tau,
+                                  int derivative) {
   double sum = 0.0;
-  for (const auto& term : terms_) {
+  for (const auto& term : terms) {
     // d^k/dt^k [e^{pt} Σ c_i t^i/i!] = e^{pt} Σ c^{(k)}_i t^i/i!, c^{(k+1)}_i = p c^{(k)}_i +
     // c^{(k)}_{i+1}.
     std::vector<Complex> c = term.coeffs;
@@ -164,43 +188,62 @@ double ExactResponse::transient(double tau, int derivative) const {
   return sum;
 }
 
+void ExactResponse::accumulate(const std::vector<DerivativeCoeffs>& terms, double tau,
+                               double phi[3]) {
+  // transient(tau, 0 … 2) with the same operations in the same order (bit-identical), one
+  // exponential per term instead of three, the coefficients precomputed, no allocation, and
+  // the divisions by 0! = 1! = 1 and 2! = 2 replaced by their exact equivalents (the per-call
+  // std::vector copy and the repeated work cost most of exactTaughtData's time,
+  // bench/README.md).
+  for (const auto& term : terms) {
+    const std::size_t m = term.c[0].size();
+    Complex poly[3] = {Complex(0), Complex(0), Complex(0)};
+    Complex pow_term(1);
+    double fact = 1.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i > 0) {
+        pow_term *= tau;
+        fact *= static_cast<double>(i);
+      }
+      for (int d = 0; d < 3; ++d) {
+        const Complex x = term.c[d][i] * pow_term;
+        poly[d] += fact == 1.0 ? x : fact == 2.0 ? x * 0.5 : x / fact;
+      }
+    }
+    const Complex e = std::exp(term.pole * tau);
+    for (int d = 0; d < 3; ++d) {
+      const Complex v = e * poly[d];
+      phi[d] += term.pole.imag() > 0 ? 2.0 * v.real() : v.real();
+    }
+  }
+}
+
 trajectory::State ExactResponse::evaluate(double t) const {
   const trajectory::State r = r_.evaluate(t);
   trajectory::State y{f_[0] * r.pos + f_[1] * r.vel + f_[2] * r.acc, f_[0] * r.vel + f_[1] * r.acc,
-                      f_[0] * r.acc};
+                      f_[0] * r.acc, 0.0};
+  if (r.jerk != 0.0) {
+    y.pos += f_[3] * r.jerk;
+    y.vel += f_[2] * r.jerk;
+    y.acc += f_[1] * r.jerk;
+  }
   for (const auto& s : switches_) {
     if (s.t > t) break;
-    // transient(tau, 0 … 2) with the same operations in the same order (bit-identical), one
-    // exponential per term instead of three, the coefficients precomputed, no allocation, and
-    // the divisions by 0! = 1! = 1 and 2! = 2 replaced by their exact equivalents (the per-call
-    // std::vector copy and the repeated work cost most of exactTaughtData's time,
-    // bench/README.md).
     const double tau = t - s.t;
-    double phi[3] = {0.0, 0.0, 0.0};
-    for (const auto& term : derivatives_) {
-      const std::size_t m = term.c[0].size();
-      Complex poly[3] = {Complex(0), Complex(0), Complex(0)};
-      Complex pow_term(1);
-      double fact = 1.0;
-      for (std::size_t i = 0; i < m; ++i) {
-        if (i > 0) {
-          pow_term *= tau;
-          fact *= static_cast<double>(i);
-        }
-        for (int d = 0; d < 3; ++d) {
-          const Complex x = term.c[d][i] * pow_term;
-          poly[d] += fact == 1.0 ? x : fact == 2.0 ? x * 0.5 : x / fact;
-        }
-      }
-      const Complex e = std::exp(term.pole * tau);
-      for (int d = 0; d < 3; ++d) {
-        const Complex v = e * poly[d];
-        phi[d] += term.pole.imag() > 0 ? 2.0 * v.real() : v.real();
-      }
+    if (s.delta_a != 0.0) {
+      double phi[3] = {0.0, 0.0, 0.0};
+      accumulate(derivatives_, tau, phi);
+      y.pos += s.delta_a * phi[0];
+      y.vel += s.delta_a * phi[1];
+      y.acc += s.delta_a * phi[2];
     }
-    y.pos += s.delta_a * phi[0];
-    y.vel += s.delta_a * phi[1];
-    y.acc += s.delta_a * phi[2];
+    if (s.delta_j != 0.0) {
+      double psi[3] = {0.0, 0.0, 0.0};
+      accumulate(jerk_derivatives_, tau, psi);
+      y.pos += s.delta_j * psi[0];
+      y.vel += s.delta_j * psi[1];
+      y.acc += s.delta_j * psi[2];
+    }
   }
   return y;
 }

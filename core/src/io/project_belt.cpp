@@ -22,6 +22,7 @@ Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& ou
     if (auto x = r->optionalNumber("v_max", m.v_max); !x) return x;
     if (auto x = r->optionalNumber("a_max", m.a_max); !x) return x;
     if (auto x = r->number("dwell", m.dwell); !x) return x;
+    if (auto x = r->optionalNumber("j_max", m.j_max); !x) return x;
     if (auto x = r->finish(); !x) return x;
     out.push_back(m);
   }
@@ -123,6 +124,7 @@ void writeBeltSections(const BeltProject& in, json& root) {
                        {"v_max", optionalToJson(mv.v_max)},
                        {"a_max", optionalToJson(mv.a_max)},
                        {"dwell", mv.dwell}});
+      if (mv.j_max) moves.back()["j_max"] = *mv.j_max;
     }
     motion["moves"] = moves;
   }

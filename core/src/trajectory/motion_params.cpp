@@ -45,6 +45,9 @@ Result<void> MotionParams::validate() const {
       if (auto r = requirePositive(p + "a_max", *m.a_max, "rad/s²"); !r) return r;
     }
     if (auto r = requireInRange(p + "dwell", m.dwell, 0.0, kMaxSettle, "s"); !r) return r;
+    if (m.j_max) {
+      if (auto r = requirePositive(p + "j_max", *m.j_max, "rad/s³"); !r) return r;
+    }
   }
   if (motor_limits.velocity) {
     if (auto r = requirePositive("motion.motor_limits.velocity", *motor_limits.velocity, "rad/s");

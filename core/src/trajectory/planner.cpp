@@ -5,31 +5,22 @@
 #include <string>
 
 #include "flexteach/common/validate.hpp"
+#include "scurve.hpp"
 
 namespace flexteach::trajectory {
 
 namespace {
 
-// A sample within this fraction of a period of an instant counts as on it (DESIGN.md §3).
-constexpr double kGridTolerance = 1e-9;
+using detail::ceilTol;
+
 // Largest sample count a plan may have (memory guard: 1e8 samples are ~3 GB of series).
 constexpr double kMaxSamples = 1e8;
-
-// ceil(x) that treats x within kGridTolerance above an integer as that integer.
-double ceilTol(double x) { return std::ceil(x - kGridTolerance); }
-
-// Builder of contiguous segments; evaluates positions from the nearer end of each segment.
-struct Builder {
-  std::vector<Segment> segments;
-  void add(double t0, double t1, double p0, double v0, double a) {
-    if (t1 > t0) segments.push_back(Segment{t0, t1, p0, v0, a});
-  }
-};
 
 // Appends the segments of one move. Positions are absolute; the deceleration phase is written
 // relative to its end (p_end − A τ²/2 with τ the time to the end) through the segment of
 // "reversed" form, so the final position is exact.
-void appendMove(Builder& b, const MoveProfile& m, double p_start, double T, ProfileMode mode) {
+void appendMove(detail::Builder& b, const MoveProfile& m, double p_start, double T,
+                ProfileMode mode) {
   if (m.kind == ProfileKind::kEmpty) return;
   const double s = m.distance > 0 ? 1.0 : -1.0;
   const double A = s * m.acceleration;
@@ -67,14 +58,16 @@ std::string_view profileKindName(ProfileKind kind) {
       return "triangle";
     case ProfileKind::kTrapezoid:
       return "trapezoid";
+    case ProfileKind::kSCurve:
+      return "s-curve";
   }
   return "empty";
 }
 
-PiecewiseQuadratic::PiecewiseQuadratic(std::vector<Segment> segments, double final_position)
+PiecewisePolynomial::PiecewisePolynomial(std::vector<Segment> segments, double final_position)
     : segments_(std::move(segments)), final_position_(final_position) {}
 
-State PiecewiseQuadratic::evaluate(double t) const {
+State PiecewisePolynomial::evaluate(double t) const {
   if (segments_.empty() || t < segments_.front().t0) {
     return State{segments_.empty() ? final_position_ : segments_.front().p0, 0.0, 0.0};
   }
@@ -86,44 +79,60 @@ State PiecewiseQuadratic::evaluate(double t) const {
   if (t < s.t0) return State{s.p0, 0.0, 0.0};  // in a dwell between two moves
   const double tau = t - s.t0;
   const double rest = s.t1 - t;
-  const double v = s.v0 + s.a * tau;
+  const double v = s.v0 + tau * (s.a + 0.5 * s.j * tau);
+  const double a = s.a + s.j * tau;
   double p;
   if (tau <= rest) {
-    p = s.p0 + tau * (s.v0 + 0.5 * s.a * tau);
+    p = s.p0 + tau * (s.v0 + tau * (0.5 * s.a + tau * (s.j / 6.0)));
   } else {
     // From the end of the segment: the position there is the next segment's start (or the
     // final position), so the samples near a rest are not polluted by the segment's length.
     const std::size_t idx = static_cast<std::size_t>(it - segments_.begin());
     const double p_end = idx + 1 < segments_.size() ? segments_[idx + 1].p0 : final_position_;
-    const double v_end = s.v0 + s.a * (s.t1 - s.t0);
-    p = p_end - rest * (v_end - 0.5 * s.a * rest);
+    const double len = s.t1 - s.t0;
+    const double v_end = s.v0 + len * (s.a + 0.5 * s.j * len);
+    const double a_end = s.a + s.j * len;
+    p = p_end - rest * (v_end - rest * (0.5 * a_end - rest * (s.j / 6.0)));
   }
-  return State{p, v, s.a};
+  return State{p, v, a, s.j};
 }
 
-std::vector<Switch> PiecewiseQuadratic::switches() const {
+bool PiecewisePolynomial::hasJerk() const {
+  return std::any_of(segments_.begin(), segments_.end(),
+                     [](const Segment& s) { return s.j != 0.0; });
+}
+
+std::vector<Switch> PiecewisePolynomial::switches() const {
   std::vector<Switch> out;
-  double a_prev = 0.0;
-  auto push = [&out](double t, double da) {
-    if (da == 0.0) return;
+  // The acceleration at the end of the previous segment and the magnitude of that segment's
+  // acceleration: within an S-curve the acceleration is continuous, and a jump below 1e-12 of
+  // it is the rounding of a_end = a + j·(t1 − t0) (dropped, not a switch).
+  double a_prev = 0.0, j_prev = 0.0, a_scale = 0.0;
+  auto push = [&out, &a_scale](double t, double da, double dj, double scale) {
+    if (std::abs(da) <= 1e-12 * std::max(scale, a_scale)) da = 0.0;
+    if (da == 0.0 && dj == 0.0) return;
     if (!out.empty() && out.back().t == t) {
       out.back().delta_a += da;
-      if (out.back().delta_a == 0.0) out.pop_back();
+      out.back().delta_j += dj;
+      if (out.back().delta_a == 0.0 && out.back().delta_j == 0.0) out.pop_back();
     } else {
-      out.push_back(Switch{t, da});
+      out.push_back(Switch{t, da, dj});
     }
   };
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     const Segment& s = segments_[i];
-    // A gap between segments (a dwell) is a rest with zero acceleration.
+    // A gap between segments (a dwell) is a rest with zero acceleration and jerk.
     if (i > 0 && segments_[i - 1].t1 < s.t0) {
-      push(segments_[i - 1].t1, -a_prev);
-      a_prev = 0.0;
+      push(segments_[i - 1].t1, -a_prev, -j_prev, 0.0);
+      a_prev = j_prev = a_scale = 0.0;
     }
-    push(s.t0, s.a - a_prev);
-    a_prev = s.a;
+    const double a_end = s.a + s.j * (s.t1 - s.t0);
+    push(s.t0, s.a - a_prev, s.j - j_prev, std::max(std::abs(s.a), std::abs(a_end)));
+    a_prev = a_end;
+    j_prev = s.j;
+    a_scale = std::max(std::abs(s.a), std::abs(a_end));
   }
-  if (!segments_.empty()) push(segments_.back().t1, -a_prev);
+  if (!segments_.empty()) push(segments_.back().t1, -a_prev, -j_prev, 0.0);
   return out;
 }
 
@@ -179,30 +188,51 @@ Result<MoveProfile> planMove(double distance, double v_max, double a_max, double
                                         formatNumber(distance) + " rad");
 }
 
+PiecewisePolynomial exactMoveShape(const MoveProfile& m, double p_start) {
+  detail::Builder b;
+  if (m.kind == ProfileKind::kSCurve) {
+    detail::appendSCurveMove(b, m, p_start, 1.0, ProfileMode::kExact);
+  } else {
+    appendMove(b, m, p_start, 1.0, ProfileMode::kExact);
+  }
+  return PiecewisePolynomial(std::move(b.segments), p_start + m.distance);
+}
+
 Result<Trajectory> planTrajectory(const MotionParams& params) {
   if (auto r = params.validate(); !r) return fail(r.error());
   const double T = params.T;
   std::vector<MoveSpec> specs = params.moves;
-  if (specs.empty()) specs.push_back(MoveSpec{params.distance, {}, {}, 0.0});
+  if (specs.empty()) specs.push_back(MoveSpec{params.distance, {}, {}, 0.0, {}});
 
   Trajectory out;
   out.T = T;
-  Builder builder;
+  detail::Builder builder;
   double t = 0.0, p = 0.0;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const MoveSpec& spec = specs[i];
-    auto move = planMove(spec.distance, spec.v_max.value_or(params.v_max),
-                         spec.a_max.value_or(params.a_max), T, params.profile);
+    const double v_max = spec.v_max.value_or(params.v_max);
+    const double a_max = spec.a_max.value_or(params.a_max);
+    const std::optional<double> j_max = spec.j_max ? spec.j_max : params.j_max;
+    auto move = j_max ? planSCurveMove(spec.distance, v_max, a_max, *j_max, T, params.profile)
+                      : planMove(spec.distance, v_max, a_max, T, params.profile);
     if (!move) return fail(move.error().withContext("motion.moves[" + std::to_string(i) + "]"));
     move->t_start = t;
-    appendMove(builder, *move, p, T, params.profile);
+    if (move->kind == ProfileKind::kSCurve) {
+      detail::appendSCurveMove(builder, *move, p, T, params.profile);
+    } else {
+      appendMove(builder, *move, p, T, params.profile);
+    }
     out.peak_velocity = std::max(out.peak_velocity, move->peak_velocity);
     out.peak_acceleration = std::max(out.peak_acceleration,
                                      move->kind == ProfileKind::kEmpty ? 0.0 : move->acceleration);
-    if (move->kind == ProfileKind::kTrapezoid) out.kind = ProfileKind::kTrapezoid;
-    if (move->kind == ProfileKind::kTriangle && out.kind == ProfileKind::kEmpty) {
-      out.kind = ProfileKind::kTriangle;
-    }
+    out.peak_jerk = std::max(out.peak_jerk, move->jerk);
+    auto rank = [](ProfileKind k) {
+      return k == ProfileKind::kSCurve      ? 3
+             : k == ProfileKind::kTrapezoid ? 2
+             : k == ProfileKind::kTriangle  ? 1
+                                            : 0;
+    };
+    if (rank(move->kind) > rank(out.kind)) out.kind = move->kind;
     p += spec.distance;
     t += move->duration();
     const bool last = i + 1 == specs.size();

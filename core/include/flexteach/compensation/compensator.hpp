@@ -29,36 +29,44 @@ Compensator makeFilter(double gamma);
 Compensator makeIdealSpikeFilter(const belt::BeltParams& params, double gamma);
 Compensator makeCompensator(const belt::BeltModel& model, double gamma, Target target);
 
-// The exact response y = F·r of F to a piecewise-quadratic objective r (DESIGN.md §5):
-//   y(t) = f0 r + f1 ṙ + f2 r̈ + Σ_{t_j <= t} Δa_j φ(t − t_j),
-// f_m the Taylor coefficients of F at 0, φ the transient part of L⁻¹[F(s)/s³] (the terms of F's
-// poles). Never evaluated as a sum of (t − t_j)² ramps, so there is no cancellation: the error
-// is a few ulps of max(|r|, f1|ṙ|, f2|r̈|) plus the transients' rounding.
+// The exact response y = F·r of F to a piecewise-cubic objective r (DESIGN.md §5):
+//   y(t) = f0 r + f1 ṙ + f2 r̈ + f3 r⃛ + Σ_{t_j <= t} [Δa_j φ(t − t_j) + Δj_j ψ(t − t_j)],
+// f_m the Taylor coefficients of F at 0, φ the transient part of L⁻¹[F(s)/s³] and ψ that of
+// L⁻¹[F(s)/s⁴] (the terms of F's poles): an acceleration jump Δa contributes Δa (t − t_j)₊²/2
+// to r, a jerk jump Δj contributes Δj (t − t_j)₊³/6 (S-curves). Never evaluated as a sum of
+// ramps, so there is no cancellation: the error is a few ulps of
+// max(|r|, f1|ṙ|, f2|r̈|, f3|r⃛|) plus the transients' rounding.
 class ExactResponse {
  public:
   // Errors: kUnsupported when R has a repeated root (critically damped load zeros).
   static Result<ExactResponse> make(const Compensator& f, const trajectory::PiecewiseQuadratic& r);
-  // y, ẏ, ÿ at t (s); ÿ is right-continuous at a switch.
+  // y, ẏ, ÿ at t (s); ÿ is right-continuous at a switch. The jerk field is left 0.
   [[nodiscard]] trajectory::State evaluate(double t) const;
-  [[nodiscard]] const Eigen::Vector3d& taylor() const { return f_; }  // f0, f1, f2
+  [[nodiscard]] const Eigen::Vector4d& taylor() const { return f_; }  // f0, f1, f2, f3
   // φ and its derivatives at 0+: continuity of y needs f2 + φ(0) = 0 and f1 + φ'(0) = 0.
   [[nodiscard]] double transient(double tau, int derivative) const;
+  // ψ and its derivatives: continuity needs f3 + ψ(0) = 0, f2 + ψ'(0) = 0, f1 + ψ''(0) = 0.
+  [[nodiscard]] double jerkTransient(double tau, int derivative) const;
 
  private:
-  trajectory::PiecewiseQuadratic r_;
-  std::vector<trajectory::Switch> switches_;
-  Eigen::Vector3d f_ = Eigen::Vector3d::Zero();
-  std::vector<lti::PoleTerm> terms_;  // poles of F (Im >= 0 only; conjugates via 2 Re)
   // Per term: the coefficients of φ, φ', φ'' (c^(d) of transient()), computed once by make() so
   // that evaluate() neither allocates nor repeats them per sample.
   struct DerivativeCoeffs {
     lti::Complex pole;
     std::vector<lti::Complex> c[3];
   };
-  std::vector<DerivativeCoeffs> derivatives_;
+  static double transientOf(const std::vector<lti::PoleTerm>& terms, double tau, int derivative);
+  static void accumulate(const std::vector<DerivativeCoeffs>& terms, double tau, double phi[3]);
+
+  trajectory::PiecewiseQuadratic r_;
+  std::vector<trajectory::Switch> switches_;
+  Eigen::Vector4d f_ = Eigen::Vector4d::Zero();
+  std::vector<lti::PoleTerm> terms_;       // poles of F/s³ (Im >= 0 only; conjugates via 2 Re)
+  std::vector<lti::PoleTerm> jerk_terms_;  // the same for F/s⁴
+  std::vector<DerivativeCoeffs> derivatives_, jerk_derivatives_;
 };
 
-// u(kT) from the closed form, with its exact velocity and acceleration.
+// u(kT) from the closed form, with its exact velocity and acceleration (any piecewise-cubic r).
 struct TaughtData {
   Eigen::VectorXd u, u_vel, u_acc;  // rad, rad/s, rad/s²
 };

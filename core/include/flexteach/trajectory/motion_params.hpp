@@ -13,12 +13,13 @@ namespace flexteach::trajectory {
 // `grid`: phase durations rounded up to whole periods, limits lowered so they still hold.
 enum class ProfileMode { kExact, kGrid };
 
-// One move of a sequence. Limits left empty take the motion's v_max / a_max.
+// One move of a sequence. Limits left empty take the motion's v_max / a_max / j_max.
 struct MoveSpec {
-  double distance = 0.0;        // rad, signed
-  std::optional<double> v_max;  // rad/s
-  std::optional<double> a_max;  // rad/s²
-  double dwell = 0.0;           // s, rest after this move (before the next one)
+  double distance = 0.0;                       // rad, signed
+  std::optional<double> v_max;                 // rad/s
+  std::optional<double> a_max;                 // rad/s²
+  double dwell = 0.0;                          // s, rest after this move (before the next one)
+  std::optional<double> j_max = std::nullopt;  // rad/s³ (S-curve even when the motion has none)
 };
 
 // Optional limits of the motor, checked against taught data and simulated motor.
@@ -38,7 +39,7 @@ struct MotionParams {
   double settle_time = 0.3;     // s, appended after the last move, held at the target
   std::vector<MoveSpec> moves;  // optional sequence; empty means one move of `distance`
   MotorLimits motor_limits;
-  std::optional<double> j_max;  // rad/s³, reserved for the S-curve objective
+  std::optional<double> j_max;  // rad/s³: when set, the moves are jerk-limited S-curves
 
   // Checks every field; the message names the field (prefix `motion.`), value and range.
   [[nodiscard]] Result<void> validate() const;
