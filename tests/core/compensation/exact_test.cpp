@@ -155,3 +155,97 @@ TEST(DiscreteCompensation, ConvergenceOrders) {
 
 }  // namespace
 }  // namespace flexteach::compensation
+
+namespace flexteach::compensation {
+namespace {
+
+trajectory::Trajectory planSCurve(double j_max, double settle = 0.05) {
+  trajectory::MotionParams p;  // the paper's move
+  p.j_max = j_max;
+  p.settle_time = settle;
+  return *trajectory::planTrajectory(p);
+}
+
+// Continuity of u, u̇, ü at a jerk jump: f3 + ψ(0) = 0, f2 + ψ'(0) = 0, f1 + ψ''(0) = 0.
+TEST(ExactCompensation, JerkTransientMakesUContinuous) {
+  const auto m = *belt::makeBeltModel(belt::BeltParams{});
+  for (Target target : {Target::kLoad, Target::kMotor}) {
+    auto resp = ExactResponse::make(makeCompensator(m, 130.0, target), planSCurve(2e6).exact);
+    ASSERT_TRUE(resp);
+    const auto& f = resp->taylor();
+    EXPECT_NEAR(f[3] + resp->jerkTransient(0, 0), 0.0, 1e-11 * std::abs(f[3]));
+    EXPECT_NEAR(f[2] + resp->jerkTransient(0, 1), 0.0, 1e-11 * std::abs(f[2]));
+    EXPECT_NEAR(f[1] + resp->jerkTransient(0, 2), 0.0, 1e-11 * std::abs(f[1]));
+  }
+}
+
+// The closed form for a piecewise-cubic r against the compensator's state equation driven by
+// r exactly: the augmented system [x; r; ṙ; r̈; r⃛] with jerk jumps, as for the trapezoid.
+TEST(ExactCompensation, SCurveMatchesAugmentedMatrixExponential) {
+  const auto m = *belt::makeBeltModel(belt::BeltParams{});
+  const auto r = planSCurve(2e6);
+  ASSERT_EQ(r.kind, trajectory::ProfileKind::kSCurve);
+  const Compensator filters[3] = {makeCompensator(m, 130.0, Target::kLoad),
+                                  makeCompensator(m, 130.0, Target::kMotor), makeFilter(130.0)};
+  for (int which = 0; which < 3; ++which) {
+    const Compensator& f = filters[which];
+    const auto tf = f.transferFunction();
+    const double w =
+        std::pow(std::abs(tf.den.coefficient(0) / tf.den.leading()), 1.0 / tf.den.degree());
+    auto ss = lti::toStateSpace(tf, w);
+    ASSERT_TRUE(ss) << ss.error().message;
+    const Eigen::Index n = ss->order();
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 4, n + 4);
+    M.topLeftCorner(n, n) = ss->A;
+    M.block(0, n, n, 1) = ss->B;
+    M(n, n + 1) = 1;
+    M(n + 1, n + 2) = 1;
+    M(n + 2, n + 3) = 1;
+    auto exact = exactTaughtData(f, r);
+    ASSERT_TRUE(exact);
+    Eigen::VectorXd X = Eigen::VectorXd::Zero(n + 4);
+    double t = 0.0;
+    const auto sw = r.switches();
+    ASSERT_EQ(sw.size(), 8u);
+    std::size_t j = 0;
+    double worst = 0.0, worst_vel = 0.0;
+    for (Eigen::Index k = 0; k < r.t.size(); ++k) {
+      const double tk = r.t[k];
+      while (j < sw.size() && sw[j].t <= tk) {
+        X = (M * (sw[j].t - t)).exp() * X;
+        t = sw[j].t;
+        X[n + 2] += sw[j].delta_a;
+        X[n + 3] += sw[j].delta_j;
+        ++j;
+      }
+      X = (M * (tk - t)).exp() * X;
+      t = tk;
+      const double u = (ss->C.row(0) * X.head(n))(0) + ss->D[0] * X[n];
+      // u̇ = C ẋ + D ṙ with ẋ = A x + B r.
+      const double du =
+          (ss->C.row(0) * (ss->A * X.head(n) + ss->B * X[n]))(0) + ss->D[0] * X[n + 1];
+      worst = std::max(worst, std::abs(u - exact->u[k]));
+      worst_vel = std::max(worst_vel, std::abs(du - exact->u_vel[k]));
+    }
+    EXPECT_LT(worst, 1e-9 * 6.28) << "filter " << which;
+    EXPECT_LT(worst_vel, 1e-7 * 24.0) << "filter " << which;
+  }
+}
+
+TEST(ExactCompensation, SCurveVelocityAndAccelerationAreDerivativesOfU) {
+  const auto m = *belt::makeBeltModel(belt::BeltParams{});
+  const auto r = planSCurve(2e6);
+  auto resp = ExactResponse::make(makeCompensator(m, 130.0, Target::kLoad), r.exact);
+  ASSERT_TRUE(resp);
+  const double h = 1e-6;
+  for (double t : {0.001, 0.004, 0.01, 0.1, 0.268, 0.3}) {
+    const auto y = resp->evaluate(t);
+    const double dv = (resp->evaluate(t + h).pos - resp->evaluate(t - h).pos) / (2 * h);
+    const double da = (resp->evaluate(t + h).vel - resp->evaluate(t - h).vel) / (2 * h);
+    EXPECT_NEAR(y.vel, dv, 1e-6 * std::max(1.0, std::abs(dv))) << t;
+    EXPECT_NEAR(y.acc, da, 1e-4 * std::max(1.0, std::abs(da))) << t;
+  }
+}
+
+}  // namespace
+}  // namespace flexteach::compensation

@@ -119,6 +119,34 @@ TEST(BeltSimulation, CompensatedLoadFollowsHrWithHalfSampleDelay) {
   EXPECT_NEAR(plain, 0.5 * T * 24.0, 0.1 * 0.5 * T * 24.0);
 }
 
+// The same for the jerk-limited objective (j_max = 2e6 rad/s³ on the paper's belt), to the same
+// tolerances: the exact compensator handles the jerk jumps (H·r from the closed form of the
+// filter, which exact_test.cpp checks against the augmented matrix exponential for S-curves).
+TEST(BeltSimulation, CompensatedSCurveLoadFollowsHrWithHalfSampleDelay) {
+  auto m = belt::makeBeltModel(belt::BeltParams{});
+  trajectory::MotionParams mp;
+  mp.j_max = 2e6;
+  const double T = mp.T;
+  auto r = trajectory::planTrajectory(mp);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->kind, trajectory::ProfileKind::kSCurve);
+  const auto f = compensation::makeCompensator(*m, 130.0, compensation::Target::kLoad);
+  auto u = compensation::exactTaughtData(f, *r);
+  ASSERT_TRUE(u);
+  auto sim = simulateNumeric(*m, u->u, T);
+  ASSERT_TRUE(sim);
+  auto h = compensation::ExactResponse::make(compensation::makeFilter(130.0), r->exact);
+  double plain = 0, delayed = 0;
+  for (Eigen::Index k = 1; k < r->t.size(); ++k) {
+    plain = std::max(plain, std::abs(sim->load_pos[k] - h->evaluate(r->t[k]).pos));
+    delayed = std::max(delayed, std::abs(sim->load_pos[k] - h->evaluate(r->t[k] - T / 2).pos));
+  }
+  EXPECT_LT(delayed, 0.02 * plain);
+  EXPECT_NEAR(plain, 0.5 * T * 24.0, 0.1 * 0.5 * T * 24.0);
+  // And the load ends on the target.
+  EXPECT_NEAR(sim->load_pos[r->t.size() - 1], 6.28, 1e-6);
+}
+
 TEST(BeltSimulation, BadInput) {
   auto m = belt::makeBeltModel(belt::BeltParams{});
   Eigen::VectorXd u = Eigen::VectorXd::Zero(10);
