@@ -12,6 +12,8 @@ struct BeltOptions {
   std::string project;
   std::string csv;
   std::string method;
+  double j_max = 0.0;
+  bool j_max_set = false;
 };
 }  // namespace
 
@@ -30,10 +32,18 @@ void registerBelt(CLI::App& app, Action& action) {
                   "override compensation.method: exact (closed form), zoh, foh, tustin "
                   "(F discretised on the samples) or none (u = r)")
       ->check(CLI::IsMember({"exact", "zoh", "foh", "tustin", "none"}));
+  cmd->add_option_function<double>(
+      "--j-max",
+      [opts](const double& v) {
+        opts->j_max = v;
+        opts->j_max_set = true;
+      },
+      "override motion.j_max [rad/s³]: the jerk-limited S-curve objective");
   cmd->callback([opts, &action] {
     action = [opts]() -> int {
       auto project = loadProjectOrReport(opts->project);
       if (!project) return kExitBadInput;
+      if (opts->j_max_set) project->belt.motion.j_max = opts->j_max;
       pipeline::BeltRunOptions ro;
       if (!opts->method.empty()) ro.method = *compensation::parseMethod(opts->method);
       auto run = pipeline::runBelt(*project, ro);

@@ -11,6 +11,8 @@ namespace {
 struct PlanOptions {
   std::string project;
   std::string csv;
+  double j_max = 0.0;
+  bool j_max_set = false;
 };
 }  // namespace
 
@@ -19,12 +21,20 @@ void registerPlan(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "plan",
       "Plan the objective trajectory of a belt project's motion section: minimum time under "
-      "v_max and a_max, sampled at T. Prints {move_time [s], samples, T [s], kind, "
-      "peak_velocity [rad/s], peak_acceleration [rad/s²], switch_times [s], moves}.");
+      "v_max and a_max (and j_max: the jerk-limited S-curve), sampled at T. Prints {move_time "
+      "[s], samples, T [s], kind, peak_velocity [rad/s], peak_acceleration [rad/s²], peak_jerk "
+      "[rad/s³], j_max [rad/s³ or null], switch_times [s], moves}.");
   cmd->add_option("project", opts->project, "project file (JSON)")->required();
   cmd->add_option("--csv", opts->csv,
                   "write the samples to this CSV file: t [s], r [rad], r_vel [rad/s], "
-                  "r_acc [rad/s²], %.17g");
+                  "r_acc [rad/s²] (and r_jerk [rad/s³] for an S-curve), %.17g");
+  cmd->add_option_function<double>(
+      "--j-max",
+      [opts](const double& v) {
+        opts->j_max = v;
+        opts->j_max_set = true;
+      },
+      "override motion.j_max [rad/s³]: plan the jerk-limited S-curve");
   cmd->callback([opts, &action] {
     action = [opts]() -> int {
       auto project = loadProjectOrReport(opts->project);
@@ -34,14 +44,28 @@ void registerPlan(CLI::App& app, Action& action) {
                                  "plan needs a belt project (kind \"belt\"); for an arm use "
                                  "`flexteach-cli arm`"});
       }
-      auto tr = trajectory::planTrajectory(project->belt.motion);
+      trajectory::MotionParams& motion = project->belt.motion;
+      if (opts->j_max_set) motion.j_max = opts->j_max;
+      auto tr = trajectory::planTrajectory(motion);
       if (!tr) return reportError(tr.error());
       if (!opts->csv.empty()) {
-        auto w = io::writeCsv(
-            opts->csv, {{"t", &tr->t}, {"r", &tr->pos}, {"r_vel", &tr->vel}, {"r_acc", &tr->acc}});
+        std::vector<io::CsvColumn> columns = {
+            {"t", &tr->t}, {"r", &tr->pos}, {"r_vel", &tr->vel}, {"r_acc", &tr->acc}};
+        Eigen::VectorXd jerk;
+        if (tr->exact.hasJerk()) {
+          jerk.resize(tr->t.size());
+          const auto n = static_cast<Eigen::Index>(tr->motion_samples);
+          for (Eigen::Index k = 0; k < jerk.size(); ++k) {
+            jerk[k] = k < n ? tr->exact.evaluate(tr->t[k]).jerk : 0.0;
+          }
+          columns.push_back({"r_jerk", &jerk});
+        }
+        auto w = io::writeCsv(opts->csv, columns);
         if (!w) return reportError(w.error());
       }
-      printJson(pipeline::planReport(*tr));
+      nlohmann::json report = pipeline::planReport(*tr);
+      report["j_max"] = motion.j_max ? nlohmann::json(*motion.j_max) : nlohmann::json(nullptr);
+      printJson(report);
       return kExitOk;
     };
   });

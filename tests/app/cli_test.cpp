@@ -110,3 +110,51 @@ TEST(Cli, BeltCompensationOverride) {
 }
 
 }  // namespace
+
+namespace {
+
+// `plan --j-max` plans the jerk-limited S-curve: it reaches the target, reports the jerk, and the
+// CSV gains r_jerk.
+TEST(Cli, PlanJerkLimitedReachesTargetAndReportsJerk) {
+  const flexteach::test::TempDir tmp;
+  const auto csv = tmp / "scurve.csv";
+  CliResult r = runCli("plan " + kPaper + " --j-max 2e6 --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["kind"], "s-curve");
+  EXPECT_DOUBLE_EQ(j["j_max"].get<double>(), 2e6);
+  EXPECT_DOUBLE_EQ(j["peak_jerk"].get<double>(), 2e6);
+  EXPECT_DOUBLE_EQ(j["peak_acceleration"].get<double>(), 4314.0);
+  EXPECT_NEAR(j["move_time"].get<double>(), 6.28 / 24.0 + 24.0 / 4314.0 + 4314.0 / 2e6, 1e-12);
+  EXPECT_EQ(j["switch_times"].size(), 8u);
+  EXPECT_DOUBLE_EQ(j["moves"][0]["jerk"].get<double>(), 2e6);
+  std::ifstream in(csv);
+  std::string header, line, last;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,r,r_vel,r_acc,r_jerk");
+  while (std::getline(in, line)) last = line;
+  EXPECT_NE(last.find(",6.2800000000000002,0,0,0"), std::string::npos) << last;
+  // Without the option the paper project stays a trapezoid with zero jerk.
+  CliResult t = runCli("plan " + kPaper);
+  ASSERT_EQ(t.status, 0) << t.err;
+  const auto jt = nlohmann::json::parse(t.out);
+  EXPECT_EQ(jt["kind"], "trapezoid");
+  EXPECT_EQ(jt["peak_jerk"].get<double>(), 0.0);
+  EXPECT_TRUE(jt["j_max"].is_null());
+  // A bad value names the field.
+  CliResult bad = runCli("plan " + kPaper + " --j-max -5");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("motion.j_max"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, BeltJerkLimitedReportsObjective) {
+  CliResult r = runCli("belt " + kPaper + " --j-max 2e6");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["objective"]["kind"], "s-curve");
+  EXPECT_DOUBLE_EQ(j["objective"]["peak_jerk"].get<double>(), 2e6);
+  EXPECT_DOUBLE_EQ(j["objective"]["j_max"].get<double>(), 2e6);
+  EXPECT_LT(std::abs(j["load"]["final_error"].get<double>()), 1e-6);
+}
+
+}  // namespace

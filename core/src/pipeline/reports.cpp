@@ -18,7 +18,9 @@ json planReport(const trajectory::Trajectory& tr) {
                      {"t_a", m.t_a},
                      {"t_c", m.t_c},
                      {"acceleration", m.acceleration},
-                     {"peak_velocity", m.peak_velocity}});
+                     {"peak_velocity", m.peak_velocity},
+                     {"t_j", m.t_j},
+                     {"jerk", m.jerk}});
   }
   return json{{"move_time", tr.move_time},
               {"samples", tr.size()},
@@ -27,6 +29,7 @@ json planReport(const trajectory::Trajectory& tr) {
               {"kind", std::string(trajectory::profileKindName(tr.kind))},
               {"peak_velocity", tr.peak_velocity},
               {"peak_acceleration", tr.peak_acceleration},
+              {"peak_jerk", tr.peak_jerk},
               {"switch_times", switches},
               {"moves", moves}};
 }
@@ -71,6 +74,12 @@ json beltReport(const BeltRun& run) {
       {"move_time", m.move_time},
       {"samples", m.samples},
       {"T", run.objective.T},
+      {"objective",
+       {{"kind", std::string(trajectory::profileKindName(run.objective.kind))},
+        {"peak_velocity", run.objective.peak_velocity},
+        {"peak_acceleration", run.objective.peak_acceleration},
+        {"peak_jerk", run.objective.peak_jerk},
+        {"j_max", optionalNumber(run.project.motion.j_max)}}},
       {"compensation",
        {{"method", std::string(compensation::methodName(cp.method))},
         {"gamma", cp.gamma},
