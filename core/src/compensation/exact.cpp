@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -88,59 +91,83 @@ Result<ExactResponse> ExactResponse::make(const Compensator& f,
   {
     std::vector<Complex> n0(num.coefficients().begin(), num.coefficients().end());
     std::vector<Complex> d0(den.coefficients().begin(), den.coefficients().end());
-    const auto q = seriesDivide(n0, d0, 3);
-    out.f_ << q[0].real(), q[1].real(), q[2].real();
+    const auto q = seriesDivide(n0, d0, 4);
+    out.f_ << q[0].real(), q[1].real(), q[2].real(), q[3].real();
   }
-  // The 4-fold pole at −γ: coefficients of G(s) = γ⁴ P(s) / (s³ R(s)) expanded at −γ.
-  {
-    const Polynomial s3R = Polynomial({0.0, 0.0, 0.0, 1.0}) * f.R;
-    const auto g_series = seriesDivide(taylorAt(num, Complex(-g)), taylorAt(s3R, Complex(-g)), 4);
+  auto roots =
+      f.R.degree() > 0 ? f.R.roots() : Result<std::vector<Complex>>(std::vector<Complex>{});
+  if (!roots) return fail(roots.error());
+  for (std::size_t i = 0; i < roots->size(); ++i) {
+    for (std::size_t j = i + 1; j < roots->size(); ++j) {
+      if (std::abs((*roots)[j] - (*roots)[i]) <= 1e-9 * std::abs((*roots)[i])) {
+        return fail(ErrorCode::kUnsupported,
+                    "compensation.target = motor needs distinct zeros of G_M; the load is "
+                    "critically damped (D_L² = 4 J_L K_L)");
+      }
+    }
+  }
+  const Polynomial dR = f.R.derivative();
+  // The pole terms of γ⁴ P(s) / ((s+γ)⁴ s^n R(s)), n = 3 (acceleration jumps) or 4 (jerk).
+  auto poleTerms = [&](int n) {
+    std::vector<lti::PoleTerm> terms;
+    // The 4-fold pole at −γ: coefficients of γ⁴ P(s) / (s^n R(s)) expanded at −γ.
+    std::vector<double> sn(static_cast<std::size_t>(n) + 1, 0.0);
+    sn.back() = 1.0;
+    const Polynomial snR = Polynomial(sn) * f.R;
+    const auto g_series = seriesDivide(taylorAt(num, Complex(-g)), taylorAt(snR, Complex(-g)), 4);
     lti::PoleTerm t;
     t.pole = Complex(-g);
     t.multiplicity = 4;
     t.coeffs.resize(4);
     for (int i = 0; i < 4; ++i) t.coeffs[static_cast<std::size_t>(i)] = g_series[3 - i];
-    out.terms_.push_back(t);
-  }
-  // Simple poles at the roots of R (motor target): residue γ⁴P(p) / ((p+γ)⁴ p³ R'(p)).
-  if (f.R.degree() > 0) {
-    auto roots = f.R.roots();
-    if (!roots) return fail(roots.error());
-    const Polynomial dR = f.R.derivative();
-    for (std::size_t i = 0; i < roots->size(); ++i) {
-      const Complex p = (*roots)[i];
-      for (std::size_t j = i + 1; j < roots->size(); ++j) {
-        if (std::abs((*roots)[j] - p) <= 1e-9 * std::abs(p)) {
-          return fail(ErrorCode::kUnsupported,
-                      "compensation.target = motor needs distinct zeros of G_M; the load is "
-                      "critically damped (D_L² = 4 J_L K_L)");
-        }
-      }
+    terms.push_back(t);
+    // Simple poles at the roots of R (motor target): residue γ⁴P(p) / ((p+γ)⁴ p^n R'(p)).
+    for (const Complex p : *roots) {
       if (p.imag() < 0) continue;  // its conjugate is counted through 2 Re
       const Complex pg = p + g;
-      const Complex res = num.evaluate(p) / (pg * pg * pg * pg * p * p * p * dR.evaluate(p));
-      out.terms_.push_back(lti::PoleTerm{p, 1, {res}});
+      Complex pn = p * p * p;
+      if (n == 4) pn *= p;
+      const Complex res = num.evaluate(p) / (pg * pg * pg * pg * pn * dR.evaluate(p));
+      terms.push_back(lti::PoleTerm{p, 1, {res}});
     }
-  }
+    return terms;
+  };
   // The derivative coefficients c^(d), exactly as transient() forms them.
-  for (const auto& term : out.terms_) {
-    DerivativeCoeffs dc{term.pole, {term.coeffs, term.coeffs, term.coeffs}};
-    const std::size_t m = term.coeffs.size();
-    for (int d = 1; d < 3; ++d) {
-      std::vector<Complex>& c = dc.c[d];
-      c = dc.c[d - 1];
-      for (std::size_t i = 0; i < m; ++i) {
-        c[i] = term.pole * c[i] + (i + 1 < m ? c[i + 1] : Complex(0));
+  auto derivatives = [](const std::vector<lti::PoleTerm>& terms) {
+    std::vector<DerivativeCoeffs> out_d;
+    for (const auto& term : terms) {
+      DerivativeCoeffs dc{term.pole, {term.coeffs, term.coeffs, term.coeffs}};
+      const std::size_t m = term.coeffs.size();
+      for (int d = 1; d < 3; ++d) {
+        std::vector<Complex>& c = dc.c[d];
+        c = dc.c[d - 1];
+        for (std::size_t i = 0; i < m; ++i) {
+          c[i] = term.pole * c[i] + (i + 1 < m ? c[i + 1] : Complex(0));
+        }
       }
+      out_d.push_back(std::move(dc));
     }
-    out.derivatives_.push_back(std::move(dc));
-  }
+    return out_d;
+  };
+  out.terms_ = poleTerms(3);
+  out.derivatives_ = derivatives(out.terms_);
+  out.jerk_terms_ = poleTerms(4);
+  out.jerk_derivatives_ = derivatives(out.jerk_terms_);
   return out;
 }
 
 double ExactResponse::transient(double tau, int derivative) const {
+  return transientOf(terms_, tau, derivative);
+}
+
+double ExactResponse::jerkTransient(double tau, int derivative) const {
+  return transientOf(jerk_terms_, tau, derivative);
+}
+
+double ExactResponse::transientOf(const std::vector<lti::PoleTerm>& terms, double tau,
+                                  int derivative) {
   double sum = 0.0;
-  for (const auto& term : terms_) {
+  for (const auto& term : terms) {
     // d^k/dt^k [e^{pt} Σ c_i t^i/i!] = e^{pt} Σ c^{(k)}_i t^i/i!, c^{(k+1)}_i = p c^{(k)}_i +
     // c^{(k)}_{i+1}.
     std::vector<Complex> c = term.coeffs;
@@ -164,58 +191,283 @@ double ExactResponse::transient(double tau, int derivative) const {
   return sum;
 }
 
+void ExactResponse::accumulate(const std::vector<DerivativeCoeffs>& terms, double tau,
+                               double phi[3]) {
+  // transient(tau, 0 … 2) with the same operations in the same order (bit-identical), one
+  // exponential per term instead of three, the coefficients precomputed, no allocation, and
+  // the divisions by 0! = 1! = 1 and 2! = 2 replaced by their exact equivalents (the per-call
+  // std::vector copy and the repeated work cost most of exactTaughtData's time,
+  // bench/README.md).
+  for (const auto& term : terms) {
+    const std::size_t m = term.c[0].size();
+    Complex poly[3] = {Complex(0), Complex(0), Complex(0)};
+    Complex pow_term(1);
+    double fact = 1.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i > 0) {
+        pow_term *= tau;
+        fact *= static_cast<double>(i);
+      }
+      for (int d = 0; d < 3; ++d) {
+        const Complex x = term.c[d][i] * pow_term;
+        poly[d] += fact == 1.0 ? x : fact == 2.0 ? x * 0.5 : x / fact;
+      }
+    }
+    const Complex e = std::exp(term.pole * tau);
+    for (int d = 0; d < 3; ++d) {
+      const Complex v = e * poly[d];
+      phi[d] += term.pole.imag() > 0 ? 2.0 * v.real() : v.real();
+    }
+  }
+}
+
 trajectory::State ExactResponse::evaluate(double t) const {
   const trajectory::State r = r_.evaluate(t);
   trajectory::State y{f_[0] * r.pos + f_[1] * r.vel + f_[2] * r.acc, f_[0] * r.vel + f_[1] * r.acc,
-                      f_[0] * r.acc};
+                      f_[0] * r.acc, 0.0};
+  if (r.jerk != 0.0) {
+    y.pos += f_[3] * r.jerk;
+    y.vel += f_[2] * r.jerk;
+    y.acc += f_[1] * r.jerk;
+  }
   for (const auto& s : switches_) {
     if (s.t > t) break;
-    // transient(tau, 0 … 2) with the same operations in the same order (bit-identical), one
-    // exponential per term instead of three, the coefficients precomputed, no allocation, and
-    // the divisions by 0! = 1! = 1 and 2! = 2 replaced by their exact equivalents (the per-call
-    // std::vector copy and the repeated work cost most of exactTaughtData's time,
-    // bench/README.md).
     const double tau = t - s.t;
-    double phi[3] = {0.0, 0.0, 0.0};
-    for (const auto& term : derivatives_) {
-      const std::size_t m = term.c[0].size();
-      Complex poly[3] = {Complex(0), Complex(0), Complex(0)};
-      Complex pow_term(1);
-      double fact = 1.0;
-      for (std::size_t i = 0; i < m; ++i) {
-        if (i > 0) {
-          pow_term *= tau;
-          fact *= static_cast<double>(i);
-        }
-        for (int d = 0; d < 3; ++d) {
-          const Complex x = term.c[d][i] * pow_term;
-          poly[d] += fact == 1.0 ? x : fact == 2.0 ? x * 0.5 : x / fact;
-        }
-      }
-      const Complex e = std::exp(term.pole * tau);
-      for (int d = 0; d < 3; ++d) {
-        const Complex v = e * poly[d];
-        phi[d] += term.pole.imag() > 0 ? 2.0 * v.real() : v.real();
-      }
+    if (s.delta_a != 0.0) {
+      double phi[3] = {0.0, 0.0, 0.0};
+      accumulate(derivatives_, tau, phi);
+      y.pos += s.delta_a * phi[0];
+      y.vel += s.delta_a * phi[1];
+      y.acc += s.delta_a * phi[2];
     }
-    y.pos += s.delta_a * phi[0];
-    y.vel += s.delta_a * phi[1];
-    y.acc += s.delta_a * phi[2];
+    if (s.delta_j != 0.0) {
+      double psi[3] = {0.0, 0.0, 0.0};
+      accumulate(jerk_derivatives_, tau, psi);
+      y.pos += s.delta_j * psi[0];
+      y.vel += s.delta_j * psi[1];
+      y.acc += s.delta_j * psi[2];
+    }
   }
   return y;
+}
+
+namespace {
+
+// How often sample() recomputes each pole's sums from the switches with std::exp instead of
+// advancing them: the recursion's rounding grows about one ulp per step, so this bounds the
+// drift to ~kReseedInterval ulps of a transient (far below 1e-12 of |y|), and costs one
+// exponential per switch every kReseedInterval samples instead of one every sample.
+constexpr Eigen::Index kReseedInterval = 64;
+constexpr std::size_t kMaxMultiplicity = 4;  // the 4-fold pole of (s+γ)⁴; R's roots are simple
+
+double realPart(double x) { return x; }
+double realPart(const Complex& x) { return x.real(); }
+
+// One pole term's contribution Σ_{t_j <= t_k} Δa_j φ^(d)(t_k − t_j) at every sample, added to
+// the sinks' series. With S_l(k) = Σ_j Δa_j τ^l/l! e^{pτ} (τ = t_k − t_j) the contribution is
+// Σ_l c^(d)_l S_l(k), and since τ grows by exactly T from one sample to the next,
+//   S_l(k+1) = e^{pT} Σ_{i<=l} T^{l−i}/(l−i)! S_i(k)   (binomial theorem)
+// plus the terms of the switches passed in (t_k, t_{k+1}]: O(m²) per sample whatever the number
+// of switches, and no exponential per sample. S depends only on the pole, the multiplicity and
+// the switches, so the responses that share a pole (runBelt's F, H and ideal-spike filter all
+// have just the 4-fold pole at −γ) share one recursion: one sink each. Scalar is double for a
+// real pole (the complex arithmetic with zero imaginary parts gives the same values at half the
+// cost); M is the multiplicity, a template parameter so that the loops over it unroll.
+struct Sink {
+  const std::vector<Complex> (*coeffs)[3];  // c^(d), d = 0, 1, 2
+  double* out[3];                           // y, ẏ, ÿ to add to (null: not wanted)
+};
+
+template <typename Scalar, std::size_t M>
+void addTerm(Scalar pole, double weight, const std::vector<Sink>& sinks,
+             const std::vector<trajectory::Switch>& switches, double T, Eigen::Index n) {
+  constexpr std::size_t m = M;
+  struct Coeffs {
+    Scalar c[3][M];
+    double* const* out;
+  };
+  std::vector<Coeffs> targets(sinks.size());
+  for (std::size_t s = 0; s < sinks.size(); ++s) {
+    targets[s].out = sinks[s].out;
+    for (int d = 0; d < 3; ++d) {
+      for (std::size_t i = 0; i < m; ++i) {
+        if constexpr (std::is_same_v<Scalar, double>) {
+          targets[s].c[d][i] = (*sinks[s].coeffs)[d][i].real();
+        } else {
+          targets[s].c[d][i] = (*sinks[s].coeffs)[d][i];
+        }
+      }
+    }
+  }
+  double tpow[M];  // T^j / j!
+  tpow[0] = 1.0;
+  for (std::size_t j = 1; j < m; ++j) tpow[j] = tpow[j - 1] * T / static_cast<double>(j);
+  const Scalar decay = std::exp(pole * T);
+  // Adds switch s's terms at time t (exactly, with its own exponential).
+  auto addSwitch = [&](Scalar(&S)[M], const trajectory::Switch& s, double t) {
+    const double tau = t - s.t;
+    const Scalar e = s.delta_a * std::exp(pole * tau);
+    double p = 1.0;
+    for (std::size_t l = 0; l < m; ++l) {
+      if (l > 0) p *= tau / static_cast<double>(l);
+      S[l] += e * p;
+    }
+  };
+  Scalar S[M] = {};
+  std::size_t passed = 0;  // switches with t_j <= t_k
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double tk = static_cast<double>(k) * T;
+    if (k % kReseedInterval == 0) {
+      for (auto& x : S) x = Scalar(0);
+      passed = 0;
+    } else {
+      for (std::size_t l = m; l-- > 0;) {  // from the top: S_l needs the old S_0 … S_l
+        Scalar acc = S[l];
+        for (std::size_t i = 0; i < l; ++i) acc += tpow[l - i] * S[i];
+        S[l] = decay * acc;
+      }
+    }
+    for (; passed < switches.size() && switches[passed].t <= tk; ++passed) {
+      addSwitch(S, switches[passed], tk);
+    }
+    for (const Coeffs& t : targets) {
+      for (int d = 0; d < 3; ++d) {
+        if (t.out[d] == nullptr) continue;
+        Scalar v = t.c[d][0] * S[0];
+        for (std::size_t l = 1; l < m; ++l) v += t.c[d][l] * S[l];
+        t.out[d][k] += weight * realPart(v);
+      }
+    }
+  }
+}
+
+bool sameSwitches(const std::vector<trajectory::Switch>& a,
+                  const std::vector<trajectory::Switch>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+    return x.t == y.t && x.delta_a == y.delta_a && x.delta_j == y.delta_j;
+  });
+}
+
+}  // namespace
+
+void ExactResponse::sample(const trajectory::Trajectory& r, Eigen::VectorXd* pos,
+                           Eigen::VectorXd* vel, Eigen::VectorXd* acc) const {
+  const SampleTarget target{this, pos, vel, acc};
+  sampleTogether(r, std::span<const SampleTarget>(&target, 1));
+}
+
+void ExactResponse::sampleTogether(const trajectory::Trajectory& r,
+                                   std::span<const SampleTarget> targets) {
+  const double T = r.T;
+  const Eigen::Index n = r.t.size();
+  struct Group {
+    Complex pole;
+    std::size_t multiplicity;
+    std::vector<Sink> sinks;
+  };
+  std::vector<Group> groups;
+  const std::vector<trajectory::Switch>* switches = nullptr;
+  for (const SampleTarget& target : targets) {
+    const ExactResponse& resp = *target.response;
+    Eigen::VectorXd* series[3] = {target.pos, target.vel, target.acc};
+    bool recursive = true;
+    for (const auto& term : resp.derivatives_) {
+      recursive &= term.c[0].size() <= kMaxMultiplicity;
+    }
+    if (switches && !sameSwitches(*switches, resp.switches_)) recursive = false;
+    // The recursion adds acceleration jumps only; a jerk-limited objective takes evaluate().
+    if (resp.r_.hasJerk()) recursive = false;
+    if (!recursive) {  // a 5-fold pole, another objective, or jerk jumps
+      for (Eigen::VectorXd* v : series) {
+        if (v) v->resize(n);
+      }
+      for (Eigen::Index k = 0; k < n; ++k) {
+        const trajectory::State y = resp.evaluate(static_cast<double>(k) * T);
+        if (target.pos) (*target.pos)[k] = y.pos;
+        if (target.vel) (*target.vel)[k] = y.vel;
+        if (target.acc) (*target.acc)[k] = y.acc;
+      }
+      continue;
+    }
+    switches = &resp.switches_;
+    // The objective's part f0 r + f1 ṙ + f2 r̈, as evaluate() forms it, from the samples of r
+    // (the planner's r.pos etc. are r_.evaluate(kT), without the per-sample segment search).
+    const Eigen::Vector4d& f = resp.f_;
+    if (target.pos) target.pos->noalias() = f[0] * r.pos + f[1] * r.vel + f[2] * r.acc;
+    if (target.vel) target.vel->noalias() = f[0] * r.vel + f[1] * r.acc;
+    if (target.acc) target.acc->noalias() = f[0] * r.acc;
+    Sink sink{nullptr, {}};
+    for (int d = 0; d < 3; ++d) sink.out[d] = series[d] ? series[d]->data() : nullptr;
+    for (const auto& term : resp.derivatives_) {
+      sink.coeffs = &term.c;
+      const std::size_t m = term.c[0].size();
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const Group& x) {
+        return x.pole == term.pole && x.multiplicity == m;
+      });
+      if (g == groups.end()) g = groups.insert(groups.end(), Group{term.pole, m, {}});
+      g->sinks.push_back(sink);
+    }
+  }
+  if (switches == nullptr) return;
+  for (const Group& g : groups) {
+    auto add = [&]<std::size_t M>() {
+      if (g.pole.imag() == 0.0) {
+        addTerm<double, M>(g.pole.real(), 1.0, g.sinks, *switches, T, n);
+      } else {  // Im p > 0: its conjugate is counted through 2 Re
+        addTerm<Complex, M>(g.pole, 2.0, g.sinks, *switches, T, n);
+      }
+    };
+    switch (g.multiplicity) {
+      case 1:
+        add.template operator()<1>();
+        break;
+      case 2:
+        add.template operator()<2>();
+        break;
+      case 3:
+        add.template operator()<3>();
+        break;
+      default:
+        add.template operator()<4>();
+        break;  // <= kMaxMultiplicity, checked above
+    }
+  }
 }
 
 Result<TaughtData> exactTaughtData(const Compensator& f, const trajectory::Trajectory& r) {
   auto resp = ExactResponse::make(f, r.exact);
   if (!resp) return fail(resp.error());
-  const Eigen::Index n = r.t.size();
-  TaughtData out{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(n)};
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const trajectory::State y = resp->evaluate(r.t[k]);
-    out.u[k] = y.pos;
-    out.u_vel[k] = y.vel;
-    out.u_acc[k] = y.acc;
+  TaughtData out;
+  resp->sample(r, &out.u, &out.u_vel, &out.u_acc);
+  return out;
+}
+
+Result<Eigen::VectorXd> exactResponseSamples(const Compensator& f,
+                                             const trajectory::Trajectory& r) {
+  auto resp = ExactResponse::make(f, r.exact);
+  if (!resp) return fail(resp.error());
+  Eigen::VectorXd y;
+  resp->sample(r, &y, nullptr, nullptr);
+  return y;
+}
+
+Result<std::vector<TaughtData>> exactSamples(std::span<const ExactRequest> requests,
+                                             const trajectory::Trajectory& r) {
+  std::vector<ExactResponse> responses;
+  responses.reserve(requests.size());
+  for (const ExactRequest& q : requests) {
+    auto resp = ExactResponse::make(q.f, r.exact);
+    if (!resp) return fail(resp.error());
+    responses.push_back(std::move(*resp));
   }
+  std::vector<TaughtData> out(requests.size());
+  std::vector<ExactResponse::SampleTarget> targets;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const bool d = requests[i].derivatives;
+    targets.push_back(
+        {&responses[i], &out[i].u, d ? &out[i].u_vel : nullptr, d ? &out[i].u_acc : nullptr});
+  }
+  ExactResponse::sampleTogether(r, targets);
   return out;
 }
 

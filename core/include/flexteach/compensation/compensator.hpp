@@ -6,6 +6,7 @@
 //   the filter H: P = 1, R = 1                   (gives the ideal load H·r)
 
 #include <Eigen/Core>
+#include <span>
 
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/error.hpp"
@@ -29,40 +30,75 @@ Compensator makeFilter(double gamma);
 Compensator makeIdealSpikeFilter(const belt::BeltParams& params, double gamma);
 Compensator makeCompensator(const belt::BeltModel& model, double gamma, Target target);
 
-// The exact response y = F·r of F to a piecewise-quadratic objective r (DESIGN.md §5):
-//   y(t) = f0 r + f1 ṙ + f2 r̈ + Σ_{t_j <= t} Δa_j φ(t − t_j),
-// f_m the Taylor coefficients of F at 0, φ the transient part of L⁻¹[F(s)/s³] (the terms of F's
-// poles). Never evaluated as a sum of (t − t_j)² ramps, so there is no cancellation: the error
-// is a few ulps of max(|r|, f1|ṙ|, f2|r̈|) plus the transients' rounding.
+// The exact response y = F·r of F to a piecewise-cubic objective r (DESIGN.md §5):
+//   y(t) = f0 r + f1 ṙ + f2 r̈ + f3 r⃛ + Σ_{t_j <= t} [Δa_j φ(t − t_j) + Δj_j ψ(t − t_j)],
+// f_m the Taylor coefficients of F at 0, φ the transient part of L⁻¹[F(s)/s³] and ψ that of
+// L⁻¹[F(s)/s⁴] (the terms of F's poles): an acceleration jump Δa contributes Δa (t − t_j)₊²/2
+// to r, a jerk jump Δj contributes Δj (t − t_j)₊³/6 (S-curves). Never evaluated as a sum of
+// ramps, so there is no cancellation: the error is a few ulps of
+// max(|r|, f1|ṙ|, f2|r̈|, f3|r⃛|) plus the transients' rounding.
 class ExactResponse {
  public:
   // Errors: kUnsupported when R has a repeated root (critically damped load zeros).
   static Result<ExactResponse> make(const Compensator& f, const trajectory::PiecewiseQuadratic& r);
-  // y, ẏ, ÿ at t (s); ÿ is right-continuous at a switch.
+  // y, ẏ, ÿ at t (s); ÿ is right-continuous at a switch. The jerk field is left 0.
   [[nodiscard]] trajectory::State evaluate(double t) const;
-  [[nodiscard]] const Eigen::Vector3d& taylor() const { return f_; }  // f0, f1, f2
+  // y (and ẏ, ÿ where the pointer is not null) at r's samples t_k = k·r.T, written into the
+  // series (resized). `r` is the sampled trajectory whose r.exact made this response. The same
+  // values as evaluate(t_k) up to a few ulps of the transients, ~10× faster: each pole's sum
+  // over the switches is advanced from sample to sample instead of re-evaluating an
+  // exponential per switch per sample (exact.cpp). A jerk-limited objective is evaluated sample
+  // by sample with evaluate() (not yet recursive for jerk jumps).
+  void sample(const trajectory::Trajectory& r, Eigen::VectorXd* pos, Eigen::VectorXd* vel,
+              Eigen::VectorXd* acc) const;
+  struct SampleTarget {
+    const ExactResponse* response;
+    Eigen::VectorXd *pos, *vel, *acc;  // null: not wanted
+  };
+  // sample() for several responses of the same objective r in one pass: a pole shared by
+  // several of them (runBelt's F, H and ideal-spike filter have only the pole at −γ) is
+  // advanced once for all.
+  static void sampleTogether(const trajectory::Trajectory& r,
+                             std::span<const SampleTarget> targets);
+  [[nodiscard]] const Eigen::Vector4d& taylor() const { return f_; }  // f0, f1, f2, f3
   // φ and its derivatives at 0+: continuity of y needs f2 + φ(0) = 0 and f1 + φ'(0) = 0.
   [[nodiscard]] double transient(double tau, int derivative) const;
+  // ψ and its derivatives: continuity needs f3 + ψ(0) = 0, f2 + ψ'(0) = 0, f1 + ψ''(0) = 0.
+  [[nodiscard]] double jerkTransient(double tau, int derivative) const;
 
  private:
-  trajectory::PiecewiseQuadratic r_;
-  std::vector<trajectory::Switch> switches_;
-  Eigen::Vector3d f_ = Eigen::Vector3d::Zero();
-  std::vector<lti::PoleTerm> terms_;  // poles of F (Im >= 0 only; conjugates via 2 Re)
   // Per term: the coefficients of φ, φ', φ'' (c^(d) of transient()), computed once by make() so
   // that evaluate() neither allocates nor repeats them per sample.
   struct DerivativeCoeffs {
     lti::Complex pole;
     std::vector<lti::Complex> c[3];
   };
-  std::vector<DerivativeCoeffs> derivatives_;
+  static double transientOf(const std::vector<lti::PoleTerm>& terms, double tau, int derivative);
+  static void accumulate(const std::vector<DerivativeCoeffs>& terms, double tau, double phi[3]);
+
+  trajectory::PiecewiseQuadratic r_;
+  std::vector<trajectory::Switch> switches_;
+  Eigen::Vector4d f_ = Eigen::Vector4d::Zero();
+  std::vector<lti::PoleTerm> terms_;       // poles of F/s³ (Im >= 0 only; conjugates via 2 Re)
+  std::vector<lti::PoleTerm> jerk_terms_;  // the same for F/s⁴
+  std::vector<DerivativeCoeffs> derivatives_, jerk_derivatives_;
 };
 
-// u(kT) from the closed form, with its exact velocity and acceleration.
+// u(kT) from the closed form, with its exact velocity and acceleration (any piecewise-cubic r).
 struct TaughtData {
   Eigen::VectorXd u, u_vel, u_acc;  // rad, rad/s, rad/s²
 };
 Result<TaughtData> exactTaughtData(const Compensator& f, const trajectory::Trajectory& r);
+// Only y(kT) = (F·r)(kT), for the series that need no derivatives (H·r, the ideal spikes).
+Result<Eigen::VectorXd> exactResponseSamples(const Compensator& f, const trajectory::Trajectory& r);
+// Several of the above on the same objective in one pass (ExactResponse::sampleTogether): one
+// TaughtData per request, in order, with u_vel and u_acc left empty unless `derivatives`.
+struct ExactRequest {
+  Compensator f;
+  bool derivatives = false;
+};
+Result<std::vector<TaughtData>> exactSamples(std::span<const ExactRequest> requests,
+                                             const trajectory::Trajectory& r);
 
 // State space of F (balanced chain z_i = y_H^(i−1)/γ^(i−1) when R = 1).
 Result<lti::StateSpace> compensatorStateSpace(const Compensator& f);
