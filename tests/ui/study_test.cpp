@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QPixmap>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -29,7 +30,9 @@ using test::waitFor;
 // FLEXTEACH_SHOT_DIR=docs/screenshots regenerates the README's pictures of the dialogs.
 void saveShot(QWidget* w, const char* name) {
   const QString dir = qEnvironmentVariable("FLEXTEACH_SHOT_DIR");
-  if (!dir.isEmpty()) w->grab().save(dir + QLatin1Char('/') + QLatin1String(name));
+  if (dir.isEmpty()) return;
+  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();  // the legend's flow layout
+  w->grab().save(dir + QLatin1Char('/') + QLatin1String(name));
 }
 
 pipeline::TuneResult tuneUnderTorque(double torque) {
