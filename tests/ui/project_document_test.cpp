@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <fstream>
 
+#include "flexteach/trajectory/planner.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 
 namespace flexteach::ui {
@@ -59,6 +62,20 @@ TEST(ProjectDocument, SaveAsThenOpenGivesTheSameProject) {
   EXPECT_EQ(io::serializeProject(other.project()), io::serializeProject(doc.project()));
   EXPECT_EQ(other.project().belt.compensation.method, compensation::Method::kTustin);
   EXPECT_EQ(other.undoStack()->count(), 0);
+}
+
+// The jerk limit is an optional field of the parameter table: set, the objective is the S-curve.
+TEST(ProjectDocument, TheJerkLimitMakesTheObjectiveAnSCurve) {
+  ProjectDocument doc;
+  EXPECT_TRUE(std::isnan(doc.value("motion.j_max")));
+  doc.setParameter("motion.j_max", 2e6, 1);
+  ASSERT_TRUE(doc.project().belt.motion.j_max);
+  EXPECT_DOUBLE_EQ(*doc.project().belt.motion.j_max, 2e6);
+  auto plan = trajectory::planTrajectory(doc.project().belt.motion);
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->kind, trajectory::ProfileKind::kSCurve);
+  doc.undoStack()->undo();
+  EXPECT_FALSE(doc.project().belt.motion.j_max);
 }
 
 TEST(ProjectDocument, ACorruptFileKeepsTheCurrentProject) {

@@ -60,6 +60,14 @@ ParamTable makeBeltTable() {
       "Acceleration limit |r̈| ≤ a_max of the objective trajectory (P1 constraint 2).",
       [](const io::Project& p) { return p.belt.motion.a_max; },
       [](io::Project& p, double v) { p.belt.motion.a_max = v; }));
+  ParamMeta j_max = makeNumber(
+      "motion.j_max", motion, "Jerk limit", "j<sub>max</sub>", "rad/s³", 1, 1e12, kNaN,
+      "Optional jerk limit |r⃛| ≤ j_max: the objective becomes the time-optimal 7-phase S-curve "
+      "(piecewise cubic) instead of the trapezoid; the feed-forward stays exact.",
+      [](const io::Project& p) { return fromOptional(p.belt.motion.j_max); },
+      [](io::Project& p, double v) { p.belt.motion.j_max = toOptional(v); });
+  j_max.type = ParamType::kOptional;
+  t.push_back(j_max);
   t.push_back(makeNumber(
       "motion.T", motion, "Servo period", "T", "s", 5e-5, 1e-2, m.T,
       "Period of the taught data: the servo's interpolation cycle. The servo holds each sample "
