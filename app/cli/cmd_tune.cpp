@@ -1,6 +1,7 @@
 // flexteach-cli tune and robustness (issue 9): the filter pole γ chosen under the drive's limits,
 // and the feed-forward's sensitivity to model errors. Both can store the study in the
 // experiment log (--save / --db).
+#include <atomic>
 #include <cstdio>
 #include <memory>
 
@@ -39,6 +40,18 @@ void printTuneText(const pipeline::TuneResult& r) {
   if (r.project_point) line("project", *r.project_point);
   if (r.recommended) line("recommended", *r.recommended);
   std::printf("%s\n", r.reason.c_str());
+}
+
+// "tune: 12/51" on stderr, at most every 5 % (the callback runs on worker threads).
+pipeline::StudyProgress progressReporter(const char* what) {
+  auto last = std::make_shared<std::atomic<int>>(-1);
+  return [what, last](int done, int total) {
+    const int pct = total > 0 ? 100 * done / total : 0;
+    int prev = last->load();
+    if (pct / 5 == prev / 5 && done != total) return;
+    if (!last->compare_exchange_strong(prev, pct)) return;
+    std::fprintf(stderr, "%s: %d/%d\n", what, done, total);
+  };
 }
 
 // "-20:20" (percent) → {-0.2, 0.2}.
@@ -88,7 +101,7 @@ void registerTune(CLI::App& app, Action& action) {
     std::string project;
     pipeline::TuneParams params;
     std::optional<double> v, a, torque, rate, spike;
-    bool json = false, max_limits = false;
+    bool json = false, max_limits = false, progress = false;
     StudyStore store;
   };
   auto o = std::make_shared<Options>();
@@ -113,6 +126,7 @@ void registerTune(CLI::App& app, Action& action) {
   cmd->add_flag("--max-limits", o->max_limits,
                 "also find the largest a_max and v_max that fit at the recommended γ");
   cmd->add_flag("--json", o->json, "print the whole study as JSON");
+  cmd->add_flag("--progress", o->progress, "report the runs done on stderr");
   o->store.addOptions(cmd);
   cmd->callback([o, &action] {
     action = [o]() -> int {
@@ -128,7 +142,7 @@ void registerTune(CLI::App& app, Action& action) {
         l.spike = o->spike;
         o->params.limits = l;
       }
-      auto r = pipeline::tuneGamma(*p, o->params);
+      auto r = pipeline::tuneGamma(*p, o->params, o->progress ? progressReporter("tune") : nullptr);
       if (!r) return reportError(r.error());
       nlohmann::json report = pipeline::toJson(*r);
       if (o->max_limits && r->recommended) {
@@ -168,6 +182,7 @@ void registerRobustness(CLI::App& app, Action& action) {
     std::vector<std::string> params = {"K_L"}, mc_params;
     pipeline::RobustnessParams rp;
     double spread_percent = 10.0;
+    bool progress = false;
     StudyStore store;
   };
   auto o = std::make_shared<Options>();
@@ -191,6 +206,7 @@ void registerRobustness(CLI::App& app, Action& action) {
   cmd->add_flag(
       "--no-grid", [o](std::int64_t) { o->params.clear(); }, "Monte Carlo only");
   cmd->add_option("--threads", o->rp.threads, "worker threads (0: all cores)");
+  cmd->add_flag("--progress", o->progress, "report the plants done on stderr");
   o->store.addOptions(cmd);
   cmd->callback([o, &action] {
     action = [o]() -> int {
@@ -215,7 +231,8 @@ void registerRobustness(CLI::App& app, Action& action) {
       }
       auto project = loadProjectOrReport(o->project);
       if (!project) return kExitBadInput;
-      auto r = pipeline::robustness(*project, o->rp);
+      auto r = pipeline::robustness(*project, o->rp,
+                                    o->progress ? progressReporter("robustness") : nullptr);
       if (!r) return reportError(r.error());
       nlohmann::json report = pipeline::toJson(*r);
       if (int rc = o->store.store(pipeline::robustnessRecord(*project, *r), report);

@@ -107,6 +107,11 @@ TEST(StudyDialogs, TuneRunsAppliesTheGammaAndSavesTheStudy) {
   ASSERT_TRUE(r && r->recommended);
   EXPECT_LE(r->recommended->peak_torque, 0.02);
   EXPECT_TRUE(dialog->plot()->graphData(QStringLiteral("torque"), QStringLiteral("torque")));
+  // The largest a_max at that γ, from the core, in the summary.
+  const auto& max = window.studies()->presenter()->maxLimits();
+  ASSERT_TRUE(max && max->max_a_max);
+  EXPECT_DOUBLE_EQ(max->gamma, r->recommended->gamma);
+  EXPECT_TRUE(dialog->summaryText().contains(QStringLiteral("a_max = ")));
   saveShot(dialog, "tune-gamma.png");
   ASSERT_TRUE(dialog->applyButton()->isEnabled());
   dialog->applyButton()->click();

@@ -171,7 +171,9 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
   const int n = tp.scan_points;
   std::vector<Result<TunePoint>> scan(static_cast<std::size_t>(n), fail(ErrorCode::kCancelled, ""));
   std::atomic<int> done{0};
-  const int planned = n + 2 * 12 + 1;
+  // The scan and the project's own γ; the refinement's length is not known in advance, so it
+  // reports one run more than done until the end.
+  const int planned = n + 1;
   parallelFor(static_cast<std::size_t>(n), threads, [&](std::size_t i) {
     const double g =
         tp.gamma_min * std::pow(tp.gamma_max / tp.gamma_min, static_cast<double>(i) / (n - 1));
@@ -194,7 +196,8 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
     auto pt = evaluate(project, g, tp, out.limits, cancel);
     if (!pt) return pt;
     out.refinement.push_back(*pt);
-    if (progress) progress(++count, std::max(count, planned));
+    ++count;
+    if (progress) progress(count, count + 1);
     return pt;
   };
 
@@ -271,6 +274,7 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
                                     "sooner the larger γ; give a torque or torque-rate limit"
                                   : "the fastest settling γ within the limits";
   out.recommended = std::move(best);
+  if (progress) progress(count, count);
   return out;
 }
 

@@ -161,14 +161,20 @@ TEST(TuneGamma, CancelStopsTheStudy) {
   EXPECT_EQ(r.error().code, ErrorCode::kCancelled);
 }
 
-TEST(TuneGamma, ProgressCountsEveryRun) {
-  std::atomic<int> last{0};
+TEST(TuneGamma, ProgressCountsEveryRunAndEndsAtTheTotal) {
+  std::atomic<int> last{0}, last_total{0};
   TuneParams tp;
   tp.scan_points = 9;
-  auto r = tuneGamma(io::defaultProject(), tp,
-                     [&](int done, int) { last = std::max(last.load(), done); });
-  ASSERT_TRUE(r);
+  auto r = tuneGamma(io::defaultProject(), tp, [&](int done, int total) {
+    if (done >= last.load()) {
+      last = done;
+      last_total = total;
+    }
+  });
+  ASSERT_TRUE(r && r->recommended);
+  EXPECT_FALSE(r->refinement.empty());  // the examples' velocity limit binds inside the scan
   EXPECT_EQ(last.load(), static_cast<int>(r->scan.size() + r->refinement.size()) + 1);
+  EXPECT_EQ(last_total.load(), last.load());
 }
 
 TEST(MaxLimits, TheLargestAccelerationUnderASpikeLimitIsAnalytic) {

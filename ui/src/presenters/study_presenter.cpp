@@ -61,14 +61,27 @@ void StudyPresenter::start(Work work, Done done) {
 }
 
 void StudyPresenter::runTune(const pipeline::TuneParams& params) {
-  start<Result<pipeline::TuneResult>>(
+  struct Outcome {
+    pipeline::TuneResult tune;
+    std::optional<pipeline::MaxLimitsResult> max;
+  };
+  start<Result<Outcome>>(
       [params](const io::Project& p, const pipeline::StudyProgress& report,
-               const std::atomic<bool>* cancel) {
-        return pipeline::tuneGamma(p, params, report, cancel);
+               const std::atomic<bool>* cancel) -> Result<Outcome> {
+        auto r = pipeline::tuneGamma(p, params, report, cancel);
+        if (!r) return fail(r.error());
+        Outcome out{std::move(*r), std::nullopt};
+        if (out.tune.recommended) {
+          auto m = pipeline::maxLimits(p, out.tune.recommended->gamma, params, cancel);
+          if (!m) return fail(m.error());
+          out.max = *m;
+        }
+        return out;
       },
-      [this](io::Project project, pipeline::TuneResult result) {
+      [this](io::Project project, Outcome result) {
         tune_project_ = std::move(project);
-        tune_ = std::move(result);
+        tune_ = std::move(result.tune);
+        max_limits_ = result.max;
         emit tuneFinished();
       });
 }

@@ -135,7 +135,7 @@ PlotSpec tunePlotSpec(const pipeline::TuneResult& r) {
   return spec;
 }
 
-QString tuneSummary(const pipeline::TuneResult& r) {
+QString tuneSummary(const pipeline::TuneResult& r, const pipeline::MaxLimitsResult* max) {
   QString s;
   auto point = [](const pipeline::TunePoint& p) {
     return QObject::tr(
@@ -158,6 +158,18 @@ QString tuneSummary(const pipeline::TuneResult& r) {
               ? QStringLiteral(".")
               : QObject::tr(" — breaks: %1.")
                     .arg(QString::fromStdString(r.project_point->violations.front())));
+  }
+  if (max) {
+    auto lim = [](const std::optional<double>& x, bool unbounded) {
+      if (!x) return QObject::tr("none fits");
+      return fmt(*x, 4) + (unbounded ? QObject::tr(" or more") : QString());
+    };
+    s += QStringLiteral("\n") + QObject::tr(
+                                    "At γ = %1 rad/s the limits still hold up to a_max = "
+                                    "%2 rad/s² and v_max = %3 rad/s.")
+                                    .arg(fmt(max->gamma, 4),
+                                         lim(max->max_a_max, max->a_max_unbounded),
+                                         lim(max->max_v_max, max->v_max_unbounded));
   }
   s += QStringLiteral("\n") + QObject::tr("%1 simulated runs, settling tolerance %2 rad.")
                                   .arg(r.scan.size() + r.refinement.size() + 1)

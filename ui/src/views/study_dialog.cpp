@@ -71,7 +71,7 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  summary_->setMinimumHeight(4 * summary_->fontMetrics().lineSpacing());  // up to four lines
+  summary_->setMinimumHeight(5 * summary_->fontMetrics().lineSpacing());  // up to five lines
   summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   summary_->setText(tune ? tr("Scans γ on a log grid and simulates the whole pipeline at every "
                               "point; the limits are checked on the simulated motor.")
@@ -249,7 +249,8 @@ void StudyDialog::showResult() {
   if (mode_ == Mode::kTune) {
     const auto& r = *presenter_->tuneResult();
     plot_->setSpec(tunePlotSpec(r));
-    summary_->setText(tuneSummary(r));
+    const auto& max = presenter_->maxLimits();
+    summary_->setText(tuneSummary(r, max ? &*max : nullptr));
     apply_->setEnabled(r.recommended.has_value());
     if (r.recommended) {
       apply_->setText(tr("Use γ = %1 rad/s").arg(r.recommended->gamma, 0, 'g', 4));

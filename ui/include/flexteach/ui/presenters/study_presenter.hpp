@@ -34,6 +34,10 @@ class StudyPresenter : public QObject {
   [[nodiscard]] bool isBusy() const { return busy_; }
 
   [[nodiscard]] const std::optional<pipeline::TuneResult>& tuneResult() const { return tune_; }
+  // The largest a_max and v_max that fit at the recommended γ (computed with the tune study).
+  [[nodiscard]] const std::optional<pipeline::MaxLimitsResult>& maxLimits() const {
+    return max_limits_;
+  }
   [[nodiscard]] const std::optional<pipeline::RobustnessResult>& robustnessResult() const {
     return robustness_;
   }
@@ -63,6 +67,7 @@ class StudyPresenter : public QObject {
   bool busy_ = false;
   io::Project tune_project_, robustness_project_;  // what each result was computed on
   std::optional<pipeline::TuneResult> tune_;
+  std::optional<pipeline::MaxLimitsResult> max_limits_;
   std::optional<pipeline::RobustnessResult> robustness_;
 };
 

@@ -19,7 +19,9 @@
 namespace flexteach::ui {
 
 PlotSpec tunePlotSpec(const pipeline::TuneResult& result);
-QString tuneSummary(const pipeline::TuneResult& result);
+// With `max`: the largest a_max and v_max that still fit at the recommended γ.
+QString tuneSummary(const pipeline::TuneResult& result,
+                    const pipeline::MaxLimitsResult* max = nullptr);
 
 PlotSpec robustnessPlotSpec(const pipeline::RobustnessResult& result);
 PlotSpec monteCarloPlotSpec(const pipeline::RobustnessResult& result);  // empty without samples
