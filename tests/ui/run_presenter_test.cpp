@@ -29,7 +29,9 @@ io::Project withJL(double j) {
   return p;
 }
 
-TEST(RunPresenter, RequestsWithinTheDebounceIntervalRunOnce) {
+// A burst of edits: the first runs at once (leading edge), the rest are coalesced into one run
+// at the end of the interval (trailing edge); only the last request's result is shown.
+TEST(RunPresenter, ABurstOfRequestsRunsAtMostTwiceAndTheLastWins) {
   std::atomic<int> calls{0};
   RunPresenter presenter([&](const io::Project& p, RunControl&) {
     ++calls;
@@ -40,12 +42,26 @@ TEST(RunPresenter, RequestsWithinTheDebounceIntervalRunOnce) {
   QSignalSpy settled(&presenter, &RunPresenter::settled);
   for (int i = 1; i <= 5; ++i) presenter.request(withJL(i * 1e-5));
   EXPECT_TRUE(presenter.isBusy());
-  ASSERT_TRUE(waitFor([&] { return settled.count() > 0; }));
-  EXPECT_EQ(calls.load(), 1);
+  ASSERT_TRUE(waitFor([&] { return settled.count() > 0 && !presenter.isBusy(); }));
+  EXPECT_LE(calls.load(), 2);
   ASSERT_EQ(ready.count(), 1);
   auto run = ready.at(0).at(0).value<std::shared_ptr<const pipeline::BeltRun>>();
   EXPECT_EQ(run->metrics.move_time, 5e-5);  // the last request won
   EXPECT_FALSE(presenter.isBusy());
+}
+
+// An edit after a quiet spell does not wait for the debounce interval.
+TEST(RunPresenter, AnIsolatedRequestStartsAtOnce) {
+  std::atomic<int> calls{0};
+  RunPresenter presenter([&](const io::Project& p, RunControl&) {
+    ++calls;
+    return fakeRun(p);
+  });
+  presenter.setDebounce(60000);
+  QSignalSpy ready(&presenter, &RunPresenter::beltRunReady);
+  presenter.request(withJL(2e-5));
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 1; }, 10000));
+  EXPECT_EQ(calls.load(), 1);
 }
 
 TEST(RunPresenter, AStaleResultIsDroppedAndItsRunCancelled) {

@@ -26,7 +26,12 @@ RunPresenter::~RunPresenter() {
 void RunPresenter::request(const io::Project& project) {
   pending_ = project;
   ++generation_;  // any result still running is stale from now on
+  // Leading edge: an edit after a quiet spell runs at once, so the frame follows the edit
+  // (issue 8: edit-to-frame); edits within the interval after it are coalesced into one run when
+  // the interval ends (trailing edge), the last one winning.
+  const bool quiet = !debounce_.isActive() && in_flight_ == 0;
   debounce_.start();
+  if (quiet) startPending();
   updateBusy();
 }
 
