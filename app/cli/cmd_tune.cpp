@@ -54,6 +54,16 @@ pipeline::StudyProgress progressReporter(const char* what) {
   };
 }
 
+Result<std::vector<pipeline::PlantParam>> parsePlantParams(const std::vector<std::string>& names) {
+  std::vector<pipeline::PlantParam> out;
+  for (const auto& name : names) {
+    auto p = pipeline::parsePlantParam(name);
+    if (!p) return fail(p.error());
+    out.push_back(*p);
+  }
+  return out;
+}
+
 // "-20:20" (percent) → {-0.2, 0.2}.
 Result<std::pair<double, double>> parseRange(const std::string& text) {
   const auto colon = text.find(':');
@@ -215,19 +225,13 @@ void registerRobustness(CLI::App& app, Action& action) {
       o->rp.range_low = range->first;
       o->rp.range_high = range->second;
       o->rp.spread = o->spread_percent / 100.0;
-      o->rp.grid.clear();
-      for (const auto& name : o->params) {
-        auto p = pipeline::parsePlantParam(name);
-        if (!p) return reportError(p.error());
-        o->rp.grid.push_back(*p);
-      }
+      auto grid = parsePlantParams(o->params);
+      if (!grid) return reportError(grid.error());
+      o->rp.grid = std::move(*grid);
       if (!o->mc_params.empty()) {
-        o->rp.monte_carlo_params.clear();
-        for (const auto& name : o->mc_params) {
-          auto p = pipeline::parsePlantParam(name);
-          if (!p) return reportError(p.error());
-          o->rp.monte_carlo_params.push_back(*p);
-        }
+        auto mc = parsePlantParams(o->mc_params);
+        if (!mc) return reportError(mc.error());
+        o->rp.monte_carlo_params = std::move(*mc);
       }
       auto project = loadProjectOrReport(o->project);
       if (!project) return kExitBadInput;

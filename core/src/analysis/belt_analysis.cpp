@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "flexteach/simulation/belt_simulation.hpp"
+
 namespace flexteach::analysis {
 
 double predictedSpikePeak(const belt::BeltParams& p, double gamma, double delta_a) {
@@ -99,6 +101,20 @@ Eigen::Index holdIndex(const Eigen::VectorXd& u, double D) {
   Eigen::Index k = n - 1;
   while (k > 0 && std::abs(u[k - 1] - last) <= tol) --k;
   return k;
+}
+
+Result<HeldLoadError> heldLoadError(const belt::BeltModel& model, const Eigen::VectorXd& u,
+                                    double T, double D, double horizon) {
+  const Eigen::Index n = u.size();
+  const auto extra = static_cast<Eigen::Index>(std::ceil(horizon / T));
+  Eigen::VectorXd u_ext(n + extra);
+  u_ext << u, Eigen::VectorXd::Constant(extra, u[n - 1]);
+  auto ext = simulation::simulateNumeric(model, u_ext, T);
+  if (!ext) return fail(ext.error());
+  HeldLoadError out;
+  out.t = Eigen::VectorXd::LinSpaced(n + extra, 0.0, T * static_cast<double>(n + extra - 1));
+  out.error = ext->load_pos.array() - D;
+  return out;
 }
 
 std::vector<SettlingTime> settlingTimes(const Eigen::VectorXd& t, const Eigen::VectorXd& error,

@@ -237,14 +237,9 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
   m.settling = analysis::settlingTimes(r.t, c.load_error, kSettleTolerances);
   const double end_bound = end_envelope + std::abs(c.load_error[n - 1]) + end_stretch;
   if (end_bound > kSettleTolerances.back() * 0.5) {
-    const auto extra = static_cast<Eigen::Index>(std::ceil(kSettleHorizon / T));
-    Eigen::VectorXd u_ext(n + extra);
-    u_ext << c.u, Eigen::VectorXd::Constant(extra, u_hold);
-    auto ext = simulation::simulateNumeric(run.model, u_ext, T);
-    if (!ext) return fail(ext.error());
-    const Eigen::VectorXd t_ext =
-        Eigen::VectorXd::LinSpaced(n + extra, 0.0, T * static_cast<double>(n + extra - 1));
-    m.settling = analysis::settlingTimes(t_ext, ext->load_pos.array() - D, kSettleTolerances);
+    auto held = analysis::heldLoadError(run.model, c.u, T, D, kSettleHorizon);
+    if (!held) return fail(held.error());
+    m.settling = analysis::settlingTimes(held->t, held->error, kSettleTolerances);
   }
 
   // Warnings.

@@ -42,15 +42,9 @@ Result<std::optional<double>> settlingTime(const BeltRun& run, double tolerance)
   const double bound = analysis::residualEnvelope(run.model, x) + std::abs(c.load_error[n - 1]) +
                        std::abs(c.motor_pos[n - 1] - c.load_pos[n - 1]);
   if (bound <= 0.5 * tolerance) return lastCrossing(run.t(), c.load_error, tolerance);
-  const double T = run.objective.T;
-  const auto extra = static_cast<Eigen::Index>(std::ceil(kSettleHorizon / T));
-  Eigen::VectorXd u_ext(n + extra);
-  u_ext << c.u, Eigen::VectorXd::Constant(extra, u_hold);
-  auto ext = simulation::simulateNumeric(run.model, u_ext, T);
-  if (!ext) return fail(ext.error());
-  const Eigen::VectorXd t_ext =
-      Eigen::VectorXd::LinSpaced(n + extra, 0.0, T * static_cast<double>(n + extra - 1));
-  return lastCrossing(t_ext, ext->load_pos.array() - D, tolerance);
+  auto held = analysis::heldLoadError(run.model, c.u, run.objective.T, D, kSettleHorizon);
+  if (!held) return fail(held.error());
+  return lastCrossing(held->t, held->error, tolerance);
 }
 
 double peakRate(const Eigen::VectorXd& x, double T) {

@@ -35,6 +35,16 @@ double residualEnvelope(const belt::BeltModel& model, const Eigen::Vector4d& x_m
 // First sample index after which |u_k − u_last| <= 1e-9·max(1, |D|) for all later k.
 Eigen::Index holdIndex(const Eigen::VectorXd& u, double D);
 
+// The load's error θ_L − D when the taught data u (rad, at period T) is held at its last value
+// for `horizon` s more: samples t (s) and error (rad) of the extended run (simulateNumeric from
+// rest, so the first u.size() samples repeat the run's own). For settling checks of a run too
+// short to tell. Errors: those of simulateNumeric.
+struct HeldLoadError {
+  Eigen::VectorXd t, error;
+};
+Result<HeldLoadError> heldLoadError(const belt::BeltModel& model, const Eigen::VectorXd& u,
+                                    double T, double D, double horizon);
+
 // Settling time to each tolerance: the last time |e| exceeds it (then the time of the next
 // sample); empty when |e| still exceeds it at the last sample (not settled in the horizon).
 std::vector<SettlingTime> settlingTimes(const Eigen::VectorXd& t, const Eigen::VectorXd& error,
