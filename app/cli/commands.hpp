@@ -23,13 +23,14 @@ using Action = std::function<int()>;
 
 void registerPlan(CLI::App& app, Action& action);
 void registerBelt(CLI::App& app, Action& action);
-void registerArm(CLI::App& app, Action& action);             // cmd_arm.cpp
-void registerIlt(CLI::App& app, Action& action);             // cmd_ilt.cpp
-void registerExport(CLI::App& app, Action& action);          // cmd_export.cpp
-void registerLog(CLI::App& app, Action& action);             // cmd_log.cpp (experiment log)
-void registerCompareShapers(CLI::App& app, Action& action);  // cmd_shapers.cpp
-void registerTune(CLI::App& app, Action& action);            // cmd_tune.cpp
-void registerRobustness(CLI::App& app, Action& action);      // cmd_tune.cpp
+void registerArm(CLI::App& app, Action& action);              // cmd_arm.cpp
+void registerIlt(CLI::App& app, Action& action);              // cmd_ilt.cpp
+void registerExport(CLI::App& app, Action& action);           // cmd_export.cpp
+void registerLog(CLI::App& app, Action& action);              // cmd_log.cpp (experiment log)
+void registerCompareShapers(CLI::App& app, Action& action);   // cmd_shapers.cpp
+void registerCompareProfiles(CLI::App& app, Action& action);  // cmd_profiles.cpp
+void registerTune(CLI::App& app, Action& action);             // cmd_tune.cpp
+void registerRobustness(CLI::App& app, Action& action);       // cmd_tune.cpp
 
 // --save / --db FILE of the studies (tune, robustness, compare-shapers): store the study in the
 // experiment log and add {"log": {"id", "db"}} to the report (cmd_tune.cpp).

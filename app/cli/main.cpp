@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   registerExport(app, action);
   registerLog(app, action);
   registerCompareShapers(app, action);
+  registerCompareProfiles(app, action);
   registerTune(app, action);
   registerRobustness(app, action);
   try {

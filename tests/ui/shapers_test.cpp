@@ -21,7 +21,7 @@ using test::waitFor;
 TEST(ShaperTable, OneRowPerMethodWithUnits) {
   auto c = pipeline::compareShapers(io::defaultProject());
   ASSERT_TRUE(c) << c.error().message;
-  const ShaperTable t = shaperTable(*c);
+  const ComparisonTable t = shaperTable(*c);
   ASSERT_EQ(t.rows.size(), c->rows.size());
   EXPECT_EQ(t.rows[0][0], QStringLiteral("none"));
   EXPECT_EQ(t.rows[0][6], QStringLiteral("none"));  // no band for the unshaped move
@@ -30,7 +30,7 @@ TEST(ShaperTable, OneRowPerMethodWithUnits) {
   EXPECT_TRUE(t.headers[4].contains(QStringLiteral("[rad]")));
   EXPECT_TRUE(t.headers[5].contains(QStringLiteral("[N·m]")));
   EXPECT_TRUE(t.title.contains(QStringLiteral("389.27 Hz")));
-  EXPECT_EQ(shaperTableText(t).count(QLatin1Char('\n')), 2 + static_cast<int>(t.rows.size()));
+  EXPECT_EQ(comparisonTableText(t).count(QLatin1Char('\n')), 2 + static_cast<int>(t.rows.size()));
 }
 
 TEST(ShaperTable, TheMenuRunsOffTheGuiThreadAndShowsTheTable) {

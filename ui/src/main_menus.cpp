@@ -15,6 +15,7 @@
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/profile_compare_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/app/shapers_controller.hpp"
@@ -120,6 +121,8 @@ void MainWindow::createMenus() {
   run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune);
   run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness);
   run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog);
+  run->addAction(tr("Compare Trapezoid / S-&curve…"), profiles_,
+                 &ProfileCompareController::showDialog);
 
   experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));
 

@@ -15,6 +15,7 @@
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/profile_compare_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/shapers_controller.hpp"
 #include "flexteach/ui/app/study_controller.hpp"
@@ -57,6 +58,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   exporter_ = new ExportController(this, runner_, experiments_->presenter());
   shapers_ = new ShapersController(this, document_, experiments_->presenter());
   studies_ = new StudyController(this, document_, experiments_->presenter());
+  profiles_ = new ProfileCompareController(this, document_, experiments_->presenter());
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
 
   status_ = new QLabel(this);
@@ -108,6 +110,8 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   connect(shapers_, &ShapersController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(studies_, &StudyController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+  connect(profiles_, &ProfileCompareController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(exporter_, &ExportController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });

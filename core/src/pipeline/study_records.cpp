@@ -92,4 +92,14 @@ storage::RunRecord shaperComparisonRecord(const io::Project& project,
   return r;
 }
 
+storage::RunRecord profileComparisonRecord(const io::Project& project,
+                                           const ProfileComparison& comparison) {
+  storage::RunRecord r = base(project, "profiles");
+  r.parameters = {{"tolerance_rad", comparison.params.tolerance},
+                  {"j_max", comparison.params.j_max.value_or(0.0)},
+                  {"j_max_source", comparison.j_max_source}};
+  r.metrics = toJson(comparison);
+  return r;
+}
+
 }  // namespace flexteach::pipeline

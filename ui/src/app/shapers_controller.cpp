@@ -2,76 +2,18 @@
 
 #include <functional>
 
-#include <QApplication>
-#include <QClipboard>
-#include <QDialog>
-#include <QDialogButtonBox>
 #include <QFuture>
-#include <QHeaderView>
-#include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QTableWidget>
-#include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include "flexteach/pipeline/study_records.hpp"
-#include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/presenters/shaper_comparison_view_model.hpp"
+#include "flexteach/ui/views/comparison_dialog.hpp"
 
 namespace flexteach::ui {
-
-namespace {
-
-void showTable(QWidget* parent, const ShaperTable& t, const PlotSpec& plot_spec,
-               std::function<void()> save) {
-  auto* dialog = new QDialog(parent);
-  dialog->setAttribute(Qt::WA_DeleteOnClose);
-  dialog->setObjectName(QStringLiteral("shaperDialog"));
-  dialog->setWindowTitle(QObject::tr("Input Shaping vs Feed-Forward"));
-  auto* title = new QLabel(t.title, dialog);
-  title->setWordWrap(true);
-  auto* table =
-      new QTableWidget(static_cast<int>(t.rows.size()), static_cast<int>(t.headers.size()), dialog);
-  table->setHorizontalHeaderLabels(t.headers);
-  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table->verticalHeader()->hide();
-  for (int r = 0; r < table->rowCount(); ++r) {
-    for (int c = 0; c < table->columnCount(); ++c) {
-      auto* item = new QTableWidgetItem(t.rows[static_cast<std::size_t>(r)][c]);
-      if (c > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      table->setItem(r, c, item);
-    }
-  }
-  table->resizeColumnsToContents();
-  auto* plot = new PlotPanel(dialog);
-  plot->setObjectName(QStringLiteral("shaperPlot"));
-  plot->setSpec(plot_spec);
-  auto* note = new QLabel(t.note, dialog);
-  note->setWordWrap(true);
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
-  QPushButton* copy = buttons->addButton(QObject::tr("Copy"), QDialogButtonBox::ActionRole);
-  QObject::connect(copy, &QPushButton::clicked, dialog,
-                   [text = shaperTableText(t)] { QApplication::clipboard()->setText(text); });
-  if (save) {
-    QPushButton* store =
-        buttons->addButton(QObject::tr("Save to Log"), QDialogButtonBox::ActionRole);
-    QObject::connect(store, &QPushButton::clicked, dialog, std::move(save));
-  }
-  QObject::connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::close);
-  auto* layout = new QVBoxLayout(dialog);
-  layout->addWidget(title);
-  layout->addWidget(table, 1);
-  layout->addWidget(plot, 2);
-  layout->addWidget(note);
-  layout->addWidget(buttons);
-  dialog->resize(960, 720);
-  dialog->show();
-}
-
-}  // namespace
 
 ShapersController::ShapersController(QWidget* window, ProjectDocument* document,
                                      ExperimentsPresenter* experiments)
@@ -104,7 +46,14 @@ void ShapersController::showDialog() {
         experiments_->saveRecord(record);
       };
     }
-    showTable(window_, shaperTable(*result), shaperRobustnessPlot(*result), std::move(save));
+    auto* dialog =
+        new ComparisonDialog(QStringLiteral("shaperDialog"), QStringLiteral("shaperPlot"), window_);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->setWindowTitle(tr("Input Shaping vs Feed-Forward"));
+    dialog->showTable(shaperTable(*result));
+    dialog->showPlot(shaperRobustnessPlot(*result));
+    if (save) connect(dialog->addAction(tr("Save to Log")), &QPushButton::clicked, dialog, save);
+    dialog->show();
   });
 }
 

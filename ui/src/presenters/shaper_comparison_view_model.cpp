@@ -16,8 +16,8 @@ QString percent(double e) {
 
 }  // namespace
 
-ShaperTable shaperTable(const pipeline::ShaperComparison& c) {
-  ShaperTable t;
+ComparisonTable shaperTable(const pipeline::ShaperComparison& c) {
+  ComparisonTable t;
   t.title = QObject::tr(
                 "Belt mode %1 Hz, ζ %2; load settling to %3 rad; band: residual below "
                 "%4 % of the uncompensated one, K_L error scanned ±%5 %")
@@ -46,12 +46,6 @@ ShaperTable shaperTable(const pipeline::ShaperComparison& c) {
       "the feed-forward u = F·r compensates both, at a higher peak torque. The band is the "
       "belt-stiffness error the method tolerates with the shaper and F kept as designed.");
   return t;
-}
-
-QString shaperTableText(const ShaperTable& t) {
-  QStringList lines{t.title, t.headers.join(QLatin1Char('\t'))};
-  for (const QStringList& r : t.rows) lines << r.join(QLatin1Char('\t'));
-  return lines.join(QLatin1Char('\n')) + QLatin1Char('\n');
 }
 
 PlotSpec shaperRobustnessPlot(const pipeline::ShaperComparison& c) {

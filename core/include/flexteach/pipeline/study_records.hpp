@@ -3,6 +3,7 @@
 // so that the GUI and the CLI (`--log FILE`) store the same thing (issue 9).
 
 #include "flexteach/io/project.hpp"
+#include "flexteach/pipeline/compare_profiles.hpp"
 #include "flexteach/pipeline/compare_shapers.hpp"
 #include "flexteach/pipeline/robustness.hpp"
 #include "flexteach/pipeline/tune_gamma.hpp"
@@ -26,5 +27,10 @@ storage::RunRecord robustnessRecord(const io::Project& project, const Robustness
 // kind "shapers": metrics = toJson(comparison).
 storage::RunRecord shaperComparisonRecord(const io::Project& project,
                                           const ShaperComparison& comparison);
+
+// kind "profiles" (trapezoid vs S-curve): parameters {tolerance_rad, j_max, j_max_source},
+// metrics = toJson(comparison).
+storage::RunRecord profileComparisonRecord(const io::Project& project,
+                                           const ProfileComparison& comparison);
 
 }  // namespace flexteach::pipeline

@@ -22,6 +22,7 @@ namespace flexteach::ui {
 class ExperimentsController;
 class ExportController;
 class ShapersController;
+class ProfileCompareController;
 class StudyController;
 class FileController;
 class MetricsView;
@@ -47,6 +48,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ExperimentsController* experiments() const { return experiments_; }
   [[nodiscard]] ExportController* exporter() const { return exporter_; }
   [[nodiscard]] ShapersController* shapers() const { return shapers_; }
+  [[nodiscard]] ProfileCompareController* profiles() const { return profiles_; }
   [[nodiscard]] StudyController* studies() const { return studies_; }
   [[nodiscard]] ReportController* reporter() const { return reporter_; }
   [[nodiscard]] QString statusText() const;
@@ -78,6 +80,7 @@ class MainWindow : public QMainWindow {
   ExperimentsController* experiments_ = nullptr;
   ExportController* exporter_ = nullptr;
   ShapersController* shapers_ = nullptr;
+  ProfileCompareController* profiles_ = nullptr;
   StudyController* studies_ = nullptr;
   ReportController* reporter_ = nullptr;
   QLabel* status_;
