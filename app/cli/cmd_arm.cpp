@@ -33,6 +33,7 @@ void registerArm(CLI::App& app, Action& action) {
     action = [opts]() -> int {
       auto project = loadProjectOrReport(opts->project);
       if (!project) return kExitBadInput;
+      if (project->kind == io::ProjectKind::kMulti) return multiUnsupported("arm");
       if (project->kind != io::ProjectKind::kArm) {
         return reportError(Error{ErrorCode::kInvalidArgument,
                                  "arm needs an arm project (kind \"arm\"); for a belt drive use "

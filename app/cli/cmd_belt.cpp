@@ -14,6 +14,7 @@ struct BeltOptions {
   std::string method;
   double j_max = 0.0;
   bool j_max_set = false;
+  MultiCliOptions multi;
 };
 }  // namespace
 
@@ -24,7 +25,9 @@ void registerBelt(CLI::App& app, Action& action) {
       "Run the belt-drive pipeline: objective trajectory, 4th-order model, modified taught data "
       "u = F·r (F = H/G_L), numeric and analytic simulation, spikes and vibration metrics. "
       "Prints one JSON report (SI units).");
-  cmd->add_option("project", opts->project, "belt project file (JSON)")->required();
+  cmd->add_option("project", opts->project,
+                  "belt project file (JSON), or a multi-axis project (kind \"multi\")")
+      ->required();
   cmd->add_option("--csv", opts->csv,
                   "write the series: t,r,r_vel,r_acc,u,motor_pos,motor_vel,motor_acc,load_pos,"
                   "load_vel,load_acc,load_ideal (s, rad, rad/s, rad/s²; load_ideal = H·r)");
@@ -39,10 +42,22 @@ void registerBelt(CLI::App& app, Action& action) {
         opts->j_max_set = true;
       },
       "override motion.j_max [rad/s³]: the jerk-limited S-curve objective");
+  addMultiOptions(cmd, opts->multi);
   cmd->callback([opts, &action] {
     action = [opts]() -> int {
       auto project = loadProjectOrReport(opts->project);
       if (!project) return kExitBadInput;
+      if (project->kind == io::ProjectKind::kMulti) {
+        if (opts->j_max_set) {
+          return reportError(Error{ErrorCode::kInvalidArgument,
+                                   "--j-max is for single-axis projects; set motion.j_max per "
+                                   "axis in a multi-axis project"});
+        }
+        MultiCliOptions m = opts->multi;
+        m.csv = opts->csv;
+        m.method = opts->method;
+        return runMultiBelt(*project, m);
+      }
       if (opts->j_max_set) project->belt.motion.j_max = opts->j_max;
       pipeline::BeltRunOptions ro;
       if (!opts->method.empty()) ro.method = *compensation::parseMethod(opts->method);

@@ -72,6 +72,7 @@ int runExport(const ExportOptions& o) {
   if (!params) return reportError(params.error());
   auto project = loadProjectOrReport(o.project);
   if (!project) return kExitBadInput;
+  if (project->kind == io::ProjectKind::kMulti) return runMultiExport(*project, *params, o.out);
   Result<ex::ExportData> data = fail(ErrorCode::kInternal, "no run");
   if (project->kind == io::ProjectKind::kBelt) {
     auto run = pipeline::runBelt(*project);
@@ -111,7 +112,11 @@ void registerExport(CLI::App& app, Action& action) {
   cmd->add_option("--format", o->format,
                   "csv | json | cia402 | galil | pvt (table) | pmac | linuxcnc | c | mat")
       ->required();
-  cmd->add_option("--out", o->out, "output file (written atomically)")->required();
+  cmd->add_option("--out", o->out,
+                  "output file (written atomically); a multi-axis project writes csv/json as one "
+                  "file with a column per axis, other formats as one file per axis "
+                  "<stem>-<axis><ext>")
+      ->required();
   cmd->add_option("--signal", o->signal, "u (taught data, default) | r (objective) | motor (arm)");
   cmd->add_option("--unit", o->unit, "rad (default) | deg | mm | counts");
   cmd->add_option("--counts-per-rev", o->counts_per_rev, "encoder counts per revolution (counts)");

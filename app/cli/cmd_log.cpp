@@ -139,6 +139,7 @@ nlohmann::json previewJson(const io::LogTable& t, const storage::ChannelMap& map
 int runAdd(const LogOptions& o) {
   auto project = loadProjectOrReport(o.project);
   if (!project) return kExitBadInput;
+  if (project->kind == io::ProjectKind::kMulti) return multiUnsupported("log add");
   storage::RunRecord record;
   if (project->kind == io::ProjectKind::kArm) {
     auto run = pipeline::runArm(*project);

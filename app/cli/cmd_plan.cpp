@@ -39,6 +39,7 @@ void registerPlan(CLI::App& app, Action& action) {
     action = [opts]() -> int {
       auto project = loadProjectOrReport(opts->project);
       if (!project) return kExitBadInput;
+      if (project->kind == io::ProjectKind::kMulti) return multiUnsupported("plan");
       if (project->kind != io::ProjectKind::kBelt) {
         return reportError(Error{ErrorCode::kInvalidArgument,
                                  "plan needs a belt project (kind \"belt\"); for an arm use "

@@ -31,6 +31,7 @@ void registerCompareShapers(CLI::App& app, Action& action) {
     action = [opts, project, store]() -> int {
       auto p = loadProjectOrReport(*project);
       if (!p) return kExitBadInput;
+      if (p->kind == io::ProjectKind::kMulti) return multiUnsupported("compare-shapers");
       auto c = pipeline::compareShapers(*p, *opts);
       if (!c) return reportError(c.error());
       nlohmann::json report = pipeline::toJson(*c);

@@ -142,6 +142,7 @@ void registerTune(CLI::App& app, Action& action) {
     action = [o]() -> int {
       auto p = loadProjectOrReport(o->project);
       if (!p) return kExitBadInput;
+      if (p->kind == io::ProjectKind::kMulti) return multiUnsupported("tune");
       if (o->v || o->a || o->torque || o->rate || o->spike) {
         pipeline::TuneLimits l;
         const auto& m = p->belt.motion.motor_limits;
@@ -235,6 +236,7 @@ void registerRobustness(CLI::App& app, Action& action) {
       }
       auto project = loadProjectOrReport(o->project);
       if (!project) return kExitBadInput;
+      if (project->kind == io::ProjectKind::kMulti) return multiUnsupported("robustness");
       auto r = pipeline::robustness(*project, o->rp,
                                     o->progress ? progressReporter("robustness") : nullptr);
       if (!r) return reportError(r.error());

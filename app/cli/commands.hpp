@@ -9,6 +9,7 @@
 #include <string>
 
 #include "flexteach/common/error.hpp"
+#include "flexteach/io/export/export_params.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/storage/records.hpp"
 
@@ -39,6 +40,22 @@ struct StudyStore {
   void addOptions(CLI::App* cmd);
   [[nodiscard]] int store(const storage::RunRecord& record, nlohmann::json& report) const;
 };
+
+// Multi-axis projects (cmd_multi.cpp): `belt` and `export` run them; every other command
+// reports that it does not support them (exit 2).
+struct MultiCliOptions {
+  std::string csv;             // --csv: the taught data of every axis on the common time line
+  std::string method;          // --compensation, for every belt axis
+  bool table = false;          // --table: a text table instead of the JSON report
+  bool no_inertia = false;     // --no-inertia: skip the load-inertia study
+  bool no_safe_gamma = false;  // --no-safe-gamma: skip the safe-γ search
+  double threshold_ratio = 0.05;
+};
+void addMultiOptions(CLI::App* cmd, MultiCliOptions& options);
+int runMultiBelt(const io::Project& project, const MultiCliOptions& options);
+int runMultiExport(const io::Project& project, const io::exporting::ExportParams& params,
+                   const std::string& out);
+int multiUnsupported(std::string_view command);
 
 // Loads a project; on error prints "flexteach-cli: <message>" to stderr and returns nullopt.
 std::optional<io::Project> loadProjectOrReport(const std::string& path);

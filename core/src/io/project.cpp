@@ -12,7 +12,15 @@ namespace flexteach::io {
 using nlohmann::json;
 
 std::string_view projectKindName(ProjectKind kind) {
-  return kind == ProjectKind::kArm ? "arm" : "belt";
+  switch (kind) {
+    case ProjectKind::kArm:
+      return "arm";
+    case ProjectKind::kMulti:
+      return "multi";
+    case ProjectKind::kBelt:
+      break;
+  }
+  return "belt";
 }
 
 Result<void> BeltProject::validate() const {
@@ -22,7 +30,15 @@ Result<void> BeltProject::validate() const {
 }
 
 Result<void> Project::validate() const {
-  return kind == ProjectKind::kArm ? arm.validate() : belt.validate();
+  switch (kind) {
+    case ProjectKind::kArm:
+      return arm.validate();
+    case ProjectKind::kMulti:
+      return multi.validate();
+    case ProjectKind::kBelt:
+      break;
+  }
+  return belt.validate();
 }
 
 Result<Project> parseProject(std::string_view json_text) {
@@ -60,13 +76,17 @@ Result<Project> parseProject(std::string_view json_text) {
     p.kind = ProjectKind::kBelt;
   } else if (kind == "arm") {
     p.kind = ProjectKind::kArm;
+  } else if (kind == "multi") {
+    p.kind = ProjectKind::kMulti;
   } else {
-    return fail(ErrorCode::kParse, "kind must be \"belt\" or \"arm\", got \"" + kind + "\"");
+    return fail(ErrorCode::kParse,
+                "kind must be \"belt\", \"arm\" or \"multi\", got \"" + kind + "\"");
   }
   if (auto x = r.string("name", p.name); !x) return fail(x.error());
   if (auto x = r.string("notes", p.notes); !x) return fail(x.error());
-  auto sections = p.kind == ProjectKind::kBelt ? detail::parseBeltSections(r, p.belt)
-                                               : detail::parseArmSections(r, p.arm);
+  auto sections = p.kind == ProjectKind::kBelt  ? detail::parseBeltSections(r, p.belt)
+                  : p.kind == ProjectKind::kArm ? detail::parseArmSections(r, p.arm)
+                                                : detail::parseMultiSections(r, p.multi);
   if (!sections) return fail(sections.error());
   if (auto x = r.finish(); !x) return fail(x.error());
   if (auto x = p.validate(); !x) return fail(x.error());
@@ -93,8 +113,10 @@ std::string serializeProject(const Project& project) {
   if (!project.notes.empty()) root["notes"] = project.notes;
   if (project.kind == ProjectKind::kBelt) {
     detail::writeBeltSections(project.belt, root);
-  } else {
+  } else if (project.kind == ProjectKind::kArm) {
     detail::writeArmSections(project.arm, root);
+  } else {
+    detail::writeMultiSections(project.multi, root);
   }
   return root.dump(2) + "\n";
 }

@@ -6,8 +6,8 @@ using nlohmann::json;
 
 namespace {
 
-Result<void> parseArm(const json& value, arm::ArmParams& p) {
-  auto r = ObjectReader::make(value, "arm");
+Result<void> parseArm(const json& value, arm::ArmParams& p, const std::string& path) {
+  auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   for (auto [key, field] : {std::pair{"E", &p.E},
                             {"rho", &p.rho},
@@ -23,8 +23,8 @@ Result<void> parseArm(const json& value, arm::ArmParams& p) {
   return r->finish();
 }
 
-Result<void> parseTipMotion(const json& value, arm::TipMotion& t) {
-  auto r = ObjectReader::make(value, "tip_motion");
+Result<void> parseTipMotion(const json& value, arm::TipMotion& t, const std::string& path) {
+  auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   std::string profile(arm::tipProfileName(t.profile));
   if (auto x = r->string("profile", profile); !x) return x;
@@ -43,8 +43,8 @@ Result<void> parseTipMotion(const json& value, arm::TipMotion& t) {
   return r->finish();
 }
 
-Result<void> parseIlt(const json& value, arm::IltSettings& s) {
-  auto r = ObjectReader::make(value, "ilt");
+Result<void> parseIlt(const json& value, arm::IltSettings& s, const std::string& path) {
+  auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   if (auto x = r->number("a", s.a); !x) return x;
   if (auto x = r->number("tolerance", s.tolerance); !x) return x;
@@ -69,13 +69,13 @@ Result<void> parseIlt(const json& value, arm::IltSettings& s) {
 
 Result<void> parseArmSections(ObjectReader& root, arm::ArmProject& out) {
   if (const json* a = root.child("arm")) {
-    if (auto x = parseArm(*a, out.arm); !x) return x;
+    if (auto x = parseArm(*a, out.arm, root.pathOf("arm")); !x) return x;
   }
   if (const json* t = root.child("tip_motion")) {
-    if (auto x = parseTipMotion(*t, out.tip_motion); !x) return x;
+    if (auto x = parseTipMotion(*t, out.tip_motion, root.pathOf("tip_motion")); !x) return x;
   }
   if (const json* i = root.child("ilt")) {
-    if (auto x = parseIlt(*i, out.ilt); !x) return x;
+    if (auto x = parseIlt(*i, out.ilt, root.pathOf("ilt")); !x) return x;
   }
   return {};
 }

@@ -6,13 +6,14 @@ using nlohmann::json;
 
 namespace {
 
-Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& out) {
+Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& out,
+                        const std::string& path) {
   if (!value.is_array()) {
-    return fail(ErrorCode::kParse, "motion.moves must be a list of moves or null");
+    return fail(ErrorCode::kParse, path + " must be a list of moves or null");
   }
   out.clear();
   for (std::size_t i = 0; i < value.size(); ++i) {
-    auto r = ObjectReader::make(value[i], "motion.moves[" + std::to_string(i) + "]");
+    auto r = ObjectReader::make(value[i], path + "[" + std::to_string(i) + "]");
     if (!r) return fail(r.error());
     trajectory::MoveSpec m;
     if (!r->has("distance")) {
@@ -29,8 +30,8 @@ Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& ou
   return {};
 }
 
-Result<void> parseMotion(const json& value, trajectory::MotionParams& m) {
-  auto r = ObjectReader::make(value, "motion");
+Result<void> parseMotion(const json& value, trajectory::MotionParams& m, const std::string& path) {
+  auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   if (auto x = r->number("distance", m.distance); !x) return x;
   if (auto x = r->number("v_max", m.v_max); !x) return x;
@@ -44,10 +45,10 @@ Result<void> parseMotion(const json& value, trajectory::MotionParams& m) {
   if (auto x = r->number("settle_time", m.settle_time); !x) return x;
   if (auto x = r->optionalNumber("j_max", m.j_max); !x) return x;
   if (const json* moves = r->child("moves")) {
-    if (auto x = parseMoves(*moves, m.moves); !x) return x;
+    if (auto x = parseMoves(*moves, m.moves, r->pathOf("moves")); !x) return x;
   }
   if (const json* lim = r->child("motor_limits")) {
-    auto lr = ObjectReader::make(*lim, "motion.motor_limits");
+    auto lr = ObjectReader::make(*lim, r->pathOf("motor_limits"));
     if (!lr) return fail(lr.error());
     if (auto x = lr->optionalNumber("velocity", m.motor_limits.velocity); !x) return x;
     if (auto x = lr->optionalNumber("acceleration", m.motor_limits.acceleration); !x) return x;
@@ -57,8 +58,9 @@ Result<void> parseMotion(const json& value, trajectory::MotionParams& m) {
   return r->finish();
 }
 
-Result<void> parseCompensation(const json& value, compensation::CompensationParams& c) {
-  auto r = ObjectReader::make(value, "compensation");
+Result<void> parseCompensation(const json& value, compensation::CompensationParams& c,
+                               const std::string& path) {
+  auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   std::string method(compensation::methodName(c.method));
   if (auto x = r->string("method", method); !x) return x;
@@ -81,7 +83,7 @@ json optionalToJson(const std::optional<double>& v) { return v ? json(*v) : json
 
 Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
   if (const json* drive = root.child("drive")) {
-    auto r = ObjectReader::make(*drive, "drive");
+    auto r = ObjectReader::make(*drive, root.pathOf("drive"));
     if (!r) return fail(r.error());
     belt::BeltParams& d = out.drive;
     for (auto [key, field] : {std::pair{"Kp", &d.Kp},
@@ -95,10 +97,11 @@ Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
     if (auto x = r->finish(); !x) return x;
   }
   if (const json* motion = root.child("motion")) {
-    if (auto x = parseMotion(*motion, out.motion); !x) return x;
+    if (auto x = parseMotion(*motion, out.motion, root.pathOf("motion")); !x) return x;
   }
   if (const json* comp = root.child("compensation")) {
-    if (auto x = parseCompensation(*comp, out.compensation); !x) return x;
+    if (auto x = parseCompensation(*comp, out.compensation, root.pathOf("compensation")); !x)
+      return x;
   }
   return {};
 }

@@ -9,6 +9,13 @@ namespace flexteach::ui {
 RunFunction pipelineRunFunction() {
   return [](const io::Project& project, RunControl& control) {
     RunOutcome outcome;
+    if (project.kind == io::ProjectKind::kMulti) {
+      outcome.error =
+          Error{ErrorCode::kUnsupported,
+                "multi-axis projects (kind \"multi\") are not shown in the GUI yet; run them with "
+                "`flexteach-cli belt FILE` and export them with `flexteach-cli export FILE ...`"};
+      return outcome;
+    }
     if (project.kind == io::ProjectKind::kArm) {
       pipeline::ArmRunOptions options;
       options.cancel = &control.cancel;

@@ -80,6 +80,13 @@ void ProjectDocument::reset(io::Project project, const QString& path) {
 Result<void> ProjectDocument::open(const QString& path) {
   auto loaded = io::loadProject(path.toStdString());
   if (!loaded) return fail(loaded.error());
+  if (loaded->kind == io::ProjectKind::kMulti) {
+    return fail(
+        ErrorCode::kUnsupported,
+        path.toStdString() + ": " +
+            "multi-axis projects (kind \"multi\") are not shown in the GUI yet; run them with "
+            "`flexteach-cli belt FILE` and export them with `flexteach-cli export FILE ...`");
+  }
   reset(std::move(*loaded), path);
   return {};
 }

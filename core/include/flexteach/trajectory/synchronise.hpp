@@ -32,6 +32,10 @@ struct SyncAxis {
   double a_max = 0.0;           // > 0 (kLimits)
   std::optional<double> j_max;  // > 0 when set: S-curve (kLimits)
   double min_duration = 0.0;    // s, > 0 (kFixedDuration only)
+  // This axis' sampling when it differs from SyncParams' (each belt axis has its own motion.T
+  // and profile mode).
+  std::optional<double> T;  // s
+  std::optional<ProfileMode> mode;
 };
 
 struct SyncParams {
