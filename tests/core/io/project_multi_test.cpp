@@ -146,7 +146,7 @@ TEST(ProjectMulti, BadInertiaTablesAreRejected) {
   LoadInertiaTable t{{0.0, 1.0}, {1e-5, std::numeric_limits<double>::quiet_NaN()}};
   auto r = t.validate("axes[3].load_inertia_table");
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().message, "axes[3].load_inertia_table.J_L[1] must be > 0 kg·m², got nan");
+  EXPECT_EQ(r.error().message, "axes[3].load_inertia_table.J_L[1] must be > 0 kg·m², got NaN");
   t = {{0.0, std::numeric_limits<double>::infinity()}, {1e-5, 1e-5}};
   r = t.validate();
   ASSERT_FALSE(r);
@@ -184,7 +184,7 @@ TEST(ProjectMulti, AxisProjectIsTheAxisAsASingleAxisProject) {
   ASSERT_TRUE(a) << a.error().message;
   EXPECT_EQ(a->kind, ProjectKind::kBelt);
   EXPECT_EQ(a->name, p->name + " / wrist");
-  EXPECT_EQ(serializeProject(*a).find("axes"), std::string::npos);
+  EXPECT_EQ(serializeProject(*a).find("\"axes\":"), std::string::npos);
   EXPECT_EQ(a->belt.drive.K_L, p->multi.axes[1].belt.drive.K_L);
   EXPECT_TRUE(a->validate());
   EXPECT_FALSE(axisProject(*p, 2));

@@ -105,7 +105,9 @@ TEST(Synchronise, ExactModeAxesFinishTogetherWithinTheirLimits) {
     EXPECT_NE(tr->exact.evaluate(r->move_time - 1e-6).pos, a.distance);
     EXPECT_LE(tr->peak_velocity, a.v_max * (1 + 1e-12));
     EXPECT_LE(tr->peak_acceleration, a.a_max * (1 + 1e-12));
-    if (a.j_max) EXPECT_LE(tr->peak_jerk, *a.j_max * (1 + 1e-12));
+    if (a.j_max) {
+      EXPECT_LE(tr->peak_jerk, *a.j_max * (1 + 1e-12));
+    }
   }
 }
 
@@ -126,7 +128,9 @@ TEST(Synchronise, RandomSCurvesAreStretchedToTheCommonTime) {
       ASSERT_TRUE(tr);
       EXPECT_LE(tr->peak_velocity, p.axes[k].v_max * (1 + 1e-12));
       EXPECT_LE(tr->peak_acceleration, p.axes[k].a_max * (1 + 1e-12));
-      if (p.axes[k].j_max) EXPECT_LE(tr->peak_jerk, *p.axes[k].j_max * (1 + 1e-12));
+      if (p.axes[k].j_max) {
+        EXPECT_LE(tr->peak_jerk, *p.axes[k].j_max * (1 + 1e-12));
+      }
     }
   }
 }
