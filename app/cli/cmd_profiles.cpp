@@ -30,6 +30,7 @@ void registerCompareProfiles(CLI::App& app, Action& action) {
     action = [opts, project, store]() -> int {
       auto p = loadProjectOrReport(*project);
       if (!p) return kExitBadInput;
+      if (p->kind == io::ProjectKind::kMulti) return multiUnsupported("compare-profiles");
       auto c = pipeline::compareProfiles(*p, *opts);
       if (!c) return reportError(c.error());
       nlohmann::json report = pipeline::toJson(*c);

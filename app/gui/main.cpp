@@ -95,11 +95,6 @@ int main(int argc, char** argv) {
       std::cerr << "flexteach: " << loaded.error().message << "\n";
       return 2;
     }
-    if (loaded->kind == flexteach::io::ProjectKind::kMulti) {
-      std::cerr << "flexteach: multi-axis projects (kind \"multi\") are not shown in the GUI yet; "
-                   "run them with `flexteach-cli belt FILE`\n";
-      return 2;
-    }
     project = *loaded;
   }
   flexteach::ui::MainWindow window(project, nullptr, flexteach::ui::pipelineRunFunction(),

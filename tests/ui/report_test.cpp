@@ -87,7 +87,7 @@ std::vector<ExampleRun> exampleRuns() {
     auto project = io::parseProject(e.json);
     EXPECT_TRUE(project) << e.file_name;
     if (!project) continue;
-    if (project->kind == io::ProjectKind::kMulti) continue;  // not shown in the GUI yet
+    if (project->kind == io::ProjectKind::kMulti) continue;  // reports are single-axis
     RunControl control;
     ExampleRun r{QString::fromUtf8(e.file_name.data(), qsizetype(e.file_name.size())), *project,
                  run(*project, control)};

@@ -24,6 +24,7 @@
 #include "flexteach/ui/presenters/arm_view_model.hpp"
 #include "flexteach/ui/presenters/belt_view_model.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
+#include "flexteach/ui/presenters/multi_view_model.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/metrics_view.hpp"
 #include "flexteach/ui/views/parameter_panel.hpp"
@@ -83,10 +84,19 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
 
   connect(params_, &ParameterPanel::editRequested, document_,
           [this](const QString& key, double v, int session) {
-            document_->setParameter(key.toStdString(), v, session);
+            document_->setParameter(document_->keyPrefix() + key.toStdString(), v, session);
           });
+  connect(params_, &ParameterPanel::axisSelected, document_,
+          [this](int axis) { document_->setActiveAxis(static_cast<std::size_t>(axis)); });
+  connect(document_, &ProjectDocument::activeAxisChanged, this, [this] {
+    params_->setKind(document_->editKind());
+    params_->setAxes(axisLabels(document_->project()), static_cast<int>(document_->activeAxis()));
+    showValues();
+    showFieldErrors();
+  });
   connect(document_, &ProjectDocument::projectReset, this, [this] {
-    params_->setKind(document_->kind());
+    params_->setKind(document_->editKind());
+    params_->setAxes(axisLabels(document_->project()), 0);
     plot_->clear();  // the previous project's curves are not this one's
     metrics_->setReport({});
     fit_next_ = true;
@@ -98,6 +108,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   connect(document_, &ProjectDocument::stateChanged, this, &MainWindow::updateTitle);
   connect(runner_, &RunPresenter::beltRunReady, this, &MainWindow::showBeltRun);
   connect(runner_, &RunPresenter::armRunReady, this, &MainWindow::showArmRun);
+  connect(runner_, &RunPresenter::multiRunReady, this, &MainWindow::showMultiRun);
   connect(runner_, &RunPresenter::runFailed, this, &MainWindow::showRunError);
   connect(runner_, &RunPresenter::fieldErrorsChanged, this, &MainWindow::showFieldErrors);
   connect(runner_, &RunPresenter::busyChanged, this, &MainWindow::setBusy);
@@ -149,8 +160,9 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::showValues() {
-  for (const ParamMeta& meta : paramTable(document_->kind())) {
-    params_->setValue(meta.key, meta.get(document_->project()));
+  const std::string prefix = document_->keyPrefix();
+  for (const ParamMeta& meta : paramTable(document_->editKind())) {
+    params_->setValue(meta.key, document_->value(prefix + meta.key));
   }
 }
 
@@ -158,6 +170,7 @@ void MainWindow::redrawLastRun() {
   const RunOutcome& last = runner_->lastResult();
   if (last.belt) showBeltRun(last.belt);
   if (last.arm) showArmRun(last.arm);
+  if (last.multi) showMultiRun(last.multi);
 }
 
 void MainWindow::showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run) {
@@ -185,15 +198,26 @@ void MainWindow::showArmRun(const std::shared_ptr<const ArmRunResult>& run) {
   status_->setText(report.summary);
 }
 
+void MainWindow::showMultiRun(const std::shared_ptr<const pipeline::MultiRun>& run) {
+  plot_->setSpec(multiPlotSpec(*run));
+  if (fit_next_) plot_->resetView();
+  fit_next_ = false;
+  const MetricsReport report = multiMetricsReport(*run);
+  metrics_->setReport(report);
+  params_->setErrors({});
+  status_->setText(report.summary);
+}
+
 void MainWindow::showRunError(const QString& message, const QString& field) {
-  params_->setErrors({{field.toStdString(), message.toStdString()}});
+  params_->setErrors(
+      panelErrors({{field.toStdString(), message.toStdString()}}, document_->keyPrefix()));
   metrics_->setProblem(message);
   status_->setText(tr("Run failed: %1").arg(message));
 }
 
 void MainWindow::showFieldErrors() {
   const auto& errors = runner_->fieldErrors();
-  params_->setErrors(errors);
+  params_->setErrors(panelErrors(errors, document_->keyPrefix()));
   if (errors.empty()) return;
   const QString message = QString::fromStdString(errors.begin()->second);
   metrics_->setProblem(message);

@@ -6,6 +6,7 @@
 #include <QMessageBox>
 #include <QSettings>
 
+#include "flexteach/pipeline/export_multi.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/export_presenter.hpp"
 #include "flexteach/ui/presenters/run_presenter.hpp"
@@ -19,14 +20,29 @@ ExportController::ExportController(QWidget* window, RunPresenter* runner,
                                    ExperimentsPresenter* experiments)
     : QObject(window), window_(window), runner_(runner), experiments_(experiments) {}
 
+namespace {
+
+// A multi-axis run is exported with the dialog's settings for all axes; the dialog previews the
+// first axis (an aliasing pointer into the multi run keeps it alive).
+RunOutcome firstAxis(const RunOutcome& run) {
+  if (!run.multi || run.multi->axes.empty()) return run;
+  RunOutcome first;
+  const pipeline::AxisRun& a = run.multi->axes.front();
+  if (a.belt) first.belt = std::shared_ptr<const pipeline::BeltRun>(run.multi, &*a.belt);
+  if (a.arm) first.arm = std::shared_ptr<const ArmRunResult>(run.multi, &*a.arm);
+  return first;
+}
+
+}  // namespace
+
 void ExportController::showDialog() {
   const RunOutcome& run = runner_->lastResult();
-  if (!run.belt && !run.arm) {
+  if (!run.belt && !run.arm && !run.multi) {
     QMessageBox::information(window_, tr("Export Taught Data"),
                              tr("There is no valid run to export yet."));
     return;
   }
-  ExportPresenter presenter(run);
+  ExportPresenter presenter(firstAxis(run));
   ExportDialog dialog(&presenter, window_);
   connect(&dialog, &ExportDialog::exportRequested, this, [this, &dialog, &presenter] {
     QSettings settings;
@@ -42,7 +58,30 @@ void ExportController::showDialog() {
   dialog.exec();
 }
 
+bool ExportController::exportMultiTo(ExportDialog& dialog, const QString& path) {
+  const RunOutcome& run = runner_->lastResult();
+  auto result = pipeline::exportMulti(*run.multi_project, *run.multi, dialog.presenter()->params(),
+                                      path.toStdString());
+  if (!result) {
+    QMessageBox::warning(
+        &dialog, tr("Export Taught Data"),
+        tr("Export failed:\n%1").arg(QString::fromStdString(result.error().message)));
+    return false;
+  }
+  QStringList files;
+  for (const auto& f : result->files) {
+    files << QFileInfo(QString::fromStdString(f.summary.file)).fileName();
+  }
+  const QString text = tr("Exported %1 axes to %2")
+                           .arg(run.multi->axes.size())
+                           .arg(files.join(QStringLiteral(", ")));
+  emit message(text);
+  emit exported(text);
+  return true;
+}
+
 bool ExportController::exportTo(ExportDialog& dialog, const QString& path) {
+  if (runner_->lastResult().multi) return exportMultiTo(dialog, path);
   auto summary = dialog.presenter()->exportTo(path);
   if (!summary) {
     QMessageBox::warning(

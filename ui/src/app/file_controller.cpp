@@ -62,13 +62,6 @@ bool FileController::openExample(const QString& file_name) {
       showError(tr("Cannot open example"), QString::fromStdString(project.error().message));
       return false;
     }
-    if (project->kind == io::ProjectKind::kMulti) {
-      showError(tr("Cannot open example"),
-                tr("%1 is a multi-axis project: the GUI does not show those yet. Run it with "
-                   "flexteach-cli belt %1 and export it with flexteach-cli export.")
-                    .arg(file_name));
-      return false;
-    }
     document_->reset(std::move(*project), QString());
     return true;
   }

@@ -61,10 +61,21 @@ QString ReportController::suggestedFileName() const {
 }
 
 Result<int> ReportController::writeTo(const QString& path) {
+  if (document_->kind() == io::ProjectKind::kMulti) {
+    return fail(ErrorCode::kUnsupported,
+                "the commissioning report covers single-axis projects; a multi-axis project's "
+                "figures are in the Metrics dock and in `flexteach-cli belt FILE`");
+  }
   return writeReport(reportContent(input()), path);
 }
 
 void ReportController::showDialog() {
+  if (document_->kind() == io::ProjectKind::kMulti) {
+    QMessageBox::information(window_, tr("Export Report"),
+                             tr("The commissioning report covers single-axis projects. The "
+                                "multi-axis figures are in the Metrics dock (Copy)."));
+    return;
+  }
   if (!runner_->lastResult().belt && !runner_->lastResult().arm) {
     QMessageBox::information(window_, tr("Export Report"),
                              tr("There is no valid run to report yet."));

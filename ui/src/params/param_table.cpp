@@ -42,6 +42,25 @@ const ParamMeta* findParam(io::ProjectKind kind, std::string_view key) {
 }
 
 std::string fieldOfMessage(io::ProjectKind kind, std::string_view message) {
+  if (kind == io::ProjectKind::kMulti) {
+    // "axes[1] (wrist): motion.v_max …" or "axes[1].drive.K_L must be …".
+    const std::size_t close = message.find(']');
+    if (message.substr(0, 5) != "axes[" || close == std::string_view::npos) return {};
+    const std::string prefix(message.substr(0, close + 1));
+    std::string_view rest = message.substr(close + 1);
+    if (!rest.empty() && rest[0] == '.') {
+      rest.remove_prefix(1);
+    } else if (const std::size_t colon = rest.find(": "); colon != std::string_view::npos) {
+      rest.remove_prefix(colon + 2);
+    } else {
+      return {};
+    }
+    for (io::ProjectKind k : {io::ProjectKind::kBelt, io::ProjectKind::kArm}) {
+      const std::string field = fieldOfMessage(k, rest);
+      if (!field.empty()) return prefix + "." + field;
+    }
+    return {};
+  }
   const std::size_t end = message.find_first_of(" :");
   const std::string_view first = message.substr(0, end);
   return findParam(kind, first) ? std::string(first) : std::string();
@@ -49,6 +68,25 @@ std::string fieldOfMessage(io::ProjectKind kind, std::string_view message) {
 
 std::map<std::string, std::string> validationErrors(const io::Project& project) {
   std::map<std::string, std::string> errors;
+  if (project.kind == io::ProjectKind::kMulti) {
+    for (std::size_t i = 0; i < project.multi.axes.size(); ++i) {
+      auto single = io::axisProject(project, i);
+      if (!single) continue;
+      for (auto& [key, message] : validationErrors(*single)) {
+        const std::string label =
+            "axes[" + std::to_string(i) + "] (" + project.multi.axes[i].name + ")";
+        if (key.empty()) {
+          errors.emplace("", label + ": " + message);
+        } else {
+          errors.emplace(axisKeyPrefix(i) + key, message);
+        }
+      }
+    }
+    if (errors.empty()) {
+      if (auto r = project.multi.validate(); !r) errors.emplace("", r.error().message);
+    }
+    return errors;
+  }
   auto add = [&](const Result<void>& r) {
     if (r) return;
     const std::string field = fieldOfMessage(project.kind, r.error().message);

@@ -2,6 +2,7 @@
 
 #include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/presenters/belt_view_model.hpp"
+#include "metrics_builder.hpp"
 
 namespace flexteach::ui {
 
@@ -16,6 +17,8 @@ QString formatTimeMs(double seconds) { return QString::number(seconds * 1e3, 'f'
 
 namespace {
 
+using detail::Builder;
+
 QString formatPole(const lti::Complex& p) {
   QString s = formatQuantity(p.real(), 5);
   if (p.imag() != 0.0) {
@@ -23,24 +26,6 @@ QString formatPole(const lti::Complex& p) {
   }
   return s;
 }
-
-class Builder {
- public:
-  explicit Builder(MetricsReport& r) : r_(r) {}
-  void section(QString s) { section_ = std::move(s); }
-  void add(QString name, QString value, QString unit, QString tip = {},
-           Severity sev = Severity::kInfo) {
-    r_.rows.push_back(
-        {section_, std::move(name), std::move(value), std::move(unit), std::move(tip), sev});
-  }
-  void num(QString name, double v, QString unit, QString tip = {}, Severity sev = Severity::kInfo) {
-    add(std::move(name), formatQuantity(v), std::move(unit), std::move(tip), sev);
-  }
-
- private:
-  MetricsReport& r_;
-  QString section_;
-};
 
 }  // namespace
 

@@ -10,10 +10,16 @@ RunFunction pipelineRunFunction() {
   return [](const io::Project& project, RunControl& control) {
     RunOutcome outcome;
     if (project.kind == io::ProjectKind::kMulti) {
-      outcome.error =
-          Error{ErrorCode::kUnsupported,
-                "multi-axis projects (kind \"multi\") are not shown in the GUI yet; run them with "
-                "`flexteach-cli belt FILE` and export them with `flexteach-cli export FILE ...`"};
+      pipeline::MultiRunOptions options;
+      options.cancel = &control.cancel;
+      options.threads = std::clamp(QThread::idealThreadCount(), 1, 8);
+      auto run = pipeline::runMulti(project, options);
+      if (run) {
+        outcome.multi = std::make_shared<const pipeline::MultiRun>(std::move(*run));
+        outcome.multi_project = std::make_shared<const io::Project>(project);
+      } else {
+        outcome.error = run.error();
+      }
       return outcome;
     }
     if (project.kind == io::ProjectKind::kArm) {

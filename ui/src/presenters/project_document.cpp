@@ -14,7 +14,7 @@ class SetParameterCommand : public QUndoCommand {
   SetParameterCommand(ProjectDocument* doc, std::string key, double before, double after,
                       int session)
       : doc_(doc), key_(std::move(key)), before_(before), after_(after), session_(session) {
-    const ParamMeta* meta = findParam(doc->kind(), key_);
+    const ParamMeta* meta = findProjectParam(doc->project(), key_);
     setText(QStringLiteral("Change %1").arg(meta ? meta->name : QString::fromStdString(key_)));
   }
   void undo() override { doc_->apply(key_, before_); }
@@ -46,30 +46,46 @@ QString ProjectDocument::displayName() const {
   return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).completeBaseName();
 }
 
-double ProjectDocument::value(const std::string& key) const {
-  const ParamMeta* meta = findParam(project_.kind, key);
-  return meta ? meta->get(project_) : std::nan("");
-}
+double ProjectDocument::value(const std::string& key) const { return paramValue(project_, key); }
 
 void ProjectDocument::setParameter(const std::string& key, double value, int session) {
-  const ParamMeta* meta = findParam(project_.kind, key);
-  if (!meta) return;
-  const double before = meta->get(project_);
+  if (!findProjectParam(project_, key)) return;
+  const double before = paramValue(project_, key);
   if (SetParameterCommand::same(before, value)) return;
   undo_.push(new SetParameterCommand(this, key, before, value, session));
 }
 
 void ProjectDocument::apply(const std::string& key, double value) {
-  const ParamMeta* meta = findParam(project_.kind, key);
-  if (!meta) return;
-  meta->set(project_, value);
+  if (!setParamValue(project_, key, value)) return;
+  if (auto field = splitAxisKey(key); field && project_.kind == io::ProjectKind::kMulti) {
+    setActiveAxis(field->axis);  // undo and redo show the axis they change
+  }
   emit parameterChanged(QString::fromStdString(key));
   emit valuesChanged();
+}
+
+io::ProjectKind ProjectDocument::editKind() const {
+  return project_.kind == io::ProjectKind::kMulti ? axisEditKind(project_, active_axis_)
+                                                  : project_.kind;
+}
+
+std::string ProjectDocument::keyPrefix() const {
+  return project_.kind == io::ProjectKind::kMulti ? axisKeyPrefix(active_axis_) : std::string();
+}
+
+void ProjectDocument::setActiveAxis(std::size_t axis) {
+  if (project_.kind != io::ProjectKind::kMulti || axis >= project_.multi.axes.size() ||
+      axis == active_axis_) {
+    return;
+  }
+  active_axis_ = axis;
+  emit activeAxisChanged();
 }
 
 void ProjectDocument::reset(io::Project project, const QString& path) {
   project_ = std::move(project);
   path_ = path;
+  active_axis_ = 0;
   undo_.clear();
   undo_.setClean();
   emit projectReset();
@@ -80,13 +96,6 @@ void ProjectDocument::reset(io::Project project, const QString& path) {
 Result<void> ProjectDocument::open(const QString& path) {
   auto loaded = io::loadProject(path.toStdString());
   if (!loaded) return fail(loaded.error());
-  if (loaded->kind == io::ProjectKind::kMulti) {
-    return fail(
-        ErrorCode::kUnsupported,
-        path.toStdString() + ": " +
-            "multi-axis projects (kind \"multi\") are not shown in the GUI yet; run them with "
-            "`flexteach-cli belt FILE` and export them with `flexteach-cli export FILE ...`");
-  }
   reset(std::move(*loaded), path);
   return {};
 }

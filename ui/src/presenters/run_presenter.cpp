@@ -110,6 +110,8 @@ void RunPresenter::finish(quint64 generation, io::ProjectKind kind, RunOutcome o
     emit beltRunReady(outcome.belt);
   } else if (outcome.arm) {
     emit armRunReady(outcome.arm);
+  } else if (outcome.multi) {
+    emit multiRunReady(outcome.multi);
   }
   updateBusy();
   emit settled();

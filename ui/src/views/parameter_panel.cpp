@@ -29,6 +29,19 @@ struct ParameterPanel::Field {
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
+  axis_row_ = new QWidget(this);
+  auto* axis_layout = new QHBoxLayout(axis_row_);
+  axis_layout->setContentsMargins(6, 6, 6, 0);
+  auto* axis_label = new QLabel(tr("Axis"), axis_row_);
+  axis_box_ = new QComboBox(axis_row_);
+  axis_box_->setObjectName(QStringLiteral("axisBox"));
+  axis_box_->setToolTip(tr("The axis of the multi-axis project whose parameters are shown"));
+  axis_label->setBuddy(axis_box_);
+  axis_layout->addWidget(axis_label);
+  axis_layout->addWidget(axis_box_, 1);
+  axis_row_->hide();
+  outer->addWidget(axis_row_);
+  connect(axis_box_, qOverload<int>(&QComboBox::activated), this, &ParameterPanel::axisSelected);
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -43,6 +56,13 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
 
 ParameterPanel::~ParameterPanel() {
   for (auto& [key, f] : fields_) delete f;  // the widgets are Qt children; the records are ours
+}
+
+void ParameterPanel::setAxes(const QStringList& axes, int current) {
+  axis_box_->clear();
+  axis_box_->addItems(axes);
+  axis_box_->setCurrentIndex(current);
+  axis_row_->setVisible(!axes.isEmpty());
 }
 
 void ParameterPanel::setKind(io::ProjectKind kind) {

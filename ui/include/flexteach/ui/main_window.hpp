@@ -66,6 +66,7 @@ class MainWindow : public QMainWindow {
   void showValues();
   void showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run);
   void showArmRun(const std::shared_ptr<const ArmRunResult>& run);
+  void showMultiRun(const std::shared_ptr<const pipeline::MultiRun>& run);
   void showRunError(const QString& message, const QString& field);
   void showFieldErrors();
   void redrawLastRun();  // after the overlays changed

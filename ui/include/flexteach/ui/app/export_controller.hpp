@@ -1,6 +1,9 @@
 #pragma once
 // File → Export Taught Data…: the Export dialog on the run on screen, the file chooser, the
-// result message, and the record of each export in the experiment log.
+// result message, and the record of each export in the experiment log. A multi-axis run is
+// exported for all axes with the dialog's settings (pipeline/export_multi.hpp: csv and json as
+// one table with a column per axis, the other formats one file per axis); the dialog previews
+// the first axis.
 
 #include <QObject>
 #include <QString>
@@ -30,6 +33,8 @@ class ExportController : public QObject {
   void dialogOpened(flexteach::ui::ExportDialog* dialog);  // for tests
 
  private:
+  bool exportMultiTo(ExportDialog& dialog, const QString& path);
+
   QWidget* window_;
   RunPresenter* runner_;
   ExperimentsPresenter* experiments_;

@@ -4,7 +4,9 @@
 // it, so a field exists in exactly one place. Keys are the JSON paths the core's validation
 // messages start with ("drive.J_L must be > 0 kg·m², got -1e-05").
 
+#include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -50,8 +52,30 @@ const ParamMeta* findParam(io::ProjectKind kind, std::string_view key);
 std::string fieldOfMessage(io::ProjectKind kind, std::string_view message);
 
 // Runs each section's validate() and maps the messages to their fields. A message that names no
-// field of the table is stored under the key "".
+// field of the table is stored under the key "". Multi projects: every axis, keys prefixed
+// with axisKeyPrefix(i); an axis' general message is stored under "" prefixed "axes[i] (name): ".
 std::map<std::string, std::string> validationErrors(const io::Project& project);
+
+// Multi-axis projects are edited axis by axis: the fields of axis i have the keys
+// "axes[i].<key of the axis kind's table>" ("axes[1].drive.K_L"), the JSON path of the field.
+std::string axisKeyPrefix(std::size_t axis);  // "axes[1]."
+struct AxisField {
+  std::size_t axis = 0;
+  std::string key;  // in the axis kind's table
+};
+std::optional<AxisField> splitAxisKey(std::string_view key);
+// The table an axis is edited with (belt or arm); the belt table when `axis` does not exist.
+io::ProjectKind axisEditKind(const io::Project& project, std::size_t axis);
+// Any key of `project`, a multi project's axis keys included: its metadata (nullptr when
+// unknown), its value (NaN when unknown) and an edit (false when unknown).
+const ParamMeta* findProjectParam(const io::Project& project, std::string_view key);
+double paramValue(const io::Project& project, std::string_view key);
+bool setParamValue(io::Project& project, std::string_view key, double value);
+
+// The errors the panel shows for the fields with keys `prefix` + key (prefix stripped); the
+// other axes' errors become the general message (key ""). Prefix "": the errors unchanged.
+std::map<std::string, std::string> panelErrors(const std::map<std::string, std::string>& errors,
+                                               const std::string& prefix);
 
 // A value as the panel shows it: shortest form with up to 10 significant digits ("1.5e-5").
 QString formatValue(double value);

@@ -4,6 +4,7 @@
 // wheel, a held arrow key) merge into one undo step. No widgets here: the views talk to it
 // through signals, and tests drive it directly.
 
+#include <cstddef>
 #include <string>
 
 #include <QObject>
@@ -28,6 +29,12 @@ class ProjectDocument : public QObject {
   // "name" for the title bar: the project's name, or the file's base name.
   [[nodiscard]] QString displayName() const;
   [[nodiscard]] double value(const std::string& key) const;
+  // Multi-axis projects are edited one axis at a time: the axis the parameter panel shows, the
+  // table it uses (belt or arm) and the prefix of its keys ("axes[1]."; "" for one axis).
+  [[nodiscard]] std::size_t activeAxis() const { return active_axis_; }
+  void setActiveAxis(std::size_t axis);  // ignored when out of range or not multi
+  [[nodiscard]] io::ProjectKind editKind() const;
+  [[nodiscard]] std::string keyPrefix() const;
 
   // An edit of one field (pushes an undo command). `session` identifies one editing gesture:
   // edits of the same field with the same session merge into one undo step.
@@ -44,6 +51,7 @@ class ProjectDocument : public QObject {
   void valuesChanged();                       // a value changed (edit, undo, redo, reset)
   void parameterChanged(const QString& key);  // one field changed (edit, undo, redo)
   void projectReset();                        // a different project (its kind may differ)
+  void activeAxisChanged();                   // the panel shows another axis
   void stateChanged();                        // title, path or modified mark changed
 
  private:
@@ -52,6 +60,7 @@ class ProjectDocument : public QObject {
 
   io::Project project_;
   QString path_;
+  std::size_t active_axis_ = 0;
   QUndoStack undo_;
 };
 

@@ -17,6 +17,7 @@
 #include "flexteach/common/error.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
+#include "flexteach/pipeline/run_multi.hpp"
 #include "flexteach/ui/presenters/arm_support.hpp"
 
 namespace flexteach::ui {
@@ -25,6 +26,8 @@ namespace flexteach::ui {
 struct RunOutcome {
   std::shared_ptr<const pipeline::BeltRun> belt;
   std::shared_ptr<const ArmRunResult> arm;
+  std::shared_ptr<const pipeline::MultiRun> multi;
+  std::shared_ptr<const io::Project> multi_project;  // the multi project that `multi` ran
   std::optional<Error> error;
   double seconds = 0.0;  // wall time of the run function
 };
@@ -75,6 +78,7 @@ class RunPresenter : public QObject {
   void runStarted(quint64 generation);
   void beltRunReady(std::shared_ptr<const flexteach::pipeline::BeltRun> run);
   void armRunReady(std::shared_ptr<const flexteach::ui::ArmRunResult> run);
+  void multiRunReady(std::shared_ptr<const flexteach::pipeline::MultiRun> run);
   // The run failed (not for invalid fields, which go to fieldErrorsChanged). `field` is the
   // parameter the message names, or empty.
   void runFailed(const QString& message, const QString& field);

@@ -6,10 +6,12 @@
 #include <map>
 #include <string>
 
+#include <QStringList>
 #include <QWidget>
 
 #include "flexteach/io/project.hpp"
 
+class QComboBox;
 class QGridLayout;
 class QLabel;
 class QVBoxLayout;
@@ -25,6 +27,10 @@ class ParameterPanel : public QWidget {
   ~ParameterPanel() override;
 
   void setKind(io::ProjectKind kind);  // rebuilds the fields
+  // Multi-axis projects: the axes to choose from ("base (belt)", …) and the one shown; an empty
+  // list hides the chooser (single-axis projects).
+  void setAxes(const QStringList& axes, int current);
+  [[nodiscard]] QComboBox* axisBox() const { return axis_box_; }
   [[nodiscard]] io::ProjectKind kind() const { return kind_; }
   void setValue(const std::string& key, double value);  // NaN: an optional field not set
   // Marks these fields with their messages and clears all others; key "" is a general message.
@@ -36,6 +42,7 @@ class ParameterPanel : public QWidget {
  signals:
   // The user changed a field. Edits with the same session form one undo step.
   void editRequested(const QString& key, double value, int session);
+  void axisSelected(int axis);  // the user chose another axis of a multi-axis project
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -48,6 +55,8 @@ class ParameterPanel : public QWidget {
   void newSession(const std::string& key);
 
   io::ProjectKind kind_ = io::ProjectKind::kBelt;
+  QWidget* axis_row_ = nullptr;
+  QComboBox* axis_box_ = nullptr;
   QWidget* content_ = nullptr;
   QVBoxLayout* content_layout_ = nullptr;
   QLabel* general_error_ = nullptr;
