@@ -3,11 +3,13 @@
 // parameter table emits (ParameterPanel::editRequested, i.e. the same path as typing into the
 // field), then run the event loop until the plot has been replotted with the new run
 // (RunPresenter::beltRunReady for this edit's generation, then QCustomPlot::afterReplot), and
-// record the wall time from the edit to that replot.
+// record the wall time from the edit to that replot. That first replot after an edit is a draft
+// (1-pixel pens, PlotPanel::isDraft); the full-quality redraw follows once the edits pause.
 //
-// Two passes: with the window's own debounce (what a user sees: the presenter waits its debounce
-// interval after the last edit before it runs), and with the debounce set to 0 (the latency of
-// the run plus the redraw alone). Prints one JSON object per pass on stdout (read by
+// Two passes: with the window's own debounce (what a user sees: an edit after a quiet spell
+// runs at once, edits within the interval are coalesced; the interval adapts to the run time,
+// 16 ms for the paper's belt), and with the debounce set to 0 (the latency of the run plus the
+// redraw alone). Prints one JSON object per pass on stdout (read by
 // bench/compare/report.py): median and 95th percentile in ms, and the mean run time the
 // presenter measured. Run with QT_QPA_PLATFORM=offscreen (set here when unset).
 #include <QApplication>
@@ -77,9 +79,10 @@ struct Pass {
   double run_seconds = 0.0;  // sum of the presenter's run times
 };
 
+// debounce_ms < 0: the presenter's own (adaptive) interval, as shipped.
 bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
   auto* runner = window.runPresenter();
-  runner->setDebounce(debounce_ms);
+  if (debounce_ms >= 0) runner->setDebounce(debounce_ms);
   int session = 1000;
   for (int i = 0; i < kEdits; ++i) {
     const double value = i % 2 == 0 ? kGammaA : kGammaB;
@@ -149,7 +152,6 @@ int main(int argc, char** argv) {
   window.setAttribute(Qt::WA_DontShowOnScreen);
   window.resize(1400, 900);
   window.show();
-  const int shipped_debounce = window.runPresenter()->debounce();
   // The first run (the window starts one for its project) and its replot.
   if (!waitUntil(window, [&] {
         auto* r = window.runPresenter();
@@ -161,13 +163,15 @@ int main(int argc, char** argv) {
   QApplication::processEvents();
 
   int status = 0;
-  for (const int debounce : {shipped_debounce, 0}) {
+  for (const int debounce : {-1, 0}) {
     Pass p;
     if (!measure(window, debounce, p)) {
       status = 1;
       break;
     }
-    print("gui_edit_to_frame", debounce, default_heap, p);
+    // As shipped, the interval the presenter adapted to (the runs' wall time, 16 … 120 ms).
+    print("gui_edit_to_frame", debounce < 0 ? window.runPresenter()->debounce() : debounce,
+          default_heap, p);
   }
   window.document()->undoStack()->setClean();  // no "save changes?" on the way out
   return status;

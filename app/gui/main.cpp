@@ -18,12 +18,14 @@
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 
 namespace {
 
 int saveScreenshot(flexteach::ui::MainWindow& window, const QString& path) {
   QApplication::processEvents();  // let layouts settle after the result arrived
+  window.plotPanel()->finishDraft();
   if (!window.grab().save(path, "PNG")) {
     std::cerr << "flexteach: cannot write " << path.toStdString() << "\n";
     return 1;

@@ -183,6 +183,7 @@ TEST(MultiAxisWindow, RunsPlotsEveryAxisAndEditsTheChosenOne) {
   if (!dir.isEmpty()) {
     ASSERT_TRUE(waitFor(idle, 60000));
     for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+    window.plotPanel()->finishDraft();
     window.grab().save(dir + QStringLiteral("/multi-axis.png"));
   }
   window.document()->undoStack()->setClean();

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QToolButton>
 
 #include "flexteach/ui/plot/plot_panel.hpp"
@@ -95,6 +96,39 @@ TEST(PlotPanel, ExportsPngAndPdf) {
   EXPECT_EQ(QImage(dir.filePath("p.png")).size(), QSize(640, 400));
   ASSERT_TRUE(panel.exportPdf(dir.filePath("p.pdf"), 640, 400));
   EXPECT_GT(QFileInfo(dir.filePath("p.pdf")).size(), 1000);
+}
+
+// An edit's re-run (same panels) is drawn at once with 1-pixel cosmetic pens, Qt's fast stroking
+// path, and redrawn with the spec's pens when the edits pause or before an export.
+TEST(PlotPanel, AReRunIsADraftUntilTheEditsPause) {
+  PlotPanel panel;
+  panel.resize(640, 480);
+  PlotSpec spec = twoPanels();
+  spec.panels[0].series[0].style = {Qt::blue, Qt::DashLine, 1.6};
+  panel.setSpec(spec);
+  EXPECT_FALSE(panel.isDraft());  // a new view is drawn in full
+  EXPECT_DOUBLE_EQ(panel.plot()->graph(0)->pen().widthF(), 1.6);
+  panel.setSpec(spec);
+  ASSERT_TRUE(panel.isDraft());
+  EXPECT_TRUE(panel.plot()->graph(0)->pen().isCosmetic());
+  EXPECT_DOUBLE_EQ(panel.plot()->graph(0)->pen().widthF(), 1.0);
+  EXPECT_EQ(panel.plot()->graph(0)->pen().style(), Qt::DashLine);
+  QTest::qWait(PlotPanel::kQualityDelayMs + 150);
+  EXPECT_FALSE(panel.isDraft());
+  EXPECT_FALSE(panel.plot()->graph(0)->pen().isCosmetic());
+  EXPECT_DOUBLE_EQ(panel.plot()->graph(0)->pen().widthF(), 1.6);
+  // An export never shows the draft.
+  panel.setSpec(spec);
+  ASSERT_TRUE(panel.isDraft());
+  QTemporaryDir dir;
+  ASSERT_TRUE(panel.exportPng(dir.filePath("p.png"), 640, 400));
+  EXPECT_FALSE(panel.isDraft());
+  EXPECT_DOUBLE_EQ(panel.plot()->graph(0)->pen().widthF(), 1.6);
+  // A different set of panels is a new view.
+  panel.setSpec(spec);
+  spec.panels.pop_back();
+  panel.setSpec(spec);
+  EXPECT_FALSE(panel.isDraft());
 }
 
 TEST(PlotPanel, APanelCanBeHidden) {

@@ -67,6 +67,7 @@ void saveShot(QWidget* w, const char* name) {
   const QString dir = qEnvironmentVariable("FLEXTEACH_SHOT_DIR");
   if (dir.isEmpty()) return;
   for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();  // the legend's flow layout
+  for (PlotPanel* p : w->findChildren<PlotPanel*>()) p->finishDraft();
   w->grab().save(dir + QLatin1Char('/') + QLatin1String(name));
 }
 

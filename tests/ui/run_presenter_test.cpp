@@ -3,6 +3,7 @@
 
 #include <QSemaphore>
 #include <QSignalSpy>
+#include <QThread>
 #include <atomic>
 
 #include "flexteach/ui/presenters/run_presenter.hpp"
@@ -48,6 +49,29 @@ TEST(RunPresenter, ABurstOfRequestsRunsAtMostTwiceAndTheLastWins) {
   auto run = ready.at(0).at(0).value<std::shared_ptr<const pipeline::BeltRun>>();
   EXPECT_EQ(run->metrics.move_time, 5e-5);  // the last request won
   EXPECT_FALSE(presenter.isBusy());
+}
+
+// By default the interval follows the runs' wall time within [16, 120] ms: a sub-millisecond
+// belt run coalesces edits over one frame, a slow run over longer.
+TEST(RunPresenter, TheDefaultIntervalAdaptsToTheRunTime) {
+  std::atomic<int> delay_ms{0};
+  RunPresenter presenter([&](const io::Project& p, RunControl&) {
+    QThread::msleep(static_cast<unsigned long>(delay_ms.load()));
+    return fakeRun(p);
+  });
+  EXPECT_EQ(presenter.debounce(), RunPresenter::kMaxDebounceMs);  // before any run
+  QSignalSpy ready(&presenter, &RunPresenter::beltRunReady);
+  presenter.request(withJL(2e-5));
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 1 && !presenter.isBusy(); }));
+  EXPECT_EQ(presenter.debounce(), RunPresenter::kMinDebounceMs);
+  delay_ms = 400;  // slower than the cap
+  presenter.runNow(withJL(3e-5));
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 2 && !presenter.isBusy(); }));
+  EXPECT_EQ(presenter.debounce(), RunPresenter::kMaxDebounceMs);
+  presenter.setDebounce(50);  // fixed from now on
+  presenter.runNow(withJL(4e-5));
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 3 && !presenter.isBusy(); }));
+  EXPECT_EQ(presenter.debounce(), 50);
 }
 
 // An edit after a quiet spell does not wait for the debounce interval.

@@ -3,6 +3,7 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -59,6 +60,15 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
     const bool value_zoom = e->modifiers() & Qt::ControlModifier;
     for (auto* p : panels_) p->rect->setRangeZoom(value_zoom ? Qt::Vertical : Qt::Horizontal);
   });
+  // Draft frames (see setSpec) get their full-quality pens once the edits pause.
+  quality_timer_ = new QTimer(this);
+  quality_timer_->setSingleShot(true);
+  quality_timer_->setInterval(kQualityDelayMs);
+  connect(quality_timer_, &QTimer::timeout, this, [this] {
+    draft_ = false;
+    applyTheme();
+    plot_->replot();
+  });
   rebuildLegend();
   applyTheme();
 }
@@ -76,6 +86,10 @@ void PlotPanel::setSpec(PlotSpec spec) {
     same_panels = spec.panels[i].id == spec_.panels[i].id;
   }
   const bool keep = user_view_ && same_panels && !panels_.empty();
+  // The same panels again is an edit's re-run: drawn at once with 1-pixel cosmetic pens, which
+  // Qt's raster engine strokes on its fast path (a wide or dashed pen is outlined and filled,
+  // most of a frame's time), then redrawn with the real pens when the edits pause.
+  draft_ = same_panels && !panels_.empty() && !spec.panels.empty();
   if (keep) {
     x_range = panels_.front()->rect->axis(QCPAxis::atBottom)->range();
     for (auto* p : panels_) y_ranges[p->spec->id] = p->rect->axis(QCPAxis::atLeft)->range();
@@ -102,6 +116,11 @@ void PlotPanel::setSpec(PlotSpec spec) {
     plot_->replot();
   } else {
     resetView();
+  }
+  if (draft_) {
+    quality_timer_->start();
+  } else {
+    quality_timer_->stop();
   }
 }
 
@@ -286,7 +305,9 @@ void PlotPanel::applyTheme() {
     p->rect->setBackground(QBrush(theme.background));
     for (QCPAxis* a : p->rect->axes()) plot_detail::styleAxis(a, theme);
     for (auto& [s, g] : p->graphs) {
-      g->setPen(QPen(adapt(s->style.color, theme), s->style.width, s->style.pen));
+      QPen pen(adapt(s->style.color, theme), draft_ ? 1.0 : s->style.width, s->style.pen);
+      pen.setCosmetic(draft_);
+      g->setPen(pen);
     }
     for (std::size_t i = 0; i < p->markers.size(); ++i) {
       const QColor c = adapt(p->spec->markers[i].color, theme);
@@ -317,11 +338,21 @@ void PlotPanel::changeEvent(QEvent* event) {
   }
 }
 
+void PlotPanel::finishDraft() {
+  if (!draft_) return;
+  quality_timer_->stop();
+  draft_ = false;
+  applyTheme();
+  plot_->replot();
+}
+
 bool PlotPanel::exportPng(const QString& path, int width, int height) {
+  finishDraft();
   return plot_->savePng(path, width, height, 1.0, -1);
 }
 
 bool PlotPanel::exportPdf(const QString& path, int width, int height) {
+  finishDraft();
   return plot_->savePdf(path, width, height, QCP::epNoCosmetic);
 }
 

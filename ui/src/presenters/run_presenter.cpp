@@ -2,7 +2,9 @@
 
 #include <QFutureWatcher>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "flexteach/ui/params/param_table.hpp"
 
@@ -11,7 +13,7 @@ namespace flexteach::ui {
 RunPresenter::RunPresenter(RunFunction run, QObject* parent)
     : QObject(parent), run_(std::move(run)) {
   debounce_.setSingleShot(true);
-  debounce_.setInterval(120);
+  debounce_.setInterval(kMaxDebounceMs);  // until the first run says how long runs take
   connect(&debounce_, &QTimer::timeout, this, &RunPresenter::startPending);
 }
 
@@ -100,6 +102,10 @@ void RunPresenter::finish(quint64 generation, io::ProjectKind kind, RunOutcome o
   }
   running_generation_ = 0;
   accepted_generation_ = generation;
+  if (adaptive_debounce_) {
+    debounce_.setInterval(std::clamp(static_cast<int>(std::lround(outcome.seconds * 1e3)),
+                                     kMinDebounceMs, kMaxDebounceMs));
+  }
   last_ = outcome;
   if (outcome.error) {
     const std::string field = fieldOfMessage(kind, outcome.error->message);

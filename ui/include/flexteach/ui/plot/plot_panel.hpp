@@ -22,6 +22,7 @@ class QCPItemTracer;
 class QHBoxLayout;
 class QLabel;
 class QMouseEvent;
+class QTimer;
 class QToolButton;
 
 namespace flexteach::ui {
@@ -47,6 +48,13 @@ class PlotPanel : public QWidget {
   // The cursor readout at time t (as the mouse sets it); nullopt hides it.
   void setCursorTime(std::optional<double> t);
   [[nodiscard]] QString readoutText() const;  // all visible series at the cursor
+
+  // Whether the last setSpec drew a draft frame (an edit's re-run of the same panels, drawn with
+  // 1-pixel pens); the real pens follow kQualityDelayMs after the last setSpec, and before an
+  // export.
+  [[nodiscard]] bool isDraft() const { return draft_; }
+  static constexpr int kQualityDelayMs = 250;
+  void finishDraft();  // redraws a draft with the real pens now (exports and screenshots do)
 
   bool exportPng(const QString& path, int width, int height);
   bool exportPdf(const QString& path, int width, int height);
@@ -87,6 +95,8 @@ class PlotPanel : public QWidget {
   std::optional<double> cursor_;
   bool user_view_ = false;  // the user zoomed or panned since the last fit
   bool syncing_ = false;
+  bool draft_ = false;
+  QTimer* quality_timer_ = nullptr;
 };
 
 }  // namespace flexteach::ui

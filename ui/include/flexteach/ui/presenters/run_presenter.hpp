@@ -50,7 +50,15 @@ class RunPresenter : public QObject {
   explicit RunPresenter(RunFunction run, QObject* parent = nullptr);
   ~RunPresenter() override;  // cancels and waits for the runs still in flight
 
-  void setDebounce(int milliseconds) { debounce_.setInterval(milliseconds); }
+  // The interval that coalesces a burst of edits. By default it adapts to the runs: the last
+  // run's wall time, clamped to [kMinDebounceMs, kMaxDebounceMs] (one 60 Hz frame for the belt's
+  // sub-millisecond runs, longer for the arm's); setDebounce fixes it.
+  static constexpr int kMinDebounceMs = 16;
+  static constexpr int kMaxDebounceMs = 120;
+  void setDebounce(int milliseconds) {
+    adaptive_debounce_ = false;
+    debounce_.setInterval(milliseconds);
+  }
   [[nodiscard]] int debounce() const { return debounce_.interval(); }
 
   // Asks for a run of `project` after the debounce interval; a newer request replaces it.
@@ -96,6 +104,7 @@ class RunPresenter : public QObject {
 
   RunFunction run_;
   QTimer debounce_;
+  bool adaptive_debounce_ = true;
   std::optional<io::Project> pending_;
   std::shared_ptr<RunControl> control_;
   quint64 generation_ = 0;
