@@ -9,19 +9,21 @@ flexteach_add_area(belt DEPS lti)
 flexteach_add_area(compensation DEPS belt trajectory lti)
 flexteach_add_area(simulation DEPS lti belt)
 flexteach_add_area(analysis DEPS simulation belt trajectory compensation)
+flexteach_add_area(identification DEPS belt simulation analysis EXTERNAL Eigen3::Eigen)
 flexteach_add_area(laplace DEPS common EXTERNAL Eigen3::Eigen)
 flexteach_add_area(tuning DEPS common trajectory)
 flexteach_add_area(arm DEPS laplace trajectory lti)
 flexteach_add_area(io DEPS common trajectory belt compensation arm EXTERNAL nlohmann_json::nlohmann_json
   PkgConfig::MATIO)
 flexteach_add_area(storage DEPS common io EXTERNAL SQLite::SQLite3 nlohmann_json::nlohmann_json)
-flexteach_add_area(pipeline DEPS io storage tuning trajectory belt compensation simulation analysis arm laplace)
+flexteach_add_area(pipeline DEPS io storage tuning trajectory belt compensation simulation analysis arm laplace
+  identification)
 
 add_library(flexteach_core INTERFACE)
 target_link_libraries(flexteach_core INTERFACE flexteach::common flexteach::trajectory
   flexteach::lti flexteach::belt flexteach::compensation flexteach::simulation
   flexteach::analysis flexteach::laplace flexteach::arm flexteach::io flexteach::storage
-  flexteach::tuning flexteach::pipeline)
+  flexteach::tuning flexteach::identification flexteach::pipeline)
 add_library(flexteach::core ALIAS flexteach_core)
 
 configure_file(include/flexteach/common/version.hpp.in

@@ -1,0 +1,490 @@
+#include "flexteach/identification/identify_belt.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/SVD>
+#include <unsupported/Eigen/LevenbergMarquardt>
+
+#include "fit_problem.hpp"
+#include "flexteach/analysis/measurement_compare.hpp"
+#include "flexteach/belt/belt_model.hpp"
+#include "flexteach/common/validate.hpp"
+#include "flexteach/simulation/belt_simulation.hpp"
+
+namespace flexteach::identification {
+
+namespace {
+
+using detail::FitProblem;
+using detail::ParamMap;
+
+// RMS model change per unit relative parameter change, over max|measured|, below which a
+// parameter counts as not identifiable (K_L of the paper's belt: 1e-5; ×1e5 stiffer, on the
+// motor: 1.2e-6, the simulation's rounding).
+constexpr double kMinSensitivity = 3e-6;
+
+tl::unexpected<Error> invalid(std::string message) {
+  return fail(ErrorCode::kInvalidArgument, std::move(message));
+}
+
+std::string channelNames(const IdentifyData& d) {
+  if (d.motor && d.load) return "the motor and load channels";
+  return d.motor ? "the motor channel" : "the load channel";
+}
+
+Result<void> checkSeries(std::string_view name, const Eigen::VectorXd& v, Eigen::Index n) {
+  if (v.size() != n) {
+    return invalid(std::string(name) + " has " + std::to_string(v.size()) +
+                   " samples but t has " + std::to_string(n));
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!std::isfinite(v[i])) {
+      return invalid(std::string(name) + "[" + std::to_string(i) + "] must be finite, got " +
+                     formatNumber(v[i]) + " (NaN or inf in the log)");
+    }
+  }
+  return {};
+}
+
+double range(const Eigen::VectorXd& v) { return v.maxCoeff() - v.minCoeff(); }
+
+Result<void> checkData(const IdentifyData& d, const IdentifyParams& p) {
+  if (auto r = requirePositive("data.T", d.T, "s"); !r) return r;
+  if (d.u.size() < 2) {
+    return invalid("the input u needs at least 2 samples, got " + std::to_string(d.u.size()));
+  }
+  for (Eigen::Index k = 0; k < d.u.size(); ++k) {
+    if (!std::isfinite(d.u[k])) {
+      return invalid("input u[" + std::to_string(k) + "] must be finite, got " +
+                     formatNumber(d.u[k]));
+    }
+  }
+  if (!d.motor && !d.load) {
+    return invalid("the log has no motor and no load channel: give at least one measured position");
+  }
+  const Eigen::Index n = d.t.size();
+  if (n < static_cast<Eigen::Index>(p.min_samples)) {
+    return invalid("the log is too short: " + std::to_string(n) + " samples, at least " +
+                   std::to_string(p.min_samples) + " are needed");
+  }
+  if (auto r = checkSeries("time t", d.t, n); !r) return r;
+  const double dt = (d.t[n - 1] - d.t[0]) / static_cast<double>(n - 1);
+  for (Eigen::Index i = 1; i < n; ++i) {
+    const double step = d.t[i] - d.t[i - 1];
+    if (!(step > 0.0)) {
+      return invalid("time is not strictly increasing at sample " + std::to_string(i) + ": " +
+                     formatNumber(d.t[i - 1]) + " s then " + formatNumber(d.t[i]) + " s");
+    }
+    if (std::abs(step - dt) > p.uniform_tolerance * dt) {
+      return invalid("time is not uniformly sampled at sample " + std::to_string(i) + ": step " +
+                     formatNumber(step) + " s, mean dt " + formatNumber(dt) +
+                     " s (allowed deviation " + formatNumber(p.uniform_tolerance * 100) + " %)");
+    }
+  }
+  if (d.motor) {
+    if (auto r = checkSeries("motor", *d.motor, n); !r) return r;
+  }
+  if (d.load) {
+    if (auto r = checkSeries("load", *d.load, n); !r) return r;
+  }
+  if (range(d.u) < p.min_excitation) {
+    return invalid("no excitation: the input u moves only " + formatNumber(range(d.u)) +
+                   " rad (max − min), at least " + formatNumber(p.min_excitation) +
+                   " rad are needed");
+  }
+  for (auto [name, v] : {std::pair{"motor", &d.motor}, std::pair{"load", &d.load}}) {
+    if (*v && range(**v) < p.min_excitation) {
+      return invalid(std::string("no excitation: the measured ") + name + " position moves only " +
+                     formatNumber(range(**v)) + " rad, at least " +
+                     formatNumber(p.min_excitation) + " rad are needed");
+    }
+  }
+  // The log must reach the end of the input's motion (the last sample where u changes).
+  const double tol = 1e-9 * std::max(1.0, d.u.cwiseAbs().maxCoeff());
+  Eigen::Index last = 0;
+  for (Eigen::Index k = 1; k < d.u.size(); ++k) {
+    if (std::abs(d.u[k] - d.u[k - 1]) > tol) last = k;
+  }
+  const double move_end = static_cast<double>(last) * d.T;
+  const double covered = d.t[n - 1] - d.t[0];
+  if (covered + p.max_offset_s < move_end) {
+    return invalid("the log is too short: it covers " + formatNumber(covered) +
+                   " s but the input moves until " + formatNumber(move_end) +
+                   " s; the log must cover the whole move");
+  }
+  return {};
+}
+
+// Student t quantile t_{0.975, ν} (Cornish–Fisher expansion about the normal quantile; error
+// < 1e-3 for ν >= 5).
+double tQuantile975(double nu) {
+  const double z = 1.959963984540054;
+  const double z3 = z * z * z, z5 = z3 * z * z;
+  return z + (z3 + z) / (4 * nu) + (5 * z5 + 16 * z3 + 3 * z) / (96 * nu * nu);
+}
+
+std::string_view stopReason(Eigen::LevenbergMarquardtSpace::Status s) {
+  using namespace Eigen::LevenbergMarquardtSpace;
+  switch (s) {
+    case RelativeReductionTooSmall:
+      return "relative reduction of the sum of squares below ftol";
+    case RelativeErrorTooSmall:
+      return "relative step below xtol";
+    case RelativeErrorAndReductionTooSmall:
+      return "relative step and reduction below tolerance";
+    case CosinusTooSmall:
+      return "residual orthogonal to the Jacobian (gradient ~ 0)";
+    case TooManyFunctionEvaluation:
+      return "too many evaluations";
+    case FtolTooSmall:
+    case XtolTooSmall:
+    case GtolTooSmall:
+      return "no further reduction possible at machine precision";
+    default:
+      return "stopped";
+  }
+}
+
+// Eigen's Levenberg–Marquardt functor around FitProblem.
+struct Functor : Eigen::DenseFunctor<double> {
+  FitProblem* problem;
+  Functor(FitProblem* p) : DenseFunctor(p->inputs(), p->values()), problem(p) {}
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
+    return problem->residuals(x, f) ? 0 : -1;
+  }
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& J) const {
+    return problem->jacobian(x, J) ? 0 : -1;
+  }
+};
+
+// Starts of Levenberg–Marquardt: x = 0 (the project's values, the cross-correlation offset) and
+// the best points of a scan over the belt stiffness K_L (factors 1/4 … 4: the belt frequency is
+// the direction in which the least-squares surface has many local minima) × the offset (whole
+// samples within ±max_offset_s), all from one simulation per stiffness.
+std::vector<Eigen::VectorXd> startingPoints(FitProblem& problem, const IdentifyParams& params,
+                                            const std::vector<ParamMap>& maps, double T) {
+  const int p_count = problem.inputs();
+  std::vector<Eigen::VectorXd> starts = {Eigen::VectorXd::Zero(p_count)};
+  std::vector<double> offsets;
+  if (params.fit_offset) {
+    const double step = std::max(T, 2.0 * params.max_offset_s / 400.0);
+    const auto half = static_cast<int>(std::floor(params.max_offset_s / step));
+    for (int j = -half; j <= half; ++j) offsets.push_back(j * step);
+    offsets.push_back(problem.offsetStart());
+  } else {
+    offsets.push_back(problem.offsetStart());
+  }
+  std::optional<std::size_t> k_index;
+  for (std::size_t j = 0; j < params.free.size(); ++j) {
+    if (params.free[j] == BeltParam::kK_L) k_index = j;
+  }
+  struct Point {
+    double ssr;
+    Eigen::VectorXd x;
+  };
+  std::vector<Point> scan;
+  const int count = k_index ? 33 : 1;
+  for (int i = 0; i < count; ++i) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(p_count);
+    if (k_index) {
+      const ParamMap& m = maps[*k_index];
+      const double v = m.start * std::pow(4.0, i / 16.0 - 1.0);
+      if (!(v > m.lower && v < m.upper)) continue;
+      x[static_cast<Eigen::Index>(*k_index)] = m.theta(v);
+    }
+    const std::vector<double> ssr = problem.scanOffsets(x, offsets);
+    if (ssr.empty()) return {};  // cancelled
+    const auto at = std::min_element(ssr.begin(), ssr.end()) - ssr.begin();
+    if (!std::isfinite(ssr[static_cast<std::size_t>(at)])) continue;
+    if (params.fit_offset) {
+      x[p_count - 1] = (offsets[static_cast<std::size_t>(at)] - problem.offsetStart()) / T;
+    }
+    scan.push_back({ssr[static_cast<std::size_t>(at)], x});
+  }
+  // The three best local minima along the stiffness.
+  std::vector<Point> minima;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const bool left = i == 0 || scan[i].ssr <= scan[i - 1].ssr;
+    const bool right = i + 1 == scan.size() || scan[i].ssr <= scan[i + 1].ssr;
+    if (left && right) minima.push_back(scan[i]);
+  }
+  std::sort(minima.begin(), minima.end(), [](auto& a, auto& b) { return a.ssr < b.ssr; });
+  for (std::size_t i = 0; i < minima.size() && i < 3; ++i) starts.push_back(minima[i].x);
+  return starts;
+}
+
+Error cancelled() { return Error{ErrorCode::kCancelled, "identification cancelled"}; }
+
+}  // namespace
+
+Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyParams& params) {
+  if (auto r = params.validate(); !r) return fail(r.error());
+  if (auto r = checkData(data, params); !r) return fail(r.error());
+  const Eigen::Index n = data.t.size();
+  const Eigen::VectorXd t_rel = data.t.array() - data.t[0];
+
+  // Start: the initial parameters (D_L = 0 starts at a load damping ratio of 1e-3 instead, a
+  // log map cannot leave 0) and the cross-correlation offset of the starting model.
+  std::vector<ParamMap> maps;
+  for (BeltParam p : params.free) {
+    ParamBounds b;
+    for (const auto& [q, qb] : params.bounds) {
+      if (q == p) b = qb;
+    }
+    double start = getParam(params.initial, p);
+    if (start <= b.lower) {
+      start = p == BeltParam::kD_L
+                  ? std::max(b.lower, 2e-3 * std::sqrt(params.initial.K_L * params.initial.J_L))
+                  : start;
+    }
+    maps.push_back(ParamMap::make(start, b));
+  }
+  auto start_model = belt::makeBeltModel(params.initial);
+  if (!start_model) return fail(start_model.error());
+  const double T = data.T;
+  const auto sim_n = std::max<Eigen::Index>(
+      data.u.size(), static_cast<Eigen::Index>(std::ceil((t_rel[n - 1] + params.max_offset_s) / T)) + 4);
+  Eigen::VectorXd u_long = data.u;
+  if (sim_n > u_long.size()) {
+    const Eigen::Index old = u_long.size();
+    u_long.conservativeResize(sim_n);
+    u_long.tail(sim_n - old).setConstant(data.u[old - 1]);
+  }
+  auto start_sim = simulation::simulateNumeric(*start_model, u_long, T);
+  if (!start_sim) return fail(start_sim.error());
+  const bool use_motor = data.motor.has_value();
+  const Eigen::VectorXd& meas0 = use_motor ? *data.motor : *data.load;
+  const Eigen::VectorXd& sim0 = use_motor ? start_sim->motor_pos : start_sim->load_pos;
+  double offset_start = 0.0;
+  if (params.max_offset_s > 0.0) {
+    analysis::CompareParams cp;
+    cp.max_offset_s = params.max_offset_s;
+    auto cmp = analysis::compareChannel(
+        {0.0, T, std::span<const double>(sim0.data(), static_cast<std::size_t>(sim0.size()))},
+        {std::span<const double>(t_rel.data(), static_cast<std::size_t>(n)),
+         std::span<const double>(meas0.data(), static_cast<std::size_t>(n))},
+        cp);
+    if (!cmp) return fail(cmp.error().withContext("time offset estimate"));
+    if (cmp->offset_estimated) offset_start = cmp->offset_s;
+  }
+
+  IdentifyData rel = data;
+  rel.t = t_rel;
+  FitProblem problem(rel, params, maps, offset_start);
+  const int p_count = problem.inputs();
+  const auto starts = startingPoints(problem, params, maps, T);
+  if (problem.cancelled()) return fail(cancelled());
+  Functor functor(&problem);
+  Eigen::VectorXd x;
+  double best = std::numeric_limits<double>::infinity();
+  auto status = Eigen::LevenbergMarquardtSpace::NotStarted;
+  Eigen::Index iterations = 0, nfev = 0;
+  for (const Eigen::VectorXd& x0 : starts) {
+    Eigen::LevenbergMarquardt<Functor> lm(functor);
+    lm.setMaxfev(params.max_evaluations > 0 ? params.max_evaluations : 400 * (p_count + 1));
+    lm.setXtol(1e-10);
+    lm.setFtol(1e-12);
+    lm.setFactor(1.0);  // θ is a log: a first step of about e^±1
+    Eigen::VectorXd xi = x0;
+    const auto st = lm.minimize(xi);
+    if (problem.cancelled()) return fail(cancelled());
+    if (lm.fnorm() < best) {
+      best = lm.fnorm();
+      x = xi;
+      status = st;
+      iterations = lm.iterations();
+      nfev = lm.nfev();
+    }
+  }
+  using namespace Eigen::LevenbergMarquardtSpace;
+  if (status == TooManyFunctionEvaluation) {
+    return fail(ErrorCode::kNotConverged,
+                "the fit did not converge within " + std::to_string(nfev) +
+                    " evaluations; check the channel mapping, the units and the starting project");
+  }
+  if (status == ImproperInputParameters || status == UserAsked || status == NotStarted) {
+    return fail(ErrorCode::kInternal, "Levenberg–Marquardt refused its input");
+  }
+
+  IdentifyResult out;
+  out.converged = true;
+  out.stop_reason = std::string(stopReason(status));
+  out.iterations = static_cast<int>(iterations);
+  out.params = problem.paramsAt(x);
+  out.offset_s = problem.offsetAt(x);
+  out.offset_initial_s = offset_start;
+  out.offset_fitted = params.fit_offset;
+  out.t = t_rel;
+  auto model = problem.model(x);
+  if (!model) {
+    if (problem.cancelled()) return fail(cancelled());
+    return fail(ErrorCode::kNotConverged,
+                "the fit ended on an invalid model; check the channel mapping and units");
+  }
+  Eigen::MatrixXd J;
+  if (!problem.jacobian(x, J)) return fail(cancelled());
+  out.evaluations = problem.evaluations();
+  const Eigen::VectorXd resid = problem.measured() - *model;
+  Eigen::Index at = 0;
+  for (auto [name, v] : {std::pair{"motor", &data.motor}, std::pair{"load", &data.load}}) {
+    if (!*v) continue;
+    ChannelFit c;
+    c.channel = name;
+    c.measured = **v;
+    c.model = model->segment(at, n);
+    c.residual = resid.segment(at, n);
+    c.rms = std::sqrt(c.residual.squaredNorm() / static_cast<double>(n));
+    out.channels.push_back(std::move(c));
+    at += n;
+  }
+  out.residuals = static_cast<std::size_t>(resid.size());
+
+  // Parameters at a bound are held there for the statistics (their column is ~0).
+  std::vector<Eigen::Index> active;
+  for (std::size_t j = 0; j < maps.size(); ++j) {
+    IdentifiedParam ip;
+    ip.param = params.free[j];
+    ip.initial = getParam(params.initial, ip.param);
+    ip.value = getParam(out.params, ip.param);
+    ip.bounds = ParamBounds{maps[j].lower, maps[j].upper};
+    ip.at_bound = maps[j].atBound(x[static_cast<Eigen::Index>(j)]);
+    ip.ci_low = ip.ci_high = ip.value;
+    if (ip.at_bound) {
+      out.warnings.push_back({"parameter_at_bound",
+                              std::string(beltParamName(ip.param)) + " ended at its bound (" +
+                                  formatNumber(ip.value) + " " +
+                                  std::string(beltParamUnit(ip.param)) +
+                                  "): its interval is not meaningful; widen the bound or fix it"});
+    } else {
+      active.push_back(static_cast<Eigen::Index>(j));
+    }
+    out.identified.push_back(ip);
+  }
+  if (params.fit_offset) active.push_back(p_count - 1);
+  const auto m = static_cast<Eigen::Index>(active.size());
+  for (Eigen::Index j = 0; j < m; ++j) out.names.emplace_back();
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index c = active[static_cast<std::size_t>(j)];
+    out.names[static_cast<std::size_t>(j)] =
+        (params.fit_offset && c == p_count - 1)
+            ? "offset"
+            : std::string(beltParamName(params.free[static_cast<std::size_t>(c)]));
+  }
+  const auto dof = static_cast<double>(resid.size() - m);
+  out.sigma = dof > 0 ? std::sqrt(resid.squaredNorm() / dof) : 0.0;
+  out.t_quantile = tQuantile975(std::max(dof, 1.0));
+  out.correlation = Eigen::MatrixXd::Identity(m, m);
+  if (m == 0) return out;
+
+  Eigen::MatrixXd Ja(J.rows(), m);
+  for (Eigen::Index j = 0; j < m; ++j) Ja.col(j) = J.col(active[static_cast<std::size_t>(j)]);
+  const Eigen::VectorXd norms = Ja.colwise().norm().transpose();
+  Eigen::MatrixXd Jn = Ja;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (norms[j] > 0.0) Jn.col(j) /= norms[j];
+  }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jn, Eigen::ComputeThinV);
+  const Eigen::VectorXd& s = svd.singularValues();
+  const double smax = s[0], smin = s[m - 1];
+  out.condition_number = smin > 0.0 ? smax / smin : std::numeric_limits<double>::infinity();
+  // A parameter whose effect is below the simulation's rounding (which grows with the belt
+  // stiffness, ~1e-8 rad) cannot be identified; the fine difference step of the Jacobian would
+  // amplify that rounding into a spurious column, so this is measured with a 1 % step.
+  const double motion = std::max(problem.measured().cwiseAbs().maxCoeff(), 1e-300);
+  const double rms_scale = std::sqrt(static_cast<double>(J.rows()));
+  Eigen::VectorXd sensitivity = Eigen::VectorXd::Constant(m, 1.0);  // RMS change per unit
+  for (Eigen::Index j = 0; j < m; ++j) {                             // relative change / motion
+    const Eigen::Index c = active[static_cast<std::size_t>(j)];
+    if (params.fit_offset && c == p_count - 1) continue;
+    const auto& map = maps[static_cast<std::size_t>(c)];
+    const double v = getParam(out.params, params.free[static_cast<std::size_t>(c)]);
+    const double h = 0.01 * v / map.derivative(x[c]);  // θ step of a 1 % change
+    Eigen::VectorXd xp = x, xm = x;
+    xp[c] += h;
+    xm[c] -= h;
+    auto mp = problem.model(xp);
+    auto mm = problem.model(xm);
+    if (problem.cancelled()) return fail(cancelled());
+    if (!mp || !mm) continue;
+    sensitivity[j] = (*mp - *mm).norm() / 0.02 / rms_scale / motion;
+  }
+  const bool zero_column = (sensitivity.array() < kMinSensitivity).any();
+  if (zero_column) {
+    std::string list;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (sensitivity[j] < kMinSensitivity) {
+        list += (list.empty() ? "" : ", ") + out.names[static_cast<std::size_t>(j)];
+      }
+    }
+    return fail(ErrorCode::kInfeasible,
+                "not identifiable from " + channelNames(data) + ": " + list +
+                    " (the model hardly depends on it: a relative change moves the model by less "
+                    "than " +
+                    formatNumber(kMinSensitivity) +
+                    " of the motion); fix it at its project value, or add the other channel");
+  }
+  if (smin < params.rank_tolerance * smax) {
+    const Eigen::VectorXd v = svd.matrixV().col(m - 1);
+    std::vector<std::pair<double, std::string>> parts;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (std::abs(v[j]) >= 0.25) {
+        parts.emplace_back(std::abs(v[j]), out.names[static_cast<std::size_t>(j)]);
+      }
+    }
+    std::sort(parts.begin(), parts.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    std::string list;
+    for (auto& [w, name] : parts) list += (list.empty() ? "" : ", ") + name;
+    return fail(ErrorCode::kInfeasible,
+                "not identifiable from " + channelNames(data) + ": " + list +
+                    " (the Jacobian is rank deficient: relative singular value " +
+                    formatNumber(smax > 0 ? smin / smax : 0.0) + " < rank_tolerance " +
+                    formatNumber(params.rank_tolerance) +
+                    "); fix one of them at its project value, or add the other channel");
+  }
+  // Cov_x = σ² (JᵀJ)⁻¹ = σ² N⁻¹ V S⁻² Vᵀ N⁻¹ with N = diag(column norms).
+  const Eigen::MatrixXd V = svd.matrixV();
+  Eigen::MatrixXd cov = V * s.array().square().inverse().matrix().asDiagonal() * V.transpose();
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index j = 0; j < m; ++j) {
+      cov(i, j) *= out.sigma * out.sigma / (norms[i] * norms[j]);
+    }
+  }
+  // Delta method: dp/dx per active entry (offset: T, its unit is samples).
+  Eigen::VectorXd g(m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index c = active[static_cast<std::size_t>(j)];
+    g[j] = (params.fit_offset && c == p_count - 1)
+               ? T
+               : maps[static_cast<std::size_t>(c)].derivative(x[c]);
+  }
+  const Eigen::MatrixXd cov_p = g.asDiagonal() * cov * g.asDiagonal();
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double d = std::sqrt(cov_p(i, i) * cov_p(j, j));
+      out.correlation(i, j) = i == j ? 1.0 : (d > 0 ? cov_p(i, j) / d : 0.0);
+    }
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const Eigen::Index c = active[static_cast<std::size_t>(j)];
+    const double se = std::sqrt(std::max(cov_p(j, j), 0.0));
+    if (params.fit_offset && c == p_count - 1) {
+      out.offset_std_error = se;
+      continue;
+    }
+    IdentifiedParam& ip = out.identified[static_cast<std::size_t>(c)];
+    ip.std_error = se;
+    ip.ci_low = ip.value - out.t_quantile * se;
+    ip.ci_high = ip.value + out.t_quantile * se;
+    if (se > ip.value) {
+      out.warnings.push_back(
+          {"poorly_determined", std::string(beltParamName(ip.param)) +
+                                    " is poorly determined by this log: standard error " +
+                                    formatNumber(se) + " > value " + formatNumber(ip.value)});
+    }
+  }
+  return out;
+}
+
+}  // namespace flexteach::identification
