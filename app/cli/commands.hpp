@@ -30,6 +30,7 @@ void registerLog(CLI::App& app, Action& action);             // cmd_log.cpp (exp
 void registerCompareShapers(CLI::App& app, Action& action);  // cmd_shapers.cpp
 void registerTune(CLI::App& app, Action& action);            // cmd_tune.cpp
 void registerRobustness(CLI::App& app, Action& action);      // cmd_tune.cpp
+void registerIdentify(CLI::App& app, Action& action);        // cmd_identify.cpp
 
 // --save / --db FILE of the studies (tune, robustness, compare-shapers): store the study in the
 // experiment log and add {"log": {"id", "db"}} to the report (cmd_tune.cpp).

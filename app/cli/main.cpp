@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   registerCompareShapers(app, action);
   registerTune(app, action);
   registerRobustness(app, action);
+  registerIdentify(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

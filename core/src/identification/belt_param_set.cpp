@@ -12,9 +12,9 @@ namespace flexteach::identification {
 
 namespace {
 
-constexpr std::array<BeltParam, kBeltParamCount> kAll = {
-    BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L,
-    BeltParam::kD_L, BeltParam::kKp,  BeltParam::kKv};
+constexpr std::array<BeltParam, kBeltParamCount> kAll = {BeltParam::kJ_M, BeltParam::kJ_L,
+                                                         BeltParam::kK_L, BeltParam::kD_L,
+                                                         BeltParam::kKp,  BeltParam::kKv};
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -156,9 +156,8 @@ Result<void> IdentifyParams::validate() const {
   for (std::size_t i = 0; i < free.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (free[i] == free[j]) {
-        return fail(ErrorCode::kInvalidArgument, "identify.free lists " +
-                                                     std::string(beltParamName(free[i])) +
-                                                     " twice");
+        return fail(ErrorCode::kInvalidArgument,
+                    "identify.free lists " + std::string(beltParamName(free[i])) + " twice");
       }
     }
   }
@@ -185,16 +184,17 @@ Result<void> IdentifyParams::validate() const {
   }
   if (auto r = requirePositive("identify.min_excitation", min_excitation, "rad"); !r) return r;
   if (!(uniform_tolerance > 0.0 && uniform_tolerance <= 0.5)) {
-    return fail(ErrorCode::kInvalidArgument, "identify.uniform_tolerance must be in (0, 0.5], got " +
-                                                 formatNumber(uniform_tolerance));
+    return fail(
+        ErrorCode::kInvalidArgument,
+        "identify.uniform_tolerance must be in (0, 0.5], got " + formatNumber(uniform_tolerance));
   }
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
-    return fail(ErrorCode::kInvalidArgument, "identify.rank_tolerance must be in (0, 1), got " +
-                                                 formatNumber(rank_tolerance));
+    return fail(ErrorCode::kInvalidArgument,
+                "identify.rank_tolerance must be in (0, 1), got " + formatNumber(rank_tolerance));
   }
   if (max_evaluations < 0) {
-    return fail(ErrorCode::kInvalidArgument, "identify.max_evaluations must be >= 0, got " +
-                                                 std::to_string(max_evaluations));
+    return fail(ErrorCode::kInvalidArgument,
+                "identify.max_evaluations must be >= 0, got " + std::to_string(max_evaluations));
   }
   return {};
 }

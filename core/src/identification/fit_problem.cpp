@@ -106,7 +106,10 @@ bool ParamMap::atBound(double theta) const {
 
 FitProblem::FitProblem(const IdentifyData& data, const IdentifyParams& params,
                        std::vector<ParamMap> maps, double offset_start)
-    : data_(data), params_(params), maps_(std::move(maps)), fit_offset_(params.fit_offset),
+    : data_(data),
+      params_(params),
+      maps_(std::move(maps)),
+      fit_offset_(params.fit_offset),
       offset_start_(offset_start) {
   const Eigen::Index n = data.t.size();
   Eigen::Index rows = 0;

@@ -28,7 +28,9 @@ class FitProblem {
  public:
   FitProblem(const IdentifyData& data, const IdentifyParams& params, std::vector<ParamMap> maps,
              double offset_start);
-  [[nodiscard]] int inputs() const { return static_cast<int>(maps_.size()) + (fit_offset_ ? 1 : 0); }
+  [[nodiscard]] int inputs() const {
+    return static_cast<int>(maps_.size()) + (fit_offset_ ? 1 : 0);
+  }
   [[nodiscard]] int values() const { return static_cast<int>(measured_.size()); }
   [[nodiscard]] belt::BeltParams paramsAt(const Eigen::VectorXd& x) const;
   [[nodiscard]] double offsetAt(const Eigen::VectorXd& x) const;  // s

@@ -36,8 +36,8 @@ std::string channelNames(const IdentifyData& d) {
 
 Result<void> checkSeries(std::string_view name, const Eigen::VectorXd& v, Eigen::Index n) {
   if (v.size() != n) {
-    return invalid(std::string(name) + " has " + std::to_string(v.size()) +
-                   " samples but t has " + std::to_string(n));
+    return invalid(std::string(name) + " has " + std::to_string(v.size()) + " samples but t has " +
+                   std::to_string(n));
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(v[i])) {
@@ -97,8 +97,8 @@ Result<void> checkData(const IdentifyData& d, const IdentifyParams& p) {
   for (auto [name, v] : {std::pair{"motor", &d.motor}, std::pair{"load", &d.load}}) {
     if (*v && range(**v) < p.min_excitation) {
       return invalid(std::string("no excitation: the measured ") + name + " position moves only " +
-                     formatNumber(range(**v)) + " rad, at least " +
-                     formatNumber(p.min_excitation) + " rad are needed");
+                     formatNumber(range(**v)) + " rad, at least " + formatNumber(p.min_excitation) +
+                     " rad are needed");
     }
   }
   // The log must reach the end of the input's motion (the last sample where u changes).
@@ -245,7 +245,8 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
   if (!start_model) return fail(start_model.error());
   const double T = data.T;
   const auto sim_n = std::max<Eigen::Index>(
-      data.u.size(), static_cast<Eigen::Index>(std::ceil((t_rel[n - 1] + params.max_offset_s) / T)) + 4);
+      data.u.size(),
+      static_cast<Eigen::Index>(std::ceil((t_rel[n - 1] + params.max_offset_s) / T)) + 4);
   Eigen::VectorXd u_long = data.u;
   if (sim_n > u_long.size()) {
     const Eigen::Index old = u_long.size();
@@ -395,7 +396,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
   const double motion = std::max(problem.measured().cwiseAbs().maxCoeff(), 1e-300);
   const double rms_scale = std::sqrt(static_cast<double>(J.rows()));
   Eigen::VectorXd sensitivity = Eigen::VectorXd::Constant(m, 1.0);  // RMS change per unit
-  for (Eigen::Index j = 0; j < m; ++j) {                             // relative change / motion
+  for (Eigen::Index j = 0; j < m; ++j) {                            // relative change / motion
     const Eigen::Index c = active[static_cast<std::size_t>(j)];
     if (params.fit_offset && c == p_count - 1) continue;
     const auto& map = maps[static_cast<std::size_t>(c)];

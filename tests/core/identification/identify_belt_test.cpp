@@ -71,8 +71,9 @@ IdentifyData makeLog(const BeltParams& truth, const Eigen::VectorXd& u, double T
   Eigen::VectorXd mot(n), load(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Index k = i * o.decimate - o.offset_samples;  // measured(t) = model(t − τ)
-    d.t[i] = 1.5 + static_cast<double>(i * o.decimate) * T;   // the log's own clock
-    mot[i] = (k >= 0 && k < u.size() ? r->motor_pos[k] : (k < 0 ? 0.0 : r->motor_pos[u.size() - 1]));
+    d.t[i] = 1.5 + static_cast<double>(i * o.decimate) * T;    // the log's own clock
+    mot[i] =
+        (k >= 0 && k < u.size() ? r->motor_pos[k] : (k < 0 ? 0.0 : r->motor_pos[u.size() - 1]));
     load[i] = (k >= 0 && k < u.size() ? r->load_pos[k] : (k < 0 ? 0.0 : r->load_pos[u.size() - 1]));
     if (o.noise > 0) {
       mot[i] += noise(gen);
@@ -117,7 +118,8 @@ TEST(IdentifyBelt, NoiseFreePaperBeltRecoversTruthWithOffset) {
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_TRUE(r->converged);
   expectRecovered(*r, truth, 1e-6);
-  EXPECT_NEAR(r->offset_s, 3 * 2.5e-4, 1e-6 * 2.5e-4) << "initial " << r->offset_initial_s << " " << r->stop_reason << " it " << r->iterations;
+  EXPECT_NEAR(r->offset_s, 3 * 2.5e-4, 1e-6 * 2.5e-4)
+      << "initial " << r->offset_initial_s << " " << r->stop_reason << " it " << r->iterations;
   for (const auto& c : r->channels) EXPECT_LT(c.rms, 1e-9) << c.channel;
   // Fixed parameters untouched.
   EXPECT_EQ(r->params.Kp, paperBelt().Kp);
@@ -170,8 +172,8 @@ TEST(IdentifyBelt, MotorOnlyAndLoadOnlySoftBelt) {
   const Eigen::VectorXd u = trapezoid(1.0);
   const BeltParams truth = perturbed(softBelt());
   for (bool motor : {true, false}) {
-    const IdentifyData d = makeLog(truth, u, 2.5e-4, {.motor = motor, .load = !motor,
-                                                      .offset_samples = 1, .noise = 2e-5});
+    const IdentifyData d = makeLog(
+        truth, u, 2.5e-4, {.motor = motor, .load = !motor, .offset_samples = 1, .noise = 2e-5});
     auto r = identifyBelt(d, startFrom(softBelt()));
     ASSERT_TRUE(r.has_value()) << r.error().message;
     ASSERT_EQ(r->channels.size(), 1u) << describe(r);

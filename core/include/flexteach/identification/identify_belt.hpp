@@ -70,30 +70,30 @@ std::vector<BeltParam> defaultFreeParams();  // J_M, J_L, K_L, D_L
 
 // Bounds of one parameter in its unit. Defaults: (0, ∞) for every parameter.
 struct ParamBounds {
-  double lower = 0.0;  // >= 0, finite
+  double lower = 0.0;                                      // >= 0, finite
   double upper = std::numeric_limits<double>::infinity();  // > lower (may be ∞)
 };
 
 // A measured log on the input's time axis.
 struct IdentifyData {
-  Eigen::VectorXd u;  // rad, the taught data u_k applied at kT (ZOH)
-  double T = 0.0;     // s, sample period of u
-  Eigen::VectorXd t;  // s, measured sample times (strictly increasing, uniform)
+  Eigen::VectorXd u;                     // rad, the taught data u_k applied at kT (ZOH)
+  double T = 0.0;                        // s, sample period of u
+  Eigen::VectorXd t;                     // s, measured sample times (strictly increasing, uniform)
   std::optional<Eigen::VectorXd> motor;  // rad, measured motor position at t (relative to start)
   std::optional<Eigen::VectorXd> load;   // rad, measured load position at t
 };
 
 struct IdentifyParams {
-  belt::BeltParams initial{};                      // start; the fixed parameters' values
-  std::vector<BeltParam> free = defaultFreeParams();  // 1…6 distinct parameters
+  belt::BeltParams initial{};                               // start; the fixed parameters' values
+  std::vector<BeltParam> free = defaultFreeParams();        // 1…6 distinct parameters
   std::vector<std::pair<BeltParam, ParamBounds>> bounds{};  // user bounds (others (0, ∞))
-  bool fit_offset = true;        // fit the time offset τ of the log
-  double max_offset_s = 0.02;    // s, |τ| bound of the cross-correlation start, in [0, 10]
-  std::size_t min_samples = 100;  // fewest measured samples per channel, >= 10
-  double min_excitation = 1e-3;   // rad, smallest max−min of u and of each measured channel
+  bool fit_offset = true;                                   // fit the time offset τ of the log
+  double max_offset_s = 0.02;       // s, |τ| bound of the cross-correlation start, in [0, 10]
+  std::size_t min_samples = 100;    // fewest measured samples per channel, >= 10
+  double min_excitation = 1e-3;     // rad, smallest max−min of u and of each measured channel
   double uniform_tolerance = 1e-3;  // largest |Δt − dt|/dt accepted, in (0, 0.5]
-  double rank_tolerance = 1e-6;  // smallest accepted relative singular value, in (0, 1)
-  int max_evaluations = 0;       // residual evaluations; 0: 400·(p + 1)
+  double rank_tolerance = 1e-6;     // smallest accepted relative singular value, in (0, 1)
+  int max_evaluations = 0;          // residual evaluations; 0: 400·(p + 1)
   const std::atomic<bool>* cancel = nullptr;  // checked at every evaluation: kCancelled
   // Errors (kInvalidArgument) name the field, the value and the range; also initial values
   // outside their bounds.
@@ -102,28 +102,28 @@ struct IdentifyParams {
 
 struct IdentifiedParam {
   BeltParam param = BeltParam::kJ_M;
-  double initial = 0.0;    // unit of the parameter
-  double value = 0.0;      // identified
-  double std_error = 0.0;  // standard error (delta method)
+  double initial = 0.0;                // unit of the parameter
+  double value = 0.0;                  // identified
+  double std_error = 0.0;              // standard error (delta method)
   double ci_low = 0.0, ci_high = 0.0;  // 95 % interval value ∓ t·SE
   ParamBounds bounds{};
   bool at_bound = false;  // ended at (numerically on) a bound: its SE is not meaningful
 };
 
 struct ChannelFit {
-  std::string channel;      // "motor" or "load"
-  double rms = 0.0;         // rad, RMS of the residual
-  Eigen::VectorXd measured; // rad, at IdentifyResult::t
-  Eigen::VectorXd model;    // rad, model(t − τ) with the identified parameters
-  Eigen::VectorXd residual; // rad, measured − model
+  std::string channel;       // "motor" or "load"
+  double rms = 0.0;          // rad, RMS of the residual
+  Eigen::VectorXd measured;  // rad, at IdentifyResult::t
+  Eigen::VectorXd model;     // rad, model(t − τ) with the identified parameters
+  Eigen::VectorXd residual;  // rad, measured − model
 };
 
 struct IdentifyResult {
-  belt::BeltParams params;  // identified (fixed parameters = initial)
+  belt::BeltParams params;                  // identified (fixed parameters = initial)
   std::vector<IdentifiedParam> identified;  // in the order of IdentifyParams::free
-  double offset_s = 0.0;            // τ: measured(t) ≈ model(t − τ)
-  double offset_initial_s = 0.0;    // τ from the cross-correlation, before the fit
-  double offset_std_error = 0.0;    // s, 0 when not fitted
+  double offset_s = 0.0;                    // τ: measured(t) ≈ model(t − τ)
+  double offset_initial_s = 0.0;            // τ from the cross-correlation, before the fit
+  double offset_std_error = 0.0;            // s, 0 when not fitted
   bool offset_fitted = true;
   Eigen::VectorXd t;                 // s, the measured times (relative to the first)
   std::vector<ChannelFit> channels;  // motor first
