@@ -19,6 +19,7 @@
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/app/shapers_controller.hpp"
 #include "flexteach/ui/app/study_controller.hpp"
+#include "flexteach/ui/app/identify_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
@@ -119,6 +120,7 @@ void MainWindow::createMenus() {
   run->addSeparator();
   run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune);
   run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness);
+  run->addAction(tr("&Identify Model…"), identify_, &IdentifyController::showDialog);
   run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog);
 
   experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));

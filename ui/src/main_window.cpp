@@ -18,6 +18,7 @@
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/shapers_controller.hpp"
 #include "flexteach/ui/app/study_controller.hpp"
+#include "flexteach/ui/app/identify_controller.hpp"
 #include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/arm_view_model.hpp"
@@ -57,6 +58,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   exporter_ = new ExportController(this, runner_, experiments_->presenter());
   shapers_ = new ShapersController(this, document_, experiments_->presenter());
   studies_ = new StudyController(this, document_, experiments_->presenter());
+  identify_ = new IdentifyController(this, document_);
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
 
   status_ = new QLabel(this);
@@ -108,6 +110,8 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   connect(shapers_, &ShapersController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(studies_, &StudyController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+  connect(identify_, &IdentifyController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(exporter_, &ExportController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 8000); });

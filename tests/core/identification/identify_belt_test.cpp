@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -146,6 +147,7 @@ TEST(IdentifyBelt, NoisyLogTruthInside95PercentIntervals) {
   const Eigen::VectorXd u = trapezoid();
   const BeltParams truth = perturbed(paperBelt());
   int inside = 0, total = 0;
+  double worst = 0.0;
   for (unsigned seed = 1; seed <= 5; ++seed) {
     const IdentifyData d =
         makeLog(truth, u, 2.5e-4, {.offset_samples = 2, .noise = 1e-5, .seed = seed});
@@ -156,6 +158,7 @@ TEST(IdentifyBelt, NoisyLogTruthInside95PercentIntervals) {
       const double want = getParam(truth, ip.param);
       EXPECT_GT(ip.std_error, 0.0);
       inside += (want >= ip.ci_low && want <= ip.ci_high) ? 1 : 0;
+      worst = std::max(worst, std::abs(ip.value - want) / want);
       ++total;
     }
     // The residual reads the noise level.
@@ -165,6 +168,8 @@ TEST(IdentifyBelt, NoisyLogTruthInside95PercentIntervals) {
   // 95 % intervals: of 20 parameter estimates, expect ~19 inside; fewer than 17 would show
   // intervals too narrow (binomial P(X <= 16) < 2 %).
   EXPECT_GE(inside, 17) << inside << " of " << total;
+  std::cout << "[ figures  ] " << inside << " of " << total
+            << " true values inside the 95 % intervals; worst relative error " << worst << "\n";
 }
 
 // On the soft belt (38 Hz mode) either channel alone determines all four parameters.

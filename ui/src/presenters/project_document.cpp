@@ -59,6 +59,21 @@ void ProjectDocument::setParameter(const std::string& key, double value, int ses
   undo_.push(new SetParameterCommand(this, key, before, value, session));
 }
 
+void ProjectDocument::setParameters(const std::vector<std::pair<std::string, double>>& edits,
+                                    const QString& text) {
+  std::vector<std::pair<std::string, double>> changed;
+  for (const auto& [key, value] : edits) {
+    const ParamMeta* meta = findParam(project_.kind, key);
+    if (meta && !SetParameterCommand::same(meta->get(project_), value)) {
+      changed.emplace_back(key, value);
+    }
+  }
+  if (changed.empty()) return;
+  undo_.beginMacro(text);
+  for (const auto& [key, value] : changed) setParameter(key, value, -1);  // -1: never merged
+  undo_.endMacro();
+}
+
 void ProjectDocument::apply(const std::string& key, double value) {
   const ParamMeta* meta = findParam(project_.kind, key);
   if (!meta) return;

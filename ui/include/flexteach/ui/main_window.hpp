@@ -23,6 +23,7 @@ class ExperimentsController;
 class ExportController;
 class ShapersController;
 class StudyController;
+class IdentifyController;
 class FileController;
 class MetricsView;
 class ParameterPanel;
@@ -48,6 +49,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ExportController* exporter() const { return exporter_; }
   [[nodiscard]] ShapersController* shapers() const { return shapers_; }
   [[nodiscard]] StudyController* studies() const { return studies_; }
+  [[nodiscard]] IdentifyController* identify() const { return identify_; }
   [[nodiscard]] ReportController* reporter() const { return reporter_; }
   [[nodiscard]] QString statusText() const;
 
@@ -79,6 +81,7 @@ class MainWindow : public QMainWindow {
   ExportController* exporter_ = nullptr;
   ShapersController* shapers_ = nullptr;
   StudyController* studies_ = nullptr;
+  IdentifyController* identify_ = nullptr;
   ReportController* reporter_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;

@@ -5,6 +5,8 @@
 // through signals, and tests drive it directly.
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <QObject>
 #include <QString>
@@ -32,6 +34,9 @@ class ProjectDocument : public QObject {
   // An edit of one field (pushes an undo command). `session` identifies one editing gesture:
   // edits of the same field with the same session merge into one undo step.
   void setParameter(const std::string& key, double value, int session);
+  // Several fields at once as ONE undo step named `text` (e.g. an identified model); fields
+  // whose value does not change are skipped, nothing is pushed when none changes.
+  void setParameters(const std::vector<std::pair<std::string, double>>& edits, const QString& text);
 
   // Replaces the whole project (New, Open, an example). Clears the undo history.
   void reset(io::Project project, const QString& path);

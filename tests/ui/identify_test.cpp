@@ -1,0 +1,171 @@
+// Run → Identify Model…: the dialog reads a measured log written here from the simulator with a
+// known drive model, guesses its columns, fits off the GUI thread, shows the table and the fit
+// plot, and applies the identified model to the project as one undo step.
+#include <gtest/gtest.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QPixmap>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+#include <random>
+
+#include "flexteach/belt/belt_model.hpp"
+#include "flexteach/simulation/belt_simulation.hpp"
+#include "flexteach/trajectory/planner.hpp"
+#include "flexteach/ui/app/identify_controller.hpp"
+#include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/identify_presenter.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
+#include "flexteach/ui/views/identify_dialog.hpp"
+#include "ui_test_support.hpp"
+
+namespace flexteach::ui {
+namespace {
+
+using identification::BeltParam;
+using test::waitFor;
+
+void saveShot(QWidget* w, const char* name) {
+  const QString dir = qEnvironmentVariable("FLEXTEACH_SHOT_DIR");
+  if (dir.isEmpty()) return;
+  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+  w->grab().save(dir + QLatin1Char('/') + QLatin1String(name));
+}
+
+// The paper's belt, uncompensated: its taught data (the trapezoid) excites the belt mode.
+io::Project startProject() {
+  io::Project p = io::defaultProject();
+  p.belt.compensation.method = compensation::Method::kNone;
+  return p;
+}
+
+belt::BeltParams truth() {
+  belt::BeltParams b = startProject().belt.drive;
+  b.J_M *= 1.3;
+  b.J_L *= 0.8;
+  b.K_L *= 1.3;
+  b.D_L *= 0.8;
+  return b;
+}
+
+// time [ms], motor [deg], load [deg]; late by 2 samples; white noise 1e-5 rad (seeded).
+void writeLog(const std::string& file) {
+  const auto r = trajectory::planTrajectory(startProject().belt.motion);
+  auto sim = simulation::simulateNumeric(*belt::makeBeltModel(truth()), r->pos, r->T);
+  std::mt19937 gen(7);
+  std::normal_distribution<double> noise(0.0, 1e-5);
+  std::ofstream out(file);
+  out << "time [ms],motor [deg],load [deg]\n";
+  const double deg = 180.0 / std::numbers::pi;
+  char line[160];
+  for (Eigen::Index i = 0; i < r->pos.size(); ++i) {
+    const Eigen::Index k = i - 2;
+    const double m = (k < 0 ? 0.0 : sim->motor_pos[k]) + noise(gen);
+    const double l = (k < 0 ? 0.0 : sim->load_pos[k]) + noise(gen);
+    std::snprintf(line, sizeof line, "%.12g,%.12g,%.12g\n", static_cast<double>(i) * r->T * 1e3,
+                  m * deg, l * deg);
+    out << line;
+  }
+}
+
+TEST(IdentifyDialog, FitsShowsTheTableAndAppliesAsOneUndoStep) {
+  QTemporaryDir dir;
+  const QString log = dir.filePath(QStringLiteral("measured.csv"));
+  writeLog(log.toStdString());
+  MainWindow window(startProject(), nullptr, pipelineRunFunction(),
+                    dir.filePath(QStringLiteral("e.sqlite")));
+  IdentifyDialog* dialog = window.identify()->showDialog();
+  ASSERT_NE(dialog, nullptr);
+  EXPECT_FALSE(dialog->fitButton()->isEnabled());  // no log yet
+  ASSERT_TRUE(dialog->setLogPath(log));
+  // The columns are guessed from the headers, units shown.
+  EXPECT_EQ(dialog->columnBox(0)->currentText(), QStringLiteral("time [ms]"));
+  EXPECT_EQ(dialog->columnBox(1)->currentData().toInt(), -1);  // no input: the project's
+  EXPECT_EQ(dialog->columnBox(2)->currentText(), QStringLiteral("motor [deg]"));
+  EXPECT_EQ(dialog->columnBox(3)->currentText(), QStringLiteral("load [deg]"));
+  EXPECT_TRUE(dialog->freeBox(BeltParam::kK_L)->isChecked());
+  EXPECT_FALSE(dialog->freeBox(BeltParam::kKp)->isChecked());
+  ASSERT_TRUE(dialog->fitButton()->isEnabled());
+
+  auto* presenter = window.identify()->presenter();
+  QSignalSpy done(presenter, &IdentifyPresenter::finished);
+  dialog->fitButton()->click();
+  EXPECT_TRUE(presenter->isBusy());
+  ASSERT_TRUE(waitFor([&] { return done.count() == 1; })) << dialog->summaryText().toStdString();
+  ASSERT_TRUE(presenter->result().has_value());
+  // Table: four parameters and the offset; K_L (row 2) near the truth, with its unit.
+  QTableWidget* table = dialog->table();
+  ASSERT_EQ(table->rowCount(), 5);
+  EXPECT_EQ(table->item(2, 0)->text(), QStringLiteral("K_L"));
+  EXPECT_NEAR(table->item(2, 2)->text().toDouble(), truth().K_L, 0.02 * truth().K_L);
+  EXPECT_EQ(table->item(2, 4)->text(), QStringLiteral("N·m/rad"));
+  EXPECT_EQ(table->horizontalHeaderItem(3)->text(), QStringLiteral("±95 %"));
+  EXPECT_TRUE(dialog->plot()->graphData(QStringLiteral("motor"), QStringLiteral("motor_measured")));
+  EXPECT_TRUE(
+      dialog->plot()->graphData(QStringLiteral("residual"), QStringLiteral("load_residual")));
+  EXPECT_TRUE(dialog->summaryText().contains(QStringLiteral("RMS residual")));
+  saveShot(dialog, "identify.png");
+
+  // Use Identified Model: the four values, one undo step that restores all of them.
+  ProjectDocument* doc = window.document();
+  const belt::BeltParams before = doc->project().belt.drive;
+  const int steps = doc->undoStack()->count();
+  ASSERT_TRUE(dialog->applyButton()->isEnabled());
+  dialog->applyButton()->click();
+  const auto& fit = presenter->result()->fit.params;
+  EXPECT_EQ(doc->project().belt.drive.J_M, fit.J_M);
+  EXPECT_EQ(doc->project().belt.drive.K_L, fit.K_L);
+  EXPECT_EQ(doc->project().belt.drive.D_L, fit.D_L);
+  EXPECT_EQ(doc->project().belt.drive.Kp, before.Kp);
+  EXPECT_EQ(doc->undoStack()->count(), steps + 1);
+  doc->undoStack()->undo();
+  EXPECT_EQ(doc->project().belt.drive.J_M, before.J_M);
+  EXPECT_EQ(doc->project().belt.drive.J_L, before.J_L);
+  EXPECT_EQ(doc->project().belt.drive.K_L, before.K_L);
+  EXPECT_EQ(doc->project().belt.drive.D_L, before.D_L);
+}
+
+TEST(IdentifyPresenter, StaleFitDroppedCancelAndBadLog) {
+  QTemporaryDir dir;
+  const QString log = dir.filePath(QStringLiteral("measured.csv"));
+  writeLog(log.toStdString());
+  ProjectDocument doc;
+  doc.reset(startProject(), QString());
+  IdentifyPresenter presenter(&doc);
+  QSignalSpy failed(&presenter, &IdentifyPresenter::failed);
+  EXPECT_FALSE(presenter.loadLog(dir.filePath(QStringLiteral("missing.csv"))));
+  EXPECT_EQ(failed.count(), 1);
+  ASSERT_TRUE(presenter.loadLog(log));
+  QSignalSpy done(&presenter, &IdentifyPresenter::finished);
+  QSignalSpy cancelled(&presenter, &IdentifyPresenter::cancelled);
+  // Two fits in a row: only the second one's result arrives.
+  presenter.run(presenter.guessedColumns(), {BeltParam::kJ_M});
+  presenter.run(presenter.guessedColumns(), identification::defaultFreeParams());
+  ASSERT_TRUE(waitFor([&] { return done.count() == 1 && !presenter.isBusy(); }));
+  QTest::qWait(50);
+  EXPECT_EQ(done.count(), 1);
+  EXPECT_EQ(presenter.result()->fit.identified.size(), 4u);
+  // Cancel right after the start.
+  presenter.run(presenter.guessedColumns(), identification::defaultFreeParams());
+  presenter.cancel();
+  ASSERT_TRUE(waitFor([&] { return !presenter.isBusy(); }));
+  EXPECT_EQ(cancelled.count(), 1);
+  // A fit that cannot work: the scale-invariant set.
+  presenter.run(presenter.guessedColumns(), {BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L,
+                                             BeltParam::kD_L, BeltParam::kKv});
+  ASSERT_TRUE(waitFor([&] { return !presenter.isBusy(); }));
+  ASSERT_EQ(failed.count(), 2);
+  EXPECT_TRUE(failed.last().at(0).toString().contains(QStringLiteral("not identifiable")));
+}
+
+}  // namespace
+}  // namespace flexteach::ui

@@ -1,0 +1,240 @@
+#include "flexteach/ui/views/identify_dialog.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "flexteach/common/validate.hpp"
+#include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/identify_presenter.hpp"
+#include "flexteach/ui/presenters/identify_view_model.hpp"
+
+namespace flexteach::ui {
+
+namespace {
+
+using identification::BeltParam;
+
+const char* const kRoles[] = {"Time", "Input u", "Motor position", "Load position"};
+constexpr BeltParam kParams[] = {BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L,
+                                 BeltParam::kD_L, BeltParam::kKp,  BeltParam::kKv};
+
+QString num(double x) { return QString::fromStdString(formatNumber(x)); }
+
+// "#N" of a spec, as a combo index (0-based column), or -1.
+int columnIndex(const std::optional<storage::ChannelSpec>& s) {
+  if (!s || s->column.size() < 2 || s->column[0] != '#') return -1;
+  return std::stoi(s->column.substr(1)) - 1;
+}
+
+}  // namespace
+
+IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
+    : QDialog(parent), presenter_(presenter) {
+  setObjectName(QStringLiteral("identifyDialog"));
+  setWindowTitle(tr("Identify the Belt Model from a Measured Log"));
+  auto* form = new QFormLayout;
+  form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
+  path_ = new QLineEdit(this);
+  path_->setReadOnly(true);
+  path_->setPlaceholderText(tr("CSV or TwinCAT Scope log"));
+  auto* browse = new QPushButton(tr("Browse…"), this);
+  auto* file_row = new QHBoxLayout;
+  file_row->addWidget(path_, 1);
+  file_row->addWidget(browse);
+  form->addRow(tr("Measured log"), file_row);
+  for (int i = 0; i < 4; ++i) {
+    boxes_[i] = new QComboBox(this);
+    boxes_[i]->setEnabled(false);
+    form->addRow(tr(kRoles[i]), boxes_[i]);
+  }
+  boxes_[1]->setToolTip(
+      tr("Without an input column the input is the project's own taught data "
+         "(the compensated u), the log starting with the move."));
+  auto* free_grid = new QGridLayout;
+  for (int i = 0; i < static_cast<int>(identification::kBeltParamCount); ++i) {
+    const BeltParam p = kParams[i];
+    free_[i] = new QCheckBox(QString::fromUtf8(identification::beltParamName(p).data()), this);
+    free_[i]->setToolTip(QString::fromUtf8(identification::beltParamUnit(p).data()));
+    free_[i]->setChecked(i < 4);
+    free_grid->addWidget(free_[i], i / 3, i % 3);
+  }
+  form->addRow(tr("Fit"), free_grid);
+  fit_ = new QPushButton(tr("Fit"), this);
+  fit_->setDefault(true);
+  fit_->setEnabled(false);
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setEnabled(false);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  auto* run_row = new QHBoxLayout;
+  run_row->addWidget(fit_);
+  run_row->addWidget(cancel_);
+  run_row->addWidget(progress_, 1);
+  form->addRow(run_row);
+
+  table_ = new QTableWidget(0, 5, this);
+  table_->setObjectName(QStringLiteral("identifyTable"));
+  table_->setHorizontalHeaderLabels(
+      {tr("Parameter"), tr("Project"), tr("Identified"), tr("±95 %"), tr("Unit")});
+  table_->verticalHeader()->setVisible(false);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setMinimumWidth(430);
+
+  plot_ = new PlotPanel(this);
+  plot_->setObjectName(QStringLiteral("identifyPlot"));
+  summary_ = new QLabel(this);
+  summary_->setWordWrap(true);
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  summary_->setMinimumHeight(3 * summary_->fontMetrics().lineSpacing());
+  summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  summary_->setText(
+      tr("Fits the belt model to the measured motor and/or load position by "
+         "least squares; the intervals are 95 % (from the Jacobian)."));
+
+  apply_ = new QPushButton(tr("Use Identified Model"), this);
+  apply_->setEnabled(false);
+  apply_->setToolTip(tr("Sets the identified values on the open project (one undo step)."));
+  auto* close = new QPushButton(tr("Close"), this);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(apply_);
+  buttons->addStretch(1);
+  buttons->addWidget(close);
+
+  auto* left = new QVBoxLayout;
+  left->addLayout(form);
+  left->addWidget(table_, 1);
+  auto* body = new QHBoxLayout;
+  body->addLayout(left, 0);
+  body->addWidget(plot_, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(body, 1);
+  layout->addWidget(summary_);
+  layout->addLayout(buttons);
+  resize(1250, 760);
+
+  connect(browse, &QPushButton::clicked, this, &IdentifyDialog::browse);
+  connect(fit_, &QPushButton::clicked, this, [this] {
+    summary_->setText(tr("Fitting…"));
+    presenter_->run(columns(), freeParams());
+  });
+  connect(cancel_, &QPushButton::clicked, presenter_, &IdentifyPresenter::cancel);
+  connect(apply_, &QPushButton::clicked, presenter_, &IdentifyPresenter::applyIdentified);
+  connect(close, &QPushButton::clicked, this, &QDialog::close);
+  connect(presenter_, &IdentifyPresenter::logLoaded, this, &IdentifyDialog::fillColumns);
+  connect(presenter_, &IdentifyPresenter::busyChanged, this, &IdentifyDialog::setBusy);
+  connect(presenter_, &IdentifyPresenter::finished, this, &IdentifyDialog::showResult);
+  connect(presenter_, &IdentifyPresenter::failed, this,
+          [this](const QString& m) { summary_->setText(tr("The fit failed: %1").arg(m)); });
+  connect(presenter_, &IdentifyPresenter::cancelled, this,
+          [this] { summary_->setText(tr("Cancelled.")); });
+  if (presenter_->hasLog()) fillColumns();
+  if (presenter_->result()) showResult();
+}
+
+bool IdentifyDialog::setLogPath(const QString& path) { return presenter_->loadLog(path); }
+
+void IdentifyDialog::browse() {
+  const QString file = QFileDialog::getOpenFileName(this, tr("Measured Log"), QString(),
+                                                    tr("Logs (*.csv *.txt *.dat);;All files (*)"));
+  if (!file.isEmpty()) setLogPath(file);
+}
+
+void IdentifyDialog::fillColumns() {
+  path_->setText(presenter_->logPath());
+  const QStringList labels = presenter_->columnLabels();
+  const auto& g = presenter_->guessedColumns();
+  const int guess[] = {columnIndex(g.channels.time), columnIndex(g.input),
+                       columnIndex(g.channels.motor), columnIndex(g.channels.load)};
+  for (int i = 0; i < 4; ++i) {
+    QComboBox* b = boxes_[i];
+    b->clear();
+    if (i == 1) b->addItem(tr("(none: the project's taught data)"), -1);
+    if (i >= 2) b->addItem(tr("(none)"), -1);
+    for (int c = 0; c < labels.size(); ++c) b->addItem(labels[c], c);
+    const int at = b->findData(guess[i]);
+    b->setCurrentIndex(at >= 0 ? at : 0);
+    b->setEnabled(true);
+  }
+  fit_->setEnabled(!presenter_->isBusy());
+}
+
+pipeline::IdentifyColumns IdentifyDialog::columns() const {
+  pipeline::IdentifyColumns c;
+  auto spec = [this](int role) -> std::optional<storage::ChannelSpec> {
+    const int col = boxes_[role]->currentData().toInt();
+    if (col < 0 || !boxes_[role]->isEnabled()) return std::nullopt;
+    return storage::ChannelSpec{"#" + std::to_string(col + 1), std::nullopt};
+  };
+  if (auto t = spec(0)) c.channels.time = *t;
+  c.input = spec(1);
+  c.channels.motor = spec(2);
+  c.channels.load = spec(3);
+  return c;
+}
+
+std::vector<BeltParam> IdentifyDialog::freeParams() const {
+  std::vector<BeltParam> out;
+  for (int i = 0; i < static_cast<int>(identification::kBeltParamCount); ++i) {
+    if (free_[i]->isChecked()) out.push_back(kParams[i]);
+  }
+  return out;
+}
+
+void IdentifyDialog::setBusy(bool busy) {
+  fit_->setEnabled(!busy && presenter_->hasLog());
+  cancel_->setEnabled(busy);
+  if (busy) {
+    progress_->setRange(0, 0);  // busy indicator: the fit has no fixed number of steps
+  } else {
+    progress_->setRange(0, 1);
+    progress_->setValue(1);
+  }
+}
+
+void IdentifyDialog::showResult() {
+  const auto& r = *presenter_->result();
+  const auto& f = r.fit;
+  table_->setRowCount(static_cast<int>(f.identified.size()) + 1);
+  auto set = [this](int row, int col, const QString& text) {
+    auto* item = new QTableWidgetItem(text);
+    if (col >= 1 && col <= 3) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    table_->setItem(row, col, item);
+  };
+  int row = 0;
+  for (const auto& p : f.identified) {
+    set(row, 0,
+        QString::fromUtf8(identification::beltParamName(p.param).data()) +
+            (p.at_bound ? tr(" (at bound)") : QString()));
+    set(row, 1, num(p.initial));
+    set(row, 2, num(p.value));
+    set(row, 3, QString::number(f.t_quantile * p.std_error, 'g', 3));
+    set(row, 4, QString::fromUtf8(identification::beltParamUnit(p.param).data()));
+    ++row;
+  }
+  set(row, 0, tr("log offset"));
+  set(row, 1, num(f.offset_initial_s));
+  set(row, 2, num(f.offset_s));
+  set(row, 3, QString::number(f.t_quantile * f.offset_std_error, 'g', 3));
+  set(row, 4, tr("s"));
+  plot_->setSpec(identifyPlotSpec(r));
+  summary_->setText(identifySummary(r));
+  apply_->setEnabled(true);
+}
+
+QString IdentifyDialog::summaryText() const { return summary_->text(); }
+
+}  // namespace flexteach::ui
