@@ -85,16 +85,15 @@ TEST(IdentifyModel, MapWithoutInputUsesTheProjectsTaughtData) {
   const Sim s = simulate();
   auto table = io::parseLog(csv(s));
   ASSERT_TRUE(table.has_value());
-  auto c = parseIdentifyColumns(*table, "time=t,load=load");
+  auto c = parseIdentifyColumns(*table, "time=t,motor=pos motor,load=#4");
   ASSERT_TRUE(c.has_value()) << c.error().message;
-  EXPECT_FALSE(c->input.has_value());
-  EXPECT_FALSE(c->channels.motor.has_value());
+  EXPECT_FALSE(c->input.has_value());  // not mapped: the project's taught data
   auto r = identifyModel(startProject(), *table, *c, "log.csv");
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_TRUE(r->input_from_project);
-  ASSERT_EQ(r->fit.channels.size(), 1u);
-  EXPECT_EQ(r->fit.channels[0].channel, "load");
-  EXPECT_NEAR(r->fit.params.K_L, truth().K_L, 1e-5 * truth().K_L);
+  ASSERT_EQ(r->fit.channels.size(), 2u);
+  EXPECT_EQ(r->fit.channels[1].channel, "load");
+  EXPECT_NEAR(r->fit.params.K_L, truth().K_L, 1e-6 * truth().K_L);
   EXPECT_FALSE(parseIdentifyColumns(*table, "speed=t").has_value());
   EXPECT_FALSE(parseIdentifyColumns(*table, "time=nope").has_value());
 }
@@ -107,11 +106,13 @@ TEST(IdentifyModel, FromAMeasurementRecord) {
   for (std::size_t i = 0; i < t.size(); ++i) t[i] = 3.0 + static_cast<double>(i) * s.T;
   m.series.push_back({"t", "s", s.T, 3.0, t});
   m.series.push_back({"motor_pos", "rad", s.T, 3.0, {s.motor.begin(), s.motor.end()}});
+  m.series.push_back({"load_pos", "rad", s.T, 3.0, {s.load.begin(), s.load.end()}});
   auto r = identifyModel(startProject(), m);
   ASSERT_TRUE(r.has_value()) << r.error().message;
   EXPECT_TRUE(r->input_from_project);
   EXPECT_EQ(r->source, "scope.csv");
-  EXPECT_NEAR(r->fit.params.J_M, truth().J_M, 1e-5 * truth().J_M);
+  EXPECT_NEAR(r->fit.params.J_M, truth().J_M, 1e-6 * truth().J_M);
+  EXPECT_NEAR(r->fit.offset_s, 0.0, 1e-6 * s.T);  // the log's clock starts at 3 s: relative
   io::Project arm = io::defaultProject();
   arm.kind = io::ProjectKind::kArm;
   auto bad = identifyModel(arm, m);
