@@ -31,7 +31,8 @@ void printTable(const pipeline::ModelIdentification& r) {
   const auto& f = r.fit;
   std::printf("Belt model identified from %s (input: %s)\n", r.source.c_str(),
               r.input_from_project ? "the project's taught data" : "the log's input column");
-  std::printf("%-10s %14s %14s %14s  %s\n", "parameter", "project", "identified", "±95 %", "unit");
+  // "±" is two bytes in UTF-8: one more column of width keeps the header aligned.
+  std::printf("%-10s %14s %14s %15s  %s\n", "parameter", "project", "identified", "±95 %", "unit");
   for (const auto& p : f.identified) {
     std::printf("%-10s %14.6g %14.6g %14.3g  %s%s\n", std::string(beltParamName(p.param)).c_str(),
                 p.initial, p.value, f.t_quantile * p.std_error,

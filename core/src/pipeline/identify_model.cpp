@@ -230,6 +230,23 @@ Result<ModelIdentification> identifyModel(const io::Project& project,
   return run(project, std::move(data), true, measurement.source_name, options);
 }
 
+Result<ModelIdentification> identifyModel(const storage::RunRecord& run,
+                                          const storage::MeasurementRecord& measurement,
+                                          const IdentifyModelOptions& options) {
+  if (measurement.run_id != run.id) {
+    return fail(ErrorCode::kInvalidArgument,
+                "measurement " + std::to_string(measurement.id) + " belongs to run " +
+                    std::to_string(measurement.run_id) + ", not to run " + std::to_string(run.id));
+  }
+  if (!run.project_json) {
+    return fail(ErrorCode::kInvalidArgument,
+                "run " + std::to_string(run.id) + " has no stored project to start from");
+  }
+  auto project = io::parseProject(*run.project_json);
+  if (!project) return fail(project.error().withContext("run " + std::to_string(run.id)));
+  return identifyModel(*project, measurement, options);
+}
+
 nlohmann::json toJson(const ModelIdentification& r) {
   using nlohmann::json;
   const auto& f = r.fit;

@@ -113,6 +113,19 @@ TEST(IdentifyModel, FromAMeasurementRecord) {
   EXPECT_EQ(r->source, "scope.csv");
   EXPECT_NEAR(r->fit.params.J_M, truth().J_M, 1e-6 * truth().J_M);
   EXPECT_NEAR(r->fit.offset_s, 0.0, 1e-6 * s.T);  // the log's clock starts at 3 s: relative
+  // With its run: the run's stored project is the start.
+  storage::RunRecord run;
+  run.id = 7;
+  run.kind = "belt";
+  run.project_json = io::serializeProject(startProject());
+  m.run_id = 7;
+  auto with_run = identifyModel(run, m);
+  ASSERT_TRUE(with_run.has_value()) << with_run.error().message;
+  EXPECT_EQ(with_run->fit.params.K_L, r->fit.params.K_L);
+  m.run_id = 8;
+  auto other = identifyModel(run, m);
+  ASSERT_FALSE(other.has_value());
+  EXPECT_NE(other.error().message.find("belongs to run 8"), std::string::npos);
   io::Project arm = io::defaultProject();
   arm.kind = io::ProjectKind::kArm;
   auto bad = identifyModel(arm, m);

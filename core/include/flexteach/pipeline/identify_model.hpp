@@ -71,6 +71,13 @@ Result<ModelIdentification> identifyModel(const io::Project& project,
                                           const storage::MeasurementRecord& measurement,
                                           const IdentifyModelOptions& options = {});
 
+// The same with the run the measurement belongs to (its stored project is the start). Errors
+// (kInvalidArgument): the measurement belongs to another run, the run has no project; the
+// project's parse errors; those above.
+Result<ModelIdentification> identifyModel(const storage::RunRecord& run,
+                                          const storage::MeasurementRecord& measurement,
+                                          const IdentifyModelOptions& options = {});
+
 // {"source", "input": "log"|"project", "T", "parameters": [{"name", "unit", "project",
 //  "identified", "std_error", "ci95": [lo, hi], "at_bound"}], "offset": {"s", "samples",
 //  "initial_s", "std_error", "fitted"}, "channels": [{"channel", "rms", "samples"}],
