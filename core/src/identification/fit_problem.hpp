@@ -67,4 +67,12 @@ class FitProblem {
   bool cancelled_ = false;
 };
 
+// The checks of identifyBelt's data (its header lists the errors; kInvalidArgument).
+Result<void> checkData(const IdentifyData& data, const IdentifyParams& params);
+
+// Starts of Levenberg–Marquardt: x = 0 (the project's values, the cross-correlation offset) and
+// the best points of a scan over K_L × whole-sample offsets (fit_setup.cpp). Empty on cancel.
+std::vector<Eigen::VectorXd> startingPoints(FitProblem& problem, const IdentifyParams& params,
+                                            const std::vector<ParamMap>& maps, double T);
+
 }  // namespace flexteach::identification::detail
