@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   registerCompareProfiles(app, action);
   registerTune(app, action);
   registerRobustness(app, action);
+  registerIdentify(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -24,6 +24,7 @@ class ExportController;
 class ShapersController;
 class ProfileCompareController;
 class StudyController;
+class IdentifyController;
 class FileController;
 class MetricsView;
 class ParameterPanel;
@@ -50,6 +51,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ShapersController* shapers() const { return shapers_; }
   [[nodiscard]] ProfileCompareController* profiles() const { return profiles_; }
   [[nodiscard]] StudyController* studies() const { return studies_; }
+  [[nodiscard]] IdentifyController* identify() const { return identify_; }
   [[nodiscard]] ReportController* reporter() const { return reporter_; }
   [[nodiscard]] QString statusText() const;
 
@@ -83,6 +85,7 @@ class MainWindow : public QMainWindow {
   ShapersController* shapers_ = nullptr;
   ProfileCompareController* profiles_ = nullptr;
   StudyController* studies_ = nullptr;
+  IdentifyController* identify_ = nullptr;
   ReportController* reporter_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;
