@@ -24,9 +24,12 @@ struct Probe {
   std::int64_t objects = 0;  // rows of sqlite_schema
 };
 
-Result<Probe> probe(const std::filesystem::path& path) {
+// `busy_timeout_ms` as the real connection's: another process writing (or checkpointing) must
+// make the probe wait, not fail (a flaky two-writer test showed it).
+Result<Probe> probe(const std::filesystem::path& path, int busy_timeout_ms) {
   auto db = sql::Db::open(path, SQLITE_OPEN_READONLY);
   if (!db) return fail(db.error());
+  sqlite3_busy_timeout(db->get(), busy_timeout_ms);
   Probe p;
   auto app = db->queryInt("PRAGMA application_id");
   if (!app) return fail(app.error().withContext(path.string()));
@@ -104,7 +107,7 @@ Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
   impl->path = path;
   impl->read_only = options.read_only;
   if (exists && std::filesystem::file_size(path, ec) > 0) {
-    auto p = probe(path);
+    auto p = probe(path, options.busy_timeout_ms);
     if (!p) return fail(p.error());
     if (auto r = checkProbe(path, *p); !r) return fail(r.error());
     impl->opened_version = static_cast<int>(p->user_version);
