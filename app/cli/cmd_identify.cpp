@@ -7,16 +7,48 @@
 #include "commands.hpp"
 #include "flexteach/io/log_import.hpp"
 #include "flexteach/pipeline/identify_model.hpp"
+#include "flexteach/storage/experiment_log.hpp"
 
 namespace flexteach::cli {
 
 namespace {
 
 struct Options {
-  std::string project, log, map, free = "J_M,J_L,K_L,D_L", out;
+  std::string project, log, map, free = "J_M,J_L,K_L,D_L", out, db;
+  std::int64_t measurement = 0;  // > 0: fit a measurement of the experiment log
   double max_offset = 0.02;
   bool json = false;
 };
+
+// --measurement ID: the measurement (t, motor_pos, load_pos in SI, as `log import` stored it)
+// and, without PROJECT.json, the project stored with its run. The input is the project's taught
+// data (a measurement stores no input).
+Result<pipeline::ModelIdentification> identifyStored(const Options& o,
+                                                     const pipeline::IdentifyModelOptions& opt) {
+  std::filesystem::path path = o.db;
+  if (path.empty()) {
+    auto def = storage::defaultDatabasePath();
+    if (!def) return fail(def.error());
+    path = *def;
+  }
+  storage::OpenOptions open;
+  open.create = false;
+  auto log = storage::ExperimentLog::open(path, open);
+  if (!log) return fail(log.error());
+  auto m = log->loadMeasurement(o.measurement);
+  if (!m) return fail(m.error());
+  if (!o.project.empty()) {
+    auto project = io::loadProject(o.project);
+    if (!project) return fail(project.error());
+    if (project->kind == io::ProjectKind::kMulti) {
+      return fail(ErrorCode::kUnsupported, "identify does not support multi-axis projects");
+    }
+    return pipeline::identifyModel(*project, *m, opt);
+  }
+  auto run = log->loadRun(m->run_id, false);
+  if (!run) return fail(run.error());
+  return pipeline::identifyModel(*run, *m, opt);
+}
 
 // A fit that failed (not identifiable, not converged) is exit 1; bad data or options exit 2.
 int reportFitError(const Error& e) {
@@ -49,6 +81,22 @@ void printTable(const pipeline::ModelIdentification& r) {
   for (const auto& w : r.warnings) std::printf("warning: %s\n", w.message.c_str());
 }
 
+// Writes --out and prints the table or the JSON.
+int report(const Options& o, const pipeline::ModelIdentification& r) {
+  if (!o.out.empty()) {
+    if (auto s = io::saveProject(r.identified, o.out); !s) return reportError(s.error());
+  }
+  if (o.json) {
+    auto j = pipeline::toJson(r);
+    if (!o.out.empty()) j["out"] = o.out;
+    printJson(j);
+  } else {
+    printTable(r);
+    if (!o.out.empty()) std::printf("identified project written to %s\n", o.out.c_str());
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 void registerIdentify(CLI::App& app, Action& action) {
@@ -62,8 +110,14 @@ void registerIdentify(CLI::App& app, Action& action) {
       "column the input is the project's own taught data (its compensated u), the log starting "
       "with the move. Prints a table, or JSON with --json (SI units). Exit 0 ok, 1 fit failed "
       "(not identifiable, not converged), 2 bad input.");
-  cmd->add_option("project", o->project, "belt project file (JSON)")->required();
-  cmd->add_option("log", o->log, "measured log (CSV, TwinCAT Scope CSV)")->required();
+  cmd->add_option("project", o->project,
+                  "belt project file (JSON); with --measurement optional (default: the project "
+                  "stored with the measurement's run)");
+  cmd->add_option("log", o->log, "measured log (CSV, TwinCAT Scope CSV); not with --measurement");
+  cmd->add_option("--measurement", o->measurement,
+                  "fit this measurement of the experiment log (`log import`) instead of a file")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--db", o->db, "experiment log for --measurement (default: the user's)");
   cmd->add_option("--map", o->map,
                   "time=COL,input=COL,motor=COL,load=COL (name or #number; default: guessed)");
   cmd->add_option("--free", o->free, "free parameters: J_M,J_L,K_L,D_L[,Kp,Kv]");
@@ -72,6 +126,28 @@ void registerIdentify(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "write the project with the identified model here");
   cmd->callback([o, &action] {
     action = [o]() -> int {
+      pipeline::IdentifyModelOptions opt;
+      auto free = identification::parseBeltParamList(o->free);
+      if (!free) return reportError(free.error().withContext("--free"));
+      opt.free = *free;
+      opt.max_offset_s = o->max_offset;
+      if (o->measurement > 0 || !o->db.empty()) {
+        if (o->measurement <= 0 || !o->log.empty() || !o->map.empty()) {
+          return reportError(Error{ErrorCode::kInvalidArgument,
+                                   "--measurement ID (with --db FILE) replaces LOG.csv and --map: "
+                                   "give either a log file or a stored measurement"});
+        }
+        auto r = identifyStored(*o, opt);
+        if (!r) {
+          return r.error().code == ErrorCode::kIo ? (reportError(r.error()), kExitBadInput)
+                                                  : reportFitError(r.error());
+        }
+        return report(*o, *r);
+      }
+      if (o->project.empty() || o->log.empty()) {
+        return reportError(Error{ErrorCode::kInvalidArgument,
+                                 "identify needs PROJECT.json and LOG.csv, or --measurement ID"});
+      }
       auto project = loadProjectOrReport(o->project);
       if (!project) return kExitBadInput;
       if (project->kind == io::ProjectKind::kMulti) return multiUnsupported("identify");
@@ -84,26 +160,10 @@ void registerIdentify(CLI::App& app, Action& action) {
                          ? Result<pipeline::IdentifyColumns>(pipeline::guessIdentifyColumns(*table))
                          : pipeline::parseIdentifyColumns(*table, o->map);
       if (!columns) return reportError(columns.error());
-      pipeline::IdentifyModelOptions opt;
-      auto free = identification::parseBeltParamList(o->free);
-      if (!free) return reportError(free.error().withContext("--free"));
-      opt.free = *free;
-      opt.max_offset_s = o->max_offset;
       const std::string name = std::filesystem::path(o->log).filename().string();
       auto r = pipeline::identifyModel(*project, *table, *columns, name, opt);
       if (!r) return reportFitError(r.error());
-      if (!o->out.empty()) {
-        if (auto s = io::saveProject(r->identified, o->out); !s) return reportError(s.error());
-      }
-      if (o->json) {
-        auto j = pipeline::toJson(*r);
-        if (!o->out.empty()) j["out"] = o->out;
-        printJson(j);
-      } else {
-        printTable(*r);
-        if (!o->out.empty()) std::printf("identified project written to %s\n", o->out.c_str());
-      }
-      return kExitOk;
+      return report(*o, *r);
     };
   });
 }

@@ -138,6 +138,43 @@ TEST(CliIdentify, MapWithInputColumnAndTable) {
   EXPECT_EQ(js["parameters"].size(), 3u);
 }
 
+// A log imported into the experiment log (`log import`) and fitted from there: the project is
+// the one stored with the run, the input its taught data.
+TEST(CliIdentify, AMeasurementOfTheExperimentLog) {
+  TempDir dir;
+  const std::string project = writeProject(dir);
+  writeLog(dir / "log.csv", false);
+  const std::string db = "'" + (dir / "log.sqlite").string() + "'";
+  auto add = runCli("log --db " + db + " add " + project);
+  ASSERT_EQ(add.status, 0) << add.err;
+  const auto run_id = json::parse(add.out)["id"].get<std::int64_t>();
+  auto imp = runCli("log --db " + db + " import " + std::to_string(run_id) + " " +
+                    (dir / "log.csv").string());
+  ASSERT_EQ(imp.status, 0) << imp.err;
+  const auto m = json::parse(imp.out)["measurement_id"].get<std::int64_t>();
+  auto r = runCli("identify --measurement " + std::to_string(m) + " --db " + db + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["input"], "project");
+  const auto t = truth();
+  EXPECT_NEAR(identified(j, "K_L"), t.K_L, 1e-5 * t.K_L);
+  EXPECT_NEAR(identified(j, "J_M"), t.J_M, 1e-5 * t.J_M);
+  EXPECT_NEAR(j["offset"]["samples"].get<double>(), 2.0, 1e-4);
+  // With a project file, that project is the start; a log file as well is an error.
+  auto with_project =
+      runCli("identify " + project + " --measurement " + std::to_string(m) + " --db " + db);
+  EXPECT_EQ(with_project.status, 0) << with_project.err;
+  auto both = runCli("identify " + project + " " + (dir / "log.csv").string() + " --measurement " +
+                     std::to_string(m) + " --db " + db);
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("either a log file or a stored measurement"), std::string::npos)
+      << both.err;
+  auto missing = runCli("identify --measurement 999 --db " + db);
+  EXPECT_EQ(missing.status, 2) << missing.err;
+  auto no_db = runCli("identify --measurement 1 --db '" + (dir / "none.sqlite").string() + "'");
+  EXPECT_EQ(no_db.status, 2) << no_db.err;
+}
+
 TEST(CliIdentify, ExitCodes) {
   TempDir dir;
   const std::string project = writeProject(dir);

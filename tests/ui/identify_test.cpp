@@ -20,9 +20,11 @@
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
 #include "flexteach/trajectory/planner.hpp"
+#include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/identify_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
+#include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/identify_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/identify_dialog.hpp"
@@ -132,6 +134,51 @@ TEST(IdentifyDialog, FitsShowsTheTableAndAppliesAsOneUndoStep) {
   EXPECT_EQ(doc->project().belt.drive.J_L, before.J_L);
   EXPECT_EQ(doc->project().belt.drive.K_L, before.K_L);
   EXPECT_EQ(doc->project().belt.drive.D_L, before.D_L);
+}
+
+// Experiments → Identify Model from Selected Run's Measurement: the log imported onto a run is
+// read back from the experiment log and fitted like a file.
+TEST(IdentifyDialog, AStoredMeasurementIsFittedLikeAFile) {
+  QTemporaryDir dir;
+  const QString log = dir.filePath(QStringLiteral("measured.csv"));
+  writeLog(log.toStdString());
+  MainWindow window(startProject(), nullptr, pipelineRunFunction(),
+                    dir.filePath(QStringLiteral("e.sqlite")));
+  window.runPresenter()->setDebounce(0);
+  auto* experiments = window.experiments()->presenter();
+  ASSERT_TRUE(waitFor([&] {
+    return window.runPresenter()->lastResult().belt && experiments->isOpen() &&
+           experiments->pending() == 0;
+  }));
+  QSignalSpy saved(experiments, &ExperimentsPresenter::runSaved);
+  experiments->saveRun(window.runPresenter()->lastResult());
+  ASSERT_TRUE(waitFor([&] { return saved.count() == 1 && experiments->pending() == 0; }));
+  const qint64 run_id = saved.at(0).at(0).toLongLong();
+  auto table = ExperimentsPresenter::previewLog(log);
+  ASSERT_TRUE(table) << table.error().message;
+  const storage::ChannelMap map = storage::guessChannelMap(*table);
+  QSignalSpy imported(experiments, &ExperimentsPresenter::measurementImported);
+  experiments->importMeasurement(run_id, log, map);
+  ASSERT_TRUE(waitFor([&] { return imported.count() == 1 && experiments->pending() == 0; }));
+
+  QSignalSpy failed(experiments, &ExperimentsPresenter::failed);
+  experiments->loadLatestMeasurement(run_id);  // what the Experiments menu action does
+  auto* presenter = window.identify()->presenter();
+  ASSERT_TRUE(waitFor([&] { return presenter->hasLog() && experiments->pending() == 0; }))
+      << (failed.isEmpty() ? std::string() : failed.at(0).at(0).toString().toStdString());
+  IdentifyDialog* dialog = window.identify()->showDialog();
+  EXPECT_TRUE(presenter->logPath().contains(QStringLiteral("measurement #")));
+  EXPECT_EQ(dialog->columnBox(2)->currentText(), QStringLiteral("motor [rad]"));
+  QSignalSpy done(presenter, &IdentifyPresenter::finished);
+  dialog->fitButton()->click();
+  ASSERT_TRUE(waitFor([&] { return done.count() == 1; })) << dialog->summaryText().toStdString();
+  EXPECT_NEAR(presenter->result()->fit.params.K_L, truth().K_L, 0.02 * truth().K_L);
+  EXPECT_TRUE(presenter->result()->input_from_project);
+  // A run without a measurement: a message, no dialog change.
+  experiments->loadLatestMeasurement(run_id + 1000);
+  ASSERT_TRUE(waitFor([&] { return failed.count() == 1 && experiments->pending() == 0; }));
+  dialog->close();
+  window.document()->undoStack()->setClean();
 }
 
 TEST(IdentifyPresenter, StaleFitDroppedCancelAndBadLog) {

@@ -15,11 +15,11 @@
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/identify_controller.hpp"
 #include "flexteach/ui/app/profile_compare_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/shapers_controller.hpp"
 #include "flexteach/ui/app/study_controller.hpp"
-#include "flexteach/ui/app/identify_controller.hpp"
 #include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/arm_view_model.hpp"
@@ -126,6 +126,8 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(profiles_, &ProfileCompareController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+  connect(experiments_->presenter(), &ExperimentsPresenter::measurementLoaded, identify_,
+          &IdentifyController::showMeasurement);
   connect(identify_, &IdentifyController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(exporter_, &ExportController::message, this,

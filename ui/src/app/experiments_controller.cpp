@@ -120,6 +120,14 @@ void ExperimentsController::addMenu(QMenu* menu) {
     }
     importMeasurement(ids.front());
   });
+  menu->addAction(tr("I&dentify Model from Selected Run's Measurement…"), this, [this] {
+    const auto ids = view_->selectedIds();
+    if (ids.size() != 1) {
+      emit message(tr("Select one run with a measurement to identify the model from"));
+      return;
+    }
+    presenter_->loadLatestMeasurement(ids.front());
+  });
   menu->addAction(tr("&Clear Overlay"), presenter_, &ExperimentsPresenter::clearOverlays);
   menu->addSeparator();
   menu->addAction(tr("&Database…"), this, &ExperimentsController::chooseDatabase);

@@ -25,4 +25,10 @@ IdentifyDialog* IdentifyController::showDialog() {
   return dialog_;
 }
 
+IdentifyDialog* IdentifyController::showMeasurement(const storage::MeasurementRecord& measurement) {
+  IdentifyDialog* dialog = showDialog();
+  presenter_->loadMeasurement(measurement);
+  return dialog;
+}
+
 }  // namespace flexteach::ui

@@ -165,6 +165,29 @@ void ExperimentsPresenter::openRun(std::int64_t id) {
       });
 }
 
+void ExperimentsPresenter::loadLatestMeasurement(std::int64_t run_id) {
+  submit<Result<storage::MeasurementRecord>>(
+      [run_id](storage::ExperimentLog& log) -> Result<storage::MeasurementRecord> {
+        auto list = log.listMeasurements(run_id);
+        if (!list) return tl::unexpected(list.error());
+        if (list->empty()) {
+          return fail(ErrorCode::kInvalidArgument,
+                      "run " + std::to_string(run_id) +
+                          " has no measurement: import one first (Import Measurement)");
+        }
+        std::int64_t latest = 0;
+        for (const auto& m : *list) latest = std::max(latest, m.id);
+        return log.loadMeasurement(latest);
+      },
+      [this, run_id](Result<storage::MeasurementRecord> m) {
+        if (!m) {
+          emit failed(tr("Run #%1: %2").arg(run_id).arg(qs(m.error().message)));
+          return;
+        }
+        emit measurementLoaded(*m);
+      });
+}
+
 void ExperimentsPresenter::modifyAndRefresh(
     std::function<Result<void>(storage::ExperimentLog&)> change) {
   submit<Result<void>>(std::move(change), [this](Result<void> done) {

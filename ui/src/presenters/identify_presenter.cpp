@@ -23,6 +23,35 @@ bool IdentifyPresenter::loadLog(const QString& path) {
   }
   table_ = std::move(*table);
   path_ = path;
+  source_name_ = QFileInfo(path).fileName();
+  guess_ = pipeline::guessIdentifyColumns(*table_);
+  emit logLoaded();
+  return true;
+}
+
+bool IdentifyPresenter::loadMeasurement(const storage::MeasurementRecord& m) {
+  io::LogTable table;
+  bool has_t = false, has_channel = false;
+  // Named as the column guess recognises them; the units are SI already.
+  const std::pair<const char*, const char*> kColumns[] = {
+      {"t", "time"}, {"motor_pos", "motor"}, {"load_pos", "load"}};
+  for (const auto& [series, column] : kColumns) {
+    for (const auto& s : m.series) {
+      if (s.name != series) continue;
+      table.columns.push_back({column, s.unit, s.values});
+      (std::string(series) == "t" ? has_t : has_channel) = true;
+    }
+  }
+  if (!has_t || !has_channel) {
+    emit failed(tr("Measurement #%1 has no time or no motor/load series to fit.").arg(m.id));
+    return false;
+  }
+  table_ = std::move(table);
+  path_ = tr("measurement #%1 of run #%2 (%3)")
+              .arg(m.id)
+              .arg(m.run_id)
+              .arg(QString::fromStdString(m.source_name));
+  source_name_ = path_;
   guess_ = pipeline::guessIdentifyColumns(*table_);
   emit logLoaded();
   return true;
@@ -58,7 +87,7 @@ void IdentifyPresenter::run(const pipeline::IdentifyColumns& columns,
   }
   pipeline::IdentifyModelOptions options;
   options.free = free;
-  const std::string name = QFileInfo(path_).fileName().toStdString();
+  const std::string name = source_name_.toStdString();
   QFuture<Result<pipeline::ModelIdentification>> future =
       QtConcurrent::run([project = document_->project(), table = *table_, columns, name, options,
                          cancel = cancel_]() mutable {

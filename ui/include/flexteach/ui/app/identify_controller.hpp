@@ -1,8 +1,11 @@
 #pragma once
 // Run → Identify Model…: one IdentifyPresenter and its dialog (opened once, raised afterwards).
+// Experiments → Identify Model from Selected Run's Measurement… opens it on a stored measurement.
 
 #include <QObject>
 #include <QPointer>
+
+#include "flexteach/storage/records.hpp"
 
 class QWidget;
 
@@ -18,6 +21,8 @@ class IdentifyController : public QObject {
   IdentifyController(QWidget* window, ProjectDocument* document);
 
   IdentifyDialog* showDialog();
+  // The dialog with a measurement of the experiment log as the log to fit.
+  IdentifyDialog* showMeasurement(const storage::MeasurementRecord& measurement);
   [[nodiscard]] IdentifyPresenter* presenter() const { return presenter_; }
 
  signals:

@@ -74,6 +74,9 @@ class ExperimentsPresenter : public QObject {
   // Imports onto the run (nothing is stored on error), then overlays it: measurementImported.
   void importMeasurement(std::int64_t run_id, const QString& file, const storage::ChannelMap& map);
 
+  // Reads the run's latest measurement: measurementLoaded(record), or failed() (none, …).
+  void loadLatestMeasurement(std::int64_t run_id);
+
   // Overlays the selected runs' motor and load curves and their latest measurement each.
   void overlayRuns(const std::vector<std::int64_t>& ids);
   void clearOverlays();
@@ -100,6 +103,7 @@ class ExperimentsPresenter : public QObject {
   void runSaved(qint64 id);
   void projectRestored(const flexteach::io::Project& project, qint64 id);
   void measurementImported(qint64 run_id, qint64 measurement_id);
+  void measurementLoaded(const flexteach::storage::MeasurementRecord& measurement);
   void overlaysChanged();
   void exportRecorded(qint64 id);
   void info(const QString& message);

@@ -15,6 +15,7 @@
 
 #include "flexteach/io/log_import.hpp"
 #include "flexteach/pipeline/identify_model.hpp"
+#include "flexteach/storage/records.hpp"
 
 namespace flexteach::ui {
 
@@ -29,6 +30,10 @@ class IdentifyPresenter : public QObject {
   // Reads and parses the log; on success its columns and the guessed mapping are available and
   // logLoaded() is emitted, else failed(message) and false.
   bool loadLog(const QString& path);
+  // A measurement of the experiment log as the log to fit (its series t, motor_pos, load_pos in
+  // SI as `log import` stored them; no input column, so the input is the open project's taught
+  // data): logLoaded(), or failed(message) and false when it has no t or no channel.
+  bool loadMeasurement(const storage::MeasurementRecord& measurement);
   [[nodiscard]] bool hasLog() const { return table_.has_value(); }
   [[nodiscard]] const QString& logPath() const { return path_; }
   // "name [unit]" per column, in order.
@@ -58,6 +63,7 @@ class IdentifyPresenter : public QObject {
   ProjectDocument* document_;
   std::optional<io::LogTable> table_;
   QString path_;
+  QString source_name_;  // names the log in the result: the file name, or the measurement
   pipeline::IdentifyColumns guess_;
   std::shared_ptr<std::atomic<bool>> cancel_;
   quint64 generation_ = 0;
