@@ -6,12 +6,14 @@
 // record the wall time from the edit to that replot. That first replot after an edit is a draft
 // (1-pixel pens, PlotPanel::isDraft); the full-quality redraw follows once the edits pause.
 //
-// Two passes: with the window's own debounce (what a user sees: an edit after a quiet spell
+// Two passes: with the window's own interval (what a user sees: an edit after a quiet spell
 // runs at once, edits within the interval are coalesced; the interval adapts to the run time,
-// 16 ms for the paper's belt), and with the debounce set to 0 (the latency of the run plus the
-// redraw alone). Prints one JSON object per pass on stdout (read by
+// 0 ms for the paper's belt; "shipped": true), and with the interval set to 0 (the latency of the
+// run plus the redraw alone). Prints one JSON object per pass on stdout (read by
 // bench/compare/report.py): median and 95th percentile in ms, and the mean run time the
-// presenter measured. Run with QT_QPA_PLATFORM=offscreen (set here when unset).
+// presenter measured, and the median CPU time of the whole process per edit (GUI thread and the
+// run's worker: the work itself, less sensitive than wall time to other load on a shared
+// machine). Run with QT_QPA_PLATFORM=offscreen (set here when unset).
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
@@ -20,6 +22,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -74,8 +77,15 @@ bool waitUntil(ui::MainWindow& window, Pred done) {
   return !timed_out;
 }
 
+double processCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
 struct Pass {
   std::vector<double> ms;
+  std::vector<double> cpu_ms;
   double run_seconds = 0.0;  // sum of the presenter's run times
 };
 
@@ -98,6 +108,7 @@ bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
             replotted = true;
           }
         });
+    const double cpu0 = processCpuMs();
     QElapsedTimer timer;
     timer.start();
     // The parameter table's signal: MainWindow forwards it to ProjectDocument::setParameter,
@@ -105,6 +116,7 @@ bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
     emit window.parameterPanel()->editRequested(QString::fromLatin1(kKey), value, ++session);
     const bool ok = waitUntil(window, [&] { return replotted; });
     const double ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+    const double cpu_ms = processCpuMs() - cpu0;
     QObject::disconnect(c_replot);
     if (!ok) {
       std::fprintf(stderr, "bench_gui: edit %d (gamma = %g) was not replotted within %d ms\n", i,
@@ -112,6 +124,7 @@ bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
       return false;
     }
     out.ms.push_back(ms);
+    out.cpu_ms.push_back(cpu_ms);
     out.run_seconds += runner->lastResult().seconds;
     // Let the window finish what the result triggered (metrics, status) before the next edit.
     QApplication::processEvents();
@@ -119,15 +132,16 @@ bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
   return true;
 }
 
-void print(const char* name, int debounce_ms, bool default_heap, const Pass& p) {
+void print(const char* name, bool shipped, int debounce_ms, bool default_heap, const Pass& p) {
   std::printf(
-      "{\"benchmark\": \"%s\", \"debounce_ms\": %d, \"heap\": \"%s\", \"edits\": %zu, "
+      "{\"benchmark\": \"%s\", \"shipped\": %s, \"debounce_ms\": %d, \"heap\": \"%s\", "
+      "\"edits\": %zu, "
       "\"median_ms\": %.3f, \"p95_ms\": %.3f, \"min_ms\": %.3f, \"max_ms\": %.3f, "
-      "\"mean_run_ms\": %.3f}\n",
-      name, debounce_ms, default_heap ? "glibc default" : "tuned", p.ms.size(),
-      percentile(p.ms, 0.5), percentile(p.ms, 0.95), *std::min_element(p.ms.begin(), p.ms.end()),
-      *std::max_element(p.ms.begin(), p.ms.end()),
-      1e3 * p.run_seconds / static_cast<double>(p.ms.size()));
+      "\"mean_run_ms\": %.3f, \"median_cpu_ms\": %.3f}\n",
+      name, shipped ? "true" : "false", debounce_ms, default_heap ? "glibc default" : "tuned",
+      p.ms.size(), percentile(p.ms, 0.5), percentile(p.ms, 0.95),
+      *std::min_element(p.ms.begin(), p.ms.end()), *std::max_element(p.ms.begin(), p.ms.end()),
+      1e3 * p.run_seconds / static_cast<double>(p.ms.size()), percentile(p.cpu_ms, 0.5));
   std::fflush(stdout);
 }
 
@@ -170,8 +184,8 @@ int main(int argc, char** argv) {
       break;
     }
     // As shipped, the interval the presenter adapted to (the runs' wall time, 16 … 120 ms).
-    print("gui_edit_to_frame", debounce < 0 ? window.runPresenter()->debounce() : debounce,
-          default_heap, p);
+    print("gui_edit_to_frame", debounce < 0,
+          debounce < 0 ? window.runPresenter()->debounce() : debounce, default_heap, p);
   }
   window.document()->undoStack()->setClean();  // no "save changes?" on the way out
   return status;

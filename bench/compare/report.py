@@ -123,10 +123,11 @@ def main(d):
             "<= 16 ms median", None)
     for g in gui:
         fig = (f"median {g['median_ms']:.1f} ms, p95 {g['p95_ms']:.1f} ms over {g['edits']} edits"
-               f" (run itself {g['mean_run_ms']:.2f} ms; heap {g.get('heap', 'tuned')})")
-        if g["debounce_ms"] > 0:
+               f" (run itself {g['mean_run_ms']:.2f} ms; process CPU {g.get('median_cpu_ms', float('nan')):.1f} ms"
+               f" per edit; heap {g.get('heap', 'tuned')})")
+        if g.get("shipped", g["debounce_ms"] > 0):
             # As shipped: the presenter's debounce is part of what the user waits for.
-            row(f"GUI edit-to-frame (paper case, debounce {g['debounce_ms']} ms as shipped)", fig,
+            row(f"GUI edit-to-frame (paper case, interval {g['debounce_ms']} ms as shipped)", fig,
                 "<= 16 ms median", g["median_ms"] <= 16.0)
         else:
             row("GUI edit-to-frame (paper case, debounce 0)", fig, "<= 16 ms median",

@@ -3,6 +3,7 @@
 #include <qcustomplot.h>
 #include <QFileInfo>
 #include <QImage>
+#include <QPointer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolButton>
@@ -129,6 +130,47 @@ TEST(PlotPanel, AReRunIsADraftUntilTheEditsPause) {
   spec.panels.pop_back();
   panel.setSpec(spec);
   EXPECT_FALSE(panel.isDraft());
+}
+
+TEST(PlotPanel, AReRunReplacesTheDataInPlaceWithOneReplot) {
+  PlotPanel panel;
+  panel.resize(800, 500);
+  PlotSpec spec = twoPanels();
+  panel.setSpec(spec);
+  // QPointer: an address alone could be reused by a rebuild.
+  const QPointer<QCPGraph> graph = panel.plot()->graph(0);
+  const QPointer<QCPAxisRect> rect = panel.plot()->axisRect(0);
+  QTest::qWait(20);
+  int replots = 0;
+  QObject::connect(panel.plot(), &QCustomPlot::afterReplot, [&] { ++replots; });
+  // New data and one spike fewer: the same graphs and axis rects take the new values.
+  spec.panels[0].series[1].y = {0.0, 0.25, 0.5, 0.75};
+  spec.panels[0].markers.pop_back();
+  spec.panels[0].markers[0].x = 0.2;
+  spec.panels[1].series[0].x = {0.0, 0.2, 0.4, 0.6};
+  panel.setSpec(spec);
+  EXPECT_EQ(replots, 1);  // one frame per edit, no queued second one
+  QTest::qWait(20);
+  EXPECT_EQ(replots, 1);
+  ASSERT_TRUE(graph && rect);
+  EXPECT_EQ(panel.plot()->graph(0), graph.data());
+  EXPECT_EQ(panel.plot()->axisRect(0), rect.data());
+  EXPECT_EQ(panel.plot()->graphCount(), 3);
+  EXPECT_EQ(panel.graphData("pos", "b_pos")->second, (QVector<double>{0.0, 0.25, 0.5, 0.75}));
+  const auto markers = panel.markerPositions("pos");
+  ASSERT_EQ(markers.size(), 1u);
+  EXPECT_DOUBLE_EQ(markers[0].first, 0.2);
+  EXPECT_EQ(panel.plot()->itemCount(), 1 * 2 + 2 * 2);  // a tracer and a label; cursor items
+  // The view was not zoomed, so it fits the new data.
+  EXPECT_DOUBLE_EQ(panel.plot()->axisRect(1)->axis(QCPAxis::atBottom)->range().upper, 0.6);
+  panel.setCursorTime(0.4);
+  EXPECT_NE(panel.readoutText().indexOf(QStringLiteral("ȧ 10")), -1)
+      << panel.readoutText().toStdString();
+  // A different style is a new layout: rebuilt.
+  spec.panels[0].series[0].style.color = Qt::green;
+  panel.setSpec(spec);
+  EXPECT_FALSE(rect);
+  EXPECT_EQ(panel.plot()->graph(0)->pen().color(), QColor(Qt::green));
 }
 
 TEST(PlotPanel, APanelCanBeHidden) {

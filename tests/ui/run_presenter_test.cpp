@@ -1,8 +1,10 @@
 // The run presenter without any view: debouncing, stale results, invalid fields, cancelling.
 #include <gtest/gtest.h>
 
+#include <QElapsedTimer>
 #include <QSemaphore>
 #include <QSignalSpy>
+#include <QTest>
 #include <QThread>
 #include <atomic>
 
@@ -51,8 +53,8 @@ TEST(RunPresenter, ABurstOfRequestsRunsAtMostTwiceAndTheLastWins) {
   EXPECT_FALSE(presenter.isBusy());
 }
 
-// By default the interval follows the runs' wall time within [16, 120] ms: a sub-millisecond
-// belt run coalesces edits over one frame, a slow run over longer.
+// By default the interval follows the runs' wall time within [0, 120] ms: a sub-millisecond
+// belt run is not held back, a slow run coalesces the edits over longer.
 TEST(RunPresenter, TheDefaultIntervalAdaptsToTheRunTime) {
   std::atomic<int> delay_ms{0};
   RunPresenter presenter([&](const io::Project& p, RunControl&) {
@@ -72,6 +74,27 @@ TEST(RunPresenter, TheDefaultIntervalAdaptsToTheRunTime) {
   presenter.runNow(withJL(4e-5));
   ASSERT_TRUE(waitFor([&] { return ready.count() == 3 && !presenter.isBusy(); }));
   EXPECT_EQ(presenter.debounce(), 50);
+}
+
+// A drag: a request every 5 ms for 0.6 s with a 60 ms interval. Runs follow during the drag
+// (about one per interval), not only once it stops; the last request wins at the end.
+TEST(RunPresenter, AContinuousStreamOfRequestsRunsOncePerInterval) {
+  RunPresenter presenter([&](const io::Project& p, RunControl&) { return fakeRun(p); });
+  presenter.setDebounce(60);
+  QSignalSpy ready(&presenter, &RunPresenter::beltRunReady);
+  QElapsedTimer clock;
+  clock.start();
+  int i = 0;
+  while (clock.elapsed() < 600) {
+    presenter.request(withJL(++i * 1e-6));
+    QTest::qWait(5);
+  }
+  const auto during = ready.count();
+  EXPECT_GE(during, 3);             // ~10 intervals; a loaded machine may skip some
+  EXPECT_LE(during, 600 / 60 + 2);  // not one per request
+  ASSERT_TRUE(waitFor([&] { return !presenter.isBusy(); }));
+  auto run = ready.last().at(0).value<std::shared_ptr<const pipeline::BeltRun>>();
+  EXPECT_EQ(run->metrics.move_time, i * 1e-6);
 }
 
 // An edit after a quiet spell does not wait for the debounce interval.

@@ -78,19 +78,21 @@ PlotPanel::~PlotPanel() {
 }
 
 void PlotPanel::setSpec(PlotSpec spec) {
-  // Keep the user's view when the same panels are drawn again.
-  std::map<QString, QCPRange> y_ranges;
-  QCPRange x_range;
   bool same_panels = spec.panels.size() == spec_.panels.size();
   for (std::size_t i = 0; same_panels && i < spec.panels.size(); ++i) {
     same_panels = spec.panels[i].id == spec_.panels[i].id;
   }
+  // Keep the user's view when the same panels are drawn again.
   const bool keep = user_view_ && same_panels && !panels_.empty();
   // The same panels again is an edit's re-run: drawn at once with 1-pixel cosmetic pens, which
   // Qt's raster engine strokes on its fast path (a wide or dashed pen is outlined and filled,
   // most of a frame's time), then redrawn with the real pens when the edits pause.
   draft_ = same_panels && !panels_.empty() && !spec.panels.empty();
-  if (keep) {
+  // Same panels, series and styles: only the data changes, and the QCustomPlot objects stay.
+  const bool in_place = !panels_.empty() && plot_detail::sameLayout(spec, spec_);
+  std::map<QString, QCPRange> y_ranges;
+  QCPRange x_range;
+  if (keep && !in_place) {
     x_range = panels_.front()->rect->axis(QCPAxis::atBottom)->range();
     for (auto* p : panels_) y_ranges[p->spec->id] = p->rect->axis(QCPAxis::atLeft)->range();
   }
@@ -105,18 +107,22 @@ void PlotPanel::setSpec(PlotSpec spec) {
   for (const auto& e : spec_.legend) group_visible_.try_emplace(e.group, e.visible);
   for (const auto& p : spec_.panels) panel_visible_.try_emplace(p.id, p.visible);
   if (legend_changed) rebuildLegend();
-  rebuild();
-  if (keep) {
+  if (in_place) {
+    refreshData();
+  } else {
+    rebuild();
+  }
+  if (keep && !in_place) {
     for (auto* p : panels_) {
       p->rect->axis(QCPAxis::atBottom)->setRange(x_range);
       if (auto it = y_ranges.find(p->spec->id); it != y_ranges.end()) {
         p->rect->axis(QCPAxis::atLeft)->setRange(it->second);
       }
     }
-    plot_->replot();
-  } else {
-    resetView();
+  } else if (!keep) {
+    fitView();
   }
+  plot_->replot();  // the only replot of an edit's frame
   if (draft_) {
     quality_timer_->start();
   } else {
@@ -135,11 +141,8 @@ void PlotPanel::rebuild() {
   auto* margins = findChild<QCPMarginGroup*>();
   if (!margins) margins = new QCPMarginGroup(plot_);
   QFont label_font = font();
-  QFont marker_font = font();
-  if (font().pointSizeF() > 0) {
-    label_font.setPointSizeF(font().pointSizeF() * 0.95);
-    marker_font.setPointSizeF(font().pointSizeF() * 0.85);
-  }
+  if (font().pointSizeF() > 0) label_font.setPointSizeF(font().pointSizeF() * 0.95);
+  const QFont marker_font = markerFont();
   int row = 0;
   for (const PlotPanelSpec& ps : spec_.panels) {
     if (!panel_visible_[ps.id]) continue;
@@ -174,23 +177,7 @@ void PlotPanel::rebuild() {
       g->setAdaptiveSampling(true);
       items->graphs.emplace_back(&s, g);
     }
-    for (const PlotMarker& m : ps.markers) {
-      auto* tracer = new QCPItemTracer(plot_);
-      tracer->setClipAxisRect(items->rect);
-      tracer->position->setAxes(xa, ya);
-      tracer->position->setCoords(m.x, m.y);
-      tracer->setStyle(QCPItemTracer::tsCircle);
-      tracer->setSize(9);
-      items->markers.push_back(tracer);
-      auto* label = new QCPItemText(plot_);
-      label->setClipAxisRect(items->rect);
-      label->position->setType(QCPItemPosition::ptAbsolute);
-      label->position->setParentAnchor(tracer->position);
-      label->setText(m.label);
-      label->setFont(marker_font);
-      label->setPadding(QMargins(4, 2, 4, 2));
-      items->labels.push_back(label);
-    }
+    addMarkers(items);
     items->cursor_line = new QCPItemStraightLine(plot_);
     items->cursor_line->setClipAxisRect(items->rect);
     items->cursor_line->point1->setAxes(xa, ya);
@@ -216,8 +203,68 @@ void PlotPanel::rebuild() {
     xa->setLabel(last ? spec_.x_label : QString());
   }
   applyTheme();
-  applyVisibility();
-  setCursorTime(cursor_);
+  updateGraphVisibility();
+  updateCursorItems();
+}
+
+QFont PlotPanel::markerFont() const {
+  QFont f = font();
+  if (font().pointSizeF() > 0) f.setPointSizeF(font().pointSizeF() * 0.85);
+  return f;
+}
+
+void PlotPanel::addMarkers(PanelItems* items) {
+  QCPAxis* xa = items->rect->axis(QCPAxis::atBottom);
+  QCPAxis* ya = items->rect->axis(QCPAxis::atLeft);
+  const QFont font = markerFont();
+  for (const PlotMarker& m : items->spec->markers) {
+    auto* tracer = new QCPItemTracer(plot_);
+    tracer->setClipAxisRect(items->rect);
+    tracer->position->setAxes(xa, ya);
+    tracer->position->setCoords(m.x, m.y);
+    tracer->setStyle(QCPItemTracer::tsCircle);
+    tracer->setSize(9);
+    items->markers.push_back(tracer);
+    auto* label = new QCPItemText(plot_);
+    label->setClipAxisRect(items->rect);
+    label->position->setType(QCPItemPosition::ptAbsolute);
+    label->position->setParentAnchor(tracer->position);
+    label->setText(m.label);
+    label->setFont(font);
+    label->setPadding(QMargins(4, 2, 4, 2));
+    items->labels.push_back(label);
+  }
+}
+
+void PlotPanel::removeMarkers(PanelItems* items) {
+  for (auto* label : items->labels) plot_->removeItem(label);  // before its parent anchor
+  for (auto* tracer : items->markers) plot_->removeItem(tracer);
+  items->labels.clear();
+  items->markers.clear();
+}
+
+void PlotPanel::refreshData() {
+  std::size_t i = 0;
+  for (const PlotPanelSpec& ps : spec_.panels) {
+    if (!panel_visible_[ps.id]) continue;
+    PanelItems* items = panels_[i++];
+    items->spec = &ps;
+    for (std::size_t j = 0; j < ps.series.size(); ++j) {
+      items->graphs[j].first = &ps.series[j];
+      items->graphs[j].second->setData(ps.series[j].x, ps.series[j].y, true);
+    }
+    if (items->markers.size() == ps.markers.size()) {
+      for (std::size_t j = 0; j < ps.markers.size(); ++j) {
+        items->markers[j]->position->setCoords(ps.markers[j].x, ps.markers[j].y);
+        items->labels[j]->setText(ps.markers[j].label);
+      }
+    } else {
+      removeMarkers(items);
+      addMarkers(items);
+    }
+  }
+  applyTheme();
+  updateCursorItems();
 }
 
 void PlotPanel::linkTimeAxes(QCPAxisRect* source) {
@@ -231,6 +278,11 @@ void PlotPanel::linkTimeAxes(QCPAxisRect* source) {
 }
 
 void PlotPanel::resetView() {
+  fitView();
+  plot_->replot();
+}
+
+void PlotPanel::fitView() {
   user_view_ = false;
   const auto [t0, t1] = timeRange();
   for (auto* p : panels_) {
@@ -248,7 +300,6 @@ void PlotPanel::resetView() {
     if (!(pad > 0)) pad = std::max(1e-12, 0.1 * std::abs(r.center()));
     ya->setRange(r.lower - pad, r.upper + pad);
   }
-  plot_->replot();
 }
 
 std::pair<double, double> PlotPanel::timeRange() const {
@@ -271,8 +322,9 @@ void PlotPanel::setGroupVisible(const QString& group, bool visible) {
     QSignalBlocker block(it->second);
     it->second->setChecked(visible);
   }
-  applyVisibility();
-  setCursorTime(cursor_);
+  updateGraphVisibility();
+  updateCursorItems();
+  plot_->replot();
 }
 
 bool PlotPanel::isGroupVisible(const QString& group) const {
@@ -291,11 +343,10 @@ bool PlotPanel::isPanelVisible(const QString& panel) const {
   return it == panel_visible_.end() || it->second;
 }
 
-void PlotPanel::applyVisibility() {
+void PlotPanel::updateGraphVisibility() {
   for (auto* p : panels_) {
     for (auto& [s, g] : p->graphs) g->setVisible(isGroupVisible(s->group));
   }
-  plot_->replot();
 }
 
 void PlotPanel::applyTheme() {

@@ -59,6 +59,12 @@ QString PlotPanel::panelReadout(const PanelItems& panel, double t) const {
 
 void PlotPanel::setCursorTime(std::optional<double> t) {
   cursor_ = t;
+  updateCursorItems();
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotPanel::updateCursorItems() {
+  const std::optional<double> t = cursor_;
   for (auto* p : panels_) {
     const bool show = t.has_value();
     p->cursor_line->setVisible(show);
@@ -71,7 +77,6 @@ void PlotPanel::setCursorTime(std::optional<double> t) {
     p->readout->setVisible(!text.isEmpty());
   }
   cursor_label_->setText(t ? tr("t = %1 s").arg(QString::number(*t, 'g', 7)) : QString());
-  plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 QString PlotPanel::readoutText() const {

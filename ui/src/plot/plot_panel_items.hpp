@@ -31,6 +31,9 @@ Theme themeOf(const QPalette& palette);
 QColor adapt(const QColor& color, const Theme& theme);
 QIcon lineIcon(const SeriesStyle& style, const Theme& theme);
 void styleAxis(QCPAxis* axis, const Theme& theme);
+// Whether b draws the same panels, series and styles as a (only data and markers may differ),
+// so that a PlotPanel can replace the data in place.
+bool sameLayout(const PlotSpec& a, const PlotSpec& b);
 // The sample of `x` nearest to t (x ascending), or -1 when x is empty.
 qsizetype nearestIndex(const QVector<double>& x, double t);
 

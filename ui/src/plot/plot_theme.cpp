@@ -48,6 +48,31 @@ void styleAxis(QCPAxis* axis, const Theme& theme) {
   axis->grid()->setSubGridVisible(false);
 }
 
+bool sameLayout(const PlotSpec& a, const PlotSpec& b) {
+  const auto same_style = [](const SeriesStyle& x, const SeriesStyle& y) {
+    return x.color == y.color && x.pen == y.pen && x.width == y.width;
+  };
+  if (a.x_label != b.x_label || a.x_log != b.x_log || a.panels.size() != b.panels.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.panels.size(); ++i) {
+    const PlotPanelSpec& p = a.panels[i];
+    const PlotPanelSpec& q = b.panels[i];
+    if (p.id != q.id || p.y_label != q.y_label || p.y_short != q.y_short || p.unit != q.unit ||
+        p.y_log != q.y_log || p.series.size() != q.series.size()) {
+      return false;
+    }
+    for (std::size_t j = 0; j < p.series.size(); ++j) {
+      const PlotSeries& s = p.series[j];
+      const PlotSeries& t = q.series[j];
+      if (s.id != t.id || s.group != t.group || s.name != t.name || !same_style(s.style, t.style)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 qsizetype nearestIndex(const QVector<double>& x, double t) {
   if (x.isEmpty()) return -1;
   const auto it = std::lower_bound(x.begin(), x.end(), t);

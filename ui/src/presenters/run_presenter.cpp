@@ -14,7 +14,12 @@ RunPresenter::RunPresenter(RunFunction run, QObject* parent)
     : QObject(parent), run_(std::move(run)) {
   debounce_.setSingleShot(true);
   debounce_.setInterval(kMaxDebounceMs);  // until the first run says how long runs take
-  connect(&debounce_, &QTimer::timeout, this, &RunPresenter::startPending);
+  // The interval ends: the coalesced edit runs, and the next interval starts with it.
+  connect(&debounce_, &QTimer::timeout, this, [this] {
+    if (!pending_) return;
+    startPending();
+    debounce_.start();
+  });
 }
 
 RunPresenter::~RunPresenter() {
@@ -29,11 +34,13 @@ void RunPresenter::request(const io::Project& project) {
   pending_ = project;
   ++generation_;  // any result still running is stale from now on
   // Leading edge: an edit after a quiet spell runs at once, so the frame follows the edit
-  // (issue 8: edit-to-frame); edits within the interval after it are coalesced into one run when
-  // the interval ends (trailing edge), the last one winning.
-  const bool quiet = !debounce_.isActive() && in_flight_ == 0;
-  debounce_.start();
-  if (quiet) startPending();
+  // (issue 8: edit-to-frame). Edits within the interval are coalesced into one run when it ends;
+  // the timer is not restarted by them (a throttle, not a debounce), so a continuous drag still
+  // gets a run per interval.
+  if (!debounce_.isActive()) {
+    if (in_flight_ == 0) startPending();
+    debounce_.start();
+  }
   updateBusy();
 }
 

@@ -19,6 +19,7 @@ class QCPGraph;
 class QCPItemText;
 class QCPItemStraightLine;
 class QCPItemTracer;
+class QFont;
 class QHBoxLayout;
 class QLabel;
 class QMouseEvent;
@@ -75,9 +76,17 @@ class PlotPanel : public QWidget {
  private:
   struct PanelItems;
   void rebuild();
+  // The same layout again (an edit's re-run): the graphs' data and the markers are replaced in
+  // place, so axis rects, graphs and labels are not recreated.
+  void refreshData();
+  void addMarkers(PanelItems* items);
+  void removeMarkers(PanelItems* items);
+  [[nodiscard]] QFont markerFont() const;
+  void fitView();  // the axes fit the data, without a replot
+  void updateGraphVisibility();
+  void updateCursorItems();
   void rebuildLegend();
   void applyTheme();
-  void applyVisibility();
   void layoutMarkerLabels();
   void linkTimeAxes(QCPAxisRect* source);
   void onMouseMove(QMouseEvent* event);

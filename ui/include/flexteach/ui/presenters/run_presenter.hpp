@@ -50,10 +50,13 @@ class RunPresenter : public QObject {
   explicit RunPresenter(RunFunction run, QObject* parent = nullptr);
   ~RunPresenter() override;  // cancels and waits for the runs still in flight
 
-  // The interval that coalesces a burst of edits. By default it adapts to the runs: the last
-  // run's wall time, clamped to [kMinDebounceMs, kMaxDebounceMs] (one 60 Hz frame for the belt's
-  // sub-millisecond runs, longer for the arm's); setDebounce fixes it.
-  static constexpr int kMinDebounceMs = 16;
+  // The interval that throttles a stream of edits: an edit after a quiet spell runs at once, the
+  // edits within the interval after a run started are coalesced into one run when it ends (the
+  // last one winning), so a slider drag gets a run per interval, not only when it stops. By
+  // default it adapts to the runs: the last run's wall time, clamped to [kMinDebounceMs,
+  // kMaxDebounceMs] (0 for the belt's sub-millisecond runs: the GUI thread's frame already
+  // coalesces the edits that arrive while it draws; longer for the arm's); setDebounce fixes it.
+  static constexpr int kMinDebounceMs = 0;
   static constexpr int kMaxDebounceMs = 120;
   void setDebounce(int milliseconds) {
     adaptive_debounce_ = false;
@@ -61,7 +64,8 @@ class RunPresenter : public QObject {
   }
   [[nodiscard]] int debounce() const { return debounce_.interval(); }
 
-  // Asks for a run of `project` after the debounce interval; a newer request replaces it.
+  // Asks for a run of `project`: at once after a quiet spell, else when the interval ends; a newer
+  // request replaces it.
   // Invalid parameters are reported through fieldErrorsChanged and nothing runs (the last valid
   // result stays on screen).
   void request(const io::Project& project);
