@@ -34,14 +34,8 @@ namespace flexteach::ui {
 namespace {
 
 using identification::BeltParam;
+using test::saveShot;
 using test::waitFor;
-
-void saveShot(QWidget* w, const char* name) {
-  const QString dir = qEnvironmentVariable("FLEXTEACH_SHOT_DIR");
-  if (dir.isEmpty()) return;
-  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
-  w->grab().save(dir + QLatin1Char('/') + QLatin1String(name));
-}
 
 // The paper's belt, uncompensated: its taught data (the trapezoid) excites the belt mode.
 io::Project startProject() {

@@ -23,6 +23,7 @@
 namespace flexteach::ui {
 namespace {
 
+using test::saveShot;
 using test::waitFor;
 
 TEST(ProfileTable, OneRowPerProfileAndCompensationWithUnits) {
@@ -63,14 +64,6 @@ TEST(ProfileTable, PlotShowsBothFeedForwardRunsFromTheCore) {
 }
 
 // FLEXTEACH_SHOT_DIR=docs/screenshots regenerates the README's picture of the dialog.
-void saveShot(QWidget* w, const char* name) {
-  const QString dir = qEnvironmentVariable("FLEXTEACH_SHOT_DIR");
-  if (dir.isEmpty()) return;
-  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();  // the legend's flow layout
-  for (PlotPanel* p : w->findChildren<PlotPanel*>()) p->finishDraft();
-  w->grab().save(dir + QLatin1Char('/') + QLatin1String(name));
-}
-
 TEST(ProfileCompareDialog, RunsFromTheMenuAppliesJerkAndSaves) {
   QTemporaryDir dir;
   MainWindow window(io::defaultProject(), nullptr, pipelineRunFunction(),

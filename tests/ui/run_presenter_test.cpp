@@ -33,7 +33,8 @@ io::Project withJL(double j) {
 }
 
 // A burst of edits: the first runs at once (leading edge), the rest are coalesced into one run
-// at the end of the interval (trailing edge); only the last request's result is shown.
+// at the end of the interval (trailing edge). The leading run's result may show meanwhile; the
+// last request's result is the one left on screen.
 TEST(RunPresenter, ABurstOfRequestsRunsAtMostTwiceAndTheLastWins) {
   std::atomic<int> calls{0};
   RunPresenter presenter([&](const io::Project& p, RunControl&) {
@@ -47,9 +48,16 @@ TEST(RunPresenter, ABurstOfRequestsRunsAtMostTwiceAndTheLastWins) {
   EXPECT_TRUE(presenter.isBusy());
   ASSERT_TRUE(waitFor([&] { return settled.count() > 0 && !presenter.isBusy(); }));
   EXPECT_LE(calls.load(), 2);
-  ASSERT_EQ(ready.count(), 1);
-  auto run = ready.at(0).at(0).value<std::shared_ptr<const pipeline::BeltRun>>();
+  ASSERT_GE(ready.count(), 1);
+  ASSERT_LE(ready.count(), 2);
+  auto run = ready.last().at(0).value<std::shared_ptr<const pipeline::BeltRun>>();
   EXPECT_EQ(run->metrics.move_time, 5e-5);  // the last request won
+  if (ready.count() == 2) {                 // the leading run, shown while the burst was coalesced
+    EXPECT_EQ(
+        ready.first().at(0).value<std::shared_ptr<const pipeline::BeltRun>>()->metrics.move_time,
+        1e-5);
+  }
+  EXPECT_EQ(settled.count(), 1);  // settled once, for the latest request
   EXPECT_FALSE(presenter.isBusy());
 }
 

@@ -25,16 +25,10 @@
 namespace flexteach::ui {
 namespace {
 
+using test::saveShot;
 using test::waitFor;
 
 // FLEXTEACH_SHOT_DIR=docs/screenshots regenerates the README's pictures of the dialogs.
-void saveShot(QWidget* w, const char* name) {
-  const QString dir = qEnvironmentVariable("FLEXTEACH_SHOT_DIR");
-  if (dir.isEmpty()) return;
-  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();  // the legend's flow layout
-  w->grab().save(dir + QLatin1Char('/') + QLatin1String(name));
-}
-
 pipeline::TuneResult tuneUnderTorque(double torque) {
   io::Project p = io::defaultProject();
   p.belt.motion.motor_limits = {};

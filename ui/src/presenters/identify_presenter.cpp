@@ -1,19 +1,16 @@
 #include "flexteach/ui/presenters/identify_presenter.hpp"
 
 #include <QFileInfo>
-#include <QFuture>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "flexteach/ui/presenters/project_document.hpp"
 
 namespace flexteach::ui {
 
 IdentifyPresenter::IdentifyPresenter(ProjectDocument* document, QObject* parent)
-    : QObject(parent), document_(document) {}
-
-IdentifyPresenter::~IdentifyPresenter() {
-  if (cancel_) cancel_->store(true);  // the worker stops soon; its result is dropped
-}
+    : QObject(parent),
+      document_(document),
+      job_({[this](bool busy) { emit busyChanged(busy); }, [this] { emit cancelled(); },
+            [this](const QString& message) { emit failed(message); }}) {}
 
 bool IdentifyPresenter::loadLog(const QString& path) {
   auto table = io::readLog(path.toStdString());
@@ -78,42 +75,22 @@ void IdentifyPresenter::run(const pipeline::IdentifyColumns& columns,
     emit failed(tr("Choose a measured log first."));
     return;
   }
-  if (cancel_) cancel_->store(true);
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
-  const quint64 generation = ++generation_;
-  if (!busy_) {
-    busy_ = true;
-    emit busyChanged(true);
-  }
   pipeline::IdentifyModelOptions options;
   options.free = free;
-  const std::string name = source_name_.toStdString();
-  QFuture<Result<pipeline::ModelIdentification>> future =
-      QtConcurrent::run([project = document_->project(), table = *table_, columns, name, options,
-                         cancel = cancel_]() mutable {
-        options.cancel = cancel.get();
+  job_.start<pipeline::ModelIdentification>(
+      this,
+      [project = document_->project(), table = *table_, columns, name = source_name_.toStdString(),
+       options](const std::atomic<bool>* cancel, quint64) mutable {
+        options.cancel = cancel;
         return pipeline::identifyModel(project, table, columns, name, options);
+      },
+      [this](pipeline::ModelIdentification result) {
+        result_ = std::move(result);
+        emit finished();
       });
-  future.then(this, [this, generation](Result<pipeline::ModelIdentification> r) {
-    if (generation != generation_) return;  // a newer fit replaced this one
-    busy_ = false;
-    emit busyChanged(false);
-    if (!r) {
-      if (r.error().code == ErrorCode::kCancelled) {
-        emit cancelled();
-      } else {
-        emit failed(QString::fromStdString(r.error().message));
-      }
-      return;
-    }
-    result_ = std::move(*r);
-    emit finished();
-  });
 }
 
-void IdentifyPresenter::cancel() {
-  if (cancel_) cancel_->store(true);
-}
+void IdentifyPresenter::cancel() { job_.cancel(); }
 
 bool IdentifyPresenter::applyIdentified() {
   if (!result_ || document_->kind() != io::ProjectKind::kBelt) return false;

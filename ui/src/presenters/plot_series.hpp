@@ -26,4 +26,15 @@ inline PlotSeries series(const Group& g, QString id, QString name, const QVector
                     g.style};
 }
 
+// An empty panel: id (Latin-1), full and short y labels with their units (UTF-8), readout unit.
+inline PlotPanelSpec panel(const char* id, const QString& label, const char* y_short,
+                           const char* unit) {
+  PlotPanelSpec p;
+  p.id = QString::fromLatin1(id);
+  p.y_label = label;
+  p.y_short = QString::fromUtf8(y_short);
+  p.unit = QString::fromUtf8(unit);
+  return p;
+}
+
 }  // namespace flexteach::ui::plot_series

@@ -18,21 +18,13 @@ QString sourceText(const std::string& source) {
 }
 
 using plot_series::Group;
+using plot_series::panel;
 const Group kTrap{"trapezoid", "trapezoid + feed-forward", {QColor(0x1f, 0x6f, 0xc5)}};
 const Group kSCurve{"scurve", "S-curve + feed-forward", {QColor(0xd6, 0x3a, 0x2f)}};
 const Group kTrapNone{
     "trapezoid_none", "trapezoid, no compensation", {QColor(0x1f, 0x6f, 0xc5), Qt::DashLine, 1.2}};
 const Group kSCurveNone{
     "scurve_none", "S-curve, no compensation", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.2}};
-
-PlotPanelSpec panel(const char* id, const QString& label, const char* y_short, const char* unit) {
-  PlotPanelSpec p;
-  p.id = QString::fromLatin1(id);
-  p.y_label = label;
-  p.y_short = QString::fromUtf8(y_short);
-  p.unit = QString::fromUtf8(unit);
-  return p;
-}
 
 }  // namespace
 

@@ -103,11 +103,15 @@ void RunPresenter::startPending() {
 }
 
 void RunPresenter::finish(quint64 generation, io::ProjectKind kind, RunOutcome outcome) {
-  if (generation != generation_) {  // a newer request exists: drop this result
+  const bool latest = generation == generation_;
+  // Stale: a newer result is on screen, or an older run failed (only the latest edit's error is
+  // worth showing). An older run's result is still newer than what is shown: it is shown while
+  // the latest request waits or runs, which keeps a drag's curves moving.
+  if (generation <= accepted_generation_ || (!latest && outcome.error)) {
     ++dropped_;
     return;
   }
-  running_generation_ = 0;
+  if (latest) running_generation_ = 0;
   accepted_generation_ = generation;
   if (adaptive_debounce_) {
     debounce_.setInterval(std::clamp(static_cast<int>(std::lround(outcome.seconds * 1e3)),
@@ -127,7 +131,7 @@ void RunPresenter::finish(quint64 generation, io::ProjectKind kind, RunOutcome o
     emit multiRunReady(outcome.multi);
   }
   updateBusy();
-  emit settled();
+  if (latest) emit settled();
 }
 
 double RunPresenter::progress() const {

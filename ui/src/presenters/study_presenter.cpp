@@ -1,9 +1,7 @@
 #include "flexteach/ui/presenters/study_presenter.hpp"
 
-#include <QFuture>
 #include <QMetaObject>
 #include <QPointer>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include "flexteach/pipeline/study_records.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
@@ -11,11 +9,10 @@
 namespace flexteach::ui {
 
 StudyPresenter::StudyPresenter(ProjectDocument* document, QObject* parent)
-    : QObject(parent), document_(document) {}
-
-StudyPresenter::~StudyPresenter() {
-  if (cancel_) cancel_->store(true);  // the worker stops soon; its result is dropped
-}
+    : QObject(parent),
+      document_(document),
+      job_({[this](bool busy) { emit busyChanged(busy); }, [this] { emit cancelled(); },
+            [this](const QString& message) { emit failed(message); }}) {}
 
 template <typename T, typename Work, typename Done>
 void StudyPresenter::start(Work work, Done done) {
@@ -23,41 +20,25 @@ void StudyPresenter::start(Work work, Done done) {
     emit failed(tr("The tuning and robustness studies work on belt projects."));
     return;
   }
-  if (cancel_) cancel_->store(true);
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
-  const quint64 generation = ++generation_;
-  if (!busy_) {
-    busy_ = true;
-    emit busyChanged(true);
-  }
   // Progress arrives on a worker thread: forwarded through the event loop, dropped when stale.
   QPointer<StudyPresenter> self(this);
-  pipeline::StudyProgress report = [self, generation](int d, int total) {
-    QMetaObject::invokeMethod(
-        self.data(),
-        [self, generation, d, total] {
-          if (self && self->generation_ == generation) emit self->progress(d, total);
-        },
-        Qt::QueuedConnection);
-  };
-  QFuture<T> future =
-      QtConcurrent::run([work = std::move(work), project = document_->project(), report,
-                         cancel = cancel_] { return work(project, report, cancel.get()); });
-  future.then(this, [this, generation, project = document_->project(),
-                     done = std::move(done)](T result) mutable {
-    if (generation != generation_) return;  // a newer study replaced this one
-    busy_ = false;
-    emit busyChanged(false);
-    if (!result) {
-      if (result.error().code == ErrorCode::kCancelled) {
-        emit cancelled();
-      } else {
-        emit failed(QString::fromStdString(result.error().message));
-      }
-      return;
-    }
-    done(std::move(project), std::move(*result));
-  });
+  job_.start<T>(
+      this,
+      [work = std::move(work), project = document_->project(), self](
+          const std::atomic<bool>* cancel, quint64 generation) {
+        pipeline::StudyProgress report = [self, generation](int d, int total) {
+          QMetaObject::invokeMethod(
+              self.data(),
+              [self, generation, d, total] {
+                if (self && self->job_.generation() == generation) emit self->progress(d, total);
+              },
+              Qt::QueuedConnection);
+        };
+        return work(project, report, cancel);
+      },
+      [project = document_->project(), done = std::move(done)](auto result) mutable {
+        done(std::move(project), std::move(result));
+      });
 }
 
 void StudyPresenter::runTune(const pipeline::TuneParams& params) {
@@ -65,7 +46,7 @@ void StudyPresenter::runTune(const pipeline::TuneParams& params) {
     pipeline::TuneResult tune;
     std::optional<pipeline::MaxLimitsResult> max;
   };
-  start<Result<Outcome>>(
+  start<Outcome>(
       [params](const io::Project& p, const pipeline::StudyProgress& report,
                const std::atomic<bool>* cancel) -> Result<Outcome> {
         auto r = pipeline::tuneGamma(p, params, report, cancel);
@@ -87,7 +68,7 @@ void StudyPresenter::runTune(const pipeline::TuneParams& params) {
 }
 
 void StudyPresenter::runRobustness(const pipeline::RobustnessParams& params) {
-  start<Result<pipeline::RobustnessResult>>(
+  start<pipeline::RobustnessResult>(
       [params](const io::Project& p, const pipeline::StudyProgress& report,
                const std::atomic<bool>* cancel) {
         return pipeline::robustness(p, params, report, cancel);
@@ -99,9 +80,7 @@ void StudyPresenter::runRobustness(const pipeline::RobustnessParams& params) {
       });
 }
 
-void StudyPresenter::cancel() {
-  if (cancel_) cancel_->store(true);
-}
+void StudyPresenter::cancel() { job_.cancel(); }
 
 bool StudyPresenter::applyRecommendedGamma() {
   if (!tune_ || !tune_->recommended || document_->kind() != io::ProjectKind::kBelt) return false;

@@ -16,6 +16,7 @@
 #include "flexteach/io/log_import.hpp"
 #include "flexteach/pipeline/identify_model.hpp"
 #include "flexteach/storage/records.hpp"
+#include "flexteach/ui/presenters/background_job.hpp"
 
 namespace flexteach::ui {
 
@@ -25,7 +26,6 @@ class IdentifyPresenter : public QObject {
   Q_OBJECT
  public:
   explicit IdentifyPresenter(ProjectDocument* document, QObject* parent = nullptr);
-  ~IdentifyPresenter() override;
 
   // Reads and parses the log; on success its columns and the guessed mapping are available and
   // logLoaded() is emitted, else failed(message) and false.
@@ -44,7 +44,7 @@ class IdentifyPresenter : public QObject {
   void run(const pipeline::IdentifyColumns& columns,
            const std::vector<identification::BeltParam>& free);
   void cancel();
-  [[nodiscard]] bool isBusy() const { return busy_; }
+  [[nodiscard]] bool isBusy() const { return job_.isBusy(); }
   [[nodiscard]] const std::optional<pipeline::ModelIdentification>& result() const {
     return result_;
   }
@@ -65,9 +65,7 @@ class IdentifyPresenter : public QObject {
   QString path_;
   QString source_name_;  // names the log in the result: the file name, or the measurement
   pipeline::IdentifyColumns guess_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-  quint64 generation_ = 0;
-  bool busy_ = false;
+  BackgroundJob job_;
   std::optional<pipeline::ModelIdentification> result_;
 };
 

@@ -13,6 +13,7 @@
 
 #include "flexteach/pipeline/compare_profiles.hpp"
 #include "flexteach/storage/records.hpp"
+#include "flexteach/ui/presenters/background_job.hpp"
 
 namespace flexteach::ui {
 
@@ -22,12 +23,11 @@ class ProfileComparePresenter : public QObject {
   Q_OBJECT
  public:
   explicit ProfileComparePresenter(ProjectDocument* document, QObject* parent = nullptr);
-  ~ProfileComparePresenter() override;
 
   // Compares on the project as it is now (a running comparison is cancelled). Belt projects
   // only: failed() otherwise.
   void run(const pipeline::ProfileComparisonParams& params);
-  [[nodiscard]] bool isBusy() const { return busy_; }
+  [[nodiscard]] bool isBusy() const { return job_.isBusy(); }
   [[nodiscard]] const std::optional<pipeline::ProfileComparison>& result() const { return result_; }
   // Sets motion.j_max to the compared S-curve's (one undo step); false without a result or when
   // the project is no longer a belt project.
@@ -41,9 +41,7 @@ class ProfileComparePresenter : public QObject {
 
  private:
   ProjectDocument* document_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-  quint64 generation_ = 0;
-  bool busy_ = false;
+  BackgroundJob job_;
   io::Project project_;  // what result_ was computed on
   std::optional<pipeline::ProfileComparison> result_;
 };

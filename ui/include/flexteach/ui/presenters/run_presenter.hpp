@@ -1,8 +1,10 @@
 #pragma once
 // Runs the pipeline for the current project off the GUI thread (QtConcurrent). Requests are
-// debounced, every run has a generation number and a result whose generation is not the latest
-// is dropped, and a superseded run is asked to stop through its std::atomic<bool>. The run
-// function is injected, so tests drive the presenter with a fake.
+// throttled, every run has a generation number, and a result is stale, and dropped, when one of a
+// newer generation is already on screen (a failed or cancelled run of an older generation is
+// dropped too): so during a drag the curves follow the edits, at most one run behind, and never
+// go back to an older one. A superseded run is asked to stop through its std::atomic<bool> when
+// the next run starts. The run function is injected, so tests drive the presenter with a fake.
 
 #include <atomic>
 #include <functional>

@@ -5,8 +5,6 @@
 // latest result and what the dialogs show of it, applies the recommended γ to the project (an
 // undoable edit) and stores a study in the experiment log.
 
-#include <atomic>
-#include <memory>
 #include <optional>
 
 #include <QObject>
@@ -15,6 +13,7 @@
 #include "flexteach/pipeline/robustness.hpp"
 #include "flexteach/pipeline/tune_gamma.hpp"
 #include "flexteach/storage/records.hpp"
+#include "flexteach/ui/presenters/background_job.hpp"
 
 namespace flexteach::ui {
 
@@ -24,14 +23,13 @@ class StudyPresenter : public QObject {
   Q_OBJECT
  public:
   explicit StudyPresenter(ProjectDocument* document, QObject* parent = nullptr);
-  ~StudyPresenter() override;
 
   // Starts a study on the project as it is now (cancelling one that runs). Belt projects only:
   // failed() otherwise.
   void runTune(const pipeline::TuneParams& params);
   void runRobustness(const pipeline::RobustnessParams& params);
   void cancel();
-  [[nodiscard]] bool isBusy() const { return busy_; }
+  [[nodiscard]] bool isBusy() const { return job_.isBusy(); }
 
   [[nodiscard]] const std::optional<pipeline::TuneResult>& tuneResult() const { return tune_; }
   // The largest a_max and v_max that fit at the recommended γ (computed with the tune study).
@@ -62,9 +60,7 @@ class StudyPresenter : public QObject {
   void start(Work work, Done done);
 
   ProjectDocument* document_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-  quint64 generation_ = 0;
-  bool busy_ = false;
+  BackgroundJob job_;
   io::Project tune_project_, robustness_project_;  // what each result was computed on
   std::optional<pipeline::TuneResult> tune_;
   std::optional<pipeline::MaxLimitsResult> max_limits_;
