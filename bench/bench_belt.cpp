@@ -158,6 +158,39 @@ void BM_RunBelt(benchmark::State& state) {
   });
 }
 
+// runBelt as the studies call it (tuneGamma, compareProfiles' runs without compensation): no
+// u = r run, no analytic cross-check (BeltRunOptions).
+void BM_RunBeltStudy(benchmark::State& state) {
+  const io::Project p = projectWithSamples(state.range(0));
+  const auto n = static_cast<Eigen::Index>(
+      orDie(trajectory::planTrajectory(p.belt.motion), "planTrajectory").size());
+  pipeline::BeltRunOptions options;
+  options.uncompensated = false;
+  options.analytic_check = false;
+  measure(state, n, [&] {
+    auto run = pipeline::runBelt(p, options);
+    if (!run) state.SkipWithError(run.error().message.c_str());
+    benchmark::DoNotOptimize(run);
+  });
+}
+
+// runBelt with the drive changed on every call (K_L alternating by 1e-12 relative), so that the
+// per-thread reuse of the model's discretisation, partial fractions and eigendecomposition
+// (NumericStepper, AnalyticStepper, ResidualProjector) never applies: a first run's fixed cost.
+void BM_RunBeltNewDrive(benchmark::State& state) {
+  io::Project p[2] = {projectWithSamples(state.range(0)), projectWithSamples(state.range(0))};
+  p[1].belt.drive.K_L *= 1.0 + 1e-12;
+  const auto n = static_cast<Eigen::Index>(
+      orDie(trajectory::planTrajectory(p[0].belt.motion), "planTrajectory").size());
+  int i = 0;
+  measure(state, n, [&] {
+    auto run = pipeline::runBelt(p[i]);
+    i = 1 - i;
+    if (!run) state.SkipWithError(run.error().message.c_str());
+    benchmark::DoNotOptimize(run);
+  });
+}
+
 // The floor: x ← A_d x + B_d u on the 4 states of the same model (physical A_d, B_d from the
 // same exact ZOH discretisation), storing every state (the minimum a simulation must write).
 struct LimitSystem {
@@ -213,6 +246,8 @@ BENCHMARK(BM_SimulateNumeric)->Apply(sizes);
 BENCHMARK(BM_SimulateAnalytic)->Apply(sizes);
 BENCHMARK(BM_SpikeVibrationAnalysis)->Apply(sizes);
 BENCHMARK(BM_RunBelt)->Apply(sizes);
+BENCHMARK(BM_RunBeltStudy)->Apply(sizes);
+BENCHMARK(BM_RunBeltNewDrive)->Apply(sizes);
 BENCHMARK(BM_LimitKernel)->Apply(sizes);
 BENCHMARK(BM_LimitKernelNoStore)->Apply(sizes);
 BENCHMARK(BM_RunBelt)->Name("BM_RunBelt/paper")->Apply(paper);

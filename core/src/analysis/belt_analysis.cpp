@@ -3,7 +3,10 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "flexteach/simulation/belt_simulation.hpp"
 
@@ -72,10 +75,36 @@ std::vector<Spike> findSpikes(const Eigen::VectorXd& t, const Eigen::VectorXd& d
   return out;
 }
 
-double residualEnvelope(const belt::BeltModel& model, const Eigen::Vector4d& x_minus_eq) {
-  if (!model.has_belt_mode) return 0.0;
+ResidualProjector ResidualProjector::make(const belt::BeltModel& model) {
+  ResidualProjector out;
+  if (!model.has_belt_mode) return out;
+  // The eigendecomposition depends on A and the belt pole only: the last projector made on this
+  // thread is reused when they are the same bit for bit.
+  const Eigen::MatrixXd& A = model.physical.A;
+  std::vector<double> key{model.belt_pole.real(), model.belt_pole.imag()};
+  key.insert(key.end(), A.data(), A.data() + A.size());
+  thread_local std::vector<double> last_key;
+  thread_local std::optional<ResidualProjector> last;
+  if (last && key.size() == last_key.size() &&
+      std::memcmp(key.data(), last_key.data(), key.size() * sizeof(double)) == 0) {
+    return *last;
+  }
+  struct Remember {  // on every return below
+    std::optional<ResidualProjector>& slot;
+    std::vector<double>& slot_key;
+    std::vector<double>& k;
+    const ResidualProjector& value;
+    ~Remember() {
+      slot = value;
+      slot_key = std::move(k);
+    }
+  } remember{last, last_key, key, out};
+  out.has_mode_ = true;
   Eigen::ComplexEigenSolver<Eigen::MatrixXd> es(model.physical.A);
-  if (es.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
+  if (es.info() != Eigen::Success) {
+    out.failed_ = true;
+    return out;
+  }
   const Eigen::MatrixXcd V = es.eigenvectors();
   const Eigen::MatrixXcd W = V.inverse();  // rows: left eigenvectors with wᵀv = 1
   Eigen::Index j = 0;
@@ -87,10 +116,22 @@ double residualEnvelope(const belt::BeltModel& model, const Eigen::Vector4d& x_m
       j = i;
     }
   }
+  for (Eigen::Index i = 0; i < 4; ++i) out.w_[i] = W(j, i);
+  out.v_L_ = V(2, j);  // c_L selects θ_L (index 2)
+  return out;
+}
+
+double ResidualProjector::envelope(const Eigen::Vector4d& x_minus_eq) const {
+  if (!has_mode_) return 0.0;
+  if (failed_) return std::numeric_limits<double>::quiet_NaN();
   // wᵀ(x − x_eq) without conjugation (Eigen's dot() would conjugate).
   std::complex<double> proj(0);
-  for (Eigen::Index i = 0; i < 4; ++i) proj += W(j, i) * x_minus_eq[i];
-  return 2.0 * std::abs(V(2, j) * proj);  // c_L selects θ_L (index 2)
+  for (Eigen::Index i = 0; i < 4; ++i) proj += w_[i] * x_minus_eq[i];
+  return 2.0 * std::abs(v_L_ * proj);
+}
+
+double residualEnvelope(const belt::BeltModel& model, const Eigen::Vector4d& x_minus_eq) {
+  return ResidualProjector::make(model).envelope(x_minus_eq);
 }
 
 Eigen::Index holdIndex(const Eigen::VectorXd& u, double D) {

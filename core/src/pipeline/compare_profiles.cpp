@@ -87,8 +87,14 @@ Result<ProfileComparison> compareProfiles(const io::Project& project,
 
   compensation::Method ff = project.belt.compensation.method;
   if (ff == compensation::Method::kNone) ff = compensation::Method::kExact;
+  // The rows read the compensated runs' metrics and series; the plots also the feed-forward
+  // runs' u = r runs. Nothing reads the analytic cross-check, and the runs without compensation
+  // need no u = r run of their own (it is their compensated run).
   BeltRunOptions options;
   options.cancel = cancel;
+  options.analytic_check = false;
+  BeltRunOptions plain_options = options;
+  plain_options.uncompensated = false;
 
   struct Case {
     std::string profile;
@@ -98,7 +104,7 @@ Result<ProfileComparison> compareProfiles(const io::Project& project,
   for (const Case& c : cases) {
     auto with_ff = runBelt(withProfile(project, c.j, ff), options);
     if (!with_ff) return fail(with_ff.error().withContext(c.profile));
-    auto without = runBelt(withProfile(project, c.j, compensation::Method::kNone), options);
+    auto without = runBelt(withProfile(project, c.j, compensation::Method::kNone), plain_options);
     if (!without) return fail(without.error().withContext(c.profile));
     auto a = rowOf(*with_ff, c.profile, "feed-forward", c.j.value_or(0.0), params.tolerance);
     if (!a) return fail(a.error());

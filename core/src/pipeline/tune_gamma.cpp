@@ -51,6 +51,10 @@ Result<TunePoint> evaluate(const io::Project& project, double gamma, const TuneP
   p.belt.motion.settle_time = std::max(p.belt.motion.settle_time, kSettleGammas / gamma);
   BeltRunOptions options;
   options.cancel = cancel;
+  // A point reads the compensated run's metrics and series only (below): no u = r run, no
+  // analytic cross-check.
+  options.uncompensated = false;
+  options.analytic_check = false;
   if (p.belt.compensation.method == compensation::Method::kNone) {
     options.method = compensation::Method::kExact;  // γ means nothing without compensation
   }

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -91,22 +92,25 @@ struct SimpleMode {
   Scalar S{};
 };
 
-// Σ_{i<=k} Δu_i s^{(d)}((k−i)T) for both models' step responses (0: motor, 1: load). The simple
-// poles, which a 4th-order model's are unless two coincide, are advanced together in one pass
-// over the samples, each output written once (one pass per term with three read-modify-write
-// streams each was most of simulateAnalytic's time); a repeated pole gets its own pass
-// (addTerm). nullopt when a pole's multiplicity exceeds kMaxMultiplicity.
-std::optional<std::pair<Superposition, Superposition>> superposeBoth(
-    const lti::StepResponse (&steps)[2], const Eigen::VectorXd& u, double T) {
-  const Eigen::Index n = u.size();
+// The modes of both models' step responses (0: motor, 1: load): the simple poles merged into one
+// state per pole, the repeated ones as separate terms. nullopt when a pole's multiplicity
+// exceeds kMaxMultiplicity.
+struct Repeated {
+  int model;
+  const lti::PoleTerm* term;
+  double weight;
+};
+struct Modes {
   std::vector<SimpleMode<double>> real_modes;
   std::vector<SimpleMode<Complex>> complex_modes;
-  struct Repeated {
-    int model;
-    const lti::PoleTerm* term;
-    double weight;
-  };
   std::vector<Repeated> repeated;
+};
+
+std::optional<Modes> collectModes(const lti::StepResponse (&steps)[2], double T) {
+  Modes out;
+  auto& real_modes = out.real_modes;
+  auto& complex_modes = out.complex_modes;
+  auto& repeated = out.repeated;
   auto isConjugate = [](const lti::PoleTerm& a, const lti::PoleTerm& b) {
     if (a.pole != std::conj(b.pole) || a.coeffs.size() != b.coeffs.size()) return false;
     for (std::size_t i = 0; i < a.coeffs.size(); ++i) {
@@ -153,6 +157,22 @@ std::optional<std::pair<Superposition, Superposition>> superposeBoth(
       }
     }
   }
+  return out;
+}
+
+// Σ_{i<=k} Δu_i s^{(d)}((k−i)T) for both models' step responses (0: motor, 1: load). The simple
+// poles, which a 4th-order model's are unless two coincide, are advanced together in one pass
+// over the samples, each output written once (one pass per term with three read-modify-write
+// streams each was most of simulateAnalytic's time); a repeated pole gets its own pass
+// (addTerm). nullopt when a pole's multiplicity exceeds kMaxMultiplicity.
+std::optional<std::pair<Superposition, Superposition>> superposeBoth(
+    const lti::StepResponse (&steps)[2], const Eigen::VectorXd& u, double T) {
+  const Eigen::Index n = u.size();
+  auto modes = collectModes(steps, T);
+  if (!modes) return std::nullopt;
+  auto& real_modes = modes->real_modes;
+  auto& complex_modes = modes->complex_modes;
+  const auto& repeated = modes->repeated;
   std::pair<Superposition, Superposition> out;
   Superposition* sp[2] = {&out.first, &out.second};
   double* v[2][3];
@@ -224,6 +244,69 @@ Result<BeltResponse> simulateAnalytic(const belt::BeltModel& model, const Eigen:
   out.load_acc = std::move(load.value[2]);
   out.stretch = out.motor_pos - out.load_pos;
   out.stretch_rate = out.motor_vel - out.load_vel;
+  return out;
+}
+
+namespace {
+
+// The inputs of AnalyticStepper::make, compared bit for bit: equal keys give the same stepper.
+std::vector<double> stepperKey(const belt::BeltModel& model, double T) {
+  std::vector<double> key{T};
+  for (const lti::Polynomial* p :
+       {&model.G_M.num, &model.G_M.den, &model.G_L.num, &model.G_L.den}) {
+    key.push_back(static_cast<double>(p->coefficients().size()));
+    key.insert(key.end(), p->coefficients().begin(), p->coefficients().end());
+  }
+  return key;
+}
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+}  // namespace
+
+Result<std::optional<AnalyticStepper>> AnalyticStepper::make(const belt::BeltModel& model,
+                                                             double T) {
+  if (auto r = requirePositive("motion.T", T, "s"); !r) return fail(r.error());
+  // The partial fractions of both step responses (two root findings, most of the cost of a
+  // short run: bench/README.md) depend on the model and T only: the last stepper made on this
+  // thread is reused when they are the same bit for bit (the GUI re-runs the same drive on
+  // every edit of the motion or the compensation; tuneGamma runs one drive many times).
+  thread_local std::vector<double> last_key;
+  thread_local std::optional<AnalyticStepper> last;
+  std::vector<double> key = stepperKey(model, T);
+  if (last && sameBits(key, last_key)) return std::optional<AnalyticStepper>(last);
+  auto sm = lti::stepResponse(model.G_M);
+  if (!sm) return fail(sm.error().withContext("motor step response"));
+  auto sl = lti::stepResponse(model.G_L);
+  if (!sl) return fail(sl.error().withContext("load step response"));
+  const lti::StepResponse steps[2] = {std::move(*sm), std::move(*sl)};
+  auto modes = collectModes(steps, T);
+  std::optional<AnalyticStepper> out;
+  if (!modes || !modes->repeated.empty() || modes->real_modes.size() > kMaxReal ||
+      modes->complex_modes.size() > kMaxComplex) {
+    return out;
+  }
+  out.emplace();
+  for (const auto& m : modes->real_modes) {
+    RealMode& x = out->real_[out->n_real_++];
+    x.decay = m.decay;
+    for (int i = 0; i < 2; ++i) {
+      for (int d = 0; d < 2; ++d) x.c[i][d] = m.c[i][d];
+    }
+  }
+  for (const auto& m : modes->complex_modes) {
+    ComplexMode& x = out->complex_[out->n_complex_++];
+    x.decay = m.decay;
+    for (int i = 0; i < 2; ++i) {
+      for (int d = 0; d < 2; ++d) x.c[i][d] = m.c[i][d];
+    }
+  }
+  out->dc_[0] = steps[0].dc_gain;
+  out->dc_[1] = steps[1].dc_gain;
+  last = out;
+  last_key = std::move(key);
   return out;
 }
 

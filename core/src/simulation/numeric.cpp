@@ -1,4 +1,7 @@
 #include <cmath>
+#include <cstring>
+#include <optional>
+#include <vector>
 
 #include "flexteach/common/validate.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
@@ -20,9 +23,20 @@ Result<void> checkInput(const Eigen::VectorXd& u, double T) {
 }
 }  // namespace
 
-Result<BeltResponse> simulateNumeric(const belt::BeltModel& model, const Eigen::VectorXd& u,
-                                     double T) {
-  if (auto r = checkInput(u, T); !r) return fail(r.error());
+Result<NumericStepper> NumericStepper::make(const belt::BeltModel& model, double T) {
+  if (auto r = requirePositive("motion.T", T, "s"); !r) return fail(r.error());
+  // The matrix exponential depends on A, B, Ω and T only: the last stepper made on this thread
+  // is reused when they (and the parameters of the outputs) are the same bit for bit.
+  const belt::BeltParams& q = model.params;
+  std::vector<double> key{T, model.omega_scale, q.K_L, q.D_L, q.J_L, q.J_M, q.Kp, q.Kv};
+  key.insert(key.end(), model.physical.A.data(), model.physical.A.data() + model.physical.A.size());
+  key.insert(key.end(), model.physical.B.data(), model.physical.B.data() + model.physical.B.size());
+  thread_local std::vector<double> last_key;
+  thread_local std::optional<NumericStepper> last;
+  if (last && key.size() == last_key.size() &&
+      std::memcmp(key.data(), last_key.data(), key.size() * sizeof(double)) == 0) {
+    return *last;
+  }
   const double W = model.omega_scale;
   // x = S z.
   Eigen::Matrix4d S;
@@ -42,10 +56,28 @@ Result<BeltResponse> simulateNumeric(const belt::BeltModel& model, const Eigen::
   scaled.D = Eigen::VectorXd::Zero(4);
   auto d = lti::discretize(scaled, T, lti::Hold::kZoh);
   if (!d) return fail(d.error());
-  const Eigen::Matrix4d Ad = d->Ad;
-  const Eigen::Vector4d Bd = d->B0;
-
+  NumericStepper out;
+  out.Ad_ = d->Ad;
+  out.Bd_ = d->B0;
   const belt::BeltParams& p = model.params;
+  out.W_ = W;
+  out.K_L_ = p.K_L;
+  out.D_L_ = p.D_L;
+  out.J_L_ = p.J_L;
+  out.J_M_ = p.J_M;
+  out.KpKv_ = p.Kp * p.Kv;
+  out.Kv_ = p.Kv;
+  last = out;
+  last_key = std::move(key);
+  return out;
+}
+
+Result<BeltResponse> simulateNumeric(const belt::BeltModel& model, const Eigen::VectorXd& u,
+                                     double T) {
+  if (auto r = checkInput(u, T); !r) return fail(r.error());
+  auto stepper = NumericStepper::make(model, T);
+  if (!stepper) return fail(stepper.error());
+  const NumericStepper step = *stepper;
   const Eigen::Index n = u.size();
   BeltResponse out;
   for (Eigen::VectorXd* v : {&out.motor_pos, &out.motor_vel, &out.motor_acc, &out.load_pos,
@@ -54,19 +86,16 @@ Result<BeltResponse> simulateNumeric(const belt::BeltModel& model, const Eigen::
   }
   Eigen::Vector4d z = Eigen::Vector4d::Zero();
   for (Eigen::Index k = 0; k < n; ++k) {
-    const double load_vel = W * z[1];
-    const double stretch_rate = W * z[3];
-    const double motor_vel = load_vel + stretch_rate;
-    out.load_pos[k] = z[0];
-    out.load_vel[k] = load_vel;
-    out.stretch[k] = z[2];
-    out.stretch_rate[k] = stretch_rate;
-    out.motor_pos[k] = z[0] + z[2];
-    out.motor_vel[k] = motor_vel;
-    out.load_acc[k] = (p.K_L * z[2] - p.D_L * load_vel) / p.J_L;
-    const double following = (u[k] - z[0]) - z[2];  // u − θ_M
-    out.motor_acc[k] = (p.Kp * p.Kv * following - p.Kv * motor_vel - p.K_L * z[2]) / p.J_M;
-    z = Ad * z + Bd * u[k];
+    const NumericStepper::Sample s = step.output(z, u[k]);
+    out.load_pos[k] = s.load_pos;
+    out.load_vel[k] = s.load_vel;
+    out.stretch[k] = s.stretch;
+    out.stretch_rate[k] = s.stretch_rate;
+    out.motor_pos[k] = s.motor_pos;
+    out.motor_vel[k] = s.motor_vel;
+    out.load_acc[k] = s.load_acc;
+    out.motor_acc[k] = s.motor_acc;
+    step.advance(z, u[k]);
   }
   return out;
 }

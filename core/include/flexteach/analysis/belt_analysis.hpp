@@ -1,6 +1,7 @@
 #pragma once
 // Analysis of belt responses (DESIGN.md §7): velocity spikes, residual vibration, settling.
 
+#include <complex>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,20 @@ double predictedSpikePeak(const belt::BeltParams& params, double gamma, double d
 // 2 |c_L v wᵀ (x − x_eq)| with v, w the right/left eigenvectors of the belt pole (wᵀv = 1).
 // 0 when the model has no oscillatory belt mode.
 double residualEnvelope(const belt::BeltModel& model, const Eigen::Vector4d& x_minus_eq);
+
+// residualEnvelope for many states of one model: the eigendecomposition (the cost of a call,
+// ~µs) done once by make(), then envelope(x) gives the same value as residualEnvelope(model, x)
+// bit for bit.
+class ResidualProjector {
+ public:
+  static ResidualProjector make(const belt::BeltModel& model);
+  [[nodiscard]] double envelope(const Eigen::Vector4d& x_minus_eq) const;
+
+ private:
+  bool has_mode_ = false, failed_ = false;
+  Eigen::Vector4cd w_;           // the belt pole's left eigenvector (row j of V⁻¹)
+  std::complex<double> v_L_{0};  // c_L v: the load's component of its right eigenvector
+};
 
 // First sample index after which |u_k − u_last| <= 1e-9·max(1, |D|) for all later k.
 Eigen::Index holdIndex(const Eigen::VectorXd& u, double D);

@@ -54,6 +54,12 @@ class ExactResponse {
   struct SampleTarget {
     const ExactResponse* response;
     Eigen::VectorXd *pos, *vel, *acc;  // null: not wanted
+    // max over the samples of |ẏ|, |ÿ| (rad/s, rad/s²) where the series above is null and this
+    // is not: taken as the samples are formed, without storing the series, when the response
+    // has one pole (F for the load target, H); otherwise from a temporary series. The same
+    // values as the maxima of the stored series.
+    double* max_abs_vel = nullptr;
+    double* max_abs_acc = nullptr;
   };
   // sample() for several responses of the same objective r in one pass: a pole shared by
   // several of them (runBelt's F, H and ideal-spike filter have only the pole at −γ) is
@@ -87,15 +93,20 @@ class ExactResponse {
 // u(kT) from the closed form, with its exact velocity and acceleration (any piecewise-cubic r).
 struct TaughtData {
   Eigen::VectorXd u, u_vel, u_acc;  // rad, rad/s, rad/s²
+  // max |u̇| (rad/s), max |ü| (rad/s²) over the samples: filled by exactSamples when the request
+  // asks for derivatives or derivative_maxima (the maxima of u_vel, u_acc), else 0.
+  double max_abs_vel = 0.0, max_abs_acc = 0.0;
 };
 Result<TaughtData> exactTaughtData(const Compensator& f, const trajectory::Trajectory& r);
 // Only y(kT) = (F·r)(kT), for the series that need no derivatives (H·r, the ideal spikes).
 Result<Eigen::VectorXd> exactResponseSamples(const Compensator& f, const trajectory::Trajectory& r);
 // Several of the above on the same objective in one pass (ExactResponse::sampleTogether): one
-// TaughtData per request, in order, with u_vel and u_acc left empty unless `derivatives`.
+// TaughtData per request, in order, with u_vel and u_acc left empty unless `derivatives`;
+// `derivative_maxima` gives their maxima (max_abs_vel, max_abs_acc) without storing them.
 struct ExactRequest {
   Compensator f;
   bool derivatives = false;
+  bool derivative_maxima = false;
 };
 Result<std::vector<TaughtData>> exactSamples(std::span<const ExactRequest> requests,
                                              const trajectory::Trajectory& r);

@@ -48,7 +48,9 @@ struct ProfileComparison {
   std::string j_max_source;        // "option", "project", "belt mode" or "a²/v"
   // trapezoid + feed-forward, trapezoid + none, s-curve + feed-forward, s-curve + none.
   std::vector<ProfileComparisonRow> rows;
-  BeltRun trapezoid;  // the feed-forward runs, for plots (each also holds its u = r run)
+  // The feed-forward runs, for plots (each also holds its u = r run); run without the analytic
+  // cross-check (BeltRunOptions::analytic_check: metrics.numerical_vs_analytical_* are NaN).
+  BeltRun trapezoid;
   BeltRun scurve;
 };
 

@@ -45,10 +45,20 @@ struct BeltRun {
 struct BeltRunOptions {
   std::optional<compensation::Method> method;  // overrides the project's method
   const std::atomic<bool>* cancel = nullptr;   // checked between stages: kCancelled
+  // The full run (the default, what the GUI and CLI show) computes both; a caller that reads
+  // neither can skip them (studies that run the pipeline many times). Everything else in the
+  // run is the same bit for bit either way.
+  // false: no u = r run; `uncompensated` stays empty and
+  // metrics.residual_vibration_uncompensated is NaN.
+  bool uncompensated = true;
+  // false: no analytic simulation to cross-check the numeric one against;
+  // metrics.numerical_vs_analytical_position and _velocity are NaN.
+  bool analytic_check = true;
 };
 
 // Errors: any input error (kInvalidArgument naming the field), kInfeasible (T >= the move, too
-// many samples), kUnstable, kCancelled; never throws.
+// many samples), kUnstable, kCancelled; never throws. Cost O(N), about 5× the bare ZOH recursion
+// of the model per sample plus ~10 µs (bench/bench_belt.cpp, bench/README.md).
 Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& options = {});
 
 }  // namespace flexteach::pipeline
