@@ -8,21 +8,27 @@ namespace flexteach::arm {
 
 namespace {
 
-const Complex kI(0.0, 1.0);
-
 // N, N', D, D' (derivatives in β) multiplied by S = e^(−β) e^(−|Im β|), for Re β >= 0.
 struct Scaled {
   Complex N, Np, D, Dp;
 };
 
+// With β = x + jy, Y = |y|: e^(±jβ − Y) = e^(∓y − Y)(cos x ± j sin x), e^(−β) = e^(−x)(cos y −
+// j sin y) and e^(−2β) = (e^(−β))²: two real exponentials and two sincos per evaluation (instead
+// of four complex exponentials and one real one); the same values to a few ulps (tested against
+// the unscaled closed form).
 Scaled evalScaled(Complex beta, double mu, double J) {
-  const double y = std::abs(beta.imag());
-  const Complex ep = std::exp(kI * beta - y), em = std::exp(-kI * beta - y);
-  const Complex st = (ep - em) / (2.0 * kI), ct = 0.5 * (ep + em);  // sin, cos · e^(−|y|)
-  const Complex e2 = std::exp(-2.0 * beta);
+  const double x = beta.real(), yi = beta.imag(), y = std::abs(yi);
+  const double cx = std::cos(x), sx = std::sin(x), cy = std::cos(yi), sy = std::sin(yi);
+  const double et = std::exp(-y), e2y = et * et;
+  const Complex cis_x(cx, sx), cis_mx(cx, -sx);
+  const Complex ep = yi >= 0 ? e2y * cis_x : cis_x;    // e^(jβ − |y|)
+  const Complex em = yi >= 0 ? cis_mx : e2y * cis_mx;  // e^(−jβ − |y|)
+  const Complex d = ep - em;
+  const Complex st(0.5 * d.imag(), -0.5 * d.real()), ct = 0.5 * (ep + em);  // sin, cos · e^(−|y|)
+  const Complex eh = std::exp(-x) * Complex(cy, -sy);                       // e^(−β)
+  const Complex e2 = eh * eh;                                               // e^(−2β)
   const Complex sh = 0.5 * (1.0 - e2), ch = 0.5 * (1.0 + e2);  // sinh, cosh · e^(−β)
-  const Complex eh = std::exp(-beta);
-  const double et = std::exp(-y);
   const Complex sn = st * eh, cs_ = ct * eh, snh = sh * et, csh = ch * et, one = eh * et;
   const Complex cc = ct * ch, cs = ct * sh, sc = st * ch, ss = st * sh;
   const Complex b2 = beta * beta, b3 = b2 * beta, b4 = b2 * b2;
@@ -35,7 +41,27 @@ Scaled evalScaled(Complex beta, double mu, double J) {
   return r;
 }
 
-Complex principalFourthRoot(Complex lam) { return std::sqrt(std::sqrt(lam)); }
+// Principal square root without hypot (|z|² is formed directly; outside 1e−290 … 1e290 the
+// library's csqrt). A few ulps, like csqrt.
+Complex principalSqrt(Complex z) {
+  const double n = std::norm(z);
+  if (!(n > 1e-290 && n < 1e290)) return std::sqrt(z);
+  const double m = std::sqrt(n), x = z.real(), y = z.imag();
+  if (x >= 0) {
+    const double u = std::sqrt(0.5 * (m + x));
+    return {u, y / (2.0 * u)};
+  }
+  const double v = std::copysign(std::sqrt(0.5 * (m - x)), y);
+  return {y / (2.0 * v), v};
+}
+
+Complex principalFourthRoot(Complex lam) { return principalSqrt(principalSqrt(lam)); }
+
+// x/y as x·conj(y)/|y|² (no __divdc3) when |y|² is a normal number.
+Complex divide(Complex x, Complex y) {
+  const double n = std::norm(y);
+  return std::isnormal(n) ? x * std::conj(y) / n : x / y;
+}
 
 // Bisection of a sign change of f on [lo, hi] to full precision.
 double bisect(const std::function<double(double)>& f, double lo, double hi) {
@@ -105,12 +131,13 @@ Result<BeamModel> BeamModel::make(const ArmParams& p) {
 Complex BeamModel::lambda(Complex s) const { return -tau2_ * s * s / (1.0 + c_ * s); }
 
 Complex BeamModel::transferOfLambda(Complex lam) const {
-  if (std::abs(lam) * (1.0 + mu_ + jp_) < 1e-3) {
+  const double w = 1.0 + mu_ + jp_;
+  if (std::norm(lam) * w * w < 1e-6) {  // |λ|(1 + μ + j) < 1e−3
     return 1.0 + lam * (e_[1] + lam * (e_[2] + lam * (e_[3] + lam * e_[4])));
   }
   const Complex beta = principalFourthRoot(lam);
   const Scaled v = evalScaled(beta, mu_, jp_);
-  return v.N / (beta * v.D);
+  return divide(v.N, beta * v.D);
 }
 
 Complex BeamModel::transferOfLambdaDerivative(Complex lam) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "flexteach/common/validate.hpp"
 
@@ -27,6 +28,10 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
   if (!(options.velocity_tolerance > 0) || !std::isfinite(options.velocity_tolerance)) {
     return fail(ErrorCode::kInvalidArgument, "velocity tolerance must be > 0 rad/s, got " +
                                                  formatNumber(options.velocity_tolerance));
+  }
+  if (options.velocity_every < 1) {
+    return fail(ErrorCode::kInvalidArgument,
+                "velocity_every must be >= 1, got " + std::to_string(options.velocity_every));
   }
   if (options.removed_poles < 0 || options.removed_poles > 40) {
     return fail(ErrorCode::kInvalidArgument, "ilt.removed_poles must be in [0, 40], got " +
@@ -68,16 +73,29 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
     out.removed.push_back({Complex(sig, 0.0), residueAt(sig, 0.0)});
   }
   const double shift = out.shift;
-  const laplace::Transform theta = [&model, &tip, shift](Complex s) {
-    return std::exp(-s * shift) * tip.laplace(s) / model.tipTransfer(s);
+  // W(s) e^(−s·shift) = Σ_j Δa_j e^(−s(t_j + shift))/s³: the shift folded into the switch times
+  // (one complex exponential per switch, none for the shift).
+  std::vector<trajectory::Switch> shifted = tip.switches;
+  for (trajectory::Switch& sw : shifted) sw.t += shift;
+  const laplace::Transform theta = [&model, shifted = std::move(shifted)](Complex s) {
+    Complex w = 0.0;
+    for (const trajectory::Switch& sw : shifted) w += sw.delta_a * std::exp(-s * sw.t);
+    const Complex den = s * s * s * model.tipTransfer(s);
+    const double n = std::norm(den);  // w/den without __divdc3 when |den|² is normal
+    return std::isnormal(n) ? w * std::conj(den) / n : w / den;
   };
-  const laplace::Transform velocity = [&theta](Complex s) { return s * theta(s); };
   std::vector<double> ti;  // internal times > 0
   std::vector<std::size_t> where;
+  std::vector<char> want;  // 1: θ, 2: θ̇
+  const auto every = static_cast<std::size_t>(options.velocity_every);
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] + shift > 0) {
+      const char bits =
+          static_cast<char>((options.angle ? 1 : 0) | (options.velocity && i % every == 0 ? 2 : 0));
+      if (bits == 0) continue;
       ti.push_back(t[i] + shift);
       where.push_back(i);
+      want.push_back(bits);
     }
   }
   const auto n = static_cast<Eigen::Index>(t.size());
@@ -92,36 +110,33 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
         th -= parts[q].residue * std::exp(parts[q].pole * (t[i] + shift));
         v -= vparts[q].residue * std::exp(vparts[q].pole * (t[i] + shift));
       }
-      out.theta[static_cast<Eigen::Index>(i)] = th.real();
-      out.velocity[static_cast<Eigen::Index>(i)] = v.real();
+      if (options.angle) out.theta[static_cast<Eigen::Index>(i)] = th.real();
+      if (options.velocity && i % every == 0) out.velocity[static_cast<Eigen::Index>(i)] = v.real();
     }
   }
   if (ti.empty()) return out;
-  laplace::IltResult rt_empty, rv_empty;
-  rt_empty.points.resize(ti.size());
-  rv_empty.points.resize(ti.size());
-  auto rt = options.angle ? laplace::hosonoInvertRemoving(
-                                theta, parts, laplace::PoleInverse::kAntiCausal, ti, options.ilt)
-                          : Result<laplace::IltResult>(rt_empty);
-  if (!rt) return fail(rt.error());
+  // θ and θ̇ = L⁻¹{sΘ} from the same evaluations of Θ (the transcendental G_tip dominates).
   // The velocity converges more slowly in k (Θ·s ~ s^−1.5 at high frequency); rad/s errors of
   // velocity_tolerance are plenty for the swing-back and the accelerations.
   laplace::HosonoOptions vo = options.ilt;
   vo.tolerance = options.velocity_tolerance;
   vo.estimate_discretisation = false;
-  auto rv = options.velocity ? laplace::hosonoInvertRemoving(
-                                   velocity, vparts, laplace::PoleInverse::kAntiCausal, ti, vo)
-                             : Result<laplace::IltResult>(rv_empty);
-  if (!rv) return fail(rv.error());
+  auto r = laplace::hosonoInvertRemovingWithDerivative(
+      theta, parts, laplace::PoleInverse::kAntiCausal, ti, want, options.ilt, vo);
+  if (!r) return fail(r.error());
+  const laplace::IltResult& rt = r->value;
+  const laplace::IltResult& rv = r->derivative;
   for (std::size_t j = 0; j < ti.size(); ++j) {
     const auto i = static_cast<Eigen::Index>(where[j]);
-    out.theta[i] = rt->points[j].f;
-    out.velocity[i] = rv->points[j].f;
-    out.error_estimate[i] = rt->points[j].error_estimate;
+    if (want[j] & 1) {
+      out.theta[i] = rt.points[j].f;
+      out.error_estimate[i] = rt.points[j].error_estimate;
+    }
+    if (want[j] & 2) out.velocity[i] = rv.points[j].f;
   }
-  out.k_reached = std::max(rt->k_reached, rv->k_reached);
-  out.tolerance_met = options.angle ? rt->tolerance_met : rv->tolerance_met;
-  out.max_error_estimate = rt->max_error_estimate;
+  out.k_reached = std::max(rt.k_reached, rv.k_reached);
+  out.tolerance_met = options.angle ? rt.tolerance_met : rv.tolerance_met;
+  out.max_error_estimate = rt.max_error_estimate;
   return out;
 }
 

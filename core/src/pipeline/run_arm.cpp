@@ -15,6 +15,7 @@ namespace {
 constexpr double kMaxSamples = 2e5;
 constexpr double kActuationThreshold = 1e-3;  // of |final|
 constexpr std::size_t kChunk = 100;           // samples per inversion call (progress, cancel)
+static_assert(kChunk % 2 == 0, "velocity_every = 2 must see the global parity in every chunk");
 
 bool cancelled(const ArmRunOptions& o) {
   return o.cancel && o.cancel->load(std::memory_order_relaxed);
@@ -143,7 +144,7 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   const auto N = static_cast<Eigen::Index>(steps);
   run.t.resize(N + 1);
   for (Eigen::Index k = 0; k <= N; ++k) run.t[k] = static_cast<double>(k) * T;
-  std::vector<double> fine(static_cast<std::size_t>(2 * N + 1)), coarse(run.t.begin(), run.t.end());
+  std::vector<double> fine(static_cast<std::size_t>(2 * N + 1));
   for (Eigen::Index j = 0; j <= 2 * N; ++j)
     fine[static_cast<std::size_t>(j)] = 0.5 * static_cast<double>(j) * T;
   progress(options, 0.05, "model");
@@ -160,13 +161,11 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   o.ilt.cancel = options.cancel;
   o.removed_poles = p.ilt.removed_poles;
   o.velocity_tolerance = 100.0 * p.ilt.tolerance;
-  o.velocity = false;
-  auto angle = invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.6);
+  // θ on the fine grid (T/2, for the FOH forward check) and θ̇ on the even samples (= the
+  // coarse grid), from one set of evaluations of Θ per time point.
+  o.velocity_every = 2;
+  auto angle = invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.9);
   if (!angle) return fail(angle.error());
-  o.angle = false;
-  o.velocity = true;
-  auto vel = invertChunked(run.model, run.tip, coarse, o, options, 0.6, 0.9);
-  if (!vel) return fail(vel.error());
   run.removed_poles = angle->removed;
   run.hub.resize(N + 1);
   run.hub_error_estimate.resize(N + 1);
@@ -176,7 +175,8 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
     run.hub_error_estimate[k] = angle->error_estimate[2 * k];
     run.tip_target[k] = run.tip.value(run.t[k]);
   }
-  run.hub_vel = vel->velocity;
+  run.hub_vel.resize(N + 1);
+  for (Eigen::Index k = 0; k <= N; ++k) run.hub_vel[k] = angle->velocity[2 * k];
   run.hub_acc.resize(N + 1);
   for (Eigen::Index k = 0; k <= N; ++k) {
     const Eigen::Index a = std::max<Eigen::Index>(0, k - 1), b = std::min(N, k + 1);
@@ -204,7 +204,7 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   progress(options, 0.95, "metrics");
   ArmMetrics& m = run.metrics;
   m.ilt_a = p.ilt.a;
-  m.ilt_k = std::max(angle->k_reached, vel->k_reached);
+  m.ilt_k = angle->k_reached;  // of θ and θ̇
   m.ilt_m = p.ilt.m;
   m.ilt_tolerance_met = angle->tolerance_met;
   m.ilt_error_estimate = angle->max_error_estimate;

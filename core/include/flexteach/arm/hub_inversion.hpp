@@ -11,10 +11,12 @@
 // pole not removed contributes less than 1e−2·tolerance (|R| e^a/2); the results refer to the
 // caller's times. With removed_poles = 0 the paper's plain procedure is used (no shift): it is
 // right only while R₁e^a/2 is negligible.
+// θ and θ̇ come from one set of evaluations of Θ at Hosono's nodes (they are the same for both:
+// hosonoInvertRemovingWithDerivative), so asking for both costs little more than θ alone.
 // Accuracy: that of hosonoInvert on a kinked transform (adaptive: the tolerance, typically
 // 1e−9 rad reached with k ≲ 2000 for P2's case); error estimates per sample are returned.
-// Errors: kInvalidArgument (options, a non-finite or negative t, a tip target that is not
-// finite), those of hosonoInvert, kCancelled.
+// Errors: kInvalidArgument (options, velocity_every < 1, a non-finite or negative t, a tip target
+// that is not finite), those of hosonoInvert, kCancelled.
 
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "flexteach/arm/tip_trajectory.hpp"
 #include "flexteach/common/error.hpp"
 #include "flexteach/laplace/hosono.hpp"
+#include "flexteach/laplace/hosono_pair.hpp"
 #include "flexteach/laplace/principal_parts.hpp"
 
 namespace flexteach::arm {
@@ -34,6 +37,7 @@ struct HubInversionOptions {
   double velocity_tolerance = 1e-6;  // rad/s, adaptive target of the velocity, > 0
   bool angle = true;                 // invert θ (else theta and error_estimate stay 0)
   bool velocity = true;              // invert θ̇ (else velocity stays 0)
+  int velocity_every = 1;  // θ̇ only at t[i] with i % velocity_every == 0 (others 0), >= 1
 };
 
 struct HubInversion {
