@@ -99,6 +99,8 @@ Result<std::pair<Eigen::VectorXd, double>> projectInput(const io::Project& proje
                                                         const IdentifyModelOptions& o) {
   BeltRunOptions ro;
   ro.cancel = o.cancel;
+  ro.uncompensated = false;  // only the taught data is read
+  ro.analytic_check = false;
   auto r = runBelt(project, ro);
   if (!r) return fail(r.error());
   return std::pair{std::move(r->compensated.u), r->objective.T};

@@ -70,6 +70,8 @@ Result<bool> allPassAt(const io::Project& project, double gamma, const std::vect
     bo.method = compensation::Method::kExact;  // γ means nothing without compensation
   }
   bo.cancel = o.cancel;
+  bo.uncompensated = false;  // only the taught data is read (onPlants simulates each plant)
+  bo.analytic_check = false;
   auto run = runBelt(p, bo);
   if (!run) return fail(run.error().withContext("γ " + formatNumber(gamma) + " rad/s"));
   auto m = onPlants(*run, J_L, threads, o.cancel);
