@@ -70,8 +70,8 @@ struct ArmRunOptions {
 
 // θ(t) is inverted at the samples and at the midpoints (the forward check runs at T/2, so that
 // the first-order hold adds < 1e−5), and θ̇(t) at the samples from the same evaluations of the
-// transform (one Hosono pass: hosonoInvertWithDerivative); hub_acc is the central difference of the velocity, i.e.
-// the exact mean of θ̈ over [t − T, t + T] (θ̈ itself has integrable |t − t_j|^(−1/2)
+// transform (one Hosono pass: hosonoInvertWithDerivative); hub_acc is the central difference of the
+// velocity, i.e. the exact mean of θ̈ over [t − T, t + T] (θ̈ itself has integrable |t − t_j|^(−1/2)
 // singularities at the switch instants of a target with acceleration jumps).
 // Errors: kInvalidArgument for a non-arm project or any input error (naming the field),
 // kInfeasible when the horizon needs more than 2e5 samples, kCancelled; never throws.
