@@ -6,7 +6,9 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QThread>
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 
 #include "flexteach/ui/presenters/run_presenter.hpp"
 #include "ui_test_support.hpp"
@@ -73,14 +75,24 @@ TEST(RunPresenter, TheDefaultIntervalAdaptsToTheRunTime) {
   QSignalSpy ready(&presenter, &RunPresenter::beltRunReady);
   presenter.request(withJL(2e-5));
   ASSERT_TRUE(waitFor([&] { return ready.count() == 1 && !presenter.isBusy(); }));
-  EXPECT_EQ(presenter.debounce(), RunPresenter::kMinDebounceMs);
+  // The run's own wall time in ms (a fake run: well under a millisecond, more under a sanitizer).
+  const auto measured = [&] {
+    return static_cast<int>(std::lround(presenter.lastResult().seconds * 1e3));
+  };
+  EXPECT_EQ(presenter.debounce(), std::max(RunPresenter::kMinDebounceMs, measured()));
+  EXPECT_LT(presenter.debounce(), 16);  // not a frame's wait for a fast run
+  delay_ms = 40;                        // within the range: the interval is the run time
+  presenter.runNow(withJL(2.5e-5));
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 2 && !presenter.isBusy(); }));
+  EXPECT_EQ(presenter.debounce(), std::min(RunPresenter::kMaxDebounceMs, measured()));
+  EXPECT_GE(presenter.debounce(), 40);
   delay_ms = 400;  // slower than the cap
   presenter.runNow(withJL(3e-5));
-  ASSERT_TRUE(waitFor([&] { return ready.count() == 2 && !presenter.isBusy(); }));
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 3 && !presenter.isBusy(); }));
   EXPECT_EQ(presenter.debounce(), RunPresenter::kMaxDebounceMs);
   presenter.setDebounce(50);  // fixed from now on
   presenter.runNow(withJL(4e-5));
-  ASSERT_TRUE(waitFor([&] { return ready.count() == 3 && !presenter.isBusy(); }));
+  ASSERT_TRUE(waitFor([&] { return ready.count() == 4 && !presenter.isBusy(); }));
   EXPECT_EQ(presenter.debounce(), 50);
 }
 
