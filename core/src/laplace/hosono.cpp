@@ -221,26 +221,21 @@ Result<IltPairResult> invertShared(const Transform& F, const std::vector<double>
     }
     const char bits = want.empty() ? char{3} : want[i];
     Terms terms(F, t[i], options.a);
-    if (bits & 1) {
-      auto p = invertPoint(terms, false, F, options, w, w1);
+    // One series at t[i] into `slot`; false (the error kept, the other threads stopped) on failure.
+    auto one = [&](bool derivative, IltPoint& slot) {
+      auto p = derivative ? invertPoint(terms, true, F, derivative_options, dw, dw1)
+                          : invertPoint(terms, false, F, options, w, w1);
       if (!p) {
         errors[i] = p.error();
         failed[i] = 1;
         stop = true;
-        return;
+        return false;
       }
-      out.value.points[i] = *p;
-    }
-    if (bits & 2) {
-      auto p = invertPoint(terms, true, F, derivative_options, dw, dw1);
-      if (!p) {
-        errors[i] = p.error();
-        failed[i] = 1;
-        stop = true;
-        return;
-      }
-      out.derivative.points[i] = *p;
-    }
+      slot = *p;
+      return true;
+    };
+    if ((bits & 1) && !one(false, out.value.points[i])) return;
+    if (bits & 2) one(true, out.derivative.points[i]);
   });
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (failed[i]) return fail(errors[i]);
