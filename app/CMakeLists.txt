@@ -3,6 +3,7 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(flexteach-cli ${cli_sources})
 target_link_libraries(flexteach-cli PRIVATE flexteach::core CLI11::CLI11)
 flexteach_target_settings(flexteach-cli)
+flexteach_use_pch(flexteach-cli cli)
 
 if(FLEXTEACH_BUILD_GUI)
   file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)

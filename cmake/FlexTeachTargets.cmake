@@ -1,3 +1,31 @@
+# ---- Toolchain helpers (docs/build.md) ----------------------------------------------------------
+# ccache when present: a rebuilt tree (a fresh clone, CI on the same machine, a switched branch)
+# compiles from the cache in the user's cache folder. Paths are relative to the source root
+# (CCACHE_BASEDIR), so another clone of the same commit hits too; the sloppiness is what ccache
+# needs to cache compilations with precompiled headers (-fpch-preprocess below).
+option(FLEXTEACH_CCACHE "Compile through ccache when it is installed" ON)
+find_program(FLEXTEACH_CCACHE_PROGRAM ccache)
+if(FLEXTEACH_CCACHE AND FLEXTEACH_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env
+      "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+      "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" ${FLEXTEACH_CCACHE_PROGRAM})
+  set(FLEXTEACH_USING_CCACHE ON)
+endif()
+
+# A faster linker when present: mold, else lld (GNU ld takes seconds per test executable).
+option(FLEXTEACH_FAST_LINKER "Link with mold or lld when present" ON)
+if(FLEXTEACH_FAST_LINKER)
+  include(CheckLinkerFlag)
+  foreach(linker mold lld)
+    check_linker_flag(CXX -fuse-ld=${linker} FLEXTEACH_HAVE_LD_${linker})
+    if(FLEXTEACH_HAVE_LD_${linker})
+      add_link_options(-fuse-ld=${linker})
+      break()
+    endif()
+  endforeach()
+endif()
+
 # Per-target build settings: warnings and sanitizers are applied to FlexTeach's own targets only,
 # never globally, so third-party headers and Qt's generated code are not affected.
 function(flexteach_target_settings target)
@@ -9,6 +37,9 @@ function(flexteach_target_settings target)
                                            -Wno-sign-conversion)
   if(FLEXTEACH_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(FLEXTEACH_USING_CCACHE AND FLEXTEACH_PCH)
+    target_compile_options(${target} PRIVATE -fpch-preprocess)
   endif()
   if(FLEXTEACH_SANITIZE)
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
@@ -39,11 +70,18 @@ function(flexteach_add_area area)
   target_compile_features(${target} ${scope} cxx_std_20)
   add_library(flexteach::${area} ALIAS ${target})
   flexteach_target_settings(${target})
+  if(sources)
+    flexteach_use_pch(${target} core)
+  endif()
 endfunction()
 
-# Tests of one area: every .cpp under tests/<dir>/ becomes one GoogleTest executable.
+# Tests of one area: every .cpp under tests/<dir>/ becomes one GoogleTest executable. PCH: the
+# precompiled-header group (default test; test_ui uses qt_test).
 function(flexteach_add_test_dir name dir)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PCH" "LIBS" ${ARGN})
+  if(NOT ARG_PCH)
+    set(ARG_PCH test)
+  endif()
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(NOT sources)
     return()
@@ -58,6 +96,79 @@ function(flexteach_add_test_dir name dir)
     # GCC 12 reports a false -Wmaybe-uninitialized inside <regex> at -O1 with the sanitizers.
     target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
   endif()
+  flexteach_use_pch(${name} ${ARG_PCH})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
+endfunction()
+
+# ---- Build speed (docs/build.md) ---------------------------------------------------------------
+# Precompiled headers: the third-party headers that dominate a fresh build (Eigen, nlohmann/json,
+# GoogleTest, Qt + QCustomPlot, CLI11) are parsed once per group instead of once per translation
+# unit. Each group is compiled in one small carrier library; every target of the group reuses
+# that PCH (REUSE_FROM), so a build tree compiles each group's PCH exactly once.
+option(FLEXTEACH_PCH "Precompiled headers for the heavy third-party headers" ON)
+
+set(flexteach_pch_std <algorithm> <array> <cmath> <complex> <cstdint> <functional> <limits>
+    <map> <memory> <optional> <string> <string_view> <utility> <vector>)
+set(flexteach_pch_groups core test cli qt qt_test)
+set(flexteach_pch_core_headers ${flexteach_pch_std} <Eigen/Core> <Eigen/Dense>
+    <tl/expected.hpp> <nlohmann/json.hpp>)
+set(flexteach_pch_test_headers ${flexteach_pch_core_headers} <gtest/gtest.h>)
+set(flexteach_pch_cli_headers ${flexteach_pch_core_headers} <CLI/CLI.hpp>)
+set(flexteach_pch_qt_headers ${flexteach_pch_core_headers} <qcustomplot.h>
+    <QtConcurrent/QtConcurrent>)
+set(flexteach_pch_qt_test_headers ${flexteach_pch_qt_headers} <gtest/gtest.h> <QtTest/QTest>
+    <QtTest/QSignalSpy>)
+
+# The libraries whose include paths a shared group's PCH is built with.
+function(flexteach_pch_group_libs group out)
+  set(libs Eigen3::Eigen nlohmann_json::nlohmann_json tl::expected)
+  if(group STREQUAL "test")
+    list(APPEND libs GTest::gtest)
+  endif()
+  set(${out} ${libs} PARENT_SCOPE)
+endfunction()
+
+# flexteach_use_pch(<target> <group>)
+# - core, test: shared. The group's PCH is compiled once, in a small carrier library, and every
+#   target of the group reuses it (REUSE_FROM). These targets are non-PIC static libraries and
+#   executables without Qt, so their flags match the carrier's (gcc refuses a PCH built with other
+#   -fpic/-fpie settings; -Winvalid-pch makes that an error under -Werror, never a silent miss).
+# - cli, qt, qt_test: the target's own PCH. Qt imposes -fPIC on libraries and -fPIE on
+#   executables, so one carrier could not serve both; each of these groups has one or two targets.
+function(flexteach_use_pch target group)
+  if(NOT FLEXTEACH_PCH)
+    return()
+  endif()
+  # GCC 12 loses the system-header status of libstdc++'s code inlined through a PCH, so its known
+  # false positives inside <string> (GCC PR 105329/105651: memcpy "out of bounds" in operator+)
+  # become errors under -Werror. Without the PCH the same sources build warning-free; the
+  # sanitizer build checks bounds at run time.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-array-bounds -Wno-restrict
+                                             -Wno-stringop-overflow -Wno-stringop-overread)
+  endif()
+  if(NOT group MATCHES "^(core|test)$")
+    target_precompile_headers(${target} PRIVATE ${flexteach_pch_${group}_headers})
+    return()
+  endif()
+  set(carrier flexteach_pch_${group})
+  flexteach_pch_group_libs(${group} libs)
+  if(NOT TARGET ${carrier})
+    set(src ${PROJECT_BINARY_DIR}/pch/${carrier}.cpp)
+    file(WRITE ${src} "// Carrier of the ${group} precompiled header (cmake/FlexTeachTargets.cmake).\n")
+    add_library(${carrier} STATIC ${src})
+    target_link_libraries(${carrier} PRIVATE ${libs})
+    target_precompile_headers(${carrier} PRIVATE ${flexteach_pch_${group}_headers})
+    flexteach_target_settings(${carrier})
+    if(FLEXTEACH_SANITIZE AND group STREQUAL "test")
+      target_compile_options(${carrier} PRIVATE -Wno-maybe-uninitialized)
+    endif()
+  endif()
+  # The headers' include paths, so a TU that includes them itself finds them; nothing is linked.
+  foreach(lib IN LISTS libs)
+    target_include_directories(${target} SYSTEM PRIVATE
+                               $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
+  endforeach()
+  target_precompile_headers(${target} REUSE_FROM ${carrier})
 endfunction()

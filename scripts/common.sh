@@ -6,10 +6,10 @@ FLEXTEACH_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # Every Debian 12 package the build, the tests and the comparison scripts use.
 FLEXTEACH_PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache mold
   qt6-base-dev libqcustomplot-dev libgl-dev
   libeigen3-dev libsqlite3-dev nlohmann-json3-dev libcli11-dev libexpected-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libmatio-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libmatio-dev libfftw3-dev
   xvfb xauth fonts-dejavu-core poppler-utils
 )
 
@@ -29,9 +29,29 @@ flexteach_install_packages() {
     "${missing[@]}"
 }
 
-# flexteach_build <build-dir> [cmake options...]: configures once (ninja re-runs CMake by itself
-# when a CMakeLists changes), then builds with every core.
-flexteach_build() {
+# Phase timing: flexteach_phase NAME CMD... runs CMD and records how long it took;
+# flexteach_phase_report prints the table (scripts/test ends with it, docs/build.md quotes it).
+FLEXTEACH_PHASES=()
+flexteach_phase() {
+  local name="$1"
+  shift
+  local start ms status=0
+  start=$(date +%s%N)
+  "$@" || status=$?
+  ms=$((($(date +%s%N) - start) / 1000000))
+  FLEXTEACH_PHASES+=("$(printf '%-30s %6d.%01d s%s' "$name" $((ms / 1000)) $((ms % 1000 / 100)) \
+    "$([ "$status" -eq 0 ] || echo "  (failed: exit $status)")")")
+  return "$status"
+}
+flexteach_phase_report() {
+  echo "== time per phase"
+  printf '%s\n' "${FLEXTEACH_PHASES[@]}"
+  printf '%-30s %6d s\n' "total (since the script started)" "$SECONDS"
+}
+
+# flexteach_configure <build-dir> [cmake options...]: configures once (ninja re-runs CMake by
+# itself when a CMakeLists changes; new options are applied to an existing tree).
+flexteach_configure() {
   local dir="$1"
   shift
   local werror=OFF
@@ -41,5 +61,10 @@ flexteach_build() {
   else
     cmake "$dir" -DFLEXTEACH_WERROR="$werror" "$@" >/dev/null
   fi
-  cmake --build "$dir" -j "$(nproc)"
+}
+
+# flexteach_build <build-dir> [cmake options...]: configures, then builds with every core.
+flexteach_build() {
+  flexteach_configure "$@"
+  cmake --build "$1" -j "$(nproc)"
 }

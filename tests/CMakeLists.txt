@@ -18,7 +18,7 @@ foreach(dir IN LISTS area_dirs)
 endforeach()
 
 # The command-line tools, run as a user would (exit codes, JSON on stdout, CSV files).
-flexteach_add_test_dir(test_cli ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS flexteach::core)
+flexteach_add_test_dir(test_cli ${CMAKE_CURRENT_SOURCE_DIR}/app LIBS flexteach::pipeline)
 if(TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE FLEXTEACH_CLI="$<TARGET_FILE:flexteach-cli>")
   add_dependencies(test_cli flexteach-cli)
@@ -27,10 +27,26 @@ endif()
 # GUI tests on the offscreen platform.
 if(FLEXTEACH_BUILD_GUI)
   flexteach_add_test_dir(test_ui ${CMAKE_CURRENT_SOURCE_DIR}/ui
-                         LIBS flexteach::ui flexteach::resources Qt6::Test)
+                         LIBS flexteach::ui flexteach::resources Qt6::Test PCH qt_test)
   if(TARGET test_ui)
     set_target_properties(test_ui PROPERTIES AUTOMOC ON AUTORCC ON)
     target_compile_definitions(test_ui PRIVATE FLEXTEACH_GUI="$<TARGET_FILE:flexteach>")
     add_dependencies(test_ui flexteach)
   endif()
 endif()
+
+# Architecture: core areas include only the areas they declare, the core is Qt-free, presenters
+# include no QtWidgets header (cmake/CheckIncludes.cmake).
+set(qt_widgets_dir "")
+if(FLEXTEACH_BUILD_GUI)
+  get_target_property(qt_widgets_dirs Qt6::Widgets INTERFACE_INCLUDE_DIRECTORIES)
+  foreach(dir IN LISTS qt_widgets_dirs)
+    if(dir MATCHES "/QtWidgets$")
+      set(qt_widgets_dir ${dir})
+    endif()
+  endforeach()
+endif()
+add_test(NAME Architecture.Includes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DQT_WIDGETS_INCLUDE_DIR=${qt_widgets_dir}
+                 -P ${PROJECT_SOURCE_DIR}/cmake/CheckIncludes.cmake)

@@ -9,3 +9,4 @@ target_link_libraries(flexteach_ui PUBLIC flexteach::core Qt6::Widgets Qt6::Conc
                       Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6)
 add_library(flexteach::ui ALIAS flexteach_ui)
 flexteach_target_settings(flexteach_ui)
+flexteach_use_pch(flexteach_ui qt)

@@ -1,5 +1,6 @@
 // flexteach-cli export: runs the pipeline and writes the taught data for a motion controller.
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "commands.hpp"

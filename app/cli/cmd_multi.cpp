@@ -1,6 +1,7 @@
 // Multi-axis projects (kind "multi") in `flexteach-cli belt` and `flexteach-cli export`.
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "flexteach/io/csv_writer.hpp"

@@ -1,6 +1,7 @@
 // flexteach-cli compare-profiles: the project's move as the minimum-time trapezoid and as the
 // jerk-limited S-curve, each with the feed-forward and without compensation (issue 10).
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "flexteach/pipeline/compare_profiles.hpp"

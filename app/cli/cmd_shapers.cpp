@@ -1,6 +1,7 @@
 // flexteach-cli compare-shapers: ZV, ZVD, EI and MZV input shapers on the belt mode against the
 // feed-forward and no compensation, on the same plant (issue 9).
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "flexteach/pipeline/compare_shapers.hpp"

@@ -1,6 +1,7 @@
 // flexteach-cli: the headless front end of FlexTeach (same core as the GUI), for scripts and CI.
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "flexteach/common/process_tuning.hpp"

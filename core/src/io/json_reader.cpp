@@ -1,5 +1,7 @@
 #include "json_reader.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace flexteach::io::detail {
 
 namespace {

@@ -1,5 +1,7 @@
 #include "project_sections.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace flexteach::io::detail {
 
 using nlohmann::json;

@@ -1,6 +1,7 @@
 #include "flexteach/pipeline/arm_report.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 namespace flexteach::pipeline {

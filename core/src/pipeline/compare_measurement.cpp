@@ -1,6 +1,7 @@
 #include "flexteach/pipeline/compare_measurement.hpp"
 
 #include <algorithm>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "flexteach/io/project.hpp"

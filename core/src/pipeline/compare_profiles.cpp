@@ -1,6 +1,7 @@
 #include "flexteach/pipeline/compare_profiles.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/validate.hpp"

@@ -1,6 +1,7 @@
 #include "flexteach/pipeline/compare_shapers.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "flexteach/analysis/belt_analysis.hpp"
 #include "flexteach/belt/belt_model.hpp"

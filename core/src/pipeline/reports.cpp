@@ -1,6 +1,7 @@
 #include "flexteach/pipeline/reports.hpp"
 
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace flexteach::pipeline {
 

@@ -1,5 +1,7 @@
 #include "flexteach/pipeline/run_records.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "flexteach/pipeline/arm_report.hpp"
 #include "flexteach/pipeline/reports.hpp"
 

@@ -1,6 +1,7 @@
 #include "flexteach/pipeline/study_records.hpp"
 
 #include <limits>
+#include <nlohmann/json.hpp>
 
 namespace flexteach::pipeline {
 

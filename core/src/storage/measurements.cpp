@@ -2,6 +2,8 @@
 
 #include "log_impl.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace flexteach::storage {
 
 Result<std::int64_t> ExperimentLog::addMeasurement(const MeasurementRecord& m) {

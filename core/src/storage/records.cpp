@@ -1,6 +1,7 @@
 #include "flexteach/storage/records.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <set>
 
 #include "flexteach/common/validate.hpp"

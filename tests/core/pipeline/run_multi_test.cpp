@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "flexteach/analysis/belt_analysis.hpp"
 #include "flexteach/pipeline/robustness.hpp"

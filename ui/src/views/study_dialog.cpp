@@ -12,6 +12,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QVBoxLayout>
+#include <nlohmann/json.hpp>
 
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/study_presenter.hpp"

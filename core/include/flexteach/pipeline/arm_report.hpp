@@ -9,7 +9,7 @@
 //  "ilt": {a, k, m, removed_poles: [σ], residues: [R], error_estimate, tolerance_met, shift},
 //  "samples", "T", "warnings": [{code, message}], "compute_seconds"}
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "flexteach/pipeline/run_arm.hpp"
 

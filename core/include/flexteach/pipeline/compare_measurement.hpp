@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "flexteach/analysis/measurement_compare.hpp"
 #include "flexteach/common/error.hpp"

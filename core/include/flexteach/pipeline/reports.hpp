@@ -2,7 +2,7 @@
 // JSON reports of the core's results, shared by the CLI, the GUI's "copy metrics" and the
 // experiment log, so that every front end shows the same numbers. SI units throughout.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/trajectory/planner.hpp"

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 
 #include "flexteach/common/version.hpp"
 #include "flexteach/io/export/atomic_file.hpp"
