@@ -48,7 +48,7 @@ void perPoint(benchmark::State& state, std::size_t points) {
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// The smooth pairs of DESIGN.md §8 (range(0) selects, range(1) = threads), 1000 points in
+// The smooth pairs of docs/design.md §8 (range(0) selects, range(1) = threads), 1000 points in
 // [0.1, 10] s.
 laplace::Transform smoothPair(std::int64_t which) {
   switch (which) {

@@ -9,7 +9,7 @@
 
 namespace flexteach::trajectory::detail {
 
-// A sample within this fraction of a period of an instant counts as on it (DESIGN.md §3).
+// A sample within this fraction of a period of an instant counts as on it (docs/design.md §3).
 inline constexpr double kGridTolerance = 1e-9;
 
 // ceil(x) that treats x within kGridTolerance above an integer as that integer.

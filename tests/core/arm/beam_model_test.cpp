@@ -26,7 +26,7 @@ BeamModel model(double M_p = 0.0, double J_p = 0.0, double c = 0.0) {
   return *m;
 }
 
-// P2 eq. 17 corrected (DESIGN.md §10), rows from the tip boundary conditions, third row
+// P2 eq. 17 corrected (docs/design.md §10), rows from the tip boundary conditions, third row
 // (0, 0, 1) for the hub-angle input; returns W_s(l)/(lΘ).
 C threeByThree(const BeamModel& m, C s) {
   const double mu = m.mu(), J = m.jp();

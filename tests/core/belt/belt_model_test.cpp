@@ -80,7 +80,7 @@ TEST(BeltModel, PaperCaseHasTwoRealPolesAndTheBeltMode) {
   }
   EXPECT_EQ(real, 2);
   ASSERT_TRUE(m->has_belt_mode);
-  // Belt mode near 390 Hz and lightly damped (DESIGN.md §2): the undamped two-inertia
+  // Belt mode near 390 Hz and lightly damped (docs/design.md §2): the undamped two-inertia
   // frequency √(K_L(1/J_M + 1/J_L))/2π is 388 Hz for the paper's values.
   const double w_belt = std::sqrt(51.3 * (1 / 1.5e-5 + 1 / 2.0e-5)) / (2 * std::numbers::pi);
   EXPECT_NEAR(m->resonance_hz, w_belt, 0.03 * w_belt);

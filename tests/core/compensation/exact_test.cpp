@@ -33,7 +33,7 @@ TEST(ExactCompensation, TaylorCoefficientsAreHandDerived) {
   const double f2 = a2 / a0 - 4 * a1 / (a0 * g) + 10 / (g * g);
   EXPECT_NEAR(resp->taylor()[1], f1, 1e-14 * std::abs(f1));
   EXPECT_NEAR(resp->taylor()[2], f2, 1e-12 * std::abs(f2));
-  // Continuity of u and u̇ at a switch: f2 + φ(0) = 0 and f1 + φ'(0) = 0 (DESIGN.md §5).
+  // Continuity of u and u̇ at a switch: f2 + φ(0) = 0 and f1 + φ'(0) = 0 (docs/design.md §5).
   EXPECT_NEAR(resp->taylor()[2] + resp->transient(0, 0), 0.0, 1e-12 * std::abs(f2));
   EXPECT_NEAR(resp->taylor()[1] + resp->transient(0, 1), 0.0, 1e-12 * std::abs(f1));
 }

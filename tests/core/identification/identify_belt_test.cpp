@@ -233,7 +233,7 @@ TEST(IdentifyBelt, BoundsRespected) {
 }
 
 TEST(IdentifyBelt, ScaleInvariantSetIsNotIdentifiable) {
-  // J_M, J_L, K_L, D_L, Kv scaled together leave the dynamics unchanged (DESIGN.md §4).
+  // J_M, J_L, K_L, D_L, Kv scaled together leave the dynamics unchanged (docs/design.md §4).
   const Eigen::VectorXd u = trapezoid();
   const IdentifyData d = makeLog(perturbed(paperBelt()), u, 2.5e-4, {.noise = 1e-5});
   IdentifyParams ip = startFrom(paperBelt());

@@ -36,7 +36,7 @@ TEST(HosonoDerivative, ExactPairsForTheValueAndTheDerivative) {
   };
   const auto t = times();
   HosonoOptions o;
-  o.k = 40;  // t·|Im p| up to 10 (DESIGN.md §8: k ≳ 20 + t·max|Im p|/π)
+  o.k = 40;  // t·|Im p| up to 10 (docs/design.md §8: k ≳ 20 + t·max|Im p|/π)
   for (const Pair& p : pairs) {
     auto r = hosonoInvertWithDerivative(p.F, t, {}, o, o);
     ASSERT_TRUE(r) << r.error().message;

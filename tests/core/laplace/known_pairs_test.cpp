@@ -1,4 +1,4 @@
-// Hosono's FT and the fixed Talbot method against the known pairs of DESIGN.md §8, each at 60
+// Hosono's FT and the fixed Talbot method against the known pairs of docs/design.md §8, each at 60
 // time points, with the error bound of each pair asserted.
 #include <gtest/gtest.h>
 
@@ -120,7 +120,7 @@ TEST(HosonoKnownPairs, CorrectedValueRemovesTheDiscretisationError) {
 
 TEST(HosonoKnownPairs, KinkedSetConvergesAlgebraicallyAndAdaptivelyToItsRate) {
   // Delays and kinks: the default k = 20 reaches ~1e−4…1e−6 only; the adaptive mode reaches
-  // the 1e−7 level with k in the thousands (DESIGN.md §8).
+  // the 1e−7 level with k in the thousands (docs/design.md §8).
   const auto t = times();
   for (const Pair& p : kinkedPairs()) {
     auto fixed = hosonoInvert(p.F, t);

@@ -1,4 +1,4 @@
-// The belt drive's quartic Q(s) (DESIGN.md §4, paper case): roots against an independent
+// The belt drive's quartic Q(s) (docs/design.md §4, paper case): roots against an independent
 // long-double Bairstow factorisation, step responses against the initial- and final-value
 // theorems, and the ZOH recursion against the step-response superposition.
 
@@ -85,7 +85,7 @@ TEST(BeltQuartic, RootsAgreeWithIndependentBairstowFactorisation) {
     EXPECT_LE(std::abs((*got)[i] - want[i]), 1e-13 * std::abs(want[i]))
         << "got " << (*got)[i] << " want " << want[i];
   }
-  // The belt mode: near 390 Hz and lightly damped (DESIGN.md §2).
+  // The belt mode: near 390 Hz and lightly damped (docs/design.md §2).
   const Complex belt_pole = want[1].imag() != 0.0 ? want[2] : want[3];
   EXPECT_NEAR(std::abs(belt_pole) / (2.0 * M_PI), 390.0, 10.0);
   EXPECT_NEAR(-belt_pole.real() / std::abs(belt_pole), 0.02, 0.01);

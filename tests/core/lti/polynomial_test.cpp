@@ -139,7 +139,7 @@ TEST(PolynomialRoots, WidelySpreadMagnitudes) {
 
 TEST(PolynomialRoots, BeltLikeQuarticFromKnownFactors) {
   // a4 (s + 16)(s + 170)(s² + 2ζω s + ω²), ω = 2π·390 rad/s, ζ = 0.02, a4 = 3e-10 as in the
-  // belt drive (DESIGN.md §4): coefficients from 3e-10 to ~1.
+  // belt drive (docs/design.md §4): coefficients from 3e-10 to ~1.
   const double w = 2.0 * M_PI * 390.0, zeta = 0.02;
   const Complex pole(-zeta * w, w * std::sqrt(1.0 - zeta * zeta));
   auto r = fromRoots({-16.0, -170.0}, {pole}, 3e-10).roots();

@@ -1,5 +1,5 @@
 // runArm on the two arm examples after the issue-8 speed-up (θ and θ̇ from one set of
-// evaluations of Θ, cheaper G_tip): against the residue series (independent, DESIGN.md §9.3),
+// evaluations of Θ, cheaper G_tip): against the residue series (independent, docs/design.md §9.3),
 // against its numerical derivative for θ̇, and against values of the previous implementation
 // (separate θ and θ̇ inversions, std::exp/std::sqrt/complex division throughout; printed at
 // main 589ecf9 with %.17g).

@@ -19,7 +19,7 @@ MotionParams single(double D, double v, double a, double T, ProfileMode mode, do
   return p;
 }
 
-// Closed-form minimum time of a rest-to-rest move (DESIGN.md §3).
+// Closed-form minimum time of a rest-to-rest move (docs/design.md §3).
 double optimalTime(double D, double v, double a) {
   D = std::abs(D);
   if (D == 0) return 0;

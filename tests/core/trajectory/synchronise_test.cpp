@@ -10,7 +10,7 @@
 namespace flexteach::trajectory {
 namespace {
 
-// Closed-form minimum time of a rest-to-rest trapezoid/triangle (DESIGN.md §3), independent of
+// Closed-form minimum time of a rest-to-rest trapezoid/triangle (docs/design.md §3), independent of
 // the planner.
 double optimalTime(double D, double v, double a) {
   D = std::abs(D);

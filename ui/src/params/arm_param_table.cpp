@@ -1,4 +1,4 @@
-// The arm project's parameter table (DESIGN.md §2, §9): the fields of arm::ArmProject.
+// The arm project's parameter table (docs/design.md §2, §9): the fields of arm::ArmProject.
 #include "param_builders.hpp"
 
 namespace flexteach::ui::detail {

@@ -1,4 +1,4 @@
-// The belt project's parameter table (DESIGN.md §2, §4, §5).
+// The belt project's parameter table (docs/design.md §2, §4, §5).
 #include "param_builders.hpp"
 
 namespace flexteach::ui::detail {

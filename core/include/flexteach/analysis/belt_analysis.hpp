@@ -1,5 +1,5 @@
 #pragma once
-// Analysis of belt responses (DESIGN.md §7): velocity spikes, residual vibration, settling.
+// Analysis of belt responses (docs/design.md §7): velocity spikes, residual vibration, settling.
 
 #include <complex>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Metrics of a belt run (DESIGN.md §7). SI units: rad, rad/s, s, N·m.
+// Metrics of a belt run (docs/design.md §7). SI units: rad, rad/s, s, N·m.
 
 #include <optional>
 #include <vector>

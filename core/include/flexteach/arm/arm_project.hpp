@@ -1,7 +1,7 @@
 #pragma once
-// The arm sections of a project ("arm", "tip_motion", "ilt"; DESIGN.md §2, §8–§9): the physical
-// parameters of the beam, the desired tip trajectory, and the options of the inverse Laplace
-// transform and of the forward check.
+// The arm sections of a project ("arm", "tip_motion", "ilt"; docs/design.md §2, §8–§9): the
+// physical parameters of the beam, the desired tip trajectory, and the options of the inverse
+// Laplace transform and of the forward check.
 
 #include <optional>
 #include <string_view>

@@ -1,6 +1,6 @@
 #pragma once
-// The flexible arm (DESIGN.md §9): Euler–Bernoulli beam clamped to the hub, Kelvin–Voigt damping
-// c, tip payload M_p with rotary inertia J_p; the hub angle θ is the input. With
+// The flexible arm (docs/design.md §9): Euler–Bernoulli beam clamped to the hub, Kelvin–Voigt
+// damping c, tip payload M_p with rotary inertia J_p; the hub angle θ is the input. With
 // τ² = ρA l⁴/(EI) [s²], λ = β⁴ = −τ² s²/(1 + cs), μ = M_p/(ρAl), j = J_p/(ρAl³):
 //
 //   G_tip(s) = W_s(l,s)/(l Θ(s)) = N(β) / (β D(β)),

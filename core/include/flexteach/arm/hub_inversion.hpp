@@ -1,5 +1,5 @@
 #pragma once
-// Inverse dynamics: the hub angle θ(t) for a desired tip trajectory w(t) (DESIGN.md §9.3),
+// Inverse dynamics: the hub angle θ(t) for a desired tip trajectory w(t) (docs/design.md §9.3),
 //   Θ(s) = W(s)/G_tip(s),
 // the stable non-causal inverse (region of convergence 0 < Re s < σ₁, the c → 0+ limit).
 // 1/G_tip has right-half-plane poles at the zeros σ_n of G_tip. Before Hosono's FT their
@@ -56,7 +56,7 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
                                     const std::vector<double>& t,
                                     const HubInversionOptions& options = {});
 
-// Independent check: the residue series of θ (DESIGN.md §9.3). With p the inverse of
+// Independent check: the residue series of θ (docs/design.md §9.3). With p the inverse of
 // 1/(s³G_tip) and W = Σ_j Δa_j e^(−st_j)/s³: θ(t) = Σ_j Δa_j p(t − t_j), where
 // p(τ) = τ²/2 + h₂ + Σ_n e^(σ₋τ)/(σ₋³G′(σ₋)) (+ the imaginary zero pair) for τ > 0 and
 // p(τ) = −Σ_n e^(σ₊τ)/(σ₊³G′(σ₊)) for τ < 0, over the first `zeros` zero pairs. The series

@@ -1,5 +1,5 @@
 #pragma once
-// Forward response of the modal model ("mode simulation", P2 Fig. 7; DESIGN.md §9.3):
+// Forward response of the modal model ("mode simulation", P2 Fig. 7; docs/design.md §9.3):
 //   w_tip = (1 − Σ g_n) θ + Σ g_n y_n,  y_n = (c ω_n² s + ω_n²)/(s² + c ω_n² s + ω_n²) · θ,
 // which is 1 − Σ g_n s²/(s² + c ω_n² s + ω_n²) applied to θ. Each mode is discretised exactly
 // for a first-order-hold input (θ linear between samples): the augmented matrix exponential

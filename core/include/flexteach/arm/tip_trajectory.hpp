@@ -32,8 +32,8 @@ struct TipTrajectory {
 // non-positive duration, negative delay, zero or non-finite final value).
 Result<TipTrajectory> bangBangTip(double duration, double delay, double final_value);
 
-// The planner's minimum-time rest-to-rest profile (DESIGN.md §3) of the tip, in normalised units
-// (distance/l, v_max/l, a_max/l), starting at `delay`. Errors: those of planMove.
+// The planner's minimum-time rest-to-rest profile (docs/design.md §3) of the tip, in normalised
+// units (distance/l, v_max/l, a_max/l), starting at `delay`. Errors: those of planMove.
 Result<TipTrajectory> restToRestTip(double distance, double v_max, double a_max, double delay);
 
 // From the project's tip motion: the normalised target (distance/l, or 1 when distance is

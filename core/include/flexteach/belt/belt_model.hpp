@@ -1,5 +1,5 @@
 #pragma once
-// The 4th-order belt-drive model (P1 eq. 5–8, DESIGN.md §4).
+// The 4th-order belt-drive model (P1 eq. 5–8, docs/design.md §4).
 //   G_L(s) = Kp Kv K_L / Q(s),  G_M(s) = Kp Kv (J_L s² + D_L s + K_L) / Q(s)
 // State x = [θ_M, θ̇_M, θ_L, θ̇_L]; input u (position reference, rad).
 

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the belt-drive model (P1 eq. 4–8, DESIGN.md §4): the "drive" section of a
+// Parameters of the belt-drive model (P1 eq. 4–8, docs/design.md §4): the "drive" section of a
 // belt project.
 
 #include "flexteach/common/error.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the feed-forward compensator F = H/G (P1 eq. 11–12, DESIGN.md §5).
+// Parameters of the feed-forward compensator F = H/G (P1 eq. 11–12, docs/design.md §5).
 
 #include <string_view>
 
@@ -17,7 +17,8 @@ struct CompensationParams {
   Method method = Method::kExact;
   double gamma = 130.0;  // rad/s, the four coincident poles of H lie at −gamma
   Target target = Target::kLoad;
-  double spike_window_gamma = 12.0;  // spike window W = spike_window_gamma / gamma (DESIGN §7)
+  // Spike window W = spike_window_gamma / gamma (docs/design.md §7).
+  double spike_window_gamma = 12.0;
 
   [[nodiscard]] Result<void> validate() const;
 };

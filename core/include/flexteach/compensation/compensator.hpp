@@ -1,6 +1,6 @@
 #pragma once
 // The feed-forward compensator F(s) = H(s)/G(s) with H(s) = γ⁴/(s+γ)⁴ (P1 eq. 11–12,
-// DESIGN.md §5), written as F(s) = γ⁴ P(s) / ((s+γ)⁴ R(s)) with P(0) = R(0) = 1:
+// docs/design.md §5), written as F(s) = γ⁴ P(s) / ((s+γ)⁴ R(s)) with P(0) = R(0) = 1:
 //   load target:  P = Q/a0, R = 1                (F = H/G_L, biproper)
 //   motor target: P = Q/a0, R = N_M/K_L          (F = H/G_M; R's roots are G_M's zeros)
 //   the filter H: P = 1, R = 1                   (gives the ideal load H·r)
@@ -26,11 +26,12 @@ struct Compensator {
 
 Compensator makeFilter(double gamma);
 // F = (D_L s² + J_L s³)/K_L · H: applied to r it gives the belt stretch rate θ̇_M − θ̇_L of the
-// ideally compensated load (θ_L = H·r), i.e. the velocity spikes in closed form (DESIGN.md §7).
+// ideally compensated load (θ_L = H·r), i.e. the velocity spikes in closed form
+// (docs/design.md §7).
 Compensator makeIdealSpikeFilter(const belt::BeltParams& params, double gamma);
 Compensator makeCompensator(const belt::BeltModel& model, double gamma, Target target);
 
-// The exact response y = F·r of F to a piecewise-cubic objective r (DESIGN.md §5):
+// The exact response y = F·r of F to a piecewise-cubic objective r (docs/design.md §5):
 //   y(t) = f0 r + f1 ṙ + f2 r̈ + f3 r⃛ + Σ_{t_j <= t} [Δa_j φ(t − t_j) + Δj_j ψ(t − t_j)],
 // f_m the Taylor coefficients of F at 0, φ the transient part of L⁻¹[F(s)/s³] and ψ that of
 // L⁻¹[F(s)/s⁴] (the terms of F's poles): an acceleration jump Δa contributes Δa (t − t_j)₊²/2

@@ -1,5 +1,5 @@
 #pragma once
-// Identification of the belt model (DESIGN.md §4) from a measured log (issue 10): the model's
+// Identification of the belt model (docs/design.md §4) from a measured log (issue 10): the model's
 // J_M, J_L, K_L, D_L (and optionally the servo gains Kp, Kv) fitted to the measured motor and/or
 // load position for a known taught-data input u, by nonlinear least squares. Pure numerics, any
 // thread; cancellable.

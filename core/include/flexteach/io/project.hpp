@@ -1,5 +1,5 @@
 #pragma once
-// FlexTeach project files: versioned JSON (DESIGN.md §2). Loading is strict: unknown keys are
+// FlexTeach project files: versioned JSON (docs/design.md §2). Loading is strict: unknown keys are
 // errors, missing optional keys take the documented defaults, and every value is validated; the
 // message names the JSON path, the value and what is allowed.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Hosono's numerical inversion of the Laplace transform with the Euler transformation
-// (DESIGN.md §8, P2 §3, eq. 19–27 as corrected in §10):
+// (docs/design.md §8, P2 §3, eq. 19–27 as corrected in §10):
 //
 //   f^(k,m)(t) = (e^a/t) [ Σ_{n=1}^{k−1} F_n + 2^(−m−1) Σ_{n=0}^{m} A_{m,n} F_{k+n} ],
 //   F_n = (−1)^n Im F((a + j(n − ½)π)/t),  A_{m,m} = 1,  A_{m,n−1} = A_{m,n} + C(m+1, n).

@@ -1,5 +1,5 @@
 #pragma once
-// f and f′ by Hosono's FT from one set of evaluations of F (DESIGN.md §8): the nodes
+// f and f′ by Hosono's FT from one set of evaluations of F (docs/design.md §8): the nodes
 // s_n = (a + j(n − ½)π)/t are the same for F and for sF (whose inverse is f′ at t > 0), so the
 // (expensive, e.g. transcendental) F is evaluated once per node and time, up to the larger k
 // that the two series need. Used by the arm's hub inversion (θ and θ̇).

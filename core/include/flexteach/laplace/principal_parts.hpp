@@ -1,5 +1,5 @@
 #pragma once
-// Removal of right-half-plane poles before a numerical inversion (DESIGN.md §8, §9.3).
+// Removal of right-half-plane poles before a numerical inversion (docs/design.md §8, §9.3).
 //
 // Hosono's contour for time t is Re s = a/t: every singularity of F must lie to its left, for
 // every t. A pole p with Re p > 0 crosses it for small t. Write

@@ -12,7 +12,7 @@ namespace flexteach::laplace {
 using Complex = std::complex<double>;
 using Transform = std::function<Complex(Complex)>;
 
-// One inverted value with its error estimates (DESIGN.md §8). All errors are absolute, in the
+// One inverted value with its error estimates (docs/design.md §8). All errors are absolute, in the
 // unit of f.
 struct IltPoint {
   double t = 0.0;                     // s

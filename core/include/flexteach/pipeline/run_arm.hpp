@@ -1,5 +1,5 @@
 #pragma once
-// The arm pipeline (DESIGN.md §9): beam model → desired tip trajectory → hub angle by Hosono's
+// The arm pipeline (docs/design.md §9): beam model → desired tip trajectory → hub angle by Hosono's
 // FT with the right-half-plane poles of 1/G_tip removed → forward check on the modal model →
 // metrics. One call, one result object that the GUI, the CLI and the log all read.
 

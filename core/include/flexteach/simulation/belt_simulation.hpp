@@ -1,5 +1,5 @@
 #pragma once
-// Responses of the belt drive to a ZOH taught-data input u(kT) (P1 §2.4, DESIGN.md §6),
+// Responses of the belt drive to a ZOH taught-data input u(kT) (P1 §2.4, docs/design.md §6),
 // computed two independent ways.
 
 #include <complex>

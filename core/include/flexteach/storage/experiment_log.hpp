@@ -1,6 +1,6 @@
 #pragma once
 // The experiment log: one SQLite database holding every run, its project, parameters, metrics
-// and series, the measurements imported onto runs, and the exports made (DESIGN.md §11).
+// and series, the measurements imported onto runs, and the exports made (docs/design.md §11).
 //
 // Guarantees
 // - Opening sets WAL, synchronous=FULL, foreign_keys=ON and busy_timeout, checks the

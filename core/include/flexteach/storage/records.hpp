@@ -1,7 +1,7 @@
 #pragma once
-// Value types of the experiment log (DESIGN.md §11): runs, their series, imported measurements,
-// exports, and the filters and reports the log's queries take and return. Plain values: cheap to
-// copy to and from a worker thread. SI units throughout (s for dt and t0).
+// Value types of the experiment log (docs/design.md §11): runs, their series, imported
+// measurements, exports, and the filters and reports the log's queries take and return. Plain
+// values: cheap to copy to and from a worker thread. SI units throughout (s for dt and t0).
 
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the objective trajectory (the "motion" section of a project, DESIGN.md §2–§3).
+// Parameters of the objective trajectory (the "motion" section of a project, docs/design.md §2–§3).
 
 #include <optional>
 #include <string>

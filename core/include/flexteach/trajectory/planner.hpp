@@ -1,6 +1,6 @@
 #pragma once
 // Minimum-time rest-to-rest objective trajectories under |v| <= v_max, |a| <= a_max
-// (P1 eq. 1–3, 9–10; DESIGN.md §3), optionally also |j| <= j_max (the 7-phase S-curve, the
+// (P1 eq. 1–3, 9–10; docs/design.md §3), optionally also |j| <= j_max (the 7-phase S-curve, the
 // double-S of Biagiotti & Melchiorri §3.4 with rest at both ends), and sequences of such moves.
 //
 // Accuracy: the exact piecewise-polynomial description is exact in real arithmetic; samples are

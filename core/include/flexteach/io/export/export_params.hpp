@@ -1,5 +1,5 @@
 #pragma once
-// What to export and how to scale it (issue 7, DESIGN.md §11): format, signal, unit, scaling,
+// What to export and how to scale it (issue 7, docs/design.md §11): format, signal, unit, scaling,
 // sign and the controller-specific settings. One aggregate, checked by validate().
 //
 // Scaling: value_out = sign · scale · θ, θ in rad (the signal's own unit), with

@@ -33,7 +33,7 @@ struct ParamMeta {
   double min = 0.0;  // typical range, shown in the tooltip (the core decides validity)
   double max = 0.0;
   double def = 0.0;  // default of the core's parameter struct
-  QString tooltip;   // meaning, from DESIGN.md
+  QString tooltip;   // meaning, from docs/design.md
   ParamType type = ParamType::kNumber;
   QStringList choices;        // kChoice: the JSON names, in enum order
   QStringList choice_labels;  // kChoice: what the combo box shows
