@@ -2,12 +2,14 @@
 # Dependencies between areas are declared here, once.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # MATLAB .mat export (io/export)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)  # FRF estimation (excitation)
 flexteach_add_area(common EXTERNAL tl::expected)
 flexteach_add_area(trajectory DEPS common EXTERNAL Eigen3::Eigen)
 flexteach_add_area(lti DEPS common EXTERNAL Eigen3::Eigen)
 flexteach_add_area(belt DEPS lti)
 flexteach_add_area(compensation DEPS belt trajectory lti)
 flexteach_add_area(simulation DEPS lti belt)
+flexteach_add_area(excitation DEPS common lti belt simulation trajectory EXTERNAL Eigen3::Eigen PkgConfig::FFTW3)
 flexteach_add_area(analysis DEPS simulation belt trajectory compensation)
 flexteach_add_area(identification DEPS belt simulation analysis EXTERNAL Eigen3::Eigen)
 flexteach_add_area(laplace DEPS common EXTERNAL Eigen3::Eigen)
@@ -23,7 +25,7 @@ add_library(flexteach_core INTERFACE)
 target_link_libraries(flexteach_core INTERFACE flexteach::common flexteach::trajectory
   flexteach::lti flexteach::belt flexteach::compensation flexteach::simulation
   flexteach::analysis flexteach::laplace flexteach::arm flexteach::io flexteach::storage
-  flexteach::tuning flexteach::identification flexteach::pipeline)
+  flexteach::tuning flexteach::identification flexteach::pipeline flexteach::excitation)
 add_library(flexteach::core ALIAS flexteach_core)
 
 configure_file(include/flexteach/common/version.hpp.in

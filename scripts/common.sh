@@ -9,7 +9,7 @@ FLEXTEACH_PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev libqcustomplot-dev libgl-dev
   libeigen3-dev libsqlite3-dev nlohmann-json3-dev libcli11-dev libexpected-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libmatio-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libmatio-dev libfftw3-dev
   xvfb xauth fonts-dejavu-core poppler-utils
 )
 
