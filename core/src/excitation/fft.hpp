@@ -4,6 +4,7 @@
 
 #include <complex>
 #include <cstddef>
+#include <vector>
 
 #include <fftw3.h>
 
@@ -36,6 +37,19 @@ class RealFft {
 
 // Frees a spectrum from RealFft::allocateSpectrum.
 void freeSpectrum(fftw_complex* p);
+
+// Spectrum buffers of one RealFft (e.g. the input and every channel), freed on scope exit.
+struct SpectrumSet {
+  std::vector<fftw_complex*> spectra;
+  SpectrumSet(const RealFft& fft, std::size_t count) {
+    for (std::size_t i = 0; i < count; ++i) spectra.push_back(fft.allocateSpectrum());
+  }
+  ~SpectrumSet() {
+    for (fftw_complex* p : spectra) freeSpectrum(p);
+  }
+  SpectrumSet(const SpectrumSet&) = delete;
+  SpectrumSet& operator=(const SpectrumSet&) = delete;
+};
 
 inline std::complex<double> bin(const fftw_complex* x, std::size_t k) { return {x[k][0], x[k][1]}; }
 
