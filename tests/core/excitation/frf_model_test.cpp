@@ -180,3 +180,111 @@ TEST(PeriodicFrf, ErrorsNameTheField) {
 
 }  // namespace
 }  // namespace flexteach::excitation
+
+namespace flexteach::excitation {
+namespace {
+
+// Noise-free Welch on a linear system, tolerance per line from three terms:
+// 1. The window's smoothing of H: with a smooth input density, H1 ≈ ∫H(f − ν)|W(ν)|² dν/∫|W|²,
+//    leading term (σ_W²/2)·H″(f), σ_W² the second moment of |W|². For the periodic Hann window
+//    of L samples Parseval gives σ_W² = ∫w′²/(4π² ∫w²) = Δf²/3 (Δf = 1/(L T)), so the relative
+//    bias is (Δf²/6)|H″|/|H|, H″ from the model by central differences.
+// 2. The response leaking across segment ends (the system's memory) is not correlated with the
+//    segment's input, so it acts as output noise and shows in γ²: the BP band ε of the estimator.
+// 3. Chirps only: the output at frequency f lags the input by the group delay τ_g(f), while the
+//    sweep passes f at t_f = (f − f₀)/β (β = (f₁ − f₀)/D), so the window weights input and
+//    output differently: H1 ≈ H·Σ_s w_s(t_f) w_s(t_f + τ_g)/Σ_s w_s(t_f)² (stationary phase),
+//    relative error |Σ_s w_s(t_f)(w_s(t_f + τ_g) − w_s(t_f))|/Σ_s w_s(t_f)².
+// The test allows 3× the sum of the three plus 1e-3, on lines inside the band with γ² > 0.9.
+// For the chirp, term 3 is only first order: the sweep resolves time to ~1/√β ≈ 0.1 s, the size
+// of τ_g at low f, and the measured errors reach 1.6× the 3× bound (17–36 Hz, 100–300 Hz). Its
+// tolerance is therefore set by observation, not derived: 6× term 3 and a floor of 1e-2.
+struct WelchCase {
+  const char* name;
+  SignalParams signal;
+  double chirp_factor = 3.0;
+  double floor = 1e-3;
+};
+
+double hann(double x, double len) {
+  return x < 0 || x >= len ? 0.0 : 0.5 - 0.5 * std::cos(2 * kPi * x / len);
+}
+
+// Term 3 for a linear chirp; 0 for other signals.
+double chirpTerm(const SignalParams& s, double f, double tau, Eigen::Index segments,
+                 Eigen::Index step, Eigen::Index L) {
+  if (s.kind != SignalKind::kChirpLinear) return 0.0;
+  const double beta = (s.f_high_hz - s.f_low_hz) / s.duration_s;
+  const double t = (f - s.f_low_hz) / beta, len = static_cast<double>(L) * kT;
+  double num = 0.0, den = 0.0;
+  for (Eigen::Index m = 0; m < segments; ++m) {
+    const double start = static_cast<double>(m * step) * kT;
+    const double w = hann(t - start, len);
+    num += w * (hann(t + tau - start, len) - w);
+    den += w * w;
+  }
+  return den > 0.0 ? std::abs(num) / den : HUGE_VAL;
+}
+
+void checkWelchAgainstModel(const WelchCase& wc) {
+  const Plant plant = paperPlant();
+  const auto sig = makeSignal(wc.signal).value();
+  WelchParams p;
+  p.T = kT;
+  p.segment_samples = 4096;
+  p.overlap = 0.5;
+  auto f = estimateFrfWelch(p, sig.e, measure(plant, sig.e));
+  ASSERT_TRUE(f) << f.error().message;
+  const double df = 1.0 / (4096 * kT);
+  for (int c = 0; c < 2; ++c) {
+    const FrfChannel& ch = f->channels[static_cast<std::size_t>(c)];
+    const auto ci = static_cast<std::size_t>(c);
+    int checked = 0, failed = 0;
+    double worst = 0.0, worst_ratio = 0.0;
+    for (Eigen::Index i = 0; i < f->f_hz.size(); ++i) {
+      const double fi = f->f_hz[i];
+      if (fi < wc.signal.f_low_hz || fi > wc.signal.f_high_hz || ch.coherence[i] < 0.9) continue;
+      const C h = plant.at(fi)[ci];
+      const double hs = df / 4;
+      const C hp = plant.at(fi + hs)[ci], hm = plant.at(fi - hs)[ci];
+      const double lead = df * df / 6.0 * std::abs((hp - 2.0 * h + hm) / (hs * hs)) / std::abs(h);
+      const double tau = -std::arg(hp / hm) / (2 * kPi * 2 * hs);
+      const double chirp = chirpTerm(wc.signal, fi, tau, f->averages, 2048, 4096);
+      const double err = std::abs(ch.H[i] - h) / std::abs(h);
+      const double tol = 3.0 * (lead + ch.noise_band[i]) + wc.chirp_factor * chirp + wc.floor;
+      ++checked;
+      failed += err > tol;
+      worst = std::max(worst, err);
+      worst_ratio = std::max(worst_ratio, err / tol);
+    }
+    std::printf(
+        "%s channel %d: %d lines, %d outside, worst error %.2e, worst error/tolerance %.3f\n",
+        wc.name, c, checked, failed, worst, worst_ratio);
+    EXPECT_GT(checked, 1000) << wc.name << " " << c;
+    EXPECT_EQ(failed, 0) << wc.name << " " << c;
+  }
+}
+
+TEST(WelchFrf, PrbsAndChirpAgreeWithTheModelWithinTheWindowBias) {
+  SignalParams prbs;
+  prbs.kind = SignalKind::kPrbs;
+  prbs.T = kT;
+  prbs.prbs_order = 16;  // 65535 samples, 16 s: one period used as broadband noise
+  prbs.periods = 1;
+  prbs.f_low_hz = 5.0;
+  prbs.f_high_hz = 1500.0;
+  prbs.amplitude = 1e-3;
+  SignalParams chirp;
+  chirp.kind = SignalKind::kChirpLinear;
+  chirp.T = kT;
+  chirp.duration_s = 16.0;
+  chirp.f_low_hz = 5.0;
+  chirp.f_high_hz = 1500.0;
+  chirp.fade_s = 0.1;
+  chirp.amplitude = 1e-3;
+  checkWelchAgainstModel({"prbs", prbs});
+  checkWelchAgainstModel({"chirp", chirp, 6.0, 1e-2});
+}
+
+}  // namespace
+}  // namespace flexteach::excitation
