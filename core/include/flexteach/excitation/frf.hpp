@@ -59,8 +59,8 @@ struct Frf {
 // their complex spectra averaged: H = Ȳ/Ū at the excited lines k = 1 … ⌊P/2⌋ with
 // |Ū_k| ≥ line_threshold·max|Ū|, γ² = |Σ_p U_p* Y_p|²/(Σ|U_p|² Σ|Y_p|²), n_d = M.
 // Accuracy: leakage-free; noise-free data of a linear system in periodic steady state give its
-// G_d(e^{jωT}) up to the simulation's rounding (belt model, 3062 lines 5–1500 Hz: worst 2e-11
-// relative, at the anti-resonance of G_M where |G_M| is small; the test requires 1e-9).
+// G_d(e^{jωT}) up to the simulation's rounding (belt model, θ_M, θ_L and their ratio on 3062
+// lines 5–1500 Hz: worst 2e-11 relative; the test requires 1e-9).
 struct PeriodicFrfParams {
   double T = 0.00025;               // s
   std::int64_t period_samples = 0;  // P (ExcitationSignal::period_samples), ≥ 2
