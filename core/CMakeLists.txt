@@ -15,7 +15,7 @@ flexteach_add_area(identification DEPS belt simulation analysis EXTERNAL Eigen3:
 flexteach_add_area(laplace DEPS common EXTERNAL Eigen3::Eigen)
 flexteach_add_area(tuning DEPS common trajectory)
 flexteach_add_area(arm DEPS laplace trajectory lti)
-flexteach_add_area(io DEPS common trajectory belt compensation arm EXTERNAL nlohmann_json::nlohmann_json
+flexteach_add_area(io DEPS common trajectory belt compensation arm excitation EXTERNAL nlohmann_json::nlohmann_json
   PkgConfig::MATIO)
 flexteach_add_area(storage DEPS common io EXTERNAL SQLite::SQLite3 nlohmann_json::nlohmann_json)
 flexteach_add_area(pipeline DEPS io storage tuning trajectory belt compensation simulation analysis arm laplace

@@ -26,7 +26,11 @@ std::string_view projectKindName(ProjectKind kind) {
 Result<void> BeltProject::validate() const {
   if (auto r = drive.validate(); !r) return r;
   if (auto r = motion.validate(); !r) return r;
-  return compensation.validate();
+  if (auto r = compensation.validate(); !r) return r;
+  if (excitation) {
+    if (auto r = excitation->designParams(drive, motion.T); !r) return fail(r.error());
+  }
+  return {};
 }
 
 Result<void> Project::validate() const {

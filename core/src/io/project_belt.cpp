@@ -103,7 +103,7 @@ Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
     if (auto x = parseCompensation(*comp, out.compensation, root.pathOf("compensation")); !x)
       return x;
   }
-  return {};
+  return parseExcitationSection(root, out.excitation);
 }
 
 void writeBeltSections(const BeltProject& in, json& root) {
@@ -144,6 +144,7 @@ void writeBeltSections(const BeltProject& in, json& root) {
                           {"gamma", c.gamma},
                           {"target", std::string(compensation::targetName(c.target))},
                           {"spike_window_gamma", c.spike_window_gamma}};
+  writeExcitationSection(in.excitation, root);
 }
 
 }  // namespace flexteach::io::detail

@@ -12,6 +12,10 @@ namespace flexteach::io::detail {
 Result<void> parseBeltSections(ObjectReader& root, BeltProject& out);
 void writeBeltSections(const BeltProject& in, nlohmann::json& root);
 
+// The optional "excitation" section of a belt project (project_excitation.cpp).
+Result<void> parseExcitationSection(ObjectReader& root, std::optional<ExcitationSection>& out);
+void writeExcitationSection(const std::optional<ExcitationSection>& in, nlohmann::json& root);
+
 Result<void> parseArmSections(ObjectReader& root, arm::ArmProject& out);
 void writeArmSections(const arm::ArmProject& in, nlohmann::json& root);
 

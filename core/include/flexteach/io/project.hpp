@@ -14,6 +14,7 @@
 #include "flexteach/belt/belt_params.hpp"
 #include "flexteach/common/error.hpp"
 #include "flexteach/compensation/compensation_params.hpp"
+#include "flexteach/excitation/signals.hpp"
 #include "flexteach/trajectory/motion_params.hpp"
 
 namespace flexteach::io {
@@ -24,10 +25,47 @@ inline constexpr int kProjectFormatVersion = 1;
 enum class ProjectKind { kBelt, kArm, kMulti };
 std::string_view projectKindName(ProjectKind kind);  // "belt", "arm", "multi"
 
+// What the excitation is added to: the start position alone (the axis at rest) or the project's
+// planned move (the objective r of `motion`, from 0) shifted by the start position.
+enum class ExcitationBase { kRest, kMove };
+std::string_view excitationBaseName(ExcitationBase base);  // "rest", "move"
+Result<ExcitationBase> parseExcitationBase(std::string_view text);
+
+// The optional "excitation" section of a belt project: the signal that measures the axis
+// (pipeline/excitation_run.hpp). Keys as the fields; the signal's fields mean what
+// excitation::SignalParams (excitation/signals.hpp) says, SI units, frequencies in Hz. The servo
+// period is motion.T and the limits are motion.motor_limits.
+struct ExcitationSection {
+  excitation::SignalKind kind = excitation::SignalKind::kMultisine;
+  double f_low_hz = 0.0;    // Hz; 0: the low end of excitation::defaultBand of the drive
+  double f_high_hz = 0.0;   // Hz; 0: its high end
+  double duration_s = 2.0;  // s, chirps
+  int period_samples = 8192;  // multisine: samples per period (PRBS: (2^order − 1)·divider)
+  int periods = 4;            // multisine, PRBS
+  int discard_periods = 1;    // transient periods the FRF discards (0 … periods − 1)
+  double amplitude = 0.0;     // rad; 0: the largest within motion.motor_limits
+  double margin = 0.9;        // fraction of each limit the design may use, (0, 1]
+  int prbs_order = 12;
+  int divider = 1;
+  double fade_s = 0.0;  // s, raised-cosine fade-in (chirps: and fade-out)
+  ExcitationBase base = ExcitationBase::kRest;
+  double start_position = 0.0;  // rad, added to the signal (and to the move)
+
+  // The design inputs at servo period T with the band resolved (0 → defaultBand of `drive`).
+  // Errors (kInvalidArgument, paths "excitation.<key>", the value and the allowed range):
+  // defaultBand's when a band end is 0, excitation::DesignParams::validate (band above the
+  // Nyquist frequency, a duration or period shorter than 1/f_low_hz, …), discard_periods outside
+  // [0, periods − 1] for periodic kinds, a non-finite start_position or band end < 0.
+  [[nodiscard]] Result<excitation::DesignParams> designParams(const belt::BeltParams& drive,
+                                                              double T) const;
+};
+
 struct BeltProject {
   belt::BeltParams drive;
   trajectory::MotionParams motion;
   compensation::CompensationParams compensation;
+  std::optional<ExcitationSection> excitation;  // absent: not written (the hash is unchanged)
+  // The sections in order; the excitation's errors are those of ExcitationSection::designParams.
   [[nodiscard]] Result<void> validate() const;
 };
 
