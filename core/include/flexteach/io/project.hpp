@@ -37,9 +37,9 @@ Result<ExcitationBase> parseExcitationBase(std::string_view text);
 // period is motion.T and the limits are motion.motor_limits.
 struct ExcitationSection {
   excitation::SignalKind kind = excitation::SignalKind::kMultisine;
-  double f_low_hz = 0.0;    // Hz; 0: the low end of excitation::defaultBand of the drive
-  double f_high_hz = 0.0;   // Hz; 0: its high end
-  double duration_s = 2.0;  // s, chirps
+  double f_low_hz = 0.0;      // Hz; 0: the low end of excitation::defaultBand of the drive
+  double f_high_hz = 0.0;     // Hz; 0: its high end
+  double duration_s = 2.0;    // s, chirps
   int period_samples = 8192;  // multisine: samples per period (PRBS: (2^order − 1)·divider)
   int periods = 4;            // multisine, PRBS
   int discard_periods = 1;    // transient periods the FRF discards (0 … periods − 1)
