@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   registerTune(app, action);
   registerRobustness(app, action);
   registerIdentify(app, action);
+  registerExcite(app, action);
+  registerFrf(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
