@@ -107,6 +107,60 @@ std::int64_t defaultSegment(std::int64_t n) {
   return l;
 }
 
+// The samples k0 … k1 − 1 of u where the measurement (u index = offset + its index) exists.
+struct Overlap {
+  const RunInfo& info;
+  std::vector<const storage::Series*> ys;
+  std::int64_t offset = 0, k0 = 0, k1 = 0;
+  std::optional<excitation::RatioSpec> ratio;
+  // The channels on u's samples [from, to), recorded in `out`.
+  std::vector<Eigen::VectorXd> channels(std::int64_t from, std::int64_t to,
+                                        FrfMeasurement& out) const {
+    out.first_sample = from;
+    out.samples = to - from;
+    std::vector<Eigen::VectorXd> ch;
+    for (const auto* y : ys) ch.push_back(slice(y->values, from - offset, to - from));
+    return ch;
+  }
+};
+
+// From the first whole period inside the overlap; the run's transient periods (counted from
+// k = 0) that lie before it are already skipped.
+Result<excitation::Frf> periodicEstimate(const Overlap& o, const FrfMeasurementParams& params,
+                                         FrfMeasurement& out) {
+  const std::int64_t P = o.info.period;
+  const std::int64_t start = (o.k0 + P - 1) / P * P;
+  const int discard = params.discard_periods >= 0 ? params.discard_periods : o.info.discard;
+  const auto skipped = static_cast<int>(start / P);
+  const std::int64_t whole = std::max<std::int64_t>(0, (o.k1 - start) / P);
+  excitation::PeriodicFrfParams pp;
+  pp.T = o.info.T;
+  pp.period_samples = P;
+  pp.transient_periods = std::max(0, discard - skipped);
+  pp.ratio = o.ratio;
+  out.period_samples = P;
+  out.discard_periods = pp.transient_periods;
+  const auto ch = o.channels(start, start + whole * P, out);
+  return excitation::estimateFrfPeriodic(pp, slice(o.info.u->values, start, whole * P), ch);
+}
+
+Result<excitation::Frf> welchEstimate(const Overlap& o, const FrfMeasurementParams& params,
+                                      FrfMeasurement& out) {
+  excitation::WelchParams wp;
+  wp.T = o.info.T;
+  wp.segment_samples = params.segment_samples > 0 ? params.segment_samples
+                       : o.info.periodic          ? o.info.period
+                                                  : defaultSegment(o.k1 - o.k0);
+  wp.overlap = params.overlap;
+  wp.window = params.window;
+  wp.ratio = o.ratio;
+  out.segment_samples = wp.segment_samples;
+  out.overlap = wp.overlap;
+  out.window = wp.window;
+  const auto ch = o.channels(o.k0, o.k1, out);
+  return excitation::estimateFrfWelch(wp, slice(o.info.u->values, o.k0, o.k1 - o.k0), ch);
+}
+
 }  // namespace
 
 std::string_view frfMethodName(FrfMethod m) {
@@ -187,50 +241,14 @@ Result<FrfMeasurement> frfOfMeasurement(const storage::RunRecord& run,
   out.method = params.method != FrfMethod::kAuto ? params.method
                : info->periodic                  ? FrfMethod::kPeriodic
                                                  : FrfMethod::kWelch;
-  std::optional<excitation::RatioSpec> ratio;
-  if (ys.size() == 2) ratio = excitation::RatioSpec{1, 0};
-  const auto extract = [&](std::int64_t from, std::int64_t to) {
-    out.first_sample = from;
-    out.samples = to - from;
-    std::vector<Eigen::VectorXd> ch;
-    for (const auto* y : ys) ch.push_back(slice(y->values, from - *offset, to - from));
-    return ch;
-  };
-  Result<excitation::Frf> frf = fail(ErrorCode::kInternal, "no estimate");
-  if (out.method == FrfMethod::kPeriodic) {
-    if (!info->periodic) {
-      return invalid("frf.method periodic needs a periodic excitation (multisine, PRBS); run " +
-                     std::to_string(run.id) + " is a chirp: use welch");
-    }
-    const std::int64_t P = info->period;
-    const std::int64_t start = (k0 + P - 1) / P * P;
-    const int discard = params.discard_periods >= 0 ? params.discard_periods : info->discard;
-    const auto skipped = static_cast<int>(start / P);
-    const std::int64_t whole = std::max<std::int64_t>(0, (k1 - start) / P);
-    excitation::PeriodicFrfParams pp;
-    pp.T = info->T;
-    pp.period_samples = P;
-    pp.transient_periods = std::max(0, discard - skipped);
-    pp.ratio = ratio;
-    out.period_samples = P;
-    out.discard_periods = pp.transient_periods;
-    const auto ch = extract(start, start + whole * P);
-    frf = excitation::estimateFrfPeriodic(pp, slice(info->u->values, start, whole * P), ch);
-  } else {
-    excitation::WelchParams wp;
-    wp.T = info->T;
-    wp.segment_samples = params.segment_samples > 0 ? params.segment_samples
-                         : info->periodic           ? info->period
-                                                    : defaultSegment(k1 - k0);
-    wp.overlap = params.overlap;
-    wp.window = params.window;
-    wp.ratio = ratio;
-    out.segment_samples = wp.segment_samples;
-    out.overlap = wp.overlap;
-    out.window = wp.window;
-    const auto ch = extract(k0, k1);
-    frf = excitation::estimateFrfWelch(wp, slice(info->u->values, k0, k1 - k0), ch);
+  Overlap o{*info, ys, *offset, k0, k1, std::nullopt};
+  if (ys.size() == 2) o.ratio = excitation::RatioSpec{1, 0};
+  if (out.method == FrfMethod::kPeriodic && !info->periodic) {
+    return invalid("frf.method periodic needs a periodic excitation (multisine, PRBS); run " +
+                   std::to_string(run.id) + " is a chirp: use welch");
   }
+  auto frf = out.method == FrfMethod::kPeriodic ? periodicEstimate(o, params, out)
+                                                : welchEstimate(o, params, out);
   if (!frf) return fail(frf.error().withContext("measurement " + std::to_string(m.id)));
   out.frf = std::move(*frf);
   if (out.frf.ratio) out.channels.emplace_back("ratio");
