@@ -105,7 +105,7 @@ Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
     if (auto x = parseCompensation(*comp, out.compensation, root.pathOf("compensation")); !x)
       return x;
   }
-  return {};
+  return parseExcitationSection(root, out.excitation);
 }
 
 void writeBeltSections(const BeltProject& in, json& root) {
@@ -146,6 +146,7 @@ void writeBeltSections(const BeltProject& in, json& root) {
                           {"gamma", c.gamma},
                           {"target", std::string(compensation::targetName(c.target))},
                           {"spike_window_gamma", c.spike_window_gamma}};
+  writeExcitationSection(in.excitation, root);
 }
 
 }  // namespace flexteach::io::detail
