@@ -11,11 +11,8 @@ namespace flexteach::identification::detail {
 
 namespace {
 
-constexpr double kBoundTolerance = 1e-4;  // relative distance to a bound that counts as "at"
-constexpr double kStepTheta = 1e-5;       // central-difference step in θ (relative 1e-5)
-constexpr double kStepOffset = 1e-4;      // … and in τ/T (samples)
-
-double logistic(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+constexpr double kStepTheta = 1e-5;   // central-difference step in θ (relative 1e-5)
+constexpr double kStepOffset = 1e-4;  // … and in τ/T (samples)
 
 // Cubic Hermite interpolation of a simulated position on the grid kT at time s (s < 0: rest).
 double hermite(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel, double T, double s) {
@@ -31,78 +28,6 @@ double hermite(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel, double T,
 }
 
 }  // namespace
-
-ParamMap ParamMap::make(double start, const ParamBounds& b) {
-  ParamMap m;
-  m.lower = b.lower;
-  m.upper = b.upper;
-  m.start = start;
-  if (std::isfinite(b.upper)) {
-    m.kind = Kind::kLogistic;
-    // Start strictly inside so that θ is finite: at most 1e-3 of the range from a bound.
-    const double s = std::clamp((start - b.lower) / (b.upper - b.lower), 1e-3, 1.0 - 1e-3);
-    m.theta0 = std::log(s / (1.0 - s));
-  } else if (b.lower > 0.0) {
-    m.kind = Kind::kShiftedLog;
-    m.start = std::max(start, b.lower * (1.0 + 1e-3));
-  } else {
-    m.kind = Kind::kLog;
-  }
-  return m;
-}
-
-double ParamMap::value(double theta) const {
-  switch (kind) {
-    case Kind::kLog:
-      return start * std::exp(theta);
-    case Kind::kShiftedLog:
-      return lower + (start - lower) * std::exp(theta);
-    case Kind::kLogistic:
-      return lower + (upper - lower) * logistic(theta + theta0);
-  }
-  return start;
-}
-
-double ParamMap::derivative(double theta) const {
-  switch (kind) {
-    case Kind::kLog:
-      return start * std::exp(theta);
-    case Kind::kShiftedLog:
-      return (start - lower) * std::exp(theta);
-    case Kind::kLogistic: {
-      const double s = logistic(theta + theta0);
-      return (upper - lower) * s * (1.0 - s);
-    }
-  }
-  return 0.0;
-}
-
-double ParamMap::theta(double v) const {
-  switch (kind) {
-    case Kind::kLog:
-      return std::log(v / start);
-    case Kind::kShiftedLog:
-      return std::log((v - lower) / (start - lower));
-    case Kind::kLogistic: {
-      const double s = std::clamp((v - lower) / (upper - lower), 1e-12, 1.0 - 1e-12);
-      return std::log(s / (1.0 - s)) - theta0;
-    }
-  }
-  return 0.0;
-}
-
-bool ParamMap::atBound(double theta) const {
-  switch (kind) {
-    case Kind::kLog:
-    case Kind::kShiftedLog:
-      return std::exp(theta) < kBoundTolerance;
-    case Kind::kLogistic: {
-      const double s = logistic(theta + theta0);
-      return s < kBoundTolerance || 1.0 - s < kBoundTolerance;
-    }
-  }
-  return false;
-}
 
 FitProblem::FitProblem(const IdentifyData& data, const IdentifyParams& params,
                        std::vector<ParamMap> maps, double offset_start)

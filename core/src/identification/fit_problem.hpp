@@ -1,6 +1,7 @@
 #pragma once
 // Internal: the least-squares problem of identifyBelt (residuals of the simulated model on the
-// log's times) and the bounded parameter maps. Not installed; used by identify_belt.cpp.
+// log's times); the bounded parameter maps are in fit_common.hpp. Not installed; used by
+// identify_belt.cpp.
 
 #include <atomic>
 #include <optional>
@@ -8,20 +9,10 @@
 
 #include <Eigen/Core>
 
+#include "fit_common.hpp"
 #include "flexteach/identification/identify_belt.hpp"
 
 namespace flexteach::identification::detail {
-
-// p = map(θ), smooth and inside the bounds for every finite θ (identify_belt.hpp, Method).
-struct ParamMap {
-  enum class Kind { kLog, kShiftedLog, kLogistic } kind = Kind::kLog;
-  double lower = 0.0, upper = 0.0, start = 0.0, theta0 = 0.0;
-  static ParamMap make(double start, const ParamBounds& b);
-  [[nodiscard]] double value(double theta) const;
-  [[nodiscard]] double derivative(double theta) const;  // dp/dθ
-  [[nodiscard]] double theta(double value) const;       // the inverse (value inside the bounds)
-  [[nodiscard]] bool atBound(double theta) const;       // within 1e-4 of a bound (relative)
-};
 
 // x = [θ_1 … θ_p, τ/T (if fitted)]; residuals [motor; load] in rad.
 class FitProblem {

@@ -21,6 +21,9 @@ using detail::checkData;
 using detail::FitProblem;
 using detail::ParamMap;
 using detail::startingPoints;
+using detail::stopReason;
+using detail::tQuantile975;
+using Functor = detail::LmFunctor<FitProblem>;
 
 // RMS model change per unit relative parameter change, over max|measured|, below which a
 // parameter counts as not identifiable (K_L of the paper's belt: 1e-5; ×1e5 stiffer, on the
@@ -31,48 +34,6 @@ std::string channelNames(const IdentifyData& d) {
   if (d.motor && d.load) return "the motor and load channels";
   return d.motor ? "the motor channel" : "the load channel";
 }
-
-// Student t quantile t_{0.975, ν} (Cornish–Fisher expansion about the normal quantile; error
-// < 1e-3 for ν >= 5).
-double tQuantile975(double nu) {
-  const double z = 1.959963984540054;
-  const double z3 = z * z * z, z5 = z3 * z * z;
-  return z + (z3 + z) / (4 * nu) + (5 * z5 + 16 * z3 + 3 * z) / (96 * nu * nu);
-}
-
-std::string_view stopReason(Eigen::LevenbergMarquardtSpace::Status s) {
-  using namespace Eigen::LevenbergMarquardtSpace;
-  switch (s) {
-    case RelativeReductionTooSmall:
-      return "relative reduction of the sum of squares below ftol";
-    case RelativeErrorTooSmall:
-      return "relative step below xtol";
-    case RelativeErrorAndReductionTooSmall:
-      return "relative step and reduction below tolerance";
-    case CosinusTooSmall:
-      return "residual orthogonal to the Jacobian (gradient ~ 0)";
-    case TooManyFunctionEvaluation:
-      return "too many evaluations";
-    case FtolTooSmall:
-    case XtolTooSmall:
-    case GtolTooSmall:
-      return "no further reduction possible at machine precision";
-    default:
-      return "stopped";
-  }
-}
-
-// Eigen's Levenberg–Marquardt functor around FitProblem.
-struct Functor : Eigen::DenseFunctor<double> {
-  FitProblem* problem;
-  Functor(FitProblem* p) : DenseFunctor(p->inputs(), p->values()), problem(p) {}
-  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
-    return problem->residuals(x, f) ? 0 : -1;
-  }
-  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& J) const {
-    return problem->jacobian(x, J) ? 0 : -1;
-  }
-};
 
 Error cancelled() { return Error{ErrorCode::kCancelled, "identification cancelled"}; }
 
@@ -86,20 +47,8 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
 
   // Start: the initial parameters (D_L = 0 starts at a load damping ratio of 1e-3 instead, a
   // log map cannot leave 0) and the cross-correlation offset of the starting model.
-  std::vector<ParamMap> maps;
-  for (BeltParam p : params.free) {
-    ParamBounds b;
-    for (const auto& [q, qb] : params.bounds) {
-      if (q == p) b = qb;
-    }
-    double start = getParam(params.initial, p);
-    if (start <= b.lower) {
-      start = p == BeltParam::kD_L
-                  ? std::max(b.lower, 2e-3 * std::sqrt(params.initial.K_L * params.initial.J_L))
-                  : start;
-    }
-    maps.push_back(ParamMap::make(start, b));
-  }
+  const std::vector<ParamMap> maps =
+      detail::makeParamMaps(params.initial, params.free, params.bounds);
   auto start_model = belt::makeBeltModel(params.initial);
   if (!start_model) return fail(start_model.error());
   const double T = data.T;
@@ -240,15 +189,9 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
 
   Eigen::MatrixXd Ja(J.rows(), m);
   for (Eigen::Index j = 0; j < m; ++j) Ja.col(j) = J.col(active[static_cast<std::size_t>(j)]);
-  const Eigen::VectorXd norms = Ja.colwise().norm().transpose();
-  Eigen::MatrixXd Jn = Ja;
-  for (Eigen::Index j = 0; j < m; ++j) {
-    if (norms[j] > 0.0) Jn.col(j) /= norms[j];
-  }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jn, Eigen::ComputeThinV);
-  const Eigen::VectorXd& s = svd.singularValues();
-  const double smax = s[0], smin = s[m - 1];
-  out.condition_number = smin > 0.0 ? smax / smin : std::numeric_limits<double>::infinity();
+  const detail::JacobianSvd jsvd = detail::analyseJacobian(Ja);
+  const double smax = jsvd.smax, smin = jsvd.smin;
+  out.condition_number = jsvd.condition_number;
   // A parameter whose effect is below the simulation's rounding (which grows with the belt
   // stiffness, ~1e-8 rad) cannot be identified; the fine difference step of the Jacobian would
   // amplify that rounding into a spurious column, so this is measured with a 1 % step.
@@ -286,16 +229,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
                     " of the motion); fix it at its project value, or add the other channel");
   }
   if (smin < params.rank_tolerance * smax) {
-    const Eigen::VectorXd v = svd.matrixV().col(m - 1);
-    std::vector<std::pair<double, std::string>> parts;
-    for (Eigen::Index j = 0; j < m; ++j) {
-      if (std::abs(v[j]) >= 0.25) {
-        parts.emplace_back(std::abs(v[j]), out.names[static_cast<std::size_t>(j)]);
-      }
-    }
-    std::sort(parts.begin(), parts.end(), [](auto& a, auto& b) { return a.first > b.first; });
-    std::string list;
-    for (auto& [w, name] : parts) list += (list.empty() ? "" : ", ") + name;
+    const std::string list = detail::nullDirectionNames(jsvd, out.names);
     return fail(ErrorCode::kInfeasible,
                 "not identifiable from " + channelNames(data) + ": " + list +
                     " (the Jacobian is rank deficient: relative singular value " +
@@ -303,14 +237,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
                     formatNumber(params.rank_tolerance) +
                     "); fix one of them at its project value, or add the other channel");
   }
-  // Cov_x = σ² (JᵀJ)⁻¹ = σ² N⁻¹ V S⁻² Vᵀ N⁻¹ with N = diag(column norms).
-  const Eigen::MatrixXd V = svd.matrixV();
-  Eigen::MatrixXd cov = V * s.array().square().inverse().matrix().asDiagonal() * V.transpose();
-  for (Eigen::Index i = 0; i < m; ++i) {
-    for (Eigen::Index j = 0; j < m; ++j) {
-      cov(i, j) *= out.sigma * out.sigma / (norms[i] * norms[j]);
-    }
-  }
+  const Eigen::MatrixXd cov = detail::covarianceOf(jsvd, out.sigma);
   // Delta method: dp/dx per active entry (offset: T, its unit is samples).
   Eigen::VectorXd g(m);
   for (Eigen::Index j = 0; j < m; ++j) {
@@ -320,12 +247,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
                : maps[static_cast<std::size_t>(c)].derivative(x[c]);
   }
   const Eigen::MatrixXd cov_p = g.asDiagonal() * cov * g.asDiagonal();
-  for (Eigen::Index i = 0; i < m; ++i) {
-    for (Eigen::Index j = 0; j < m; ++j) {
-      const double d = std::sqrt(cov_p(i, i) * cov_p(j, j));
-      out.correlation(i, j) = i == j ? 1.0 : (d > 0 ? cov_p(i, j) / d : 0.0);
-    }
-  }
+  out.correlation = detail::correlationOf(cov_p);
   for (Eigen::Index j = 0; j < m; ++j) {
     const Eigen::Index c = active[static_cast<std::size_t>(j)];
     const double se = std::sqrt(std::max(cov_p(j, j), 0.0));
