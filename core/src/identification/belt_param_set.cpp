@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "fit_common.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/identification/identify_belt.hpp"
 
@@ -147,22 +148,26 @@ std::vector<BeltParam> defaultFreeParams() {
   return {BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L, BeltParam::kD_L};
 }
 
-Result<void> IdentifyParams::validate() const {
-  if (auto r = initial.validate(); !r) return r;
+namespace detail {
+
+Result<void> validateFreeParams(std::string_view prefix_view, const belt::BeltParams& initial,
+                                const std::vector<BeltParam>& free,
+                                const std::vector<std::pair<BeltParam, ParamBounds>>& bounds) {
+  const std::string prefix(prefix_view);
   if (free.empty() || free.size() > kBeltParamCount) {
     return fail(ErrorCode::kInvalidArgument,
-                "identify.free must list 1 to 6 parameters, got " + std::to_string(free.size()));
+                prefix + ".free must list 1 to 6 parameters, got " + std::to_string(free.size()));
   }
   for (std::size_t i = 0; i < free.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (free[i] == free[j]) {
         return fail(ErrorCode::kInvalidArgument,
-                    "identify.free lists " + std::string(beltParamName(free[i])) + " twice");
+                    prefix + ".free lists " + std::string(beltParamName(free[i])) + " twice");
       }
     }
   }
   for (const auto& [p, b] : bounds) {
-    const std::string field = "identify.bounds." + std::string(beltParamName(p));
+    const std::string field = prefix + ".bounds." + std::string(beltParamName(p));
     if (auto r = requireNonNegative(field + ".lower", b.lower, beltParamUnit(p)); !r) return r;
     if (!(b.upper > b.lower)) {
       return fail(ErrorCode::kInvalidArgument, field + ".upper must be > lower (" +
@@ -177,6 +182,14 @@ Result<void> IdentifyParams::validate() const {
                       formatNumber(b.lower) + ", " + formatNumber(b.upper) + "]");
     }
   }
+  return {};
+}
+
+}  // namespace detail
+
+Result<void> IdentifyParams::validate() const {
+  if (auto r = initial.validate(); !r) return r;
+  if (auto r = detail::validateFreeParams("identify", initial, free, bounds); !r) return r;
   if (auto r = requireInRange("identify.max_offset_s", max_offset_s, 0.0, 10.0, "s"); !r) return r;
   if (min_samples < 10) {
     return fail(ErrorCode::kInvalidArgument,

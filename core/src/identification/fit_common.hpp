@@ -40,6 +40,12 @@ std::vector<ParamMap> makeParamMaps(const belt::BeltParams& initial,
                                     const std::vector<BeltParam>& free,
                                     const std::vector<std::pair<BeltParam, ParamBounds>>& bounds);
 
+// The checks of initial, free and bounds shared by IdentifyParams and FitFrfParams (messages
+// "<prefix>.free …", "<prefix>.bounds.K_L.upper …"; belt_param_set.cpp).
+Result<void> validateFreeParams(std::string_view prefix, const belt::BeltParams& initial,
+                                const std::vector<BeltParam>& free,
+                                const std::vector<std::pair<BeltParam, ParamBounds>>& bounds);
+
 // Student t quantile t_{0.975, ν} (Cornish–Fisher expansion about the normal quantile; error
 // < 1e-3 for ν >= 5).
 double tQuantile975(double nu);
