@@ -18,7 +18,7 @@ flexteach_add_area(arm DEPS laplace trajectory lti)
 flexteach_add_area(io DEPS common trajectory belt compensation arm EXTERNAL nlohmann_json::nlohmann_json
   PkgConfig::MATIO)
 flexteach_add_area(storage DEPS common io EXTERNAL SQLite::SQLite3 nlohmann_json::nlohmann_json)
-flexteach_add_area(pipeline DEPS io storage tuning trajectory belt compensation simulation analysis arm laplace
+flexteach_add_area(pipeline DEPS io storage tuning trajectory belt compensation simulation analysis arm laplace excitation
   identification)
 
 add_library(flexteach_core INTERFACE)

@@ -127,6 +127,25 @@ def main(d):
             for r in c["mpmath"]:
                 row(f"  mpmath {r['method']} dps={r['dps']} pair={c['pair']}",
                     f"{r['ratio']:.0f}x, error {r['max_error']:.1e}", "(figure)", None)
+    frf = load_bench(os.path.join(d, "bench_frf.json"))
+    for name in ("BM_WelchFrf", "BM_PeriodicFrf"):
+        b = frf.get(name)
+        if b:
+            row(f"{name} (N={b['N']:.0f}, 2 channels + ratio, {b['lines']:.0f} lines)",
+                f"{seconds(b):.4f} s", "<= 0.2 s", seconds(b) <= 0.2)
+    for name, b in sorted(frf.items()):
+        if name.startswith("BM_FitFrf/"):
+            row(f"BM_FitFrf ({b['lines']:.0f} lines, motor + load)",
+                f"{seconds(b):.3f} s, {b['evaluations']:.0f} evaluations", "<= 1 s",
+                seconds(b) <= 1.0)
+    for c in comp:
+        if c["comparison"] == "frf_welch":
+            row(f"scipy welch+csd vs estimateFrfWelch N={c['n']} speed",
+                f"{c['ratio']:.1f}x faster ({c['seconds'] * 1e3:.1f} ms vs "
+                f"{c['flexteach_seconds'] * 1e3:.1f} ms)", ">= 5x", c["ratio"] >= 5)
+            row(f"scipy welch+csd vs estimateFrfWelch N={c['n']} agreement",
+                f"max rel diff {c['max_rel_diff']:.1e} ({c['worst']})", "<= 1e-9 rel",
+                c["max_rel_diff"] <= 1e-9)
     gui_path = os.path.join(d, "bench_gui.jsonl")
     gui = ([json.loads(l) for l in open(gui_path) if l.strip()]
            if os.path.exists(gui_path) else [])
