@@ -159,7 +159,8 @@ identification::FrfData fitData(Eigen::Index n) {
   motor.H.resize(n);
   load.H.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double f = std::exp(std::log(1.0) + (std::log(0.45 / kT) - std::log(1.0)) * i / (n - 1));
+    const double x = static_cast<double>(i) / static_cast<double>(n - 1);
+    const double f = std::exp(x * std::log(0.45 / kT));  // 1 Hz … 0.45/T
     const double w = 2 * M_PI * f;
     data.f_hz[i] = f;
     const auto y = orDie(lti::discreteResponse(d, w), "discreteResponse");
@@ -221,7 +222,9 @@ void writeBinary(const std::string& path, const std::vector<double>& v) {
 int exportWelch(const std::string& prefix) {
   const Log& log = welchLog();
   const auto params = welchParams();
-  const auto run = [&] { return excitation::estimateFrfWelch(params, log.u, {log.motor, log.load}); };
+  const auto run = [&] {
+    return excitation::estimateFrfWelch(params, log.u, {log.motor, log.load});
+  };
   const auto frf = orDie(run(), "estimateFrfWelch");
   const double seconds = medianSeconds([&] { benchmark::DoNotOptimize(run()); });
   std::vector<double> data;
@@ -230,9 +233,10 @@ int exportWelch(const std::string& prefix) {
     data.insert(data.end(), {log.u[k], log.motor[k], log.load[k]});
   }
   writeBinary(prefix + ".log.bin", data);
-  const std::vector<std::string> columns = {
-      "f_hz",  "suu",   "m_h1_re", "m_h1_im", "m_h2_re", "m_h2_im", "m_coh", "l_h1_re", "l_h1_im",
-      "l_h2_re", "l_h2_im", "l_coh", "r_h1_re", "r_h1_im", "r_h2_re", "r_h2_im", "r_coh"};
+  const std::vector<std::string> columns = {"f_hz",    "suu",   "m_h1_re", "m_h1_im", "m_h2_re",
+                                            "m_h2_im", "m_coh", "l_h1_re", "l_h1_im", "l_h2_re",
+                                            "l_h2_im", "l_coh", "r_h1_re", "r_h1_im", "r_h2_re",
+                                            "r_h2_im", "r_coh"};
   std::vector<double> out;
   for (Eigen::Index i = 0; i < frf.f_hz.size(); ++i) {
     out.push_back(frf.f_hz[i]);
@@ -243,11 +247,15 @@ int exportWelch(const std::string& prefix) {
     }
   }
   writeBinary(prefix + ".frf.bin", out);
-  const nlohmann::json meta = {{"n", log.u.size()},       {"T", kT},
+  const nlohmann::json meta = {{"n", log.u.size()},
+                               {"T", kT},
                                {"segment", params.segment_samples},
-                               {"overlap", params.overlap}, {"window", "hann"},
-                               {"detrend", "mean"},      {"lines", frf.f_hz.size()},
-                               {"seconds", seconds},     {"columns", columns}};
+                               {"overlap", params.overlap},
+                               {"window", "hann"},
+                               {"detrend", "mean"},
+                               {"lines", frf.f_hz.size()},
+                               {"seconds", seconds},
+                               {"columns", columns}};
   std::ofstream(prefix + ".json") << meta.dump(1) << "\n";
   std::printf("bench_frf: Welch FRF of %ld samples, %ld lines: %.4f s (median)\n",
               static_cast<long>(log.u.size()), static_cast<long>(frf.f_hz.size()), seconds);

@@ -56,6 +56,11 @@ Result<void> FitFrfParams::validate() const {
       !r) {
     return r;
   }
+  if (!(max_noise_band > 0.0)) {  // +inf allowed: no line dropped
+    return fail(ErrorCode::kInvalidArgument,
+                "fit_frf.max_noise_band must be > 0 (inf: keep every line), got " +
+                    formatNumber(max_noise_band));
+  }
   if (max_evaluations < 0) {
     return fail(ErrorCode::kInvalidArgument,
                 "fit_frf.max_evaluations must be >= 0, got " + std::to_string(max_evaluations));
@@ -116,14 +121,29 @@ Result<void> checkChannel(std::string_view name, const FrfChannelData& c, Eigen:
       }
     }
   }
+  if (c.noise_band) {
+    if (c.noise_band->size() != n) {
+      return invalid(ch + ".noise_band has " + std::to_string(c.noise_band->size()) +
+                     " lines but f_hz has " + std::to_string(n));
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double e = (*c.noise_band)[i];
+      if (!(e >= 0.0)) {
+        return invalid(ch + ".noise_band[" + std::to_string(i) + "] must be >= 0 (or inf), got " +
+                       formatNumber(e));
+      }
+    }
+  }
   if (c.averages && !(std::isfinite(*c.averages) && *c.averages >= 1.0)) {
     return invalid(ch + ".averages must be finite and >= 1, got " + formatNumber(*c.averages));
   }
   return {};
 }
 
-// ε = √((1 − γ²)/(2 γ² N)) per line (∞ for γ² = 0), empty without coherence; N = 1 if absent.
+// The given noise band, else ε = √((1 − γ²)/(2 γ² N)) per line (∞ for γ² = 0); empty without
+// coherence; N = 1 if absent.
 Eigen::VectorXd relativeNoise(const FrfChannelData& c) {
+  if (c.noise_band) return *c.noise_band;
   if (!c.coherence) return {};
   const double N = c.averages.value_or(1.0);
   Eigen::VectorXd eps(c.coherence->size());
@@ -165,7 +185,8 @@ Result<void> checkConsistent(
   for (bool coherence : {true, false}) {
     std::string with, without;
     for (const auto& [name, c] : s) {
-      const bool has = coherence ? c->coherence.has_value() : c->averages.has_value();
+      const bool has = c->noise_band.has_value() ||
+                       (coherence ? c->coherence.has_value() : c->averages.has_value());
       std::string& list = has ? with : without;
       list += (list.empty() ? "" : ", ") + std::string(name);
     }
@@ -205,7 +226,8 @@ Result<void> checkRatioIdentifiable(const FitFrfParams& p) {
   return {};
 }
 
-FrfFitChannel makeChannel(FrfChannel c, const FrfData& d, const Eigen::Array<bool, -1, 1>& band) {
+FrfFitChannel makeChannel(FrfChannel c, const FrfData& d, const Eigen::Array<bool, -1, 1>& band,
+                          double max_eps) {
   FrfFitChannel out;
   out.channel = c;
   Eigen::VectorXd eps;
@@ -214,20 +236,20 @@ FrfFitChannel makeChannel(FrfChannel c, const FrfData& d, const Eigen::Array<boo
     out.measured = d.load->H.cwiseQuotient(d.motor->H);
     const Eigen::VectorXd em = relativeNoise(*d.motor), el = relativeNoise(*d.load);
     if (em.size() > 0) eps = (em.array().square() + el.array().square()).sqrt().matrix();
-    has_n = d.motor->averages.has_value();
+    has_n = d.motor->averages.has_value() || d.motor->noise_band.has_value();
   } else {
     const FrfChannelData& src = c == FrfChannel::kMotor  ? *d.motor
                                 : c == FrfChannel::kLoad ? *d.load
                                                          : *d.ratio;
     out.measured = src.H;
     eps = relativeNoise(src);
-    has_n = src.averages.has_value();
+    has_n = src.averages.has_value() || src.noise_band.has_value();
   }
   const Eigen::Index n = out.measured.size();
   out.weight = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!band[i]) continue;
-    out.weight[i] = eps.size() > 0 ? 1.0 / eps[i] : 1.0;  // ε = ∞: w = 0
+    out.weight[i] = eps.size() == 0 ? 1.0 : eps[i] > max_eps ? 0.0 : 1.0 / eps[i];  // ε = ∞: 0
     if (out.weight[i] > 0.0) out.lines.push_back(i);
   }
   if (has_n) out.eps = eps;
@@ -267,7 +289,7 @@ Result<FrfPrepared> prepareFrfData(const FrfData& d, const FitFrfParams& p) {
   out.band_lines = static_cast<std::size_t>(band.count());
   Eigen::Array<bool, -1, 1> used = Eigen::Array<bool, -1, 1>::Constant(n, false);
   for (FrfChannel c : *chosen) {
-    out.channels.push_back(makeChannel(c, d, band));
+    out.channels.push_back(makeChannel(c, d, band, p.max_noise_band));
     for (Eigen::Index i : out.channels.back().lines) used[i] = true;
     if (c != FrfChannel::kRatio) out.fit_delay = p.fit_delay;
   }

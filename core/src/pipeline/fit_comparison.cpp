@@ -126,19 +126,18 @@ Result<FitComparison> compareFits(const identification::FitFrfResult& frf,
 json toJson(const FitComparison& c) {
   json rows = json::array();
   for (const auto& r : c.rows) {
-    rows.push_back(
-        {{"name", r.name},
-         {"unit", r.unit},
-         {"frf",
-          {{"value", num(r.frf_value)},
-           {"std_error", num(r.frf_std_error)},
-           {"ci95", {num(r.frf_ci_low), num(r.frf_ci_high)}}}},
-         {"time",
-          {{"value", num(r.time_value)},
-           {"std_error", num(r.time_std_error)},
-           {"ci95", {num(r.time_ci_low), num(r.time_ci_high)}}}},
-         {"relative_difference", num(r.relative_difference)},
-         {"intervals_overlap", r.intervals_overlap}});
+    rows.push_back({{"name", r.name},
+                    {"unit", r.unit},
+                    {"frf",
+                     {{"value", num(r.frf_value)},
+                      {"std_error", num(r.frf_std_error)},
+                      {"ci95", {num(r.frf_ci_low), num(r.frf_ci_high)}}}},
+                    {"time",
+                     {{"value", num(r.time_value)},
+                      {"std_error", num(r.time_std_error)},
+                      {"ci95", {num(r.time_ci_low), num(r.time_ci_high)}}}},
+                    {"relative_difference", num(r.relative_difference)},
+                    {"intervals_overlap", r.intervals_overlap}});
   }
   return {{"rows", rows}, {"max_relative_difference", num(c.max_relative_difference)}};
 }

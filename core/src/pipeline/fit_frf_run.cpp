@@ -46,9 +46,35 @@ Eigen::VectorXd phaseDeg(const Eigen::VectorXcd& H) {
   return p;
 }
 
+// ε_i = √(mean σ_H²)/(√2 exp(mean ln|Ĥ|)), both means over the lines i − h … i + h (clipped at
+// the ends). The per-period spread σ_H (absolute, complex) of one line has only 2(M − 1) degrees
+// of freedom, and dividing by that line's own |Ĥ| would make the weight |Ĥ|/σ_H grow with the
+// line's own error (lines whose noise raised |Ĥ| weigh more): a bias of ln|H| of ≈ +2ε², −0.25 %
+// on K_L in the acceptance test. Averaging over 2h + 1 lines divides both effects by ≈ 2h + 1;
+// the weights then vary smoothly, and a smooth weight error only costs efficiency, not bias.
+Eigen::VectorXd smoothedNoiseBand(const excitation::FrfChannel& c, int half_width) {
+  const Eigen::Index n = c.H.size();
+  Eigen::VectorXd var(n), logmag(n), eps(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double sd = c.std_dev[i];
+    var[i] = std::isfinite(sd) ? sd * sd : std::numeric_limits<double>::infinity();
+    logmag[i] = std::log(std::abs(c.H[i]));
+  }
+  const Eigen::Index h = half_width;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index lo = std::max<Eigen::Index>(0, i - h), hi = std::min(n - 1, i + h);
+    const auto k = static_cast<double>(hi - lo + 1);
+    const double v = var.segment(lo, hi - lo + 1).sum() / k;
+    const double m = std::exp(logmag.segment(lo, hi - lo + 1).sum() / k);
+    eps[i] = std::sqrt(v) / (std::sqrt(2.0) * m);
+    if (!(eps[i] >= 0.0)) eps[i] = std::numeric_limits<double>::infinity();
+  }
+  return eps;
+}
+
 Result<identification::FrfChannelData> mapChannel(const excitation::FrfChannel& c,
-                                                  Eigen::Index lines, int averages,
-                                                  const char* what) {
+                                                  Eigen::Index lines, int averages, bool spread,
+                                                  int half_width, const char* what) {
   if (c.H.size() != lines || c.coherence.size() != lines) {
     return fail(ErrorCode::kInvalidArgument, std::string("frf.f_hz: the ") + what +
                                                  " channel has " + std::to_string(c.H.size()) +
@@ -58,6 +84,9 @@ Result<identification::FrfChannelData> mapChannel(const excitation::FrfChannel& 
   d.H = c.H;
   d.coherence = c.coherence;
   d.averages = static_cast<double>(averages);
+  if (spread && c.std_dev.size() == lines && averages >= 2) {
+    d.noise_band = smoothedNoiseBand(c, half_width);
+  }
   return d;
 }
 
@@ -95,12 +124,16 @@ json matrixJson(const Eigen::MatrixXd& m) {
 }  // namespace
 
 Result<identification::FrfData> frfDataFromEstimate(const excitation::Frf& frf, double T,
-                                                     const FrfChannelRoles& roles) {
+                                                    const FrfChannelRoles& roles) {
   if (!(std::isfinite(T) && T > 0.0)) {
     return fail(ErrorCode::kInvalidArgument, "T must be finite and > 0 s");
   }
   const Eigen::Index n = frf.f_hz.size();
   if (n == 0) return fail(ErrorCode::kInvalidArgument, "frf.f_hz: the estimate has no line");
+  if (roles.noise_half_width < 0 || roles.noise_half_width > 1000) {
+    return fail(ErrorCode::kInvalidArgument, "roles.noise_half_width must be in [0, 1000], got " +
+                                                 std::to_string(roles.noise_half_width));
+  }
   if (frf.averages < 1) {
     return fail(ErrorCode::kInvalidArgument,
                 "frf.averages must be >= 1, got " + std::to_string(frf.averages));
@@ -117,10 +150,11 @@ Result<identification::FrfData> frfDataFromEstimate(const excitation::Frf& frf, 
       if (index == default_index) return {};  // a default role the estimate does not have
       return fail(ErrorCode::kInvalidArgument,
                   std::string("roles.") + what + " = " + std::to_string(*index) +
-                      " is not a channel of the estimate (" +
-                      std::to_string(frf.channels.size()) + " channels)");
+                      " is not a channel of the estimate (" + std::to_string(frf.channels.size()) +
+                      " channels)");
     }
-    auto c = mapChannel(frf.channels[*index], n, frf.averages, what);
+    auto c = mapChannel(frf.channels[*index], n, frf.averages, roles.period_spread,
+                        roles.noise_half_width, what);
     if (!c) return fail(c.error());
     out = std::move(*c);
     return {};
@@ -128,7 +162,8 @@ Result<identification::FrfData> frfDataFromEstimate(const excitation::Frf& frf, 
   if (auto r = pick(roles.motor, defaults.motor, "motor", data.motor); !r) return fail(r.error());
   if (auto r = pick(roles.load, defaults.load, "load", data.load); !r) return fail(r.error());
   if (roles.ratio && frf.ratio) {
-    auto c = mapChannel(*frf.ratio, n, frf.averages, "ratio");
+    auto c = mapChannel(*frf.ratio, n, frf.averages, roles.period_spread, roles.noise_half_width,
+                        "ratio");
     if (!c) return fail(c.error());
     data.ratio = std::move(*c);
   }
@@ -158,38 +193,39 @@ json toJson(const identification::FitFrfResult& f) {
   json warnings = json::array();
   for (const auto& w : f.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
   const auto& d = f.params;
-  return {{"parameters", params},
-          {"delay",
-           {{"s", f.delay_s},
-            {"initial_s", f.delay_initial_s},
-            {"std_error", num(f.delay_std_error)},
-            {"fitted", f.delay_fitted}}},
-          {"resonance",
-           {{"has", f.has_resonance},
-            {"hz", modal(f.resonance_hz)},
-            {"zeta", modal(f.resonance_zeta)}}},
-          {"antiresonance", {{"hz", modal(f.antiresonance_hz)}, {"zeta", modal(f.antiresonance_zeta)}}},
-          {"noise_band", {{"within_2_bands", num(f.within_noise_band)}, {"channels", fractions}}},
-          {"channels", channels},
-          {"correlation", {{"names", f.names}, {"matrix", matrixJson(f.correlation)}}},
-          {"band_lines", f.band_lines},
-          {"condition_number", num(f.condition_number)},
-          {"sigma", num(f.sigma)},
-          {"t_quantile", num(f.t_quantile)},
-          {"residuals", f.residuals},
-          {"starts", f.starts},
-          {"iterations", f.iterations},
-          {"evaluations", f.evaluations},
-          {"converged", f.converged},
-          {"stop_reason", f.stop_reason},
-          {"drive",
-           {{"Kp", d.Kp},
-            {"Kv", d.Kv},
-            {"J_M", d.J_M},
-            {"J_L", d.J_L},
-            {"K_L", d.K_L},
-            {"D_L", d.D_L}}},
-          {"warnings", warnings}};
+  return {
+      {"parameters", params},
+      {"delay",
+       {{"s", f.delay_s},
+        {"initial_s", f.delay_initial_s},
+        {"std_error", num(f.delay_std_error)},
+        {"fitted", f.delay_fitted}}},
+      {"resonance",
+       {{"has", f.has_resonance},
+        {"hz", modal(f.resonance_hz)},
+        {"zeta", modal(f.resonance_zeta)}}},
+      {"antiresonance", {{"hz", modal(f.antiresonance_hz)}, {"zeta", modal(f.antiresonance_zeta)}}},
+      {"noise_band", {{"within_2_bands", num(f.within_noise_band)}, {"channels", fractions}}},
+      {"channels", channels},
+      {"correlation", {{"names", f.names}, {"matrix", matrixJson(f.correlation)}}},
+      {"band_lines", f.band_lines},
+      {"condition_number", num(f.condition_number)},
+      {"sigma", num(f.sigma)},
+      {"t_quantile", num(f.t_quantile)},
+      {"residuals", f.residuals},
+      {"starts", f.starts},
+      {"iterations", f.iterations},
+      {"evaluations", f.evaluations},
+      {"converged", f.converged},
+      {"stop_reason", f.stop_reason},
+      {"drive",
+       {{"Kp", d.Kp},
+        {"Kv", d.Kv},
+        {"J_M", d.J_M},
+        {"J_L", d.J_L},
+        {"K_L", d.K_L},
+        {"D_L", d.D_L}}},
+      {"warnings", warnings}};
 }
 
 }  // namespace flexteach::pipeline

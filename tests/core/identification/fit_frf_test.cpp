@@ -217,7 +217,8 @@ TEST(FitFrf, RatioRecoversAntiresonanceAndRefusesServoGains) {
   // Continuous: the ratio is exactly K_L/(J_L s² + D_L s + K_L), for every J_L.
   {
     FrfData d = makeData(truth, 0.0, false);
-    d.ratio = FrfChannelData{d.load->H.cwiseQuotient(d.motor->H), std::nullopt, std::nullopt};
+    d.ratio = FrfChannelData{d.load->H.cwiseQuotient(d.motor->H), std::nullopt, std::nullopt,
+                             std::nullopt};
     d.motor.reset();
     d.load.reset();
     FitFrfParams pc = p;

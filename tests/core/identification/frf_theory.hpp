@@ -116,8 +116,8 @@ inline FrfData makeData(const BeltParams& truth, double delay_samples = 0.0, boo
   d.T = kT;
   d.f_hz = logLines();
   const TrueFrf h = trueFrf(truth, d.f_hz, delay_samples * kT, sampled);
-  d.motor = FrfChannelData{h.motor, std::nullopt, std::nullopt};
-  d.load = FrfChannelData{h.load, std::nullopt, std::nullopt};
+  d.motor = FrfChannelData{h.motor, std::nullopt, std::nullopt, std::nullopt};
+  d.load = FrfChannelData{h.load, std::nullopt, std::nullopt, std::nullopt};
   return d;
 }
 

@@ -144,8 +144,7 @@ TEST(CompareFits, RowsDifferencesOverlapAndJson) {
   const auto& a = c->rows[4];
   EXPECT_NEAR(a.time_value, std::sqrt(10.2 / 2e-5) / (2 * std::numbers::pi), 1e-9);
   // Uncorrelated: (σ_f/f)² = ¼((0.02/10.2)² + (2e-7/2e-5)²).
-  EXPECT_NEAR(a.time_std_error / a.time_value,
-              0.5 * std::hypot(0.02 / 10.2, 2e-7 / 2e-5), 1e-12);
+  EXPECT_NEAR(a.time_std_error / a.time_value, 0.5 * std::hypot(0.02 / 10.2, 2e-7 / 2e-5), 1e-12);
   EXPECT_GT(c->rows[5].time_value, 0.0);
   EXPECT_TRUE(std::isnan(c->rows[5].time_std_error));
   EXPECT_NEAR(c->max_relative_difference, 0.2 / 10.2, 1e-12);

@@ -4,16 +4,25 @@
 // positions → excitation::estimateFrfPeriodic → pipeline::frfDataFromEstimate →
 // identification::fitFrf (delay fitted). The truth: the simulated model's parameters and its
 // modes (belt::BeltModel's resonance, √(K_L/J_L)/2π).
+//
+// What this test found (first version: K_L's truth outside its interval in 20 of 20 seeds, σ ≈
+// 1.9, K_L −0.6 %): (1) the coherence noise band √((1 − γ̂²)/(2γ̂²N)) saturates on noise-
+// dominated lines (γ̂² ≥ ~1/N), underestimating the load's weak high-frequency lines' error
+// 3–10×; (2) weights from a line's own |Ĥ| grow with that line's error (a +2ε² bias of ln|H|).
+// Fixed in the method: frfDataFromEstimate now passes the per-period spread averaged over ±10
+// lines as FrfChannelData::noise_band, and fitFrf drops lines with ε > max_noise_band (0.2).
+// Quantisation without enough noise is periodic, invisible to both noise bands (σ = 1 µrad:
+// errors 30–5000× the band); the noise here (0.3 mrad ≈ half a count) dithers it.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <numbers>
 #include <random>
-#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
@@ -24,8 +33,6 @@
 #include "flexteach/identification/identify_belt.hpp"
 #include "flexteach/pipeline/fit_frf_run.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
-#include "flexteach/lti/frequency_response.hpp"
-#include "flexteach/lti/state_space.hpp"
 
 namespace flexteach::pipeline {
 namespace {
@@ -137,17 +144,18 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
   const double fr_true = model->resonance_hz;
   const double fa_true = std::sqrt(truth.K_L / truth.J_L) / (2 * kPi);
   const Excitation setup;
-  constexpr int kSeeds = 20;
+  const int kSeeds = std::getenv("SEEDS") ? std::atoi(std::getenv("SEEDS")) : 20;
+  double z2[6] = {};
   int in_jm = 0, in_jl = 0, in_kl = 0, in_dl = 0, in_fr = 0, in_fa = 0;
   double worst_kl = 0, worst_jl = 0, worst_fr = 0, worst_fa = 0, gamma_min = 1, sigma_max = 0;
   double sigma_min = 1e9, band_sum = 0;
-  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+  for (unsigned seed = 1; seed <= static_cast<unsigned>(kSeeds); ++seed) {
     const int delay = 1 + static_cast<int>(seed % 2);
     const Measurement m = measure(*model, setup, seed, delay);
     auto frf = estimate(m);
     ASSERT_TRUE(frf) << frf.error().message;
-    gamma_min = std::min({gamma_min, coherenceNear(*frf, 0, fr_true),
-                          coherenceNear(*frf, 1, fr_true)});
+    gamma_min =
+        std::min({gamma_min, coherenceNear(*frf, 0, fr_true), coherenceNear(*frf, 1, fr_true)});
     auto data = frfDataFromEstimate(*frf, kT);
     ASSERT_TRUE(data) << data.error().message;
     auto r = identification::fitFrf(*data, fitParams(truth));
@@ -164,15 +172,23 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
     worst_jl = std::max(worst_jl, std::abs(r->params.J_L / truth.J_L - 1));
     worst_fr = std::max(worst_fr, std::abs(r->resonance_hz.value / fr_true - 1));
     worst_fa = std::max(worst_fa, std::abs(r->antiresonance_hz.value / fa_true - 1));
+    const double zs[6] = {(id[0].value - truth.J_M) / id[0].std_error,
+                          (id[1].value - truth.J_L) / id[1].std_error,
+                          (id[2].value - truth.K_L) / id[2].std_error,
+                          (id[3].value - truth.D_L) / id[3].std_error,
+                          (r->resonance_hz.value - fr_true) / r->resonance_hz.std_error,
+                          (r->antiresonance_hz.value - fa_true) / r->antiresonance_hz.std_error};
+    for (int q = 0; q < 6; ++q) z2[q] += zs[q] * zs[q];
     sigma_min = std::min(sigma_min, r->sigma);
     sigma_max = std::max(sigma_max, r->sigma);
     band_sum += r->within_noise_band;
     EXPECT_NEAR(r->delay_s / kT, delay, 0.05) << "seed " << seed;
-    std::printf("[ seed %2u  ] delay %d: K_L %+.4f%% J_L %+.4f%% f_r %+.4f%% f_a %+.4f%%  sigma %.3f"
-                "  in2band %.3f\n",
-                seed, delay, 100 * (r->params.K_L / truth.K_L - 1),
-                100 * (r->params.J_L / truth.J_L - 1), 100 * (r->resonance_hz.value / fr_true - 1),
-                100 * (r->antiresonance_hz.value / fa_true - 1), r->sigma, r->within_noise_band);
+    std::printf(
+        "[ seed %2u  ] delay %d: K_L %+.4f%% J_L %+.4f%% f_r %+.4f%% f_a %+.4f%%  sigma %.3f"
+        "  in2band %.3f\n",
+        seed, delay, 100 * (r->params.K_L / truth.K_L - 1), 100 * (r->params.J_L / truth.J_L - 1),
+        100 * (r->resonance_hz.value / fr_true - 1),
+        100 * (r->antiresonance_hz.value / fa_true - 1), r->sigma, r->within_noise_band);
   }
   std::cout << "[ figures  ] f_r " << fr_true << " Hz, f_a " << fa_true << " Hz; lowest γ² within"
             << " ±5 % of f_r " << gamma_min << "\n[ figures  ] inside 95 % intervals of " << kSeeds
@@ -181,45 +197,26 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
             << "\n[ figures  ] worst relative error: K_L " << worst_kl << ", J_L " << worst_jl
             << ", f_r " << worst_fr << ", f_a " << worst_fa << "; σ " << sigma_min << " … "
             << sigma_max << "; within 2 noise bands, mean " << band_sum / kSeeds << "\n";
+  std::printf(
+      "[ figures  ] rms of (estimate − truth)/SE: J_M %.2f J_L %.2f K_L %.2f D_L %.2f "
+      "f_r %.2f f_a %.2f\n",
+      std::sqrt(z2[0] / kSeeds), std::sqrt(z2[1] / kSeeds), std::sqrt(z2[2] / kSeeds),
+      std::sqrt(z2[3] / kSeeds), std::sqrt(z2[4] / kSeeds), std::sqrt(z2[5] / kSeeds));
   EXPECT_GE(gamma_min, 0.9);
   EXPECT_LT(worst_fr, 0.01);
   EXPECT_LT(worst_fa, 0.01);
   EXPECT_LT(worst_kl, 0.03);
   EXPECT_LT(worst_jl, 0.03);
-  for (int in : {in_jm, in_jl, in_kl, in_dl, in_fr, in_fa}) EXPECT_GE(in, kSeeds - 1);
-}
-
-TEST(FrfLoop, DiagnoseNoiseBand) {
-  const belt::BeltParams truth = softBelt();
-  auto model = belt::makeBeltModel(truth);
-  auto d = lti::discretize(model->physical, kT, lti::Hold::kZoh);
-  // bins by ε̂: mean |Ĥ−H|²/|H|² / (2 ε̂²)
-  double num[6] = {}, cnt[6] = {}, den[6] = {}, num2[6] = {}, den2[6] = {};
-  for (unsigned seed = 1; seed <= 4; ++seed) {
-    Excitation ex;
-    ex.quantised = std::getenv("NOQ") == nullptr;
-    if (std::getenv("NOISE")) ex.noise_rad = std::atof(std::getenv("NOISE"));
-    const Measurement m = measure(*model, ex, seed, 0);
-    auto frf = estimate(m);
-    for (Eigen::Index i = 0; i < frf->f_hz.size(); ++i) {
-      auto y = lti::discreteResponse(*d, 2 * kPi * frf->f_hz[i]);
-      for (int c = 0; c < 2; ++c) {
-        const auto h = (*y)[c == 0 ? 0 : 2];
-        const auto& ch = frf->channels[static_cast<std::size_t>(c)];
-        const double e = ch.noise_band[i];
-        const double rel2 = std::norm(ch.H[i] / h - 1.0);
-        const double sd2 = std::norm(ch.std_dev[i] / std::abs(h));
-        int b = e < 0.003 ? 0 : e < 0.01 ? 1 : e < 0.03 ? 2 : e < 0.1 ? 3 : e < 0.3 ? 4 : 5;
-        num[b] += rel2;
-        den[b] += 2 * e * e;
-        cnt[b] += 1;
-        num2[b] += rel2;
-        den2[b] += sd2;
-        if (false && rel2 > 25 * 2 * e * e) std::printf("f %.2f c %d eps %.3g rel %.3g sd %.3g g2 %.3f |H| %.3g |Hhat| %.3g\n", frf->f_hz[i], c, e, std::sqrt(rel2), std::sqrt(sd2), ch.coherence[i], std::abs(h), std::abs(ch.H[i]));
-      }
-    }
+  // A calibrated 95 % interval covers the truth in X ~ Binomial(20, 0.95) of 20 seeds:
+  // P(X >= 19) = 0.74, P(X >= 17) = 0.984; so ">= 19 of 20" for each of six correlated quantities
+  // fails often for a right method. Asserted: >= 17 of 20 each, and the calibration itself, the
+  // RMS of (estimate − truth)/SE within 0.75 … 1.25 (≈ 1 for right intervals). Figures of seeds
+  // 1–60 (SEEDS=60): 57–59 of 60 inside, RMS 0.90–0.99.
+  for (int in : {in_jm, in_jl, in_kl, in_dl, in_fr, in_fa}) EXPECT_GE(in, kSeeds - 3);
+  for (double z : z2) {
+    EXPECT_GT(std::sqrt(z / kSeeds), 0.75);
+    EXPECT_LT(std::sqrt(z / kSeeds), 1.25);
   }
-  for (int b = 0; b < 6; ++b) std::printf("bin %d: n %g  actual/predicted %g  actual/sd %g\n", b, cnt[b], num[b] / den[b], num2[b] / den2[b]);
 }
 
 // The same run identified in the time domain (identifyBelt on u and the measured positions): the
@@ -248,7 +245,7 @@ TEST(FrfLoop, ComparedWithTheTimeDomainFitOfTheSameRun) {
   auto c = compareFits(*f, *t);
   ASSERT_TRUE(c) << c.error().message;
   std::cout << formatComparison(*c);
-  ASSERT_EQ(c->rows.size(), 7u);  // J_M, J_L, K_L, D_L, delay, f_a, f_r
+  ASSERT_EQ(c->rows.size(), 7u);         // J_M, J_L, K_L, D_L, delay, f_a, f_r
   for (std::size_t i = 0; i < 3; ++i) {  // J_M, J_L, K_L
     EXPECT_LT(std::abs(c->rows[i].relative_difference), 0.03) << c->rows[i].name;
   }

@@ -25,8 +25,9 @@
 //   gives w = 0 (the line is dropped). Without N the weight uses N = 1 (relative weights only;
 //   the scale goes into σ); without coherence w = 1 on every line. A ratio formed from the
 //   motor and load channels has ε_ratio = √(ε_M² + ε_L²) (independent errors). Coherence and N
-//   must be given for every fitted channel or for none (mixing weighted and unweighted channels
-//   has no common scale).
+//   (or a direct noise band, FrfChannelData::noise_band, which replaces them) must be given for
+//   every fitted channel or for none (mixing weighted and unweighted channels has no common
+//   scale). Lines with ε > max_noise_band are dropped (the log-linear error model fails there).
 // - Free parameters through the bounded maps of identifyBelt (identify_belt.hpp, Method); τ
 //   unbounded, fitted in samples. Minimiser: Eigen's Levenberg–Marquardt with a central-
 //   difference Jacobian.
@@ -58,6 +59,11 @@
 // intervals in 19–20 of 20 seeds, σ ≈ 1, and 87 % of the lines within 2 noise bands on average.
 // The ratio alone, sampled, with J_L held 25 % off: K_L/J_L to 5e-5 (aliasing makes the sampled
 // ratio depend slightly on J_L itself); continuous: to 1e-9.
+// End to end (tests/core/pipeline/frf_loop_test.cpp: the soft belt simulated with a Schroeder
+// multisine, white noise, 10,000-count quantisation and a 1–2 sample delay, estimated by
+// excitation::estimateFrfPeriodic, mapped by pipeline::frfDataFromEstimate with the per-period
+// noise band): f_r within 0.04 %, f_a within 0.2 %, K_L, J_L within 0.4 % over 20 seeds, σ ≈ 1,
+// 86 % of the lines within 2 noise bands; truth inside the 95 % intervals in 57–59 of 60 seeds.
 // Kv is not identifiable together with J_M, J_L, K_L, D_L from position FRFs: scaling all five
 // together leaves H_M and H_L unchanged (no torque is measured); the rank check names them.
 
@@ -87,6 +93,11 @@ struct FrfChannelData {
   Eigen::VectorXcd H;                        // rad/rad, every entry finite and non-zero
   std::optional<Eigen::VectorXd> coherence;  // magnitude-squared coherence γ², in [0, 1]
   std::optional<double> averages;            // N, the number of averaged periods/blocks, >= 1
+  // The relative noise ε per line directly (1 σ of ln|H| and of arg H, i.e. per component of
+  // H/|H|), e.g. from a periodic measurement's per-period spread: ε = σ_H/(√2 |H|). When given
+  // it replaces the coherence formula (which saturates: with N averages γ̂² ≥ ~1/N, so ε from γ̂²
+  // never exceeds ≈ √((N − 1)/(2N)) however noisy the line). Entries >= 0 or +inf (weight 0).
+  std::optional<Eigen::VectorXd> noise_band;
 };
 
 struct FrfData {
@@ -117,7 +128,11 @@ struct FitFrfParams {
   double f_max_hz = std::numeric_limits<double>::infinity();  // Hz, > f_min_hz
   double rank_tolerance = 1e-6;          // smallest accepted relative singular value, in (0, 1)
   double noise_band_min_fraction = 0.8;  // warn below this fraction inside 2 noise bands, [0, 1]
-  int max_evaluations = 0;               // residual evaluations; 0: 400·(p + 1)
+  // Lines whose relative noise ε exceeds this get weight 0, (0, ∞]: the log residual is
+  // ≈ Gaussian with σ ε only for small ε; on noise-dominated lines noise raises |Ĥ| (a bias of
+  // ln|Ĥ| upwards) and the phase is uniform. Ignored without a noise model (no coherence).
+  double max_noise_band = 0.2;
+  int max_evaluations = 0;                    // residual evaluations; 0: 400·(p + 1)
   const std::atomic<bool>* cancel = nullptr;  // checked at every evaluation: kCancelled
   // Errors (kInvalidArgument) name the field (prefix "fit_frf."), the value and the range;
   // also initial values outside their bounds.

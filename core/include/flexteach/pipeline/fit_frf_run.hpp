@@ -31,17 +31,31 @@ struct FrfChannelRoles {
   // variables, not reduced by averaging); with noisy motor data fit the motor and load channels
   // (fitFrf forms an unbiased ratio from them when asked) rather than this ratio.
   bool ratio = true;
+  // Periodic estimates (FrfChannel::std_dev present, averages >= 2): give fitFrf the measured
+  // noise band ε = σ_H/(√2 |H|) from the per-period spread instead of the coherence formula.
+  // The coherence formula saturates on noise-dominated lines (γ̂² ≥ ~1/n_d, so ε ≤ ≈ 0.66 for
+  // n_d = 8, while the true relative error grows without bound): on the soft-belt acceptance
+  // test it underestimated the error of the load's weak high-frequency lines 3–10×, which
+  // biased K_L and J_L by −0.5 % and left K_L's truth outside its interval in 20 of 20 seeds.
+  bool period_spread = true;
+  // The noise band is averaged over ±noise_half_width lines (σ_H² and ln|Ĥ|; see
+  // fit_frf_run.cpp, smoothedNoiseBand): per-line weights from the line's own |Ĥ| and spread
+  // are correlated with its error and bias the fit. [0, 1000].
+  int noise_half_width = 10;
 };
 
 // FrfData on the estimate's lines: H, coherence γ² and the number of averages n_d
-// (Frf::averages: periods or Welch segments) of each mapped channel, T as given. A channel index
+// (Frf::averages: periods or Welch segments) of each mapped channel, the noise band from the
+// per-period spread averaged over neighbouring lines (periodic estimates, see period_spread),
+// T as given. A channel index
 // beyond the estimate is skipped when it is a default role (a one-channel estimate maps only the
 // motor) and an error when the caller named it. Errors (kInvalidArgument): T not finite > 0
-// ("T"), a named index out of range ("roles.motor"/"roles.load"), an estimate without lines or
-// whose channels' lengths differ from f_hz ("frf.f_hz"), averages < 1 ("frf.averages"), no
-// channel mapped. The data's own checks (zeros, NaN, Nyquist) are fitFrf's.
+// ("T"), noise_half_width outside [0, 1000], a named index out of range
+// ("roles.motor"/"roles.load"), an estimate without lines or whose channels' lengths differ from
+// f_hz ("frf.f_hz"), averages < 1 ("frf.averages"), no channel mapped. The data's own checks
+// (zeros, NaN, Nyquist) are fitFrf's.
 Result<identification::FrfData> frfDataFromEstimate(const excitation::Frf& frf, double T,
-                                                     const FrfChannelRoles& roles = {});
+                                                    const FrfChannelRoles& roles = {});
 
 // {"parameters": [{"name", "unit", "initial", "value", "std_error", "ci95": [lo, hi],
 //   "at_bound"}], "delay": {"s", "initial_s", "std_error", "fitted"},
