@@ -95,6 +95,8 @@ function(flexteach_add_test_dir name dir)
   if(FLEXTEACH_SANITIZE)
     # GCC 12 reports a false -Wmaybe-uninitialized inside <regex> at -O1 with the sanitizers.
     target_compile_options(${name} PRIVATE -Wno-maybe-uninitialized)
+    # Tests that repeat a costly study for statistics run fewer repetitions under the sanitizers.
+    target_compile_definitions(${name} PRIVATE FLEXTEACH_SANITIZED=1)
   endif()
   flexteach_use_pch(${name} ${ARG_PCH})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT

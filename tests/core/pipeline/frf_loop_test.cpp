@@ -58,6 +58,14 @@ belt::BeltParams startFrom(belt::BeltParams p) {
   return p;
 }
 
+#ifdef FLEXTEACH_SANITIZED
+constexpr bool kSanitized = true;
+constexpr int kDefaultSeeds = 3;
+#else
+constexpr bool kSanitized = false;
+constexpr int kDefaultSeeds = 20;
+#endif
+
 double quantise(double theta) {
   const double q = 2 * kPi / kCountsPerRev;
   return std::round(theta / q) * q;
@@ -144,7 +152,9 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
   const double fr_true = model->resonance_hz;
   const double fa_true = std::sqrt(truth.K_L / truth.J_L) / (2 * kPi);
   const Excitation setup;
-  const int kSeeds = std::getenv("SEEDS") ? std::atoi(std::getenv("SEEDS")) : 20;
+  // Under the sanitizers (-O1, instrumented Eigen) 20 seeds take minutes: the sanitizer tree runs
+  // 3 for memory and UB checking; the statistical assertions need the 20 of the optimised tree.
+  const int kSeeds = std::getenv("SEEDS") ? std::atoi(std::getenv("SEEDS")) : kDefaultSeeds;
   double z2[6] = {};
   int in_jm = 0, in_jl = 0, in_kl = 0, in_dl = 0, in_fr = 0, in_fa = 0;
   double worst_kl = 0, worst_jl = 0, worst_fr = 0, worst_fa = 0, gamma_min = 1, sigma_max = 0;
@@ -212,6 +222,7 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
   // fails often for a right method. Asserted: >= 17 of 20 each, and the calibration itself, the
   // RMS of (estimate − truth)/SE within 0.75 … 1.25 (≈ 1 for right intervals). Figures of seeds
   // 1–60 (SEEDS=60): 57–59 of 60 inside, RMS 0.90–0.99.
+  if (kSeeds < 20) return;  // too few seeds for the coverage statistics (sanitizer tree)
   for (int in : {in_jm, in_jl, in_kl, in_dl, in_fr, in_fa}) EXPECT_GE(in, kSeeds - 3);
   for (double z : z2) {
     EXPECT_GT(std::sqrt(z / kSeeds), 0.75);
@@ -225,7 +236,10 @@ TEST(FrfLoop, ComparedWithTheTimeDomainFitOfTheSameRun) {
   const belt::BeltParams truth = softBelt();
   auto model = belt::makeBeltModel(truth);
   ASSERT_TRUE(model);
-  const Measurement m = measure(*model, Excitation{}, 101, 1);
+  Excitation setup;
+  setup.periods =
+      kSanitized ? 3 : setup.periods;  // identifyBelt on 73k samples: minutes under ASan
+  const Measurement m = measure(*model, setup, 101, 1);
   auto frf = estimate(m);
   ASSERT_TRUE(frf) << frf.error().message;
   auto data = frfDataFromEstimate(*frf, kT);
