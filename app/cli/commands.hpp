@@ -35,6 +35,7 @@ void registerRobustness(CLI::App& app, Action& action);       // cmd_tune.cpp
 void registerIdentify(CLI::App& app, Action& action);         // cmd_identify.cpp
 void registerExcite(CLI::App& app, Action& action);           // cmd_excite.cpp
 void registerFrf(CLI::App& app, Action& action);              // cmd_frf.cpp
+void registerFitFrf(CLI::App& app, Action& action);           // cmd_fit_frf.cpp
 
 // --save / --db FILE of the studies (tune, robustness, compare-shapers): store the study in the
 // experiment log and add {"log": {"id", "db"}} to the report (cmd_tune.cpp).

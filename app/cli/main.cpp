@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   registerIdentify(app, action);
   registerExcite(app, action);
   registerFrf(app, action);
+  registerFitFrf(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,6 +18,7 @@
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/lti/frequency_response.hpp"
+#include "flexteach/simulation/belt_simulation.hpp"
 #include "support/cli_runner.hpp"
 
 namespace {
@@ -218,6 +219,65 @@ TEST(CliExcite, SaveImportFrfGivesTheZohModel) {
   EXPECT_EQ(runCli("frf --db '" + db + "' --measurement 1 --window kaiser").status, 2);
   EXPECT_EQ(runCli("frf --db '" + db + "' --measurement 99").status, 2);
   EXPECT_EQ(runCli("frf --db '" + (tmp / "none.sqlite").string() + "' --measurement 1").status, 2);
+}
+
+// The loop to the fitted model: the "real" axis is 20 % stiffer and 10 % lighter on the load
+// side than the project; its simulated response (with noise) is imported onto the saved
+// excitation run, and `fit-frf` starts from the project's drive and finds the real one.
+TEST(CliFitFrf, FitsTheDriveThatMadeTheMeasurement) {
+  const TempDir tmp;
+  const std::string db = (tmp / "log.sqlite").string();
+  const fs::path sim = tmp / "sim.csv";
+  const json e =
+      ok("excite " + kExample + " --periods 4 --save --db '" + db + "' --csv " + sim.string());
+  ASSERT_TRUE(e.is_object());
+  auto series = readCsv(sim);
+  const auto project = ft::io::loadProject(kExample).value();
+  ft::belt::BeltParams truth = project.belt.drive;
+  truth.K_L *= 1.2;
+  truth.J_L *= 0.9;
+  const auto real = ft::belt::makeBeltModel(truth).value();
+  const auto& u = series.at("u");
+  const Eigen::VectorXd uv = Eigen::Map<const Eigen::VectorXd>(u.data(), u.size());
+  const auto resp = ft::simulation::simulateNumeric(real, uv, project.belt.motion.T).value();
+  series["sim_motor_pos"].assign(resp.motor_pos.data(), resp.motor_pos.data() + u.size());
+  series["sim_load_pos"].assign(resp.load_pos.data(), resp.load_pos.data() + u.size());
+  const fs::path scope = tmp / "scope.csv";
+  writeScope(scope, series, 0, 2e-6, 5);
+  const json imp = ok("log --db '" + db + "' import " + e["log"]["id"].dump() + " " +
+                      scope.string() + " --map 'time=time,motor=motor,load=load'");
+  ASSERT_TRUE(imp.is_object());
+  const std::string mid = imp["measurement_id"].dump();
+#ifdef FLEXTEACH_SANITIZED
+  const std::string compare;  // identifyBelt on 32k samples takes minutes under the sanitizers
+#else
+  const std::string compare = " --compare";
+#endif
+  const json f = ok("fit-frf --db '" + db + "' --measurement " + mid + " --json" + compare);
+  ASSERT_TRUE(f.is_object());
+  std::map<std::string, double> fitted;
+  for (const json& p : f["fit"]["parameters"]) fitted[p["name"]] = p["value"].get<double>();
+  EXPECT_NEAR(fitted.at("K_L") / truth.K_L, 1.0, 0.01);
+  EXPECT_NEAR(fitted.at("J_L") / truth.J_L, 1.0, 0.01);
+  EXPECT_NEAR(fitted.at("J_M") / truth.J_M, 1.0, 0.01);
+  const double fa = std::sqrt(truth.K_L / truth.J_L) / (2 * std::numbers::pi);
+  EXPECT_NEAR(f["fit"]["antiresonance"]["hz"]["value"].get<double>() / fa, 1.0, 0.005);
+  EXPECT_NEAR(f["fit"]["resonance"]["hz"]["value"].get<double>() / real.resonance_hz, 1.0, 0.005);
+  EXPECT_EQ(f["initial"]["K_L"].get<double>(), project.belt.drive.K_L);
+  if (!compare.empty()) {
+    ASSERT_TRUE(f.contains("comparison"));
+    EXPECT_LT(f["comparison"]["max_relative_difference"].get<double>(), 0.01);
+  }
+  // The text table, and bad input naming the option.
+  const auto text = runCli("fit-frf --db '" + db + "' --measurement " + mid);
+  EXPECT_EQ(text.status, 0) << text.err;
+  EXPECT_NE(text.out.find("anti-resonance"), std::string::npos);
+  const auto bad_free = runCli("fit-frf --db '" + db + "' --measurement " + mid + " --free XY");
+  EXPECT_EQ(bad_free.status, 2);
+  EXPECT_NE(bad_free.err.find("--free"), std::string::npos) << bad_free.err;
+  EXPECT_EQ(runCli("fit-frf --db '" + db + "' --measurement " + mid + " --channels foo").status, 2);
+  EXPECT_EQ(runCli("fit-frf --db '" + db + "' --measurement " + mid + " --model x").status, 2);
+  EXPECT_EQ(runCli("fit-frf --db '" + db + "' --measurement 99").status, 2);
 }
 
 }  // namespace
