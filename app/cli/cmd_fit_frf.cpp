@@ -16,7 +16,7 @@ namespace {
 
 struct Options {
   std::int64_t measurement = 0;
-  std::string db, free = "J_M,J_L,K_L,D_L", channels, model = "sampled", method = "auto";
+  std::string db, free = "J_M,J_L,K_L,D_L", channels, model = "sampled", method = "auto", out;
   double f_min = 0.0, f_max = 0.0;
   bool no_delay = false, compare = false, json = false;
 };
@@ -118,10 +118,16 @@ int runFitFrf(const Options& o) {
     const int code = reportError(r.error());
     return r.error().code == ErrorCode::kIo ? kExitBadInput : code;
   }
+  if (!o.out.empty()) {
+    if (auto s = io::saveProject(r->fitted, o.out); !s) return reportError(s.error());
+  }
   if (o.json) {
-    printJson(pipeline::toJson(*r));
+    nlohmann::json j = pipeline::toJson(*r);
+    if (!o.out.empty()) j["out"] = o.out;
+    printJson(j);
   } else {
     printTable(*r);
+    if (!o.out.empty()) std::printf("fitted project written to %s\n", o.out.c_str());
   }
   return kExitOk;
 }
@@ -152,6 +158,9 @@ void registerFitFrf(CLI::App& app, Action& action) {
   cmd->add_flag("--compare", o->compare,
                 "also fit the same samples in the time domain (identify) and tabulate both");
   cmd->add_flag("--json", o->json, "print the JSON report");
+  cmd->add_option("--out", o->out,
+                  "write the run's project with the fitted drive here (then `belt` on it for "
+                  "the feed-forward)");
   cmd->callback([o, &action] { action = [o] { return runFitFrf(*o); }; });
 }
 

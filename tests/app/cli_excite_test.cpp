@@ -221,6 +221,13 @@ TEST(CliExcite, SaveImportFrfGivesTheZohModel) {
   EXPECT_EQ(runCli("frf --db '" + (tmp / "none.sqlite").string() + "' --measurement 1").status, 2);
 }
 
+double fitted_K_L(const json& f) {
+  for (const json& p : f["fit"]["parameters"]) {
+    if (p["name"] == "K_L") return p["value"].get<double>();
+  }
+  return 0.0;
+}
+
 // The loop to the fitted model: the "real" axis is 20 % stiffer and 10 % lighter on the load
 // side than the project; its simulated response (with noise) is imported onto the saved
 // excitation run, and `fit-frf` starts from the project's drive and finds the real one.
@@ -253,7 +260,9 @@ TEST(CliFitFrf, FitsTheDriveThatMadeTheMeasurement) {
 #else
   const std::string compare = " --compare";
 #endif
-  const json f = ok("fit-frf --db '" + db + "' --measurement " + mid + " --json" + compare);
+  const fs::path fitted_file = tmp / "fitted.json";
+  const json f = ok("fit-frf --db '" + db + "' --measurement " + mid + " --json --out " +
+                    fitted_file.string() + compare);
   ASSERT_TRUE(f.is_object());
   std::map<std::string, double> fitted;
   for (const json& p : f["fit"]["parameters"]) fitted[p["name"]] = p["value"].get<double>();
@@ -264,6 +273,11 @@ TEST(CliFitFrf, FitsTheDriveThatMadeTheMeasurement) {
   EXPECT_NEAR(f["fit"]["antiresonance"]["hz"]["value"].get<double>() / fa, 1.0, 0.005);
   EXPECT_NEAR(f["fit"]["resonance"]["hz"]["value"].get<double>() / real.resonance_hz, 1.0, 0.005);
   EXPECT_EQ(f["initial"]["K_L"].get<double>(), project.belt.drive.K_L);
+  // The written project carries the fitted drive, and the feed-forward runs on it.
+  const auto written = ft::io::loadProject(fitted_file);
+  ASSERT_TRUE(written) << written.error().message;
+  EXPECT_EQ(written->belt.drive.K_L, fitted_K_L(f));
+  EXPECT_EQ(runCli("belt " + fitted_file.string()).status, 0);
   if (!compare.empty()) {
     ASSERT_TRUE(f.contains("comparison"));
     EXPECT_LT(f["comparison"]["max_relative_difference"].get<double>(), 0.01);

@@ -24,7 +24,7 @@ Eigen::VectorXd toVector(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-Result<belt::BeltParams> storedDrive(const storage::RunRecord& run) {
+Result<io::Project> storedProject(const storage::RunRecord& run) {
   if (!run.project_json) {
     return fail(ErrorCode::kInvalidArgument,
                 "run " + std::to_string(run.id) + " has no stored project to start the fit from");
@@ -36,7 +36,7 @@ Result<belt::BeltParams> storedDrive(const storage::RunRecord& run) {
                                                  " is not of a belt project (the FRF fit fits the "
                                                  "belt model)");
   }
-  return project->belt.drive;
+  return project;
 }
 
 // identifyBelt on the run's u and the measured positions, from the same start as the FRF fit.
@@ -86,9 +86,9 @@ Result<FitFrfMeasurement> fitFrfOfMeasurement(const storage::RunRecord& run,
                                               const FitFrfMeasurementParams& params) {
   if (auto v = params.validate(); !v) return fail(v.error());
   FitFrfMeasurement r;
-  auto drive = storedDrive(run);
-  if (!drive) return fail(drive.error());
-  r.initial = *drive;
+  auto project = storedProject(run);
+  if (!project) return fail(project.error());
+  r.initial = project->belt.drive;
   auto frf = frfOfMeasurement(run, measurement, params.frf);
   if (!frf) return fail(frf.error());
   r.frf = std::move(*frf);
@@ -99,6 +99,9 @@ Result<FitFrfMeasurement> fitFrfOfMeasurement(const storage::RunRecord& run,
   auto fit = identification::fitFrf(*data, fp);
   if (!fit) return fail(fit.error());
   r.fit = std::move(*fit);
+  r.fitted = std::move(*project);
+  r.fitted.belt.drive = r.fit.params;
+  r.fitted.name += " (FRF fit)";
   r.warnings = r.frf.warnings;
   r.warnings.insert(r.warnings.end(), r.fit.warnings.begin(), r.fit.warnings.end());
   if (params.compare_time_domain) {

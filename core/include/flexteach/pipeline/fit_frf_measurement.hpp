@@ -12,6 +12,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "flexteach/common/error.hpp"
+#include "flexteach/io/project.hpp"
 #include "flexteach/pipeline/fit_frf_run.hpp"
 #include "flexteach/pipeline/frf_measurement.hpp"
 
@@ -35,8 +36,9 @@ struct FitFrfMeasurementParams {
 };
 
 struct FitFrfMeasurement {
-  FrfMeasurement frf;                                         // the estimate that was fitted
-  belt::BeltParams initial;                                   // the run's stored drive
+  FrfMeasurement frf;        // the estimate that was fitted
+  belt::BeltParams initial;  // the run's stored drive
+  io::Project fitted;  // the run's stored project with drive = fit.params, \"<name> (FRF fit)\"
   identification::FitFrfResult fit;                           // fitted drive: fit.params
   std::optional<FitComparison> comparison;                    // with compare_time_domain
   std::optional<identification::IdentifyResult> time_domain;  // with compare_time_domain
