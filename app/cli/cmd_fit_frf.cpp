@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "flexteach/pipeline/fit_frf_measurement.hpp"
-#include "flexteach/storage/experiment_log.hpp"
+#include "log_access.hpp"
 
 namespace flexteach::cli {
 
@@ -69,21 +69,9 @@ Result<pipeline::FitFrfMeasurementParams> makeParams(const Options& o) {
 
 Result<pipeline::FitFrfMeasurement> fit(const Options& o,
                                         const pipeline::FitFrfMeasurementParams& params) {
-  std::filesystem::path path = o.db;
-  if (path.empty()) {
-    auto def = storage::defaultDatabasePath();
-    if (!def) return fail(def.error());
-    path = *def;
-  }
-  storage::OpenOptions open;
-  open.create = false;
-  auto log = storage::ExperimentLog::open(path, open);
-  if (!log) return fail(log.error());
-  auto m = log->loadMeasurement(o.measurement);
-  if (!m) return fail(m.error());
-  auto run = log->loadRun(m->run_id, true);
-  if (!run) return fail(run.error());
-  return pipeline::fitFrfOfMeasurement(*run, *m, params);
+  auto r = loadMeasuredRun(o.db, o.measurement);
+  if (!r) return fail(r.error());
+  return pipeline::fitFrfOfMeasurement(r->run, r->measurement, params);
 }
 
 void printTable(const pipeline::FitFrfMeasurement& r) {

@@ -8,6 +8,7 @@
 #include "flexteach/io/log_import.hpp"
 #include "flexteach/pipeline/identify_model.hpp"
 #include "flexteach/storage/experiment_log.hpp"
+#include "log_access.hpp"
 
 namespace flexteach::cli {
 
@@ -25,15 +26,7 @@ struct Options {
 // data (a measurement stores no input).
 Result<pipeline::ModelIdentification> identifyStored(const Options& o,
                                                      const pipeline::IdentifyModelOptions& opt) {
-  std::filesystem::path path = o.db;
-  if (path.empty()) {
-    auto def = storage::defaultDatabasePath();
-    if (!def) return fail(def.error());
-    path = *def;
-  }
-  storage::OpenOptions open;
-  open.create = false;
-  auto log = storage::ExperimentLog::open(path, open);
+  auto log = openExistingLog(o.db);
   if (!log) return fail(log.error());
   auto m = log->loadMeasurement(o.measurement);
   if (!m) return fail(m.error());
