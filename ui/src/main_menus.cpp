@@ -12,6 +12,8 @@
 #include <QUndoStack>
 
 #include "flexteach/common/version.hpp"
+#include "flexteach/ui/app/bode_controller.hpp"
+#include "flexteach/ui/app/excitation_controller.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
@@ -96,6 +98,8 @@ void MainWindow::createMenus() {
     if (panels->isEmpty()) panels->addAction(tr("(no run yet)"))->setEnabled(false);
   });
   view->addAction(tr("&Reset Plot View"), QKeySequence(tr("Ctrl+0")), plot_, &PlotPanel::resetView);
+  view->addAction(tr("&Bode Plot of the Model…"), QKeySequence(tr("Ctrl+B")), bode_,
+                  &BodeController::showDialog);
   view->addSeparator();
   for (auto* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
   view->addSeparator();
@@ -122,6 +126,7 @@ void MainWindow::createMenus() {
   run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune);
   run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness);
   run->addAction(tr("&Identify Model…"), identify_, &IdentifyController::showDialog);
+  run->addAction(tr("&Excitation…"), excitation_, &ExcitationController::showDialog);
   run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog);
   run->addAction(tr("Compare Trapezoid / S-&curve…"), profiles_,
                  &ProfileCompareController::showDialog);

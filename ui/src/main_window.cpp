@@ -12,6 +12,8 @@
 #include <QTimer>
 #include <QToolButton>
 
+#include "flexteach/ui/app/bode_controller.hpp"
+#include "flexteach/ui/app/excitation_controller.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
@@ -62,6 +64,8 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   studies_ = new StudyController(this, document_, experiments_->presenter());
   profiles_ = new ProfileCompareController(this, document_, experiments_->presenter());
   identify_ = new IdentifyController(this, document_);
+  bode_ = new BodeController(this, document_);
+  excitation_ = new ExcitationController(this, document_, experiments_->presenter(), exporter_);
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
 
   status_ = new QLabel(this);
@@ -128,6 +132,8 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(experiments_->presenter(), &ExperimentsPresenter::measurementLoaded, identify_,
           &IdentifyController::showMeasurement);
+  connect(excitation_, &ExcitationController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(identify_, &IdentifyController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(exporter_, &ExportController::message, this,

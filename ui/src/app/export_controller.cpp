@@ -44,6 +44,18 @@ void ExportController::showDialog() {
   }
   ExportPresenter presenter(firstAxis(run));
   ExportDialog dialog(&presenter, window_);
+  runDialog(dialog);
+}
+
+void ExportController::showDialogFor(
+    const std::function<Result<ex::ExportData>(ex::SignalKind)>& source, const QString& name) {
+  ExportPresenter presenter(source, name);
+  ExportDialog dialog(&presenter, window_);
+  runDialog(dialog);
+}
+
+void ExportController::runDialog(ExportDialog& dialog) {
+  ExportPresenter& presenter = *dialog.presenter();
   connect(&dialog, &ExportDialog::exportRequested, this, [this, &dialog, &presenter] {
     QSettings settings;
     const QString folder =
@@ -81,7 +93,8 @@ bool ExportController::exportMultiTo(ExportDialog& dialog, const QString& path) 
 }
 
 bool ExportController::exportTo(ExportDialog& dialog, const QString& path) {
-  if (runner_->lastResult().multi) return exportMultiTo(dialog, path);
+  const bool custom = dialog.presenter()->hasCustomSource();
+  if (!custom && runner_->lastResult().multi) return exportMultiTo(dialog, path);
   auto summary = dialog.presenter()->exportTo(path);
   if (!summary) {
     QMessageBox::warning(
@@ -94,7 +107,7 @@ bool ExportController::exportTo(ExportDialog& dialog, const QString& path) {
   record.destination = QFileInfo(path).absoluteFilePath().toStdString();
   record.settings = ex::summaryJson(*summary);
   record.settings["signal"] = std::string(ex::signalKindName(dialog.presenter()->params().signal));
-  experiments_->recordExport(runner_->lastResult(), record);
+  experiments_->recordExport(custom ? RunOutcome{} : runner_->lastResult(), record);
   QString text =
       tr("Exported %1 samples to %2").arg(summary->samples).arg(QDir::toNativeSeparators(path));
   if (summary->final_count) text += tr(" (final count %1)").arg(*summary->final_count);

@@ -178,6 +178,7 @@ void PlotPanel::rebuild() {
       items->graphs.emplace_back(&s, g);
     }
     addMarkers(items);
+    addVLines(items, row == 1);
     items->cursor_line = new QCPItemStraightLine(plot_);
     items->cursor_line->setClipAxisRect(items->rect);
     items->cursor_line->point1->setAxes(xa, ya);
@@ -288,6 +289,10 @@ void PlotPanel::fitView() {
   for (auto* p : panels_) {
     p->rect->axis(QCPAxis::atBottom)->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
     QCPAxis* ya = p->rect->axis(QCPAxis::atLeft);
+    if (p->spec->y_range) {
+      ya->setRange(p->spec->y_range->first, p->spec->y_range->second);
+      continue;
+    }
     ya->rescale(true);
     QCPRange r = ya->range();
     if (ya->scaleType() == QCPAxis::stLogarithmic) {
@@ -367,6 +372,15 @@ void PlotPanel::applyTheme() {
       p->labels[i]->setColor(c);
       p->labels[i]->setPen(QPen(c, 1));
       p->labels[i]->setBrush(QBrush(theme.readout_bg));
+    }
+    for (std::size_t i = 0; i < p->vlines.size(); ++i) {
+      const PlotVLine& v = spec_.vlines[i];
+      const QColor c = adapt(v.color, theme);
+      p->vlines[i]->setPen(QPen(c, 1.4, v.pen));
+      if (i < p->vlabels.size()) {
+        p->vlabels[i]->setColor(c);
+        p->vlabels[i]->setBrush(QBrush(theme.readout_bg));
+      }
     }
     p->cursor_line->setPen(QPen(theme.zero, 1, Qt::DashLine));
     p->readout->setColor(theme.text);

@@ -16,6 +16,8 @@ struct PlotPanel::PanelItems {
   std::vector<std::pair<const PlotSeries*, QCPGraph*>> graphs;
   std::vector<QCPItemTracer*> markers;
   std::vector<QCPItemText*> labels;
+  std::vector<QCPItemStraightLine*> vlines;  // PlotSpec::vlines, in order
+  std::vector<QCPItemText*> vlabels;         // their labels (top panel only)
   QCPItemStraightLine* cursor_line = nullptr;
   QCPItemText* readout = nullptr;
 };

@@ -52,14 +52,20 @@ bool sameLayout(const PlotSpec& a, const PlotSpec& b) {
   const auto same_style = [](const SeriesStyle& x, const SeriesStyle& y) {
     return x.color == y.color && x.pen == y.pen && x.width == y.width;
   };
-  if (a.x_label != b.x_label || a.x_log != b.x_log || a.panels.size() != b.panels.size()) {
+  if (a.x_label != b.x_label || a.x_log != b.x_log || a.panels.size() != b.panels.size() ||
+      a.vlines.size() != b.vlines.size()) {
     return false;
+  }
+  for (std::size_t i = 0; i < a.vlines.size(); ++i) {
+    const PlotVLine& v = a.vlines[i];
+    const PlotVLine& w = b.vlines[i];
+    if (v.x != w.x || v.label != w.label || v.color != w.color || v.pen != w.pen) return false;
   }
   for (std::size_t i = 0; i < a.panels.size(); ++i) {
     const PlotPanelSpec& p = a.panels[i];
     const PlotPanelSpec& q = b.panels[i];
     if (p.id != q.id || p.y_label != q.y_label || p.y_short != q.y_short || p.unit != q.unit ||
-        p.y_log != q.y_log || p.series.size() != q.series.size()) {
+        p.y_log != q.y_log || p.y_range != q.y_range || p.series.size() != q.series.size()) {
       return false;
     }
     for (std::size_t j = 0; j < p.series.size(); ++j) {

@@ -57,12 +57,20 @@ ExportPresenter::ExportPresenter(RunOutcome run, QObject* parent)
   render();
 }
 
+ExportPresenter::ExportPresenter(DataSource source, QString name, QObject* parent)
+    : QObject(parent), source_(std::move(source)), name_(std::move(name)),
+      params_(rememberedParams()) {
+  if (params_.signal == ex::SignalKind::kMotor) params_.signal = ex::SignalKind::kTaught;
+  render();
+}
+
 void ExportPresenter::setParams(const ex::ExportParams& params) {
   params_ = params;
   render();
 }
 
 Result<ex::ExportData> ExportPresenter::data() const {
+  if (source_) return source_(params_.signal);
   io::Project project;
   if (run_.belt) {
     project.kind = io::ProjectKind::kBelt;
@@ -101,9 +109,10 @@ void ExportPresenter::render() {
 }
 
 QString ExportPresenter::suggestedFileName() const {
-  QString name = QString::fromStdString(run_.belt  ? run_.belt->name
-                                        : run_.arm ? run_.arm->name
-                                                   : "");
+  QString name = source_ ? name_
+                         : QString::fromStdString(run_.belt  ? run_.belt->name
+                                                  : run_.arm ? run_.arm->name
+                                                             : "");
   name = name.simplified().replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")),
                                    QStringLiteral("-"));
   if (name.isEmpty()) name = QStringLiteral("taught-data");

@@ -19,7 +19,10 @@ class QActionGroup;
 
 namespace flexteach::ui {
 
+class BodeController;
+class ExcitationController;
 class ExperimentsController;
+class FrfController;
 class ExportController;
 class ShapersController;
 class ProfileCompareController;
@@ -53,6 +56,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] StudyController* studies() const { return studies_; }
   [[nodiscard]] IdentifyController* identify() const { return identify_; }
   [[nodiscard]] ReportController* reporter() const { return reporter_; }
+  [[nodiscard]] BodeController* bode() const { return bode_; }
+  [[nodiscard]] ExcitationController* excitation() const { return excitation_; }
+  [[nodiscard]] FrfController* frf() const { return frf_; }
   [[nodiscard]] QString statusText() const;
 
   void copyMetrics();
@@ -87,6 +93,9 @@ class MainWindow : public QMainWindow {
   StudyController* studies_ = nullptr;
   IdentifyController* identify_ = nullptr;
   ReportController* reporter_ = nullptr;
+  BodeController* bode_ = nullptr;
+  ExcitationController* excitation_ = nullptr;
+  FrfController* frf_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;
   QToolButton* cancel_;

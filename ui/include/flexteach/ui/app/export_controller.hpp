@@ -5,8 +5,13 @@
 // one table with a column per axis, the other formats one file per axis); the dialog previews
 // the first axis.
 
+#include <functional>
+
 #include <QObject>
 #include <QString>
+
+#include "flexteach/io/export/export_data.hpp"
+#include "flexteach/io/export/export_params.hpp"
 
 class QWidget;
 
@@ -22,6 +27,11 @@ class ExportController : public QObject {
   ExportController(QWidget* window, RunPresenter* runner, ExperimentsPresenter* experiments);
 
   void showDialog();  // modal; nothing to export: a message instead
+  // The same dialog on other taught data (Run → Excitation…'s design): its file is recorded in
+  // the experiment log without a link to a run.
+  void showDialogFor(const std::function<Result<io::exporting::ExportData>(
+                         io::exporting::SignalKind)>& source,
+                     const QString& name);
   // Writes with the dialog's settings to `path` (no file chooser; tests and the dialog's
   // Export… button after the chooser). Returns whether the file was written.
   bool exportTo(ExportDialog& dialog, const QString& path);
@@ -34,6 +44,7 @@ class ExportController : public QObject {
 
  private:
   bool exportMultiTo(ExportDialog& dialog, const QString& path);
+  void runDialog(ExportDialog& dialog);
 
   QWidget* window_;
   RunPresenter* runner_;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <utility>
 
+#include <QStringList>
 #include <QWidget>
 
 #include "flexteach/ui/plot/plot_spec.hpp"
@@ -64,6 +65,9 @@ class PlotPanel : public QWidget {
   [[nodiscard]] std::optional<std::pair<QVector<double>, QVector<double>>> graphData(
       const QString& panel, const QString& series) const;
   [[nodiscard]] std::vector<std::pair<double, double>> markerPositions(const QString& panel) const;
+  // The vertical lines drawn in a panel (x) and the labels shown (top panel only).
+  [[nodiscard]] std::vector<double> vlinePositions(const QString& panel) const;
+  [[nodiscard]] QStringList vlineLabels() const;
   [[nodiscard]] std::pair<double, double> timeRange() const;
   [[nodiscard]] QCustomPlot* plot() const { return plot_; }
 
@@ -81,6 +85,7 @@ class PlotPanel : public QWidget {
   void refreshData();
   void addMarkers(PanelItems* items);
   void removeMarkers(PanelItems* items);
+  void addVLines(PanelItems* items, bool with_labels);  // plot_panel_vlines.cpp
   [[nodiscard]] QFont markerFont() const;
   void fitView();  // the axes fit the data, without a replot
   void updateGraphVisibility();

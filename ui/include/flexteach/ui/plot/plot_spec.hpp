@@ -1,7 +1,9 @@
 #pragma once
-// What the plot component draws: stacked panels sharing one time axis, each with series and
-// markers. Presenters build a PlotSpec from a run; the PlotPanel only draws it.
+// What the plot component draws: stacked panels sharing one x axis (time, or a log frequency
+// axis for Bode plots), each with series and markers, and vertical lines across all panels. Presenters build a PlotSpec from a run; the PlotPanel only draws it.
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include <QColor>
@@ -40,6 +42,16 @@ struct PlotPanelSpec {
   bool visible = true;
   QString y_short;     // shown instead of y_label when the panel is too short for it ("θ [rad]")
   bool y_log = false;  // logarithmic value axis (values must be > 0)
+  // A fixed value range (a coherence 0 … 1) instead of fitting the data on reset.
+  std::optional<std::pair<double, double>> y_range;
+};
+
+// A vertical line across every panel at x (a resonance frequency), labelled in the top panel.
+struct PlotVLine {
+  double x = 0.0;
+  QString label;
+  QColor color;
+  Qt::PenStyle pen = Qt::DashLine;
 };
 
 struct LegendEntry {
@@ -54,6 +66,7 @@ struct PlotSpec {
   bool x_log = false;  // logarithmic shared x axis (values must be > 0)
   std::vector<PlotPanelSpec> panels;
   std::vector<LegendEntry> legend;
+  std::vector<PlotVLine> vlines;
 };
 
 }  // namespace flexteach::ui

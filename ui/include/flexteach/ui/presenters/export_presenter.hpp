@@ -3,6 +3,7 @@
 // the preview of the first lines with the totals a controller is checked against, and the
 // export itself (atomic write, io/export). Qt-free numerics stay in the core.
 
+#include <functional>
 #include <optional>
 
 #include <QObject>
@@ -24,6 +25,11 @@ class ExportPresenter : public QObject {
   Q_OBJECT
  public:
   explicit ExportPresenter(RunOutcome run, QObject* parent = nullptr);
+  // Any other taught data (an excitation): `source` gives the exporter input for a signal kind,
+  // `name` the suggested file name.
+  using DataSource = std::function<Result<io::exporting::ExportData>(io::exporting::SignalKind)>;
+  ExportPresenter(DataSource source, QString name, QObject* parent = nullptr);
+  [[nodiscard]] bool hasCustomSource() const { return static_cast<bool>(source_); }
 
   [[nodiscard]] const io::exporting::ExportParams& params() const { return params_; }
   void setParams(const io::exporting::ExportParams& params);  // re-renders the preview
@@ -46,6 +52,8 @@ class ExportPresenter : public QObject {
   void render();
 
   RunOutcome run_;
+  DataSource source_;
+  QString name_;
   io::exporting::ExportParams params_;
   ExportPreview preview_;
 };
