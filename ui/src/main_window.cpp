@@ -17,6 +17,7 @@
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/frf_controller.hpp"
 #include "flexteach/ui/app/identify_controller.hpp"
 #include "flexteach/ui/app/profile_compare_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
@@ -66,6 +67,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   identify_ = new IdentifyController(this, document_);
   bode_ = new BodeController(this, document_);
   excitation_ = new ExcitationController(this, document_, experiments_->presenter(), exporter_);
+  frf_ = new FrfController(this, document_, experiments_->presenter());
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
 
   status_ = new QLabel(this);
@@ -132,6 +134,10 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(experiments_->presenter(), &ExperimentsPresenter::measurementLoaded, identify_,
           &IdentifyController::showMeasurement);
+  connect(experiments_, &ExperimentsController::frequencyResponseRequested, frf_,
+          &FrfController::showRun);
+  connect(frf_, &FrfController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(excitation_, &ExcitationController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(identify_, &IdentifyController::message, this,

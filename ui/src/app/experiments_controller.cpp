@@ -128,6 +128,14 @@ void ExperimentsController::addMenu(QMenu* menu) {
     }
     presenter_->loadLatestMeasurement(ids.front());
   });
+  menu->addAction(tr("&Frequency Response of Selected Run…"), this, [this] {
+    const auto ids = view_->selectedIds();
+    if (ids.size() != 1) {
+      emit message(tr("Select one excitation run with an imported measurement"));
+      return;
+    }
+    emit frequencyResponseRequested(ids.front());
+  });
   menu->addAction(tr("&Clear Overlay"), presenter_, &ExperimentsPresenter::clearOverlays);
   menu->addSeparator();
   menu->addAction(tr("&Database…"), this, &ExperimentsController::chooseDatabase);

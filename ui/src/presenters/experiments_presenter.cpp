@@ -188,6 +188,36 @@ void ExperimentsPresenter::loadLatestMeasurement(std::int64_t run_id) {
       });
 }
 
+void ExperimentsPresenter::loadRunWithMeasurement(std::int64_t run_id) {
+  using Pair = std::pair<std::shared_ptr<const storage::RunRecord>,
+                         std::shared_ptr<const storage::MeasurementRecord>>;
+  submit<Result<Pair>>(
+      [run_id](storage::ExperimentLog& log) -> Result<Pair> {
+        auto run = log.loadRun(run_id, /*with_series=*/true);
+        if (!run) return tl::unexpected(run.error());
+        auto list = log.listMeasurements(run_id);
+        if (!list) return tl::unexpected(list.error());
+        if (list->empty()) {
+          return fail(ErrorCode::kInvalidArgument,
+                      "run " + std::to_string(run_id) +
+                          " has no measurement: import one first (Import Measurement)");
+        }
+        std::int64_t latest = 0;
+        for (const auto& m : *list) latest = std::max(latest, m.id);
+        auto m = log.loadMeasurement(latest);
+        if (!m) return tl::unexpected(m.error());
+        return Pair{std::make_shared<const storage::RunRecord>(std::move(*run)),
+                    std::make_shared<const storage::MeasurementRecord>(std::move(*m))};
+      },
+      [this, run_id](Result<Pair> r) {
+        if (!r) {
+          emit failed(tr("Run #%1: %2").arg(run_id).arg(qs(r.error().message)));
+          return;
+        }
+        emit runMeasurementLoaded(r->first, r->second);
+      });
+}
+
 void ExperimentsPresenter::modifyAndRefresh(
     std::function<Result<void>(storage::ExperimentLog&)> change) {
   submit<Result<void>>(std::move(change), [this](Result<void> done) {

@@ -45,6 +45,8 @@ class ExperimentsController : public QObject {
 
  signals:
   void message(const QString& text);  // for the status bar
+  // Experiments → Frequency Response of Selected Run (MainWindow hands it to the FrfController).
+  void frequencyResponseRequested(qint64 run_id);
 
  private:
   QMainWindow* window_;

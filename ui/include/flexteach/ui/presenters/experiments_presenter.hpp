@@ -77,6 +77,10 @@ class ExperimentsPresenter : public QObject {
   // Reads the run's latest measurement: measurementLoaded(record), or failed() (none, …).
   void loadLatestMeasurement(std::int64_t run_id);
 
+  // Reads the run with its series and its latest measurement: runMeasurementLoaded(run,
+  // measurement), or failed() (no such run, no measurement).
+  void loadRunWithMeasurement(std::int64_t run_id);
+
   // Overlays the selected runs' motor and load curves and their latest measurement each.
   void overlayRuns(const std::vector<std::int64_t>& ids);
   void clearOverlays();
@@ -104,6 +108,8 @@ class ExperimentsPresenter : public QObject {
   void projectRestored(const flexteach::io::Project& project, qint64 id);
   void measurementImported(qint64 run_id, qint64 measurement_id);
   void measurementLoaded(const flexteach::storage::MeasurementRecord& measurement);
+  void runMeasurementLoaded(std::shared_ptr<const flexteach::storage::RunRecord> run,
+                            std::shared_ptr<const flexteach::storage::MeasurementRecord> m);
   void overlaysChanged();
   void exportRecorded(qint64 id);
   void info(const QString& message);
