@@ -98,7 +98,7 @@ std::vector<ExampleRun> exampleRuns() {
 
 // Pages: title, parameters and metrics, then a page per group of plot panels.
 int minimumPages(const ReportContent& c) {
-  return 1 + int(reportPlotPages(c.plots.panels.size()).size());
+  return 1 + int(reportPlotPages(c.plots.panels.size()).size()) + int(c.bode.size());
 }
 
 TEST(Report, EveryExampleInProcessHasItsValuesMetricsAndPages) {
@@ -276,6 +276,12 @@ TEST(Report, TheMainWindowHasTheMenuEntryAndWritesTheRunOnScreen) {
   const QString text = pdfText(pdf);
   EXPECT_TRUE(text.contains(QString::fromStdString(io::defaultProject().name)));
   EXPECT_TRUE(text.contains(QStringLiteral("csv (signal u): belt.csv — 2270 samples")));
+  // The model's Bode page (no measured frequency response shown: only that one).
+  const ReportInput in = window.reporter()->input();
+  ASSERT_EQ(in.bode.size(), 1u);
+  EXPECT_TRUE(in.bode[0].spec.x_log);
+  EXPECT_EQ(in.bode[0].spec.panels.front().id, QStringLiteral("magnitude"));
+  EXPECT_TRUE(text.contains(QStringLiteral("Frequency response of the model")));
 }
 
 }  // namespace

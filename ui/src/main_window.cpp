@@ -69,6 +69,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   excitation_ = new ExcitationController(this, document_, experiments_->presenter(), exporter_);
   frf_ = new FrfController(this, document_, experiments_->presenter());
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
+  reporter_->setFrequencyResponse(frf_->presenter());
 
   status_ = new QLabel(this);
   progress_ = new QProgressBar(this);

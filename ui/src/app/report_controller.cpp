@@ -7,7 +7,9 @@
 #include <QSettings>
 
 #include "flexteach/ui/app/export_controller.hpp"
+#include "flexteach/ui/presenters/bode_view_model.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
+#include "flexteach/ui/presenters/frf_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/presenters/run_presenter.hpp"
 #include "flexteach/ui/report/report_writer.hpp"
@@ -48,6 +50,16 @@ ReportInput ReportController::input() const {
   if (experiments_) {
     in.comparison = experiments_->comparisonText();
     in.overlays = &experiments_->overlays();
+  }
+  // The model's Bode plot (a few hundred LU solves: cheap enough on the GUI thread).
+  if (auto bode = modelBode(in.project)) {
+    in.bode.push_back({tr("Frequency response of the model"), bode->summary, bodePlotSpec(*bode)});
+  }
+  if (frf_ && frf_->result()) {
+    if (auto measured = frfBodeData(*frf_->result())) {
+      in.bode.push_back({tr("Measured frequency response and fitted model"), measured->summary,
+                         bodePlotSpec(*measured)});
+    }
   }
   return in;
 }

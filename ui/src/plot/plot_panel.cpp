@@ -373,15 +373,7 @@ void PlotPanel::applyTheme() {
       p->labels[i]->setPen(QPen(c, 1));
       p->labels[i]->setBrush(QBrush(theme.readout_bg));
     }
-    for (std::size_t i = 0; i < p->vlines.size(); ++i) {
-      const PlotVLine& v = spec_.vlines[i];
-      const QColor c = adapt(v.color, theme);
-      p->vlines[i]->setPen(QPen(c, 1.4, v.pen));
-      if (i < p->vlabels.size()) {
-        p->vlabels[i]->setColor(c);
-        p->vlabels[i]->setBrush(QBrush(theme.readout_bg));
-      }
-    }
+    styleVLines(p, theme);
     p->cursor_line->setPen(QPen(theme.zero, 1, Qt::DashLine));
     p->readout->setColor(theme.text);
     p->readout->setBrush(QBrush(theme.readout_bg));

@@ -44,6 +44,18 @@ void PlotPanel::addVLines(PanelItems* items, bool with_labels) {
   }
 }
 
+void PlotPanel::styleVLines(PanelItems* items, const plot_detail::Theme& theme) {
+  for (std::size_t i = 0; i < items->vlines.size(); ++i) {
+    const PlotVLine& v = spec_.vlines[i];
+    const QColor c = plot_detail::adapt(v.color, theme);
+    items->vlines[i]->setPen(QPen(c, 1.4, v.pen));
+    if (i < items->vlabels.size()) {
+      items->vlabels[i]->setColor(c);
+      items->vlabels[i]->setBrush(QBrush(theme.readout_bg));
+    }
+  }
+}
+
 std::vector<double> PlotPanel::vlinePositions(const QString& panel) const {
   std::vector<double> out;
   for (auto* p : panels_) {

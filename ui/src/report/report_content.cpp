@@ -94,6 +94,7 @@ ReportContent reportContent(const ReportInput& input) {
                       c.metrics.summary.isEmpty() ? c.problem : c.metrics.summary);
   c.comparison = input.comparison;
   c.exports = input.exports;
+  c.bode = input.bode;
   return c;
 }
 

@@ -11,6 +11,7 @@
 #include <QTextDocument>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <functional>
 
 #include "flexteach/common/version.hpp"
@@ -215,6 +216,36 @@ void plotPages(Pages& pg, const ReportContent& c, PlotPanel* panel) {
   }
 }
 
+// One page per Bode plot: heading, summary, legend, the panels over the rest of the page.
+void bodePages(Pages& pg, const ReportContent& c, const std::vector<PlotPanel*>& panels) {
+  for (std::size_t i = 0; i < c.bode.size(); ++i) {
+    const ReportBode& b = c.bode[i];
+    pg.newPage();
+    pg.heading(b.title);
+    pg.paragraph(pg.fonts().body, b.summary);
+    const double legend_h = legend(pg, b.spec, false);
+    legend(pg, b.spec, true);
+    pg.skip(legend_h);
+    const double h = std::min(pg.remaining() - 4, 0.75 * pg.width());
+    PlotPanel* panel = i < panels.size() ? panels[i] : nullptr;
+    if (panel && pg.painter()) {
+      QImage scratch(int(pg.width()), int(h), QImage::Format_ARGB32_Premultiplied);
+      scratch.setDotsPerMeterX(int(std::lround(kDpi / 0.0254)));
+      scratch.setDotsPerMeterY(int(std::lround(kDpi / 0.0254)));
+      {
+        QCPPainter layout_pass(&scratch);
+        panel->plot()->toPainter(&layout_pass, int(pg.width()), int(h));
+      }
+      QCPPainter* p = pg.painter();
+      p->save();
+      p->translate(pg.left(), pg.y());
+      panel->plot()->toPainter(p, int(pg.width()), int(h));
+      p->restore();
+    }
+    pg.skip(h);
+  }
+}
+
 void textSections(Pages& pg, const ReportContent& c) {
   const Fonts& f = pg.fonts();
   if (!c.comparison.isEmpty()) {
@@ -227,12 +258,14 @@ void textSections(Pages& pg, const ReportContent& c) {
   }
 }
 
-void layout(Pages& pg, const ReportContent& c, PlotPanel* panel) {
+void layout(Pages& pg, const ReportContent& c, PlotPanel* panel,
+            const std::vector<PlotPanel*>& bode_panels) {
   titleBlock(pg, c);
   parameterTable(pg, c);
   metricsTable(pg, c);
   if (!c.comparison.isEmpty() || !c.exports.isEmpty()) textSections(pg, c);
   plotPages(pg, c, panel);
+  bodePages(pg, c, bode_panels);
   pg.finish();
 }
 
@@ -269,22 +302,32 @@ Result<int> writeReport(const ReportContent& content, const QString& path) {
 
   // Pass 1: count the pages.
   Pages dry(writer, nullptr, content, 0);
-  layout(dry, content, nullptr);
+  layout(dry, content, nullptr, {});
   const int total = dry.page();
 
   // Pass 2: paint. The plot component draws on the PDF painter, light, at its screen size.
+  auto setUp = [&writer](PlotPanel& panel, const PlotSpec& spec) {
+    QPalette palette = panel.palette();
+    palette.setColor(QPalette::Base, Qt::white);
+    palette.setColor(QPalette::Window, Qt::white);
+    palette.setColor(QPalette::Text, kInk);
+    palette.setColor(QPalette::WindowText, kInk);
+    panel.setPalette(palette);
+    QFont plot_font = makeFonts().small;
+    plot_font.setPointSizeF(7.5);
+    panel.setFont(plot_font);
+    panel.resize(int(writer.width() - 2 * kMargin), 800);
+    panel.setSpec(spec);
+  };
   PlotPanel panel;
-  QPalette palette = panel.palette();
-  palette.setColor(QPalette::Base, Qt::white);
-  palette.setColor(QPalette::Window, Qt::white);
-  palette.setColor(QPalette::Text, kInk);
-  palette.setColor(QPalette::WindowText, kInk);
-  panel.setPalette(palette);
-  QFont plot_font = makeFonts().small;
-  plot_font.setPointSizeF(7.5);
-  panel.setFont(plot_font);
-  panel.resize(int(writer.width() - 2 * kMargin), 800);
-  panel.setSpec(content.plots);
+  setUp(panel, content.plots);
+  std::vector<std::unique_ptr<PlotPanel>> bode_owned;
+  std::vector<PlotPanel*> bode_panels;
+  for (const ReportBode& b : content.bode) {
+    bode_owned.push_back(std::make_unique<PlotPanel>());
+    setUp(*bode_owned.back(), b.spec);
+    bode_panels.push_back(bode_owned.back().get());
+  }
 
   QCPPainter painter;
   if (!painter.begin(&writer)) return fail(QStringLiteral("cannot be written"));
@@ -293,7 +336,7 @@ Result<int> writeReport(const ReportContent& content, const QString& path) {
   painter.setMode(QCPPainter::pmNonCosmetic);
   painter.setRenderHint(QPainter::Antialiasing);
   Pages pages(writer, &painter, content, total);
-  layout(pages, content, &panel);
+  layout(pages, content, &panel, bode_panels);
   if (!painter.end()) return fail(QStringLiteral("cannot be written"));
   QFile check(path);
   if (!check.exists() || check.size() == 0) return fail(QStringLiteral("cannot be written"));

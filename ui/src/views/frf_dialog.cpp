@@ -136,12 +136,12 @@ void FrfDialog::showResult() {
       table_->setItem(r, c, item);
     }
   }
-  if (auto data = frfBodeData(a)) {
-    plot_->setSpec(bodePlotSpec(*data));
-    summary_->setText(data->summary);
+  if (auto bode = frfBodeData(a)) {
+    plot_->setSpec(bodePlotSpec(*bode));
+    summary_->setText(bode->summary);
   } else {
     plot_->clear();
-    summary_->setText(QString::fromStdString(data.error().message));
+    summary_->setText(QString::fromStdString(bode.error().message));
   }
   apply_->setEnabled(a.fit.has_value());
 }

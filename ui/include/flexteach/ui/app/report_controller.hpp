@@ -18,6 +18,7 @@ class QWidget;
 namespace flexteach::ui {
 
 class ExperimentsPresenter;
+class FrfPresenter;
 class ExportController;
 class ProjectDocument;
 class RunPresenter;
@@ -34,6 +35,9 @@ class ReportController : public QObject {
   Result<int> writeTo(const QString& path);
   // What writeTo documents.
   [[nodiscard]] ReportInput input() const;
+  // The report's Bode pages: the model's always, the measured FRF with its fit when `frf` holds
+  // one (Experiments → Frequency Response of Selected Run).
+  void setFrequencyResponse(FrfPresenter* frf) { frf_ = frf; }
   [[nodiscard]] QString suggestedFileName() const;
 
  signals:
@@ -44,6 +48,7 @@ class ReportController : public QObject {
   ProjectDocument* document_;
   RunPresenter* runner_;
   ExperimentsPresenter* experiments_;
+  FrfPresenter* frf_ = nullptr;
   // Exports made in this window: the run exported (kept to compare) and its description.
   std::vector<std::pair<std::shared_ptr<const void>, QString>> exports_;
 };

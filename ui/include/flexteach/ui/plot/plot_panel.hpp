@@ -29,6 +29,10 @@ class QToolButton;
 
 namespace flexteach::ui {
 
+namespace plot_detail {
+struct Theme;
+}
+
 class PlotPanel : public QWidget {
   Q_OBJECT
  public:
@@ -86,6 +90,7 @@ class PlotPanel : public QWidget {
   void addMarkers(PanelItems* items);
   void removeMarkers(PanelItems* items);
   void addVLines(PanelItems* items, bool with_labels);  // plot_panel_vlines.cpp
+  void styleVLines(PanelItems* items, const plot_detail::Theme& theme);
   [[nodiscard]] QFont markerFont() const;
   void fitView();  // the axes fit the data, without a replot
   void updateGraphVisibility();

@@ -26,6 +26,13 @@ namespace flexteach::ui {
 
 struct PlotOverlay;
 
+// A Bode page of the report: the model's Bode plot, or a measured FRF with the fit.
+struct ReportBode {
+  QString title;
+  QString summary;
+  PlotSpec spec;
+};
+
 // What the report documents.
 struct ReportInput {
   io::Project project;
@@ -34,6 +41,9 @@ struct ReportInput {
   QStringList exports;  // one line per export made from this run, empty when none
   const std::vector<PlotOverlay>* overlays = nullptr;  // log curves drawn over the run
   QDateTime created = QDateTime::currentDateTimeUtc();
+  // Bode pages (the presenters computed them: the model's, and the measured FRF with its fit
+  // when one is shown); empty: none.
+  std::vector<ReportBode> bode;
 };
 
 // One row of the parameter table, every value as the parameter panel shows it.
@@ -58,6 +68,7 @@ struct ReportContent {
   QString problem;        // why there is no run ("" when there is one)
   QString comparison;
   QStringList exports;
+  std::vector<ReportBode> bode;  // one page each, after the response pages
 };
 
 // Plot panels drawn per page, so that none is squeezed: three, or four on the last page rather
