@@ -51,8 +51,7 @@ TEST(BodeViewModel, BeltCurvesAreTheCoreResponses) {
   }
   EXPECT_LT(motor.f_hz.back(), 0.5 / p.belt.motion.T);  // below the Nyquist frequency
   EXPECT_EQ(data->resonance_hz, model->resonance_hz);
-  EXPECT_DOUBLE_EQ(data->antiresonance_hz,
-                   std::sqrt(p.belt.drive.K_L / p.belt.drive.J_L) / kTwoPi);
+  EXPECT_DOUBLE_EQ(data->antiresonance_hz, std::sqrt(p.belt.drive.K_L / p.belt.drive.J_L) / kTwoPi);
   // dB and unwrapped degrees.
   const auto db = magnitudeDb({{0.1, 0.0}});
   EXPECT_DOUBLE_EQ(db[0], -20.0);

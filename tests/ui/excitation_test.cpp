@@ -92,12 +92,13 @@ TEST(ExcitationDialog, DesignsShowsLimitsExportsAndSaves) {
   // Export…: the Export dialog on the excitation's taught data.
   const QString out = dir.filePath(QStringLiteral("excitation.csv"));
   bool exported = false;
-  connect(window.exporter(), &ExportController::dialogOpened, dialog, [&](ExportDialog* d) {
-    QTimer::singleShot(0, d, [&, d] {
-      exported = window.exporter()->exportTo(*d, out);
-      d->reject();
-    });
-  });
+  QObject::connect(window.exporter(), &ExportController::dialogOpened, dialog,
+                   [&](ExportDialog* d) {
+                     QTimer::singleShot(0, d, [&, d] {
+                       exported = window.exporter()->exportTo(*d, out);
+                       d->reject();
+                     });
+                   });
   dialog->exportButton()->click();
   EXPECT_TRUE(exported);
   EXPECT_TRUE(QFile::exists(out));

@@ -126,9 +126,9 @@ TEST(FrfDialog, EstimatesFitsShowsTheBodeAndAppliesAsOneUndoStep) {
   EXPECT_EQ(t->item(2, 0)->text(), QStringLiteral("K_L"));
   EXPECT_EQ(t->item(2, 2)->text(), num(fit->params.K_L));
   EXPECT_EQ(t->item(2, 1)->text(), num(project.belt.drive.K_L));
-  EXPECT_EQ(t->item(2, 3)->text(), QStringLiteral("[%1, %2]")
-                                       .arg(num(fit->identified[2].ci_low),
-                                            num(fit->identified[2].ci_high)));
+  EXPECT_EQ(t->item(2, 3)->text(),
+            QStringLiteral("[%1, %2]")
+                .arg(num(fit->identified[2].ci_low), num(fit->identified[2].ci_high)));
   EXPECT_EQ(t->item(2, 4)->text(), QStringLiteral("N·m/rad"));
   EXPECT_NEAR(fit->params.K_L, truth(project).K_L, 0.03 * truth(project).K_L);
   EXPECT_NEAR(fit->params.J_L, truth(project).J_L, 0.03 * truth(project).J_L);

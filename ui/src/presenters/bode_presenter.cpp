@@ -7,7 +7,8 @@ namespace flexteach::ui {
 BodePresenter::BodePresenter(ProjectDocument* document, QObject* parent)
     : QObject(parent),
       document_(document),
-      job_({[this](bool busy) { emit busyChanged(busy); }, {},
+      job_({[this](bool busy) { emit busyChanged(busy); },
+            {},
             [this](const QString& message) {
               result_.reset();
               problem_ = message;

@@ -95,26 +95,32 @@ Result<BodeData> beltModelBode(const io::BeltProject& belt, std::vector<double> 
       const QString group = prefix + QLatin1Char('_') + QLatin1String(channels[c].id) +
                             (zoh ? QStringLiteral("_zoh") : QString());
       const QString name =
-          channels[c].name + (zoh ? QObject::tr(" ZOH, T = %1 ms").arg(num(T * 1e3))
-                                  : QStringLiteral("(jω)"));
+          channels[c].name +
+          (zoh ? QObject::tr(" ZOH, T = %1 ms").arg(num(T * 1e3)) : QStringLiteral("(jω)"));
       const SeriesStyle style{channels[c].color, zoh ? Qt::DashLine : Qt::SolidLine,
                               zoh ? 1.4 : 2.0};
-      data.curves.push_back({group, group, tag.isEmpty() ? name : tag + QLatin1Char(' ') + name,
-                             f_hz, H[c], {}, style});
+      data.curves.push_back({group,
+                             group,
+                             tag.isEmpty() ? name : tag + QLatin1Char(' ') + name,
+                             f_hz,
+                             H[c],
+                             {},
+                             style});
       data.legend.push_back({group, data.curves.back().name, style, true});
     }
   }
   if (model->has_belt_mode) {
-    data.markers.push_back(
-        {model->resonance_hz, QObject::tr("resonance %1 Hz").arg(num(model->resonance_hz)),
-         kResonance, Qt::DashLine});
+    data.markers.push_back({model->resonance_hz,
+                            QObject::tr("resonance %1 Hz").arg(num(model->resonance_hz)),
+                            kResonance, Qt::DashLine});
   }
   data.markers.push_back(
       {f_a, QObject::tr("anti-resonance %1 Hz").arg(num(f_a)), kAnti, Qt::DotLine});
   data.summary =
-      QObject::tr("Belt model: resonance %1 Hz (ζ = %2), anti-resonance √(K_L/J_L)/2π = %3 Hz "
-                  "(ζ = %4). Solid: continuous G(jω); dashed: ZOH-sampled G_d(e^{jωT}) at the "
-                  "servo period T = %5 ms (what a periodic measurement of the samples gives).")
+      QObject::tr(
+          "Belt model: resonance %1 Hz (ζ = %2), anti-resonance √(K_L/J_L)/2π = %3 Hz "
+          "(ζ = %4). Solid: continuous G(jω); dashed: ZOH-sampled G_d(e^{jωT}) at the "
+          "servo period T = %5 ms (what a periodic measurement of the samples gives).")
           .arg(model->has_belt_mode ? num(model->resonance_hz) : QObject::tr("— (overdamped)"),
                num(model->resonance_zeta), num(f_a), num(data.antiresonance_zeta), num(T * 1e3));
   return data;
@@ -133,8 +139,8 @@ Result<BodeData> armModelBode(const arm::ArmProject& project) {
   std::vector<std::complex<double>> H;
   for (double f : f_hz) H.push_back(beam->tipTransfer(arm::Complex(0.0, kTwoPi * f)));
   const SeriesStyle style{kMotor, Qt::SolidLine, 2.0};
-  data.curves.push_back({QStringLiteral("tip"), QStringLiteral("tip"),
-                         QObject::tr("G_tip(jω)"), f_hz, H, {}, style});
+  data.curves.push_back(
+      {QStringLiteral("tip"), QStringLiteral("tip"), QObject::tr("G_tip(jω)"), f_hz, H, {}, style});
   data.legend.push_back(
       {QStringLiteral("tip"), QObject::tr("G_tip(jω) = W(l)/(l θ_hub)"), style, true});
   QStringList modes_text;
@@ -147,8 +153,9 @@ Result<BodeData> armModelBode(const arm::ArmProject& project) {
   data.resonance_hz = f1;
   data.resonance_zeta = modes.front().zeta;
   data.antiresonance_hz = std::numeric_limits<double>::quiet_NaN();
-  data.summary = QObject::tr("Flexible arm: tip over hub angle G_tip(jω) of the Euler–Bernoulli "
-                             "beam (continuous); modes %1.")
+  data.summary = QObject::tr(
+                     "Flexible arm: tip over hub angle G_tip(jω) of the Euler–Bernoulli "
+                     "beam (continuous); modes %1.")
                      .arg(modes_text.join(QStringLiteral(", ")));
   return data;
 }
@@ -183,8 +190,8 @@ PlotSpec bodePlotSpec(const BodeData& data) {
   };
   PlotPanelSpec mag = panel("magnitude", QObject::tr("magnitude |G| [dB]"), QStringLiteral("dB"),
                             QObject::tr("|G| [dB]"));
-  PlotPanelSpec phase = panel("phase", QObject::tr("phase ∠G [deg]"), QStringLiteral("deg"),
-                              QObject::tr("∠G [deg]"));
+  PlotPanelSpec phase =
+      panel("phase", QObject::tr("phase ∠G [deg]"), QStringLiteral("deg"), QObject::tr("∠G [deg]"));
   PlotPanelSpec coh = panel("coherence", QObject::tr("coherence γ² [–]"), QStringLiteral("–"),
                             QObject::tr("γ² [–]"));
   coh.y_range = std::make_pair(0.0, 1.05);

@@ -12,7 +12,8 @@ ExcitationPresenter::ExcitationPresenter(ProjectDocument* document,
     : QObject(parent),
       document_(document),
       experiments_(experiments),
-      job_({[this](bool busy) { emit busyChanged(busy); }, {},
+      job_({[this](bool busy) { emit busyChanged(busy); },
+            {},
             [this](const QString& message) { emit failed(message); }}) {}
 
 Result<excitation::Band> ExcitationPresenter::defaultBand() const {

@@ -83,8 +83,8 @@ PlotSpec excitationSpectrumSpec(const pipeline::ExcitationRun& run) {
   p.series.push_back({QStringLiteral("spectrum"), QStringLiteral("spectrum"),
                       QObject::tr("amplitude spectrum"), f, a, kSpectrum});
   spec.panels.push_back(std::move(p));
-  spec.legend = {{QStringLiteral("spectrum"), QObject::tr("amplitude spectrum of e"), kSpectrum,
-                  true}};
+  spec.legend = {
+      {QStringLiteral("spectrum"), QObject::tr("amplitude spectrum of e"), kSpectrum, true}};
   spec.vlines = {{run.section.f_low_hz, QObject::tr("band %1 Hz").arg(num(run.section.f_low_hz)),
                   kBand, Qt::DashLine},
                  {run.section.f_high_hz, QObject::tr("%1 Hz").arg(num(run.section.f_high_hz)),
@@ -117,8 +117,9 @@ std::vector<ExcitationLimitRow> excitationLimitRows(const pipeline::ExcitationRu
 
 QString excitationSummary(const pipeline::ExcitationRun& run) {
   const auto& sig = run.design.signal;
-  QString s = QObject::tr("%1, band %2 … %3 Hz, amplitude %4 rad, crest factor %5, %6 samples "
-                          "(%7 s at T = %8 ms)")
+  QString s = QObject::tr(
+                  "%1, band %2 … %3 Hz, amplitude %4 rad, crest factor %5, %6 samples "
+                  "(%7 s at T = %8 ms)")
                   .arg(QString::fromLatin1(excitation::signalKindName(run.section.kind).data()),
                        num(run.section.f_low_hz), num(run.section.f_high_hz),
                        num(run.design.amplitude), QString::number(sig.crest_factor, 'g', 3))
@@ -133,7 +134,8 @@ QString excitationSummary(const pipeline::ExcitationRun& run) {
   s += run.design.binding_limit.empty()
            ? QObject::tr(". The requested amplitude fits every limit.")
            : QObject::tr(". Binding: %1.").arg(QString::fromStdString(run.design.binding_limit));
-  for (const auto& w : run.warnings) s += QStringLiteral("\n⚠ ") + QString::fromStdString(w.message);
+  for (const auto& w : run.warnings)
+    s += QStringLiteral("\n⚠ ") + QString::fromStdString(w.message);
   return s;
 }
 

@@ -58,7 +58,9 @@ ExportPresenter::ExportPresenter(RunOutcome run, QObject* parent)
 }
 
 ExportPresenter::ExportPresenter(DataSource source, QString name, QObject* parent)
-    : QObject(parent), source_(std::move(source)), name_(std::move(name)),
+    : QObject(parent),
+      source_(std::move(source)),
+      name_(std::move(name)),
       params_(rememberedParams()) {
   if (params_.signal == ex::SignalKind::kMotor) params_.signal = ex::SignalKind::kTaught;
   render();

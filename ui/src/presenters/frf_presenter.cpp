@@ -8,9 +8,10 @@ namespace flexteach::ui {
 namespace {
 
 // Estimate, then fit; a failed fit still returns the estimate (with the reason).
-Result<std::shared_ptr<const FrfAnalysis>> analyse(
-    const storage::RunRecord& run, const storage::MeasurementRecord& m,
-    const io::BeltProject& project, identification::FitFrfParams params) {
+Result<std::shared_ptr<const FrfAnalysis>> analyse(const storage::RunRecord& run,
+                                                   const storage::MeasurementRecord& m,
+                                                   const io::BeltProject& project,
+                                                   identification::FitFrfParams params) {
   auto frf = pipeline::frfOfMeasurement(run, m);
   if (!frf) return tl::unexpected(frf.error());
   auto a = std::make_shared<FrfAnalysis>();
@@ -91,8 +92,8 @@ bool FrfPresenter::applyFitted() {
   for (const auto& p : result_->fit->identified) {
     edits.emplace_back("drive." + std::string(identification::beltParamName(p.param)), p.value);
   }
-  document_->setParameters(edits, tr("Use Fitted Model (measurement #%1)")
-                                      .arg(result_->measurement.measurement_id));
+  document_->setParameters(
+      edits, tr("Use Fitted Model (measurement #%1)").arg(result_->measurement.measurement_id));
   return true;
 }
 

@@ -30,9 +30,7 @@ std::vector<std::complex<double>> toStd(const Eigen::VectorXcd& v) {
 }
 std::vector<double> toStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-QString interval(double lo, double hi) {
-  return QStringLiteral("[%1, %2]").arg(num(lo), num(hi));
-}
+QString interval(double lo, double hi) { return QStringLiteral("[%1, %2]").arg(num(lo), num(hi)); }
 
 }  // namespace
 
@@ -44,8 +42,7 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
   auto add_measured = [&](const excitation::FrfChannel& ch, int k, const QString& id,
                           const QString& label, bool visible) {
     const QString group = QStringLiteral("measured_") + id;
-    data.curves.push_back({group, group, label, f, toStd(ch.H), toStd(ch.coherence),
-                           kMeasured[k]});
+    data.curves.push_back({group, group, label, f, toStd(ch.H), toStd(ch.coherence), kMeasured[k]});
     data.legend.push_back({group, label, kMeasured[k], visible});
   };
   for (std::size_t i = 0; i < frf.channels.size() && i < a.measurement.channels.size(); ++i) {
@@ -53,8 +50,8 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
     add_measured(frf.channels[i], id == QStringLiteral("load") ? 1 : 0, id,
                  QObject::tr("measured %1/u").arg(id), true);
   }
-  if (frf.ratio) add_measured(*frf.ratio, 2, QStringLiteral("ratio"),
-                              QObject::tr("measured load/motor"), false);
+  if (frf.ratio)
+    add_measured(*frf.ratio, 2, QStringLiteral("ratio"), QObject::tr("measured load/motor"), false);
   // The project's model, ZOH-sampled at the measurement's T, at the measured lines.
   io::BeltProject project = a.project;
   project.motion.T = a.measurement.T;
@@ -64,16 +61,22 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
     if (!c.id.endsWith(QStringLiteral("_zoh"))) continue;
     const bool ratio = c.id.contains(QStringLiteral("ratio"));
     if (ratio && !frf.ratio) continue;
-    data.curves.push_back({c.id, QStringLiteral("model"), QObject::tr("project ") + c.name, f,
-                           c.H, {}, kModel});
+    data.curves.push_back(
+        {c.id, QStringLiteral("model"), QObject::tr("project ") + c.name, f, c.H, {}, kModel});
   }
-  data.legend.push_back({QStringLiteral("model"), QObject::tr("project model (ZOH)"), kModel, true});
+  data.legend.push_back(
+      {QStringLiteral("model"), QObject::tr("project model (ZOH)"), kModel, true});
   if (a.fit) {
     for (const auto& ch : a.fit->channels) {
       const QString id = QStringLiteral("fit_") + qs(identification::frfChannelName(ch.channel));
-      data.curves.push_back({id, QStringLiteral("fit"),
-                             QObject::tr("fitted %1").arg(qs(identification::frfChannelName(ch.channel))),
-                             toStd(a.fit->f_hz), toStd(ch.model), {}, kFit});
+      data.curves.push_back(
+          {id,
+           QStringLiteral("fit"),
+           QObject::tr("fitted %1").arg(qs(identification::frfChannelName(ch.channel))),
+           toStd(a.fit->f_hz),
+           toStd(ch.model),
+           {},
+           kFit});
     }
     data.legend.push_back({QStringLiteral("fit"), QObject::tr("fitted model"), kFit, true});
     if (a.fit->has_resonance) {
@@ -147,7 +150,8 @@ QString frfSummary(const FrfAnalysis& a) {
                       : QString::number(100.0 * f.within_noise_band, 'f', 0) + QStringLiteral(" %"),
                   QString::number(f.condition_number, 'g', 3),
                   f.converged ? QString() : QObject::tr(", not converged"));
-    for (const auto& w : f.warnings) s += QStringLiteral("\n⚠ ") + QString::fromStdString(w.message);
+    for (const auto& w : f.warnings)
+      s += QStringLiteral("\n⚠ ") + QString::fromStdString(w.message);
   } else {
     s += QObject::tr("\nNo fit: %1").arg(QString::fromStdString(a.fit_error));
   }

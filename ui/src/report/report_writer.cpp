@@ -11,8 +11,8 @@
 #include <QTextDocument>
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <functional>
+#include <memory>
 
 #include "flexteach/common/version.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"

@@ -11,7 +11,10 @@
 namespace flexteach::ui {
 
 BodeDialog::BodeDialog(BodePresenter* presenter, QWidget* parent)
-    : QDialog(parent), presenter_(presenter), plot_(new PlotPanel(this)), summary_(new QLabel(this)) {
+    : QDialog(parent),
+      presenter_(presenter),
+      plot_(new PlotPanel(this)),
+      summary_(new QLabel(this)) {
   setObjectName(QStringLiteral("bodeDialog"));
   setWindowTitle(tr("Bode Plot of the Model"));
   plot_->setObjectName(QStringLiteral("bodePlot"));

@@ -198,12 +198,11 @@ void ExcitationDialog::showResult() {
   limits_->setRowCount(static_cast<int>(rows.size()));
   for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
     const ExcitationLimitRow& r = rows[static_cast<std::size_t>(i)];
-    const QString cells[] = {r.quantity + (r.binding ? tr("  (binding)") : QString()),
-                             num(r.peak), r.limit ? num(*r.limit) : tr("—"),
-                             r.limit ? QString::number(100.0 * r.ratio, 'f', 1) +
-                                           QStringLiteral(" %")
-                                     : tr("—"),
-                             r.unit};
+    const QString cells[] = {
+        r.quantity + (r.binding ? tr("  (binding)") : QString()), num(r.peak),
+        r.limit ? num(*r.limit) : tr("—"),
+        r.limit ? QString::number(100.0 * r.ratio, 'f', 1) + QStringLiteral(" %") : tr("—"),
+        r.unit};
     for (int c = 0; c < 5; ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       if (c >= 1 && c <= 3) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

@@ -98,9 +98,8 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
   connect(close, &QPushButton::clicked, this, &QDialog::close);
   connect(presenter_, &FrfPresenter::busyChanged, this, &FrfDialog::setBusy);
   connect(presenter_, &FrfPresenter::finished, this, &FrfDialog::showResult);
-  connect(presenter_, &FrfPresenter::failed, this, [this](const QString& m) {
-    summary_->setText(tr("No frequency response: %1").arg(m));
-  });
+  connect(presenter_, &FrfPresenter::failed, this,
+          [this](const QString& m) { summary_->setText(tr("No frequency response: %1").arg(m)); });
   connect(presenter_, &FrfPresenter::cancelled, this,
           [this] { summary_->setText(tr("Cancelled.")); });
   setBusy(presenter_->isBusy());

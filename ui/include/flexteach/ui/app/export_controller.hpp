@@ -29,9 +29,9 @@ class ExportController : public QObject {
   void showDialog();  // modal; nothing to export: a message instead
   // The same dialog on other taught data (Run → Excitation…'s design): its file is recorded in
   // the experiment log without a link to a run.
-  void showDialogFor(const std::function<Result<io::exporting::ExportData>(
-                         io::exporting::SignalKind)>& source,
-                     const QString& name);
+  void showDialogFor(
+      const std::function<Result<io::exporting::ExportData>(io::exporting::SignalKind)>& source,
+      const QString& name);
   // Writes with the dialog's settings to `path` (no file chooser; tests and the dialog's
   // Export… button after the chooser). Returns whether the file was written.
   bool exportTo(ExportDialog& dialog, const QString& path);

@@ -1,6 +1,7 @@
 #pragma once
 // What the plot component draws: stacked panels sharing one x axis (time, or a log frequency
-// axis for Bode plots), each with series and markers, and vertical lines across all panels. Presenters build a PlotSpec from a run; the PlotPanel only draws it.
+// axis for Bode plots), each with series and markers, and vertical lines across all panels.
+// Presenters build a PlotSpec from a run; the PlotPanel only draws it.
 
 #include <optional>
 #include <utility>

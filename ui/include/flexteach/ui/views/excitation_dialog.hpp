@@ -51,8 +51,7 @@ class ExcitationDialog : public QDialog {
 
   ExcitationPresenter* presenter_;
   QComboBox* kind_ = nullptr;
-  QDoubleSpinBox *f_low_ = nullptr, *f_high_ = nullptr, *duration_ = nullptr,
-                 *amplitude_ = nullptr;
+  QDoubleSpinBox *f_low_ = nullptr, *f_high_ = nullptr, *duration_ = nullptr, *amplitude_ = nullptr;
   QSpinBox* periods_ = nullptr;
   QCheckBox* largest_ = nullptr;
   QPushButton *design_ = nullptr, *default_band_ = nullptr, *export_ = nullptr, *save_ = nullptr;
