@@ -297,7 +297,9 @@ void PlotPanel::fitView() {
     QCPRange r = ya->range();
     if (ya->scaleType() == QCPAxis::stLogarithmic) {
       // Multiplicative padding; a flat curve gets a decade either side.
-      const double f = r.upper > r.lower ? std::pow(r.upper / r.lower, 0.08) : 10.0;
+      // A nearly flat curve (a multisine's spectrum) spans at least a decade, not its rounding.
+      const double ratio = r.upper > r.lower ? r.upper / r.lower : 1.0;
+      const double f = std::max(std::pow(ratio, 0.08), std::sqrt(10.0 / std::min(ratio, 10.0)));
       if (r.lower > 0) ya->setRange(r.lower / f, r.upper * f);
       continue;
     }
@@ -317,6 +319,11 @@ std::pair<double, double> PlotPanel::timeRange() const {
       t1 = any ? std::max(t1, s.x.back()) : s.x.back();
       any = true;
     }
+  }
+  for (const PlotVLine& v : spec_.vlines) {  // the marked frequencies stay in view
+    if (!any) continue;
+    t0 = std::min(t0, v.x);
+    t1 = std::max(t1, v.x);
   }
   return {t0, t1};
 }

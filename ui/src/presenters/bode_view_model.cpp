@@ -54,6 +54,15 @@ std::vector<double> logFrequencies(double f_low, double f_high, int n) {
   return f;
 }
 
+std::vector<double> phaseNearDeg(const std::vector<std::complex<double>>& H,
+                                 const std::vector<std::complex<double>>& reference) {
+  std::vector<double> out = unwrappedPhaseDeg(reference);
+  for (std::size_t i = 0; i < out.size() && i < H.size(); ++i) {
+    out[i] += std::arg(H[i] / reference[i]) * 180.0 / std::numbers::pi;
+  }
+  return out;
+}
+
 Result<BodeData> beltModelBode(const io::BeltProject& belt, std::vector<double> f_hz,
                                const QString& prefix, const QString& tag) {
   auto model = belt::makeBeltModel(belt.drive);
@@ -198,7 +207,9 @@ PlotSpec bodePlotSpec(const BodeData& data) {
   for (const BodeCurve& c : data.curves) {
     const QVector<double> f = toQ(c.f_hz);
     mag.series.push_back({c.id, c.group, c.name, f, toQ(magnitudeDb(c.H)), c.style});
-    phase.series.push_back({c.id, c.group, c.name, f, toQ(unwrappedPhaseDeg(c.H)), c.style});
+    phase.series.push_back({c.id, c.group, c.name, f,
+                            toQ(c.phase_deg.empty() ? unwrappedPhaseDeg(c.H) : c.phase_deg),
+                            c.style});
     if (!c.coherence.empty()) {
       coh.series.push_back({c.id, c.group, c.name, f, toQ(c.coherence), c.style});
     }

@@ -103,16 +103,24 @@ std::vector<ExcitationLimitRow> excitationLimitRows(const pipeline::ExcitationRu
     r.binding = !bind.empty() && bind == std::string("motor_limits.") + key;
     return r;
   };
-  return {row(QObject::tr("commanded velocity"), QStringLiteral("rad/s"), pk.command_velocity,
-              lim.velocity, "velocity"),
-          row(QObject::tr("motor velocity"), QStringLiteral("rad/s"), pk.motor_velocity,
-              lim.velocity, "velocity"),
-          row(QObject::tr("commanded acceleration"), QStringLiteral("rad/s²"),
-              pk.command_acceleration, lim.acceleration, "acceleration"),
-          row(QObject::tr("motor acceleration"), QStringLiteral("rad/s²"), pk.motor_acceleration,
-              lim.acceleration, "acceleration"),
-          row(QObject::tr("motor torque"), QStringLiteral("N·m"), pk.motor_torque, lim.torque,
-              "torque")};
+  std::vector<ExcitationLimitRow> rows = {
+      row(QObject::tr("commanded velocity"), QStringLiteral("rad/s"), pk.command_velocity,
+          lim.velocity, "velocity"),
+      row(QObject::tr("motor velocity"), QStringLiteral("rad/s"), pk.motor_velocity, lim.velocity,
+          "velocity"),
+      row(QObject::tr("commanded acceleration"), QStringLiteral("rad/s²"), pk.command_acceleration,
+          lim.acceleration, "acceleration"),
+      row(QObject::tr("motor acceleration"), QStringLiteral("rad/s²"), pk.motor_acceleration,
+          lim.acceleration, "acceleration"),
+      row(QObject::tr("motor torque"), QStringLiteral("N·m"), pk.motor_torque, lim.torque,
+          "torque")};
+  // A limit bounds two peaks (commanded and motor): the binding one is the closer to it.
+  for (std::size_t i = 0; i + 1 < rows.size(); i += 2) {
+    if (rows[i].binding && rows[i + 1].binding) {
+      (rows[i].ratio >= rows[i + 1].ratio ? rows[i + 1] : rows[i]).binding = false;
+    }
+  }
+  return rows;
 }
 
 QString excitationSummary(const pipeline::ExcitationRun& run) {

@@ -50,8 +50,9 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
     add_measured(frf.channels[i], id == QStringLiteral("load") ? 1 : 0, id,
                  QObject::tr("measured %1/u").arg(id), true);
   }
-  if (frf.ratio)
-    add_measured(*frf.ratio, 2, QStringLiteral("ratio"), QObject::tr("measured load/motor"), false);
+  if (frf.ratio) {
+    add_measured(*frf.ratio, 2, QStringLiteral("ratio"), QObject::tr("load/motor"), false);
+  }
   // The project's model, ZOH-sampled at the measurement's T, at the measured lines.
   io::BeltProject project = a.project;
   project.motion.T = a.measurement.T;
@@ -61,8 +62,14 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
     if (!c.id.endsWith(QStringLiteral("_zoh"))) continue;
     const bool ratio = c.id.contains(QStringLiteral("ratio"));
     if (ratio && !frf.ratio) continue;
-    data.curves.push_back(
-        {c.id, QStringLiteral("model"), QObject::tr("project ") + c.name, f, c.H, {}, kModel});
+    // The model's ratio is shown and hidden with the measured ratio (one legend entry).
+    data.curves.push_back({c.id,
+                           ratio ? QStringLiteral("measured_ratio") : QStringLiteral("model"),
+                           QObject::tr("project ") + c.name,
+                           f,
+                           c.H,
+                           {},
+                           kModel});
   }
   data.legend.push_back(
       {QStringLiteral("model"), QObject::tr("project model (ZOH)"), kModel, true});
@@ -79,6 +86,14 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
            kFit});
     }
     data.legend.push_back({QStringLiteral("fit"), QObject::tr("fitted model"), kFit, true});
+    // Each measured channel's phase on the branch of its fitted model.
+    for (BodeCurve& c : data.curves) {
+      if (!c.id.startsWith(QStringLiteral("measured_"))) continue;
+      const QString fit_id = QStringLiteral("fit_") + c.id.mid(9);
+      for (const BodeCurve& m : data.curves) {
+        if (m.id == fit_id && m.H.size() == c.H.size()) c.phase_deg = phaseNearDeg(c.H, m.H);
+      }
+    }
     if (a.fit->has_resonance) {
       data.resonance_hz = a.fit->resonance_hz.value;
       data.markers.push_back({data.resonance_hz,

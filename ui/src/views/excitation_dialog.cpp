@@ -80,7 +80,7 @@ ExcitationDialog::ExcitationDialog(ExcitationPresenter* presenter, QWidget* pare
   limits_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   limits_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   limits_->horizontalHeader()->setStretchLastSection(true);
-  limits_->setMinimumWidth(440);
+  limits_->setMinimumWidth(520);
 
   signal_plot_ = new PlotPanel(this);
   signal_plot_->setObjectName(QStringLiteral("excitationSignalPlot"));

@@ -57,7 +57,7 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setStretchLastSection(true);
-  table_->setMinimumWidth(500);
+  table_->setMinimumWidth(640);
 
   plot_ = new PlotPanel(this);
   plot_->setObjectName(QStringLiteral("frfPlot"));
@@ -87,7 +87,7 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
   layout->addLayout(body, 1);
   layout->addWidget(summary_);
   layout->addLayout(buttons);
-  resize(1350, 800);
+  resize(1450, 820);
 
   connect(fit_, &QPushButton::clicked, this, [this] {
     summary_->setText(tr("Estimating and fitting…"));

@@ -44,7 +44,7 @@ struct PlotPanelSpec {
   QString y_short;     // shown instead of y_label when the panel is too short for it ("θ [rad]")
   bool y_log = false;  // logarithmic value axis (values must be > 0)
   // A fixed value range (a coherence 0 … 1) instead of fitting the data on reset.
-  std::optional<std::pair<double, double>> y_range;
+  std::optional<std::pair<double, double>> y_range{};
 };
 
 // A vertical line across every panel at x (a resonance frequency), labelled in the top panel.

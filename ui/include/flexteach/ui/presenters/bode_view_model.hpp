@@ -25,6 +25,8 @@ struct BodeCurve {
   std::vector<std::complex<double>> H;  // rad/rad (or m/m for the arm's tip)
   std::vector<double> coherence;        // γ² per line; empty: no coherence
   SeriesStyle style;
+  // The phase to draw [deg]; empty: arg H unwrapped along f (unwrappedPhaseDeg).
+  std::vector<double> phase_deg{};
 };
 
 struct BodeData {
@@ -43,6 +45,11 @@ std::vector<double> magnitudeDb(const std::vector<std::complex<double>>& H);
 std::vector<double> unwrappedPhaseDeg(const std::vector<std::complex<double>>& H);
 // n frequencies log-spaced over [f_low, f_high] Hz (n ≥ 2).
 std::vector<double> logFrequencies(double f_low, double f_high, int n);
+// arg H in degrees on the branch nearest to a reference curve's unwrapped phase (same lines):
+// ref + wrap(arg H − arg ref). A noisy measured phase then follows its model through a sharp
+// anti-resonance instead of taking the other way round at a ±180° step.
+std::vector<double> phaseNearDeg(const std::vector<std::complex<double>>& H,
+                                 const std::vector<std::complex<double>>& reference);
 
 // The belt model's responses at `f_hz` (empty: log-spaced from min(f_a, f_r)/30 to 0.49/T, 600
 // points): G_M = row 0, G_L = row 2 of belt::BeltModel::physical, load/motor = G_L/G_M, each
