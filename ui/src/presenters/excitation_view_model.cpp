@@ -85,10 +85,12 @@ PlotSpec excitationSpectrumSpec(const pipeline::ExcitationRun& run) {
   spec.panels.push_back(std::move(p));
   spec.legend = {
       {QStringLiteral("spectrum"), QObject::tr("amplitude spectrum of e"), kSpectrum, true}};
-  spec.vlines = {{run.section.f_low_hz, QObject::tr("band %1 Hz").arg(num(run.section.f_low_hz)),
-                  kBand, Qt::DashLine},
-                 {run.section.f_high_hz, QObject::tr("%1 Hz").arg(num(run.section.f_high_hz)),
-                  kBand, Qt::DashLine}};
+  // One label, at the low end (a label at the high end would start at the plot's right edge).
+  spec.vlines = {
+      {run.section.f_low_hz,
+       QObject::tr("band %1 … %2 Hz").arg(num(run.section.f_low_hz), num(run.section.f_high_hz)),
+       kBand, Qt::DashLine},
+      {run.section.f_high_hz, QString(), kBand, Qt::DashLine}};
   return spec;
 }
 
