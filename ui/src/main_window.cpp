@@ -12,9 +12,12 @@
 #include <QTimer>
 #include <QToolButton>
 
+#include "flexteach/ui/app/bode_controller.hpp"
+#include "flexteach/ui/app/excitation_controller.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
+#include "flexteach/ui/app/frf_controller.hpp"
 #include "flexteach/ui/app/identify_controller.hpp"
 #include "flexteach/ui/app/profile_compare_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
@@ -62,7 +65,11 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   studies_ = new StudyController(this, document_, experiments_->presenter());
   profiles_ = new ProfileCompareController(this, document_, experiments_->presenter());
   identify_ = new IdentifyController(this, document_);
+  bode_ = new BodeController(this, document_);
+  excitation_ = new ExcitationController(this, document_, experiments_->presenter(), exporter_);
+  frf_ = new FrfController(this, document_, experiments_->presenter());
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
+  reporter_->setFrequencyResponse(frf_->presenter());
 
   status_ = new QLabel(this);
   progress_ = new QProgressBar(this);
@@ -128,6 +135,12 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(experiments_->presenter(), &ExperimentsPresenter::measurementLoaded, identify_,
           &IdentifyController::showMeasurement);
+  connect(experiments_, &ExperimentsController::frequencyResponseRequested, frf_,
+          &FrfController::showRun);
+  connect(frf_, &FrfController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
+  connect(excitation_, &ExcitationController::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(identify_, &IdentifyController::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 6000); });
   connect(exporter_, &ExportController::message, this,

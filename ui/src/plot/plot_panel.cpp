@@ -178,6 +178,7 @@ void PlotPanel::rebuild() {
       items->graphs.emplace_back(&s, g);
     }
     addMarkers(items);
+    addVLines(items, row == 1);
     items->cursor_line = new QCPItemStraightLine(plot_);
     items->cursor_line->setClipAxisRect(items->rect);
     items->cursor_line->point1->setAxes(xa, ya);
@@ -288,11 +289,17 @@ void PlotPanel::fitView() {
   for (auto* p : panels_) {
     p->rect->axis(QCPAxis::atBottom)->setRange(t0, t1 > t0 ? t1 : t0 + 1.0);
     QCPAxis* ya = p->rect->axis(QCPAxis::atLeft);
+    if (p->spec->y_range) {
+      ya->setRange(p->spec->y_range->first, p->spec->y_range->second);
+      continue;
+    }
     ya->rescale(true);
     QCPRange r = ya->range();
     if (ya->scaleType() == QCPAxis::stLogarithmic) {
       // Multiplicative padding; a flat curve gets a decade either side.
-      const double f = r.upper > r.lower ? std::pow(r.upper / r.lower, 0.08) : 10.0;
+      // A nearly flat curve (a multisine's spectrum) spans at least a decade, not its rounding.
+      const double ratio = r.upper > r.lower ? r.upper / r.lower : 1.0;
+      const double f = std::max(std::pow(ratio, 0.08), std::sqrt(10.0 / std::min(ratio, 10.0)));
       if (r.lower > 0) ya->setRange(r.lower / f, r.upper * f);
       continue;
     }
@@ -312,6 +319,11 @@ std::pair<double, double> PlotPanel::timeRange() const {
       t1 = any ? std::max(t1, s.x.back()) : s.x.back();
       any = true;
     }
+  }
+  for (const PlotVLine& v : spec_.vlines) {  // the marked frequencies stay in view
+    if (!any) continue;
+    t0 = std::min(t0, v.x);
+    t1 = std::max(t1, v.x);
   }
   return {t0, t1};
 }
@@ -368,6 +380,7 @@ void PlotPanel::applyTheme() {
       p->labels[i]->setPen(QPen(c, 1));
       p->labels[i]->setBrush(QBrush(theme.readout_bg));
     }
+    styleVLines(p, theme);
     p->cursor_line->setPen(QPen(theme.zero, 1, Qt::DashLine));
     p->readout->setColor(theme.text);
     p->readout->setBrush(QBrush(theme.readout_bg));
