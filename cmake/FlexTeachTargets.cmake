@@ -26,6 +26,18 @@ if(FLEXTEACH_FAST_LINKER)
   endforeach()
 endif()
 
+# Unity builds: each target compiles its sources in batches (one translation unit per batch), so
+# the templates of Eigen, nlohmann/json and GoogleTest are instantiated and optimised once per
+# batch instead of once per file — the largest part of a fresh build after the precompiled
+# headers (docs/build.md). Names with internal linkage must therefore be unique within a target;
+# shared helpers live in one header instead of a copy per file.
+option(FLEXTEACH_UNITY "Unity (jumbo) builds of FlexTeach's targets" ON)
+set(FLEXTEACH_UNITY_BATCH 8 CACHE STRING "Source files per unity translation unit")
+if(FLEXTEACH_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE ${FLEXTEACH_UNITY_BATCH})
+endif()
+
 # Per-target build settings: warnings and sanitizers are applied to FlexTeach's own targets only,
 # never globally, so third-party headers and Qt's generated code are not affected.
 function(flexteach_target_settings target)

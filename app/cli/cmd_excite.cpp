@@ -14,7 +14,7 @@ namespace flexteach::cli {
 namespace {
 namespace ex = io::exporting;
 
-struct Options {
+struct ExciteOptions {
   std::string project, kind, band, export_format, out, csv, unit = "rad";
   std::optional<double> duration, amplitude;
   std::optional<int> periods;
@@ -52,7 +52,7 @@ Result<excitation::Band> parseBand(const std::string& text) {
   }
 }
 
-Result<pipeline::ExcitationOptions> toOptions(const Options& o) {
+Result<pipeline::ExcitationOptions> toOptions(const ExciteOptions& o) {
   pipeline::ExcitationOptions opt;
   if (!o.kind.empty()) {
     auto k = parseKind(o.kind);
@@ -71,7 +71,8 @@ Result<pipeline::ExcitationOptions> toOptions(const Options& o) {
 }
 
 // --export FORMAT --out FILE: the taught data u in any exporter format.
-int writeExport(const Options& o, const pipeline::ExcitationRun& run, nlohmann::json& report) {
+int writeExport(const ExciteOptions& o, const pipeline::ExcitationRun& run,
+                nlohmann::json& report) {
   ex::ExportParams p;
   auto f = ex::parseFormat(o.export_format);
   if (!f) return reportError(f.error().withContext("--export"));
@@ -89,7 +90,7 @@ int writeExport(const Options& o, const pipeline::ExcitationRun& run, nlohmann::
   return kExitOk;
 }
 
-int writeCsv(const Options& o, const pipeline::ExcitationRun& run, nlohmann::json& report) {
+int writeCsv(const ExciteOptions& o, const pipeline::ExcitationRun& run, nlohmann::json& report) {
   const Eigen::Index n = run.u.size();
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(n, 0.0, static_cast<double>(n - 1) * run.T);
   const Eigen::VectorXd e = run.u - run.base;
@@ -103,7 +104,7 @@ int writeCsv(const Options& o, const pipeline::ExcitationRun& run, nlohmann::jso
   return kExitOk;
 }
 
-int runExcite(const Options& o) {
+int runExcite(const ExciteOptions& o) {
   if (o.export_format.empty() != o.out.empty()) {
     return reportError(Error{ErrorCode::kInvalidArgument,
                              "--export FORMAT and --out FILE go together: give both or neither"});
@@ -132,7 +133,7 @@ int runExcite(const Options& o) {
 }  // namespace
 
 void registerExcite(CLI::App& app, Action& action) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<ExciteOptions>();
   CLI::App* cmd = app.add_subcommand(
       "excite",
       "Design the excitation that measures a belt axis's frequency response: the project's "

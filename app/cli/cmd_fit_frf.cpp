@@ -14,7 +14,7 @@ namespace flexteach::cli {
 
 namespace {
 
-struct Options {
+struct FitFrfOptions {
   std::int64_t measurement = 0;
   std::string db, free = "J_M,J_L,K_L,D_L", channels, model = "sampled", method = "auto", out;
   double f_min = 0.0, f_max = 0.0;
@@ -40,7 +40,7 @@ Result<std::vector<identification::FrfChannel>> parseChannels(const std::string&
   return out;
 }
 
-Result<pipeline::FitFrfMeasurementParams> makeParams(const Options& o) {
+Result<pipeline::FitFrfMeasurementParams> makeParams(const FitFrfOptions& o) {
   pipeline::FitFrfMeasurementParams p;
   auto method = pipeline::parseFrfMethod(o.method);
   if (!method) return fail(method.error().withContext("--method"));
@@ -67,7 +67,7 @@ Result<pipeline::FitFrfMeasurementParams> makeParams(const Options& o) {
   return p;
 }
 
-Result<pipeline::FitFrfMeasurement> fit(const Options& o,
+Result<pipeline::FitFrfMeasurement> fit(const FitFrfOptions& o,
                                         const pipeline::FitFrfMeasurementParams& params) {
   auto r = loadMeasuredRun(o.db, o.measurement);
   if (!r) return fail(r.error());
@@ -98,7 +98,7 @@ void printTable(const pipeline::FitFrfMeasurement& r) {
     std::printf("warning %s: %s\n", w.code.c_str(), w.message.c_str());
 }
 
-int runFitFrf(const Options& o) {
+int runFitFrf(const FitFrfOptions& o) {
   auto params = makeParams(o);
   if (!params) return reportError(params.error());
   auto r = fit(o, *params);
@@ -123,7 +123,7 @@ int runFitFrf(const Options& o) {
 }  // namespace
 
 void registerFitFrf(CLI::App& app, Action& action) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<FitFrfOptions>();
   CLI::App* cmd = app.add_subcommand(
       "fit-frf",
       "Fit the belt model (J_M, J_L, K_L, D_L; Kp optional) to the frequency response of a "

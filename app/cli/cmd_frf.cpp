@@ -10,7 +10,7 @@ namespace flexteach::cli {
 
 namespace {
 
-struct Options {
+struct FrfOptions {
   std::int64_t measurement = 0;
   std::string db, csv, method = "auto", window = "hann";
   std::int64_t segment = 0;
@@ -18,14 +18,14 @@ struct Options {
   int discard = -1;
 };
 
-Result<pipeline::FrfMeasurement> estimate(const Options& o,
+Result<pipeline::FrfMeasurement> estimate(const FrfOptions& o,
                                           const pipeline::FrfMeasurementParams& params) {
   auto r = loadMeasuredRun(o.db, o.measurement);
   if (!r) return fail(r.error());
   return pipeline::frfOfMeasurement(r->run, r->measurement, params);
 }
 
-int runFrf(const Options& o) {
+int runFrf(const FrfOptions& o) {
   pipeline::FrfMeasurementParams p;
   auto method = pipeline::parseFrfMethod(o.method);
   if (!method) return reportError(method.error().withContext("--method"));
@@ -54,7 +54,7 @@ int runFrf(const Options& o) {
 }  // namespace
 
 void registerFrf(CLI::App& app, Action& action) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<FrfOptions>();
   CLI::App* cmd = app.add_subcommand(
       "frf",
       "Frequency response of a measurement imported (`log import`) on an excitation run "

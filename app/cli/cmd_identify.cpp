@@ -14,7 +14,7 @@ namespace flexteach::cli {
 
 namespace {
 
-struct Options {
+struct IdentifyOptions {
   std::string project, log, map, free = "J_M,J_L,K_L,D_L", out, db;
   std::int64_t measurement = 0;  // > 0: fit a measurement of the experiment log
   double max_offset = 0.02;
@@ -24,7 +24,7 @@ struct Options {
 // --measurement ID: the measurement (t, motor_pos, load_pos in SI, as `log import` stored it)
 // and, without PROJECT.json, the project stored with its run. The input is the project's taught
 // data (a measurement stores no input).
-Result<pipeline::ModelIdentification> identifyStored(const Options& o,
+Result<pipeline::ModelIdentification> identifyStored(const IdentifyOptions& o,
                                                      const pipeline::IdentifyModelOptions& opt) {
   auto log = openExistingLog(o.db);
   if (!log) return fail(log.error());
@@ -75,7 +75,7 @@ void printTable(const pipeline::ModelIdentification& r) {
 }
 
 // Writes --out and prints the table or the JSON.
-int report(const Options& o, const pipeline::ModelIdentification& r) {
+int report(const IdentifyOptions& o, const pipeline::ModelIdentification& r) {
   if (!o.out.empty()) {
     if (auto s = io::saveProject(r.identified, o.out); !s) return reportError(s.error());
   }
@@ -93,7 +93,7 @@ int report(const Options& o, const pipeline::ModelIdentification& r) {
 }  // namespace
 
 void registerIdentify(CLI::App& app, Action& action) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<IdentifyOptions>();
   CLI::App* cmd = app.add_subcommand(
       "identify",
       "Fit the belt model (J_M, J_L, K_L, D_L; optionally Kp, Kv) to a measured log of the "

@@ -20,6 +20,7 @@
 #include "flexteach/lti/frequency_response.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
 #include "support/cli_runner.hpp"
+#include "support/csv_columns.hpp"
 
 namespace {
 
@@ -32,25 +33,7 @@ namespace fs = std::filesystem;
 
 const std::string kExample = example("soft-belt-excitation.json");
 
-std::map<std::string, std::vector<double>> readCsv(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string cell;
-    if (names.empty()) {
-      while (std::getline(ss, cell, ',')) names.push_back(cell);
-      continue;
-    }
-    for (std::size_t k = 0; std::getline(ss, cell, ','); ++k) {
-      cols[names.at(k)].push_back(std::stod(cell));
-    }
-  }
-  return cols;
-}
+using flexteach::test::readCsvColumns;
 
 json ok(const std::string& args) {
   auto r = runCli(args);
@@ -103,8 +86,8 @@ TEST(CliExcite, ExportsTheSignalInCsvAndCia402) {
   ASSERT_TRUE(a.is_object());
   EXPECT_EQ(a["export"]["format"], "csv");
   EXPECT_EQ(a["export"]["samples"], 4 * 8192);
-  const auto u = readCsv(sim).at("u");
-  const auto exported = readCsv(csv);
+  const auto u = readCsvColumns(sim).at("u");
+  const auto exported = readCsvColumns(csv);
   ASSERT_FALSE(exported.empty());
   bool found = false;
   for (const auto& [name, values] : exported) found = found || values == u;
@@ -165,7 +148,7 @@ TEST(CliExcite, SaveImportFrfGivesTheZohModel) {
       ok("excite " + kExample + " --periods 16 --save --db '" + db + "' --csv " + sim.string());
   ASSERT_TRUE(e.is_object());
   const std::string run = e["log"]["id"].dump();
-  const auto series = readCsv(sim);
+  const auto series = readCsvColumns(sim);
   const Model g = model();
   for (const bool noisy : {false, true}) {
     SCOPED_TRACE(noisy ? "noisy" : "noise-free");
@@ -208,7 +191,7 @@ TEST(CliExcite, SaveImportFrfGivesTheZohModel) {
       // (2–4 % over four seeds of a scope-like 2 µrad noise, at most 4.9 ε).
       EXPECT_LT(outside3, lines * 6 / 100);
     }
-    const auto csv = readCsv(table);
+    const auto csv = readCsvColumns(table);
     EXPECT_EQ(csv.at("f_Hz").size(), f["channels"][0]["lines"].size());
     EXPECT_EQ(csv.count("ratio_coherence"), 1u);
   }
@@ -238,7 +221,7 @@ TEST(CliFitFrf, FitsTheDriveThatMadeTheMeasurement) {
   const json e =
       ok("excite " + kExample + " --periods 4 --save --db '" + db + "' --csv " + sim.string());
   ASSERT_TRUE(e.is_object());
-  auto series = readCsv(sim);
+  auto series = readCsvColumns(sim);
   const auto project = ft::io::loadProject(kExample).value();
   ft::belt::BeltParams truth = project.belt.drive;
   truth.K_L *= 1.2;

@@ -18,16 +18,14 @@ namespace {
 namespace fs = std::filesystem;
 
 using flexteach::test::CliResult;
+using flexteach::test::runCli;
 using flexteach::test::slurp;
 using flexteach::test::TempDir;
 
-CliResult cli(const std::string& args) { return flexteach::test::runCli(args); }
-
-const std::string kPaper =
-    std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-belt.json";
+using flexteach::test::kPaperBelt;
 
 TEST(CliExport, HelpNamesEveryFormat) {
-  CliResult r = cli("export --help");
+  CliResult r = runCli("export --help");
   EXPECT_EQ(r.status, 0);
   for (const char* f : {"csv", "json", "cia402", "galil", "pvt", "pmac", "linuxcnc", "mat"}) {
     EXPECT_NE(r.out.find(f), std::string::npos) << f;
@@ -48,8 +46,8 @@ TEST(CliExport, EveryFormatFromThePaperProject) {
       {"mat", ""}};
   for (const auto& [format, extra] : cases) {
     const fs::path out = tmp / ("u." + format);
-    CliResult r =
-        cli("export " + kPaper + " --format " + format + " --out " + out.string() + " " + extra);
+    CliResult r = runCli("export " + kPaperBelt + " --format " + format + " --out " + out.string() +
+                         " " + extra);
     ASSERT_EQ(r.status, 0) << format << ": " << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["format"], format);
@@ -65,8 +63,9 @@ TEST(CliExport, EveryFormatFromThePaperProject) {
 TEST(CliExport, GalilFinalCountIsTheSumOfTheIncrementsInTheFile) {
   TempDir tmp;
   const fs::path out = tmp / "u.dmc";
-  CliResult r = cli("export " + kPaper + " --format galil --out " + out.string() +
-                    " --unit counts --counts-per-rev 10000 --gear-ratio 3 --galil-tm 125 --invert");
+  CliResult r =
+      runCli("export " + kPaperBelt + " --format galil --out " + out.string() +
+             " --unit counts --counts-per-rev 10000 --gear-ratio 3 --galil-tm 125 --invert");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   std::int64_t sum = 0;
@@ -89,9 +88,9 @@ TEST(CliExport, ArmMotorAngleIsGearRatioTimesHub) {
   TempDir tmp;
   const fs::path out = tmp / "motor.csv";
   const std::string arm = std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-arm.json";
-  CliResult m = cli("export " + arm + " --format csv --signal motor --out " + out.string());
+  CliResult m = runCli("export " + arm + " --format csv --signal motor --out " + out.string());
   ASSERT_EQ(m.status, 0) << m.err;
-  CliResult h = cli("export " + arm + " --format csv --signal u --out " + out.string());
+  CliResult h = runCli("export " + arm + " --format csv --signal u --out " + out.string());
   ASSERT_EQ(h.status, 0) << h.err;
   const auto jm = nlohmann::json::parse(m.out), jh = nlohmann::json::parse(h.out);
   EXPECT_EQ(jm["signal"], "motor");
@@ -103,7 +102,7 @@ TEST(CliExport, RejectedExportsExitTwoAndWriteNothing) {
   TempDir tmp;
   const fs::path out = tmp / "old.txt";
   std::ofstream(out) << "old\n";
-  const std::string base = "export " + kPaper + " --out " + out.string() + " ";
+  const std::string base = "export " + kPaperBelt + " --out " + out.string() + " ";
   struct Case {
     std::string args, message;
   };
@@ -122,14 +121,14 @@ TEST(CliExport, RejectedExportsExitTwoAndWriteNothing) {
            {"--format csv --signal motor", "signal motor is the arm's motor angle"},
            {"--format galil --unit counts --counts-per-rev 10000 --cycle 0.003",
             "not a Galil contour segment"}}) {
-    CliResult r = cli(base + c.args);
+    CliResult r = runCli(base + c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_EQ(slurp(out), "old\n") << c.args;
   }
-  CliResult missing = cli("export /nonexistent.json --format csv --out " + out.string());
+  CliResult missing = runCli("export /nonexistent.json --format csv --out " + out.string());
   EXPECT_EQ(missing.status, 2);
-  CliResult noformat = cli("export " + kPaper + " --out " + out.string());
+  CliResult noformat = runCli("export " + kPaperBelt + " --out " + out.string());
   EXPECT_EQ(noformat.status, 2);
 }
 

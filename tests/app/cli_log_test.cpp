@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "support/cli_runner.hpp"
+#include "support/csv_columns.hpp"
 
 namespace {
 
@@ -26,26 +27,7 @@ using flexteach::test::runCli;
 using flexteach::test::TempDir;
 using nlohmann::json;
 
-// A CSV written by flexteach-cli: '#' comment lines, a header, %.17g values.
-std::map<std::string, std::vector<double>> readCsv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string cell;
-    if (names.empty()) {
-      while (std::getline(ss, cell, ',')) names.push_back(cell);
-      continue;
-    }
-    for (std::size_t k = 0; std::getline(ss, cell, ','); ++k) {
-      cols[names.at(k)].push_back(std::stod(cell));
-    }
-  }
-  return cols;
-}
+using flexteach::test::readCsvColumns;
 
 struct Log {
   TempDir tmp;
@@ -109,12 +91,12 @@ TEST(CliLog, BeltAndArmRunsAreStoredAndReadBackBitForBit) {
   const auto s1 = log.tmp / "s1.csv", s2 = log.tmp / "s2.csv";
   const json j1 = log.ok("series " + std::to_string(belt) + " comp_load_pos --csv " + s1.string());
   log.ok("series " + std::to_string(arm) + " hub --csv " + s2.string());
-  const auto direct_belt = readCsv(belt_csv), stored_belt = readCsv(s1);
+  const auto direct_belt = readCsvColumns(belt_csv), stored_belt = readCsvColumns(s1);
   ASSERT_EQ(stored_belt.at("comp_load_pos").size(), direct_belt.at("load_pos").size());
   EXPECT_EQ(j1["samples"].get<std::size_t>(), direct_belt.at("load_pos").size());
   EXPECT_EQ(stored_belt.at("comp_load_pos"), direct_belt.at("load_pos"));
   EXPECT_EQ(stored_belt.at("t"), direct_belt.at("t"));
-  EXPECT_EQ(readCsv(s2).at("hub"), readCsv(arm_csv).at("hub"));
+  EXPECT_EQ(readCsvColumns(s2).at("hub"), readCsvColumns(arm_csv).at("hub"));
 }
 
 // The run's comp_load_pos shifted by two samples plus a bias, as a drive would log it.
@@ -139,7 +121,7 @@ TEST(CliLog, ImportedMeasurementIsComparedWithTheRun) {
   const std::string sid = std::to_string(id);
   const auto s = log.tmp / "sim.csv";
   log.ok("series " + sid + " comp_load_pos --csv " + s.string());
-  const std::vector<double> sim = readCsv(s).at("comp_load_pos");
+  const std::vector<double> sim = readCsvColumns(s).at("comp_load_pos");
   const double T = 0.00025, bias = 1e-6;
   const auto measured = log.tmp / "measured.csv";
   writeMeasured(measured, sim, T, bias);

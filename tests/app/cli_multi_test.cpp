@@ -16,12 +16,11 @@ namespace {
 namespace fs = std::filesystem;
 using flexteach::test::CliResult;
 using flexteach::test::example;
+using flexteach::test::runCli;
 using flexteach::test::TempDir;
 
-CliResult cli(const std::string& args) { return flexteach::test::runCli(args); }
-
 TEST(CliMulti, BeltRunsEveryAxisAndReportsTheCommonTime) {
-  const CliResult r = cli("belt " + example("two-axis.json") + " --no-safe-gamma");
+  const CliResult r = runCli("belt " + example("two-axis.json") + " --no-safe-gamma");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   auto project = flexteach::io::loadProject(example("two-axis.json"));
@@ -46,7 +45,7 @@ TEST(CliMulti, BeltRunsEveryAxisAndReportsTheCommonTime) {
 }
 
 TEST(CliMulti, TheTableNamesTheCommonTimeStretchAndWorstCase) {
-  const CliResult r = cli("belt " + example("two-axis.json") + " --table --no-safe-gamma");
+  const CliResult r = runCli("belt " + example("two-axis.json") + " --table --no-safe-gamma");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("common move time T_move"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("wrist"), std::string::npos);
@@ -57,15 +56,16 @@ TEST(CliMulti, TheTableNamesTheCommonTimeStretchAndWorstCase) {
 TEST(CliMulti, ExportWritesOneTableOrOneFilePerAxis) {
   TempDir tmp;
   const fs::path csv = tmp / "robot.csv";
-  CliResult r = cli("export " + example("two-axis.json") + " --format csv --out " + csv.string());
+  CliResult r =
+      runCli("export " + example("two-axis.json") + " --format csv --out " + csv.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string text = flexteach::test::slurp(csv);
   EXPECT_NE(text.find("t_s,base_rad,wrist_rad\n"), std::string::npos);
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["files"].size(), 1u);
-  r = cli("export " + example("two-axis.json") +
-          " --format cia402 --unit counts --counts-per-rev 131072 --out " +
-          (tmp / "ax.csv").string());
+  r = runCli("export " + example("two-axis.json") +
+             " --format cia402 --unit counts --counts-per-rev 131072 --out " +
+             (tmp / "ax.csv").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(tmp / "ax-base.csv"));
   EXPECT_TRUE(fs::exists(tmp / "ax-wrist.csv"));
@@ -73,7 +73,7 @@ TEST(CliMulti, ExportWritesOneTableOrOneFilePerAxis) {
 }
 
 TEST(CliMulti, TheSingleAxisBeltCommandIsUnchanged) {
-  const CliResult r = cli("belt " + example("paper-belt.json"));
+  const CliResult r = runCli("belt " + example("paper-belt.json"));
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   auto run = flexteach::pipeline::runBelt(*flexteach::io::loadProject(example("paper-belt.json")));
@@ -85,12 +85,12 @@ TEST(CliMulti, TheSingleAxisBeltCommandIsUnchanged) {
 
 TEST(CliMulti, OtherCommandsSayTheyDoNotSupportMultiAxisProjects) {
   for (const char* cmd : {"plan", "arm", "tune", "robustness", "compare-shapers"}) {
-    const CliResult r = cli(std::string(cmd) + " " + example("two-axis.json"));
+    const CliResult r = runCli(std::string(cmd) + " " + example("two-axis.json"));
     EXPECT_EQ(r.status, 2) << cmd;
     EXPECT_NE(r.err.find("does not support multi-axis projects"), std::string::npos)
         << cmd << ": " << r.err;
   }
-  const CliResult j = cli("belt " + example("two-axis.json") + " --j-max 1e6");
+  const CliResult j = runCli("belt " + example("two-axis.json") + " --j-max 1e6");
   EXPECT_EQ(j.status, 2);
   EXPECT_NE(j.err.find("--j-max is for single-axis projects"), std::string::npos);
 }

@@ -17,8 +17,7 @@ using flexteach::test::CliResult;
 using flexteach::test::example;
 using flexteach::test::runCli;
 
-const std::string kPaper =
-    std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/paper-belt.json";
+using flexteach::test::kPaperBelt;
 
 TEST(Cli, HelpExplainsCommands) {
   CliResult r = runCli("--help");
@@ -32,7 +31,7 @@ TEST(Cli, HelpExplainsCommands) {
 TEST(Cli, PlanReportsThePaperMove) {
   const flexteach::test::TempDir tmp;
   const auto csv = tmp / "plan.csv";
-  CliResult r = runCli("plan " + kPaper + " --csv " + csv.string());
+  CliResult r = runCli("plan " + kPaperBelt + " --csv " + csv.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["kind"], "trapezoid");
@@ -78,7 +77,7 @@ namespace {
 TEST(Cli, BeltReportsThePaperCase) {
   const flexteach::test::TempDir tmp;
   const auto csv = tmp / "belt.csv";
-  CliResult r = runCli("belt " + kPaper + " --csv " + csv.string());
+  CliResult r = runCli("belt " + kPaperBelt + " --csv " + csv.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["poles"].size(), 4u);
@@ -100,12 +99,12 @@ TEST(Cli, BeltReportsThePaperCase) {
 }
 
 TEST(Cli, BeltCompensationOverride) {
-  CliResult r = runCli("belt " + kPaper + " --compensation zoh");
+  CliResult r = runCli("belt " + kPaperBelt + " --compensation zoh");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["compensation"]["method"], "zoh");
   EXPECT_GT(j["compensation"]["max_abs_difference_to_exact"].get<double>(), 0.0);
-  CliResult bad = runCli("belt " + kPaper + " --compensation magic");
+  CliResult bad = runCli("belt " + kPaperBelt + " --compensation magic");
   EXPECT_EQ(bad.status, 2);
 }
 
@@ -118,7 +117,7 @@ namespace {
 TEST(Cli, PlanJerkLimitedReachesTargetAndReportsJerk) {
   const flexteach::test::TempDir tmp;
   const auto csv = tmp / "scurve.csv";
-  CliResult r = runCli("plan " + kPaper + " --j-max 2e6 --csv " + csv.string());
+  CliResult r = runCli("plan " + kPaperBelt + " --j-max 2e6 --csv " + csv.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["kind"], "s-curve");
@@ -135,20 +134,20 @@ TEST(Cli, PlanJerkLimitedReachesTargetAndReportsJerk) {
   while (std::getline(in, line)) last = line;
   EXPECT_NE(last.find(",6.2800000000000002,0,0,0"), std::string::npos) << last;
   // Without the option the paper project stays a trapezoid with zero jerk.
-  CliResult t = runCli("plan " + kPaper);
+  CliResult t = runCli("plan " + kPaperBelt);
   ASSERT_EQ(t.status, 0) << t.err;
   const auto jt = nlohmann::json::parse(t.out);
   EXPECT_EQ(jt["kind"], "trapezoid");
   EXPECT_EQ(jt["peak_jerk"].get<double>(), 0.0);
   EXPECT_TRUE(jt["j_max"].is_null());
   // A bad value names the field.
-  CliResult bad = runCli("plan " + kPaper + " --j-max -5");
+  CliResult bad = runCli("plan " + kPaperBelt + " --j-max -5");
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("motion.j_max"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, BeltJerkLimitedReportsObjective) {
-  CliResult r = runCli("belt " + kPaper + " --j-max 2e6");
+  CliResult r = runCli("belt " + kPaperBelt + " --j-max 2e6");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["objective"]["kind"], "s-curve");

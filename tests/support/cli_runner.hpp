@@ -56,4 +56,7 @@ inline std::string example(const std::string& name) {
   return std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/" + name;
 }
 
+// The paper's belt project, the example most CLI tests run.
+inline const std::string kPaperBelt = example("paper-belt.json");
+
 }  // namespace flexteach::test

@@ -25,6 +25,7 @@
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/excitation_dialog.hpp"
 #include "flexteach/ui/views/export_dialog.hpp"
+#include "ui_fixtures.hpp"
 #include "ui_test_support.hpp"
 
 namespace flexteach::ui {
@@ -33,15 +34,9 @@ namespace {
 using test::saveShot;
 using test::waitFor;
 
-io::Project softBeltExcitation() {
-  for (const auto& e : io::embeddedExamples()) {
-    if (e.file_name == "soft-belt-excitation.json") return *io::parseProject(e.json);
-  }
-  ADD_FAILURE() << "soft-belt-excitation.json is not embedded";
-  return io::defaultProject();
-}
+using test::softBeltExcitation;
 
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
+using test::numberText;
 
 TEST(ExcitationDialog, DesignsShowsLimitsExportsAndSaves) {
   QTemporaryDir dir;
@@ -68,9 +63,9 @@ TEST(ExcitationDialog, DesignsShowsLimitsExportsAndSaves) {
   ASSERT_TRUE(core) << core.error().message;
   QTableWidget* t = dialog->limitsTable();
   ASSERT_EQ(t->rowCount(), 5);
-  EXPECT_EQ(t->item(1, 1)->text(), num(core->peaks.motor_velocity));
-  EXPECT_EQ(t->item(4, 1)->text(), num(core->peaks.motor_torque));
-  EXPECT_EQ(t->item(4, 2)->text(), num(*project.belt.motion.motor_limits.torque));
+  EXPECT_EQ(t->item(1, 1)->text(), numberText(core->peaks.motor_velocity));
+  EXPECT_EQ(t->item(4, 1)->text(), numberText(core->peaks.motor_torque));
+  EXPECT_EQ(t->item(4, 2)->text(), numberText(*project.belt.motion.motor_limits.torque));
   EXPECT_EQ(t->item(2, 2)->text(), QStringLiteral("—"));  // no acceleration limit
   EXPECT_EQ(t->item(4, 4)->text(), QStringLiteral("N·m"));
   ASSERT_FALSE(core->design.binding_limit.empty());
@@ -78,7 +73,7 @@ TEST(ExcitationDialog, DesignsShowsLimitsExportsAndSaves) {
   for (int r = 0; r < 5; ++r) binding += t->item(r, 0)->text().contains(QStringLiteral("binding"));
   EXPECT_GE(binding, 1);
   EXPECT_TRUE(dialog->summaryText().contains(QString::fromStdString(core->design.binding_limit)));
-  EXPECT_TRUE(dialog->summaryText().contains(num(core->design.amplitude)));
+  EXPECT_TRUE(dialog->summaryText().contains(numberText(core->design.amplitude)));
   // Preview: u − start over time and the spectrum on log axes, the band marked.
   const auto u = dialog->signalPlot()->graphData(QStringLiteral("position"), QStringLiteral("u"));
   ASSERT_TRUE(u);

@@ -17,6 +17,7 @@
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/experiments_view.hpp"
+#include "ui_fixtures.hpp"
 #include "ui_test_support.hpp"
 
 namespace flexteach::ui {
@@ -24,13 +25,7 @@ namespace {
 
 using test::waitFor;
 
-RunOutcome paperRun() {
-  auto run = pipeline::runBelt(io::defaultProject());
-  EXPECT_TRUE(run) << run.error().message;
-  RunOutcome out;
-  out.belt = std::make_shared<pipeline::BeltRun>(std::move(*run));
-  return out;
-}
+using test::paperRun;
 
 class ExperimentsPresenterTest : public ::testing::Test {
  protected:

@@ -20,6 +20,7 @@
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/export_dialog.hpp"
 #include "support/temp_dir.hpp"
+#include "ui_fixtures.hpp"
 #include "ui_test_support.hpp"
 
 namespace flexteach::ui {
@@ -28,13 +29,7 @@ namespace {
 namespace ex = io::exporting;
 using test::waitFor;
 
-RunOutcome paperRun() {
-  auto run = pipeline::runBelt(io::defaultProject());
-  EXPECT_TRUE(run);
-  RunOutcome out;
-  out.belt = std::make_shared<pipeline::BeltRun>(std::move(*run));
-  return out;
-}
+using test::paperRun;
 
 TEST(ExportDialog, PreviewAndTotalsAreTheExportersAndABadSettingIsStopped) {
   ExportPresenter presenter(paperRun());

@@ -30,6 +30,7 @@
 #include "flexteach/ui/presenters/frf_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/frf_dialog.hpp"
+#include "ui_fixtures.hpp"
 #include "ui_test_support.hpp"
 
 namespace flexteach::ui {
@@ -38,15 +39,9 @@ namespace {
 using test::saveShot;
 using test::waitFor;
 
-io::Project softBeltExcitation() {
-  for (const auto& e : io::embeddedExamples()) {
-    if (e.file_name == "soft-belt-excitation.json") return *io::parseProject(e.json);
-  }
-  ADD_FAILURE() << "soft-belt-excitation.json is not embedded";
-  return io::defaultProject();
-}
+using test::softBeltExcitation;
 
-belt::BeltParams truth(const io::Project& p) {
+belt::BeltParams frfTruth(const io::Project& p) {
   belt::BeltParams b = p.belt.drive;
   b.J_L *= 0.85;
   b.K_L *= 1.2;
@@ -54,7 +49,7 @@ belt::BeltParams truth(const io::Project& p) {
   return b;
 }
 
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
+using test::numberText;
 
 // The excitation's u applied to the true drive: t [s], motor [rad], load [rad], seeded noise.
 void writeMeasurement(const pipeline::ExcitationRun& run, const belt::BeltParams& drive,
@@ -87,7 +82,7 @@ TEST(FrfDialog, EstimatesFitsShowsTheBodeAndAppliesAsOneUndoStep) {
   ASSERT_TRUE(waitFor([&] { return saved.count() == 1 && experiments->pending() == 0; }));
   const qint64 run_id = saved.at(0).at(0).toLongLong();
   const QString log = dir.filePath(QStringLiteral("scope.csv"));
-  writeMeasurement(*excitation, truth(project), log.toStdString());
+  writeMeasurement(*excitation, frfTruth(project), log.toStdString());
   auto table = ExperimentsPresenter::previewLog(log);
   ASSERT_TRUE(table) << table.error().message;
   QSignalSpy imported(experiments, &ExperimentsPresenter::measurementImported);
@@ -124,18 +119,18 @@ TEST(FrfDialog, EstimatesFitsShowsTheBodeAndAppliesAsOneUndoStep) {
   QTableWidget* t = dialog->table();
   ASSERT_GE(t->rowCount(), 8);  // 4 parameters, delay, f_r, ζ_r, f_a, ζ_a
   EXPECT_EQ(t->item(2, 0)->text(), QStringLiteral("K_L"));
-  EXPECT_EQ(t->item(2, 2)->text(), num(fit->params.K_L));
-  EXPECT_EQ(t->item(2, 1)->text(), num(project.belt.drive.K_L));
-  EXPECT_EQ(t->item(2, 3)->text(),
-            QStringLiteral("[%1, %2]")
-                .arg(num(fit->identified[2].ci_low), num(fit->identified[2].ci_high)));
+  EXPECT_EQ(t->item(2, 2)->text(), numberText(fit->params.K_L));
+  EXPECT_EQ(t->item(2, 1)->text(), numberText(project.belt.drive.K_L));
+  EXPECT_EQ(t->item(2, 3)->text(), QStringLiteral("[%1, %2]")
+                                       .arg(numberText(fit->identified[2].ci_low),
+                                            numberText(fit->identified[2].ci_high)));
   EXPECT_EQ(t->item(2, 4)->text(), QStringLiteral("N·m/rad"));
-  EXPECT_NEAR(fit->params.K_L, truth(project).K_L, 0.03 * truth(project).K_L);
-  EXPECT_NEAR(fit->params.J_L, truth(project).J_L, 0.03 * truth(project).J_L);
+  EXPECT_NEAR(fit->params.K_L, frfTruth(project).K_L, 0.03 * frfTruth(project).K_L);
+  EXPECT_NEAR(fit->params.J_L, frfTruth(project).J_L, 0.03 * frfTruth(project).J_L);
   bool modal = false;
   for (int r = 0; r < t->rowCount(); ++r) {
     if (t->item(r, 0)->text() == QStringLiteral("resonance f_r")) {
-      EXPECT_EQ(t->item(r, 2)->text(), num(fit->resonance_hz.value));
+      EXPECT_EQ(t->item(r, 2)->text(), numberText(fit->resonance_hz.value));
       modal = true;
     }
   }

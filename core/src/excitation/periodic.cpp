@@ -6,12 +6,12 @@
 #include "fft.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/excitation/frf.hpp"
+#include "flexteach/trajectory/motion_params.hpp"
 #include "frf_common.hpp"
 
 namespace flexteach::excitation {
 
 namespace {
-constexpr double kMaxPeriod = 1.0;  // s
 using Cd = std::complex<double>;
 
 // Per-bin running mean and spread of the per-period ratio H_p = S_p/R_p (Welford's update, no
@@ -64,7 +64,7 @@ FrfChannel finish(const PeriodStats& st, const detail::CrossSums& sums,
 
 Result<void> PeriodicFrfParams::validate() const {
   if (auto r = requirePositive("frf.T", T, "s"); !r) return r;
-  if (auto r = requireInRange("frf.T", T, 0.0, kMaxPeriod, "s"); !r) return r;
+  if (auto r = requireInRange("frf.T", T, 0.0, trajectory::kMaxServoPeriod, "s"); !r) return r;
   if (period_samples < 2 || period_samples > (std::int64_t{1} << 30)) {
     return fail(ErrorCode::kInvalidArgument,
                 "frf.period_samples must be in [2, 2^30], got " + std::to_string(period_samples));

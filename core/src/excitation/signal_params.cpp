@@ -5,11 +5,11 @@
 
 #include "flexteach/common/validate.hpp"
 #include "flexteach/excitation/signals.hpp"
+#include "flexteach/trajectory/motion_params.hpp"
 
 namespace flexteach::excitation {
 
 namespace {
-constexpr double kMaxPeriod = 1.0;  // s: longest servo period accepted
 
 tl::unexpected<Error> invalid(const std::string& message) {
   return fail(ErrorCode::kInvalidArgument, message);
@@ -22,7 +22,8 @@ bool periodicKind(SignalKind kind) {
 // Field checks shared by every kind: period, amplitude, band.
 Result<void> validateCommon(const SignalParams& p) {
   if (auto r = requirePositive("excitation.T", p.T, "s"); !r) return r;
-  if (auto r = requireInRange("excitation.T", p.T, 0.0, kMaxPeriod, "s"); !r) return r;
+  if (auto r = requireInRange("excitation.T", p.T, 0.0, trajectory::kMaxServoPeriod, "s"); !r)
+    return r;
   if (auto r = requireNonNegative("excitation.amplitude", p.amplitude, "rad"); !r) return r;
   if (auto r = requirePositive("excitation.f_low_hz", p.f_low_hz, "Hz"); !r) return r;
   if (auto r = requireFinite("excitation.f_high_hz", p.f_high_hz, "Hz"); !r) return r;

@@ -6,12 +6,12 @@
 #include "fft.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/excitation/frf.hpp"
+#include "flexteach/trajectory/motion_params.hpp"
 #include "frf_common.hpp"
 
 namespace flexteach::excitation {
 
 namespace {
-constexpr double kMaxPeriod = 1.0;  // s
 
 Eigen::VectorXd makeWindow(Window kind, Eigen::Index L) {
   Eigen::VectorXd w(L);
@@ -49,7 +49,7 @@ std::string_view windowName(Window w) {
 
 Result<void> WelchParams::validate() const {
   if (auto r = requirePositive("frf.T", T, "s"); !r) return r;
-  if (auto r = requireInRange("frf.T", T, 0.0, kMaxPeriod, "s"); !r) return r;
+  if (auto r = requireInRange("frf.T", T, 0.0, trajectory::kMaxServoPeriod, "s"); !r) return r;
   if (segment_samples < 8 || segment_samples > (std::int64_t{1} << 30)) {
     return fail(ErrorCode::kInvalidArgument,
                 "frf.segment_samples must be in [8, 2^30], got " + std::to_string(segment_samples));

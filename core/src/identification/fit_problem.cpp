@@ -11,8 +11,8 @@ namespace flexteach::identification::detail {
 
 namespace {
 
-constexpr double kStepTheta = 1e-5;   // central-difference step in θ (relative 1e-5)
-constexpr double kStepOffset = 1e-4;  // … and in τ/T (samples)
+constexpr double kTimeStepTheta = 1e-5;  // central-difference step in θ (relative 1e-5)
+constexpr double kStepOffset = 1e-4;     // … and in τ/T (samples)
 
 // Cubic Hermite interpolation of a simulated position on the grid kT at time s (s < 0: rest).
 double hermite(const Eigen::VectorXd& pos, const Eigen::VectorXd& vel, double T, double s) {
@@ -146,7 +146,7 @@ bool FitProblem::jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& J) {
   Eigen::VectorXd rp, rm;
   for (Eigen::Index j = 0; j < x.size(); ++j) {
     const bool is_offset = fit_offset_ && j == x.size() - 1;
-    const double h = is_offset ? kStepOffset : kStepTheta;
+    const double h = is_offset ? kStepOffset : kTimeStepTheta;
     Eigen::VectorXd xp = x, xm = x;
     xp[j] += h;
     xm[j] -= h;

@@ -11,19 +11,19 @@ namespace flexteach::identification::detail {
 
 namespace {
 
-tl::unexpected<Error> invalid(std::string message) {
+tl::unexpected<Error> invalidData(std::string message) {
   return fail(ErrorCode::kInvalidArgument, std::move(message));
 }
 
 Result<void> checkSeries(std::string_view name, const Eigen::VectorXd& v, Eigen::Index n) {
   if (v.size() != n) {
-    return invalid(std::string(name) + " has " + std::to_string(v.size()) + " samples but t has " +
-                   std::to_string(n));
+    return invalidData(std::string(name) + " has " + std::to_string(v.size()) +
+                       " samples but t has " + std::to_string(n));
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(v[i])) {
-      return invalid(std::string(name) + "[" + std::to_string(i) + "] must be finite, got " +
-                     formatNumber(v[i]) + " (NaN or inf in the log)");
+      return invalidData(std::string(name) + "[" + std::to_string(i) + "] must be finite, got " +
+                         formatNumber(v[i]) + " (NaN or inf in the log)");
     }
   }
   return {};
@@ -36,34 +36,36 @@ double range(const Eigen::VectorXd& v) { return v.maxCoeff() - v.minCoeff(); }
 Result<void> checkData(const IdentifyData& d, const IdentifyParams& p) {
   if (auto r = requirePositive("data.T", d.T, "s"); !r) return r;
   if (d.u.size() < 2) {
-    return invalid("the input u needs at least 2 samples, got " + std::to_string(d.u.size()));
+    return invalidData("the input u needs at least 2 samples, got " + std::to_string(d.u.size()));
   }
   for (Eigen::Index k = 0; k < d.u.size(); ++k) {
     if (!std::isfinite(d.u[k])) {
-      return invalid("input u[" + std::to_string(k) + "] must be finite, got " +
-                     formatNumber(d.u[k]));
+      return invalidData("input u[" + std::to_string(k) + "] must be finite, got " +
+                         formatNumber(d.u[k]));
     }
   }
   if (!d.motor && !d.load) {
-    return invalid("the log has no motor and no load channel: give at least one measured position");
+    return invalidData(
+        "the log has no motor and no load channel: give at least one measured position");
   }
   const Eigen::Index n = d.t.size();
   if (n < static_cast<Eigen::Index>(p.min_samples)) {
-    return invalid("the log is too short: " + std::to_string(n) + " samples, at least " +
-                   std::to_string(p.min_samples) + " are needed");
+    return invalidData("the log is too short: " + std::to_string(n) + " samples, at least " +
+                       std::to_string(p.min_samples) + " are needed");
   }
   if (auto r = checkSeries("time t", d.t, n); !r) return r;
   const double dt = (d.t[n - 1] - d.t[0]) / static_cast<double>(n - 1);
   for (Eigen::Index i = 1; i < n; ++i) {
     const double step = d.t[i] - d.t[i - 1];
     if (!(step > 0.0)) {
-      return invalid("time is not strictly increasing at sample " + std::to_string(i) + ": " +
-                     formatNumber(d.t[i - 1]) + " s then " + formatNumber(d.t[i]) + " s");
+      return invalidData("time is not strictly increasing at sample " + std::to_string(i) + ": " +
+                         formatNumber(d.t[i - 1]) + " s then " + formatNumber(d.t[i]) + " s");
     }
     if (std::abs(step - dt) > p.uniform_tolerance * dt) {
-      return invalid("time is not uniformly sampled at sample " + std::to_string(i) + ": step " +
-                     formatNumber(step) + " s, mean dt " + formatNumber(dt) +
-                     " s (allowed deviation " + formatNumber(p.uniform_tolerance * 100) + " %)");
+      return invalidData("time is not uniformly sampled at sample " + std::to_string(i) +
+                         ": step " + formatNumber(step) + " s, mean dt " + formatNumber(dt) +
+                         " s (allowed deviation " + formatNumber(p.uniform_tolerance * 100) +
+                         " %)");
     }
   }
   if (d.motor) {
@@ -73,15 +75,15 @@ Result<void> checkData(const IdentifyData& d, const IdentifyParams& p) {
     if (auto r = checkSeries("load", *d.load, n); !r) return r;
   }
   if (range(d.u) < p.min_excitation) {
-    return invalid("no excitation: the input u moves only " + formatNumber(range(d.u)) +
-                   " rad (max − min), at least " + formatNumber(p.min_excitation) +
-                   " rad are needed");
+    return invalidData("no excitation: the input u moves only " + formatNumber(range(d.u)) +
+                       " rad (max − min), at least " + formatNumber(p.min_excitation) +
+                       " rad are needed");
   }
   for (auto [name, v] : {std::pair{"motor", &d.motor}, std::pair{"load", &d.load}}) {
     if (*v && range(**v) < p.min_excitation) {
-      return invalid(std::string("no excitation: the measured ") + name + " position moves only " +
-                     formatNumber(range(**v)) + " rad, at least " + formatNumber(p.min_excitation) +
-                     " rad are needed");
+      return invalidData(std::string("no excitation: the measured ") + name +
+                         " position moves only " + formatNumber(range(**v)) + " rad, at least " +
+                         formatNumber(p.min_excitation) + " rad are needed");
     }
   }
   // The log must reach the end of the input's motion (the last sample where u changes).
@@ -93,9 +95,9 @@ Result<void> checkData(const IdentifyData& d, const IdentifyParams& p) {
   const double move_end = static_cast<double>(last) * d.T;
   const double covered = d.t[n - 1] - d.t[0];
   if (covered + p.max_offset_s < move_end) {
-    return invalid("the log is too short: it covers " + formatNumber(covered) +
-                   " s but the input moves until " + formatNumber(move_end) +
-                   " s; the log must cover the whole move");
+    return invalidData("the log is too short: it covers " + formatNumber(covered) +
+                       " s but the input moves until " + formatNumber(move_end) +
+                       " s; the log must cover the whole move");
   }
   return {};
 }

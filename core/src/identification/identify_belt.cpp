@@ -30,12 +30,12 @@ using Functor = detail::LmFunctor<FitProblem>;
 // motor: 1.2e-6, the simulation's rounding).
 constexpr double kMinSensitivity = 3e-6;
 
-std::string channelNames(const IdentifyData& d) {
+std::string identifiedChannelNames(const IdentifyData& d) {
   if (d.motor && d.load) return "the motor and load channels";
   return d.motor ? "the motor channel" : "the load channel";
 }
 
-Error cancelled() { return Error{ErrorCode::kCancelled, "identification cancelled"}; }
+Error identifyCancelled() { return Error{ErrorCode::kCancelled, "identification cancelled"}; }
 
 }  // namespace
 
@@ -84,7 +84,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
   FitProblem problem(rel, params, maps, offset_start);
   const int p_count = problem.inputs();
   const auto starts = startingPoints(problem, params, maps, T);
-  if (problem.cancelled()) return fail(cancelled());
+  if (problem.cancelled()) return fail(identifyCancelled());
   Functor functor(&problem);
   Eigen::VectorXd x;
   double best = std::numeric_limits<double>::infinity();
@@ -98,7 +98,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
     lm.setFactor(1.0);  // θ is a log: a first step of about e^±1
     Eigen::VectorXd xi = x0;
     const auto st = lm.minimize(xi);
-    if (problem.cancelled()) return fail(cancelled());
+    if (problem.cancelled()) return fail(identifyCancelled());
     if (lm.fnorm() < best) {
       best = lm.fnorm();
       x = xi;
@@ -128,12 +128,12 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
   out.t = t_rel;
   auto model = problem.model(x);
   if (!model) {
-    if (problem.cancelled()) return fail(cancelled());
+    if (problem.cancelled()) return fail(identifyCancelled());
     return fail(ErrorCode::kNotConverged,
                 "the fit ended on an invalid model; check the channel mapping and units");
   }
   Eigen::MatrixXd J;
-  if (!problem.jacobian(x, J)) return fail(cancelled());
+  if (!problem.jacobian(x, J)) return fail(identifyCancelled());
   out.evaluations = problem.evaluations();
   const Eigen::VectorXd resid = problem.measured() - *model;
   Eigen::Index at = 0;
@@ -209,7 +209,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
     xm[c] -= h;
     auto mp = problem.model(xp);
     auto mm = problem.model(xm);
-    if (problem.cancelled()) return fail(cancelled());
+    if (problem.cancelled()) return fail(identifyCancelled());
     if (!mp || !mm) continue;
     sensitivity[j] = (*mp - *mm).norm() / 0.02 / rms_scale / motion;
   }
@@ -222,7 +222,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
       }
     }
     return fail(ErrorCode::kInfeasible,
-                "not identifiable from " + channelNames(data) + ": " + list +
+                "not identifiable from " + identifiedChannelNames(data) + ": " + list +
                     " (the model hardly depends on it: a relative change moves the model by less "
                     "than " +
                     formatNumber(kMinSensitivity) +
@@ -231,7 +231,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
   if (smin < params.rank_tolerance * smax) {
     const std::string list = detail::nullDirectionNames(jsvd, out.names);
     return fail(ErrorCode::kInfeasible,
-                "not identifiable from " + channelNames(data) + ": " + list +
+                "not identifiable from " + identifiedChannelNames(data) + ": " + list +
                     " (the Jacobian is rank deficient: relative singular value " +
                     formatNumber(smax > 0 ? smin / smax : 0.0) + " < rank_tolerance " +
                     formatNumber(params.rank_tolerance) +

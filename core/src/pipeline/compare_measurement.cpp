@@ -11,28 +11,21 @@ namespace flexteach::pipeline {
 
 namespace {
 
-const storage::Series* findSeries(const std::vector<storage::Series>& all,
-                                  const std::string& name) {
-  const auto it = std::find_if(all.begin(), all.end(),
-                               [&](const storage::Series& s) { return s.name == name; });
-  return it == all.end() ? nullptr : &*it;
-}
-
-Error invalid(std::string message) {
+Error invalidInput(std::string message) {
   return Error{ErrorCode::kInvalidArgument, std::move(message)};
 }
 
 Result<analysis::UniformSignal> uniform(const storage::RunRecord& run, const std::string& name) {
-  const storage::Series* s = findSeries(run.series, name);
+  const storage::Series* s = storage::findSeries(run.series, name);
   if (s == nullptr) {
     std::string names;
     for (const auto& x : run.series) names += (names.empty() ? "" : ", ") + x.name;
-    return fail(invalid("run " + std::to_string(run.id) + " has no series \"" + name + "\"" +
-                        (names.empty() ? " (no series loaded)" : " (it has " + names + ")")));
+    return fail(invalidInput("run " + std::to_string(run.id) + " has no series \"" + name + "\"" +
+                             (names.empty() ? " (no series loaded)" : " (it has " + names + ")")));
   }
   if (!(s->dt > 0.0)) {
-    return fail(invalid("run " + std::to_string(run.id) + " series \"" + name +
-                        "\" is not uniformly sampled (dt = 0)"));
+    return fail(invalidInput("run " + std::to_string(run.id) + " series \"" + name +
+                             "\" is not uniformly sampled (dt = 0)"));
   }
   return analysis::UniformSignal{s->t0, s->dt, s->values};
 }
@@ -54,8 +47,8 @@ Result<MeasurementComparison> compareMeasurement(const storage::RunRecord& run,
                                                  const analysis::CompareParams& params) {
   if (auto v = params.validate(); !v) return fail(v.error());
   if (run.id != 0 && m.run_id != 0 && m.run_id != run.id) {
-    return fail(invalid("measurement " + std::to_string(m.id) + " belongs to run " +
-                        std::to_string(m.run_id) + ", not to run " + std::to_string(run.id)));
+    return fail(invalidInput("measurement " + std::to_string(m.id) + " belongs to run " +
+                             std::to_string(m.run_id) + ", not to run " + std::to_string(run.id)));
   }
   std::vector<std::pair<std::string, std::string>> pairs;
   if (run.kind == "belt") {
@@ -63,12 +56,12 @@ Result<MeasurementComparison> compareMeasurement(const storage::RunRecord& run,
   } else if (run.kind == "arm") {
     pairs = {{"motor_pos", "motor"}, {"load_pos", "hub"}};
   } else {
-    return fail(invalid("run " + std::to_string(run.id) + " has kind \"" + run.kind +
-                        "\"; measurements can be compared with belt and arm runs"));
+    return fail(invalidInput("run " + std::to_string(run.id) + " has kind \"" + run.kind +
+                             "\"; measurements can be compared with belt and arm runs"));
   }
-  const storage::Series* t = findSeries(m.series, "t");
+  const storage::Series* t = storage::findSeries(m.series, "t");
   if (t == nullptr) {
-    return fail(invalid("measurement " + std::to_string(m.id) + " has no time series \"t\""));
+    return fail(invalidInput("measurement " + std::to_string(m.id) + " has no time series \"t\""));
   }
   MeasurementComparison out;
   out.run_id = run.id;
@@ -78,7 +71,7 @@ Result<MeasurementComparison> compareMeasurement(const storage::RunRecord& run,
 
   // Belt spikes: v − d/dt(H·r) per switch of the re-planned objective.
   std::optional<analysis::SpikeReference> reference;
-  if (run.kind == "belt" && findSeries(run.series, "load_ideal") != nullptr) {
+  if (run.kind == "belt" && storage::findSeries(run.series, "load_ideal") != nullptr) {
     auto rv = uniform(run, "load_ideal");
     if (!rv) return fail(rv.error());
     reference = analysis::SpikeReference{*rv, {}, 0.0};
@@ -96,7 +89,7 @@ Result<MeasurementComparison> compareMeasurement(const storage::RunRecord& run,
   }
 
   for (const auto& [channel, simulated] : pairs) {
-    const storage::Series* measured = findSeries(m.series, channel);
+    const storage::Series* measured = storage::findSeries(m.series, channel);
     if (measured == nullptr) continue;
     auto sim = uniform(run, simulated);
     if (!sim) return fail(sim.error());
@@ -107,8 +100,8 @@ Result<MeasurementComparison> compareMeasurement(const storage::RunRecord& run,
     out.channels.push_back({channel, simulated, sim->dt, std::move(*c)});
   }
   if (out.channels.empty()) {
-    return fail(invalid("measurement " + std::to_string(m.id) +
-                        " has neither \"motor_pos\" nor \"load_pos\" to compare"));
+    return fail(invalidInput("measurement " + std::to_string(m.id) +
+                             " has neither \"motor_pos\" nor \"load_pos\" to compare"));
   }
   return out;
 }

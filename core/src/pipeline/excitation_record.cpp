@@ -5,16 +5,13 @@
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/excitation_run.hpp"
 #include "flexteach/storage/records.hpp"
+#include "record_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
+using detail::addSeries;
 using nlohmann::json;
-
-void add(storage::RunRecord& r, const std::string& name, const std::string& unit, double dt,
-         double t0, const Eigen::VectorXd& v) {
-  r.series.push_back({name, unit, dt, t0, std::vector<double>(v.data(), v.data() + v.size())});
-}
 
 json limitJson(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 
@@ -82,11 +79,11 @@ storage::RunRecord excitationRunRecord(const io::Project& project, const Excitat
                  {"acceleration", limitJson(l.acceleration)},
                  {"torque", limitJson(l.torque)}}}};
   r.status = run.warnings.empty() ? storage::RunStatus::kOk : storage::RunStatus::kWarnings;
-  add(r, "u", "rad", run.T, 0.0, run.u);
-  add(r, "excitation", "rad", run.T, 0.0, sig.e);
-  add(r, "sim_motor_pos", "rad", run.T, 0.0, run.motor_pos);
-  add(r, "sim_load_pos", "rad", run.T, 0.0, run.load_pos);
-  add(r, "spectrum", "rad", lineSpacing(run), 0.0, run.design.spectrum.amplitude);
+  addSeries(r, "u", "rad", run.T, 0.0, run.u);
+  addSeries(r, "excitation", "rad", run.T, 0.0, sig.e);
+  addSeries(r, "sim_motor_pos", "rad", run.T, 0.0, run.motor_pos);
+  addSeries(r, "sim_load_pos", "rad", run.T, 0.0, run.load_pos);
+  addSeries(r, "spectrum", "rad", lineSpacing(run), 0.0, run.design.spectrum.amplitude);
   return r;
 }
 

@@ -14,10 +14,12 @@ namespace flexteach::pipeline {
 namespace {
 
 using excitation::ExcitationPeaks;
-using excitation::SignalKind;
+using ExcitationKind = excitation::SignalKind;
 constexpr double kTailSeconds = 0.1;  // as designExcitation: the stop is part of the test
 
-bool periodicKind(SignalKind k) { return k == SignalKind::kPrbs || k == SignalKind::kMultisine; }
+bool periodicKind(ExcitationKind k) {
+  return k == ExcitationKind::kPrbs || k == ExcitationKind::kMultisine;
+}
 
 struct Simulated {
   ExcitationPeaks peaks;

@@ -11,16 +11,16 @@
 
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/pipeline/fit_frf_run.hpp"
+#include "record_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
+using detail::finiteOrNull;
+using detail::kNaN;
 
 using identification::BeltParam;
 using nlohmann::json;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 struct Side {
   double value = kNaN, std_error = kNaN, ci_low = kNaN, ci_high = kNaN;
@@ -129,17 +129,17 @@ json toJson(const FitComparison& c) {
     rows.push_back({{"name", r.name},
                     {"unit", r.unit},
                     {"frf",
-                     {{"value", num(r.frf_value)},
-                      {"std_error", num(r.frf_std_error)},
-                      {"ci95", {num(r.frf_ci_low), num(r.frf_ci_high)}}}},
+                     {{"value", finiteOrNull(r.frf_value)},
+                      {"std_error", finiteOrNull(r.frf_std_error)},
+                      {"ci95", {finiteOrNull(r.frf_ci_low), finiteOrNull(r.frf_ci_high)}}}},
                     {"time",
-                     {{"value", num(r.time_value)},
-                      {"std_error", num(r.time_std_error)},
-                      {"ci95", {num(r.time_ci_low), num(r.time_ci_high)}}}},
-                    {"relative_difference", num(r.relative_difference)},
+                     {{"value", finiteOrNull(r.time_value)},
+                      {"std_error", finiteOrNull(r.time_std_error)},
+                      {"ci95", {finiteOrNull(r.time_ci_low), finiteOrNull(r.time_ci_high)}}}},
+                    {"relative_difference", finiteOrNull(r.relative_difference)},
                     {"intervals_overlap", r.intervals_overlap}});
   }
-  return {{"rows", rows}, {"max_relative_difference", num(c.max_relative_difference)}};
+  return {{"rows", rows}, {"max_relative_difference", finiteOrNull(c.max_relative_difference)}};
 }
 
 std::string formatComparison(const FitComparison& c) {

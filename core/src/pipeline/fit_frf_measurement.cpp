@@ -9,20 +9,11 @@
 
 #include "flexteach/io/project.hpp"
 #include "flexteach/storage/records.hpp"
+#include "record_support.hpp"
 
 namespace flexteach::pipeline {
 namespace {
-
-const storage::Series* findSeries(const storage::MeasurementRecord& m, std::string_view name) {
-  for (const auto& s : m.series) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
-Eigen::VectorXd toVector(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
+using detail::toVector;
 
 Result<io::Project> storedProject(const storage::RunRecord& run) {
   if (!run.project_json) {
@@ -43,7 +34,7 @@ Result<io::Project> storedProject(const storage::RunRecord& run) {
 Result<identification::IdentifyResult> timeDomainFit(const storage::RunRecord& run,
                                                      const storage::MeasurementRecord& m,
                                                      const FitFrfMeasurement& r) {
-  const storage::Series* t = findSeries(m, "t");
+  const storage::Series* t = storage::findSeries(m.series, "t");
   const storage::Series* u = nullptr;
   for (const auto& s : run.series) {
     if (s.name == "u") u = &s;
@@ -62,8 +53,8 @@ Result<identification::IdentifyResult> timeDomainFit(const storage::RunRecord& r
   data.u = toVector(u->values);
   data.T = r.frf.T;
   data.t = toVector(t->values);
-  if (const auto* s = findSeries(m, "motor_pos")) data.motor = toVector(s->values);
-  if (const auto* s = findSeries(m, "load_pos")) data.load = toVector(s->values);
+  if (const auto* s = storage::findSeries(m.series, "motor_pos")) data.motor = toVector(s->values);
+  if (const auto* s = storage::findSeries(m.series, "load_pos")) data.load = toVector(s->values);
   identification::IdentifyParams p;
   p.initial = r.initial;
   p.free.clear();  // the parameters the FRF fit freed, so both fits estimate the same ones

@@ -10,22 +10,21 @@
 #include <nlohmann/json.hpp>
 
 #include "flexteach/belt/belt_model.hpp"
+#include "record_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
+using detail::finiteOrNull;
+using detail::kNaN;
 
 using identification::BeltParam;
 using nlohmann::json;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-// NaN and ±inf as null (nlohmann would write null for NaN too, but explicitly is clearer).
-json num(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
 json vec(const Eigen::VectorXd& v) {
   json a = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(num(v[i]));
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(finiteOrNull(v[i]));
   return a;
 }
 
@@ -91,12 +90,12 @@ Result<identification::FrfChannelData> mapChannel(const excitation::FrfChannel& 
 }
 
 json modal(const identification::ModalEstimate& m) {
-  return {{"value", num(m.value)},
-          {"std_error", num(m.std_error)},
-          {"ci95", {num(m.ci_low), num(m.ci_high)}}};
+  return {{"value", finiteOrNull(m.value)},
+          {"std_error", finiteOrNull(m.std_error)},
+          {"ci95", {finiteOrNull(m.ci_low), finiteOrNull(m.ci_high)}}};
 }
 
-json channelJson(const identification::FrfChannelFit& c, const Eigen::VectorXd& f_hz) {
+json fitChannelJson(const identification::FrfChannelFit& c, const Eigen::VectorXd& f_hz) {
   json lines = {{"f_hz", vec(f_hz)},
                 {"measured_magnitude", vec(c.measured.cwiseAbs())},
                 {"measured_phase_deg", vec(phaseDeg(c.measured))},
@@ -105,9 +104,9 @@ json channelJson(const identification::FrfChannelFit& c, const Eigen::VectorXd& 
                 {"noise_band", vec(c.noise_band)},
                 {"weight", vec(c.weight)}};
   return {{"channel", identification::frfChannelName(c.channel)},
-          {"rms_log_magnitude", num(c.rms_log_magnitude)},
-          {"rms_phase_rad", num(c.rms_phase_rad)},
-          {"within_noise_band", num(c.within_noise_band)},
+          {"rms_log_magnitude", finiteOrNull(c.rms_log_magnitude)},
+          {"rms_phase_rad", finiteOrNull(c.rms_phase_rad)},
+          {"within_noise_band", finiteOrNull(c.within_noise_band)},
           {"lines", lines}};
 }
 
@@ -115,7 +114,7 @@ json matrixJson(const Eigen::MatrixXd& m) {
   json rows = json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(num(m(i, j)));
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(finiteOrNull(m(i, j)));
     rows.push_back(row);
   }
   return rows;
@@ -180,15 +179,16 @@ json toJson(const identification::FitFrfResult& f) {
                       {"unit", identification::beltParamUnit(p.param)},
                       {"initial", p.initial},
                       {"value", p.value},
-                      {"std_error", num(p.std_error)},
-                      {"ci95", {num(p.ci_low), num(p.ci_high)}},
+                      {"std_error", finiteOrNull(p.std_error)},
+                      {"ci95", {finiteOrNull(p.ci_low), finiteOrNull(p.ci_high)}},
                       {"at_bound", p.at_bound}});
   }
   json channels = json::array();
   json fractions = json::object();
   for (const auto& c : f.channels) {
-    channels.push_back(channelJson(c, f.f_hz));
-    fractions[std::string(identification::frfChannelName(c.channel))] = num(c.within_noise_band);
+    channels.push_back(fitChannelJson(c, f.f_hz));
+    fractions[std::string(identification::frfChannelName(c.channel))] =
+        finiteOrNull(c.within_noise_band);
   }
   json warnings = json::array();
   for (const auto& w : f.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
@@ -198,20 +198,21 @@ json toJson(const identification::FitFrfResult& f) {
       {"delay",
        {{"s", f.delay_s},
         {"initial_s", f.delay_initial_s},
-        {"std_error", num(f.delay_std_error)},
+        {"std_error", finiteOrNull(f.delay_std_error)},
         {"fitted", f.delay_fitted}}},
       {"resonance",
        {{"has", f.has_resonance},
         {"hz", modal(f.resonance_hz)},
         {"zeta", modal(f.resonance_zeta)}}},
       {"antiresonance", {{"hz", modal(f.antiresonance_hz)}, {"zeta", modal(f.antiresonance_zeta)}}},
-      {"noise_band", {{"within_2_bands", num(f.within_noise_band)}, {"channels", fractions}}},
+      {"noise_band",
+       {{"within_2_bands", finiteOrNull(f.within_noise_band)}, {"channels", fractions}}},
       {"channels", channels},
       {"correlation", {{"names", f.names}, {"matrix", matrixJson(f.correlation)}}},
       {"band_lines", f.band_lines},
-      {"condition_number", num(f.condition_number)},
-      {"sigma", num(f.sigma)},
-      {"t_quantile", num(f.t_quantile)},
+      {"condition_number", finiteOrNull(f.condition_number)},
+      {"sigma", finiteOrNull(f.sigma)},
+      {"t_quantile", finiteOrNull(f.t_quantile)},
       {"residuals", f.residuals},
       {"starts", f.starts},
       {"iterations", f.iterations},

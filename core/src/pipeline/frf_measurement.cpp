@@ -18,14 +18,6 @@ tl::unexpected<Error> invalid(const std::string& message) {
   return fail(ErrorCode::kInvalidArgument, message);
 }
 
-template <class Record>
-const storage::Series* findSeries(const Record& r, std::string_view name) {
-  for (const auto& s : r.series) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
 Eigen::VectorXd slice(const std::vector<double>& v, std::int64_t from, std::int64_t n) {
   return Eigen::Map<const Eigen::VectorXd>(v.data() + from, static_cast<Eigen::Index>(n));
 }
@@ -68,7 +60,7 @@ Result<RunInfo> runInfo(const storage::RunRecord& run) {
   i.discard = static_cast<int>(*discard);
   i.periodic = run.parameters.contains("periodic") && run.parameters["periodic"].is_boolean() &&
                run.parameters["periodic"].get<bool>();
-  i.u = findSeries(run, "u");
+  i.u = storage::findSeries(run.series, "u");
   if (i.u == nullptr || static_cast<std::int64_t>(i.u->values.size()) < i.samples) {
     return invalid("run " + std::to_string(run.id) + " has no series u of " +
                    std::to_string(i.samples) + " samples (load it with its series)");
@@ -78,7 +70,7 @@ Result<RunInfo> runInfo(const storage::RunRecord& run) {
 
 // The measurement's offset on u's time line, in samples (checks dt and t0).
 Result<std::int64_t> measurementOffset(const storage::MeasurementRecord& m, double T) {
-  const storage::Series* t = findSeries(m, "t");
+  const storage::Series* t = storage::findSeries(m.series, "t");
   if (t == nullptr) return invalid("the measurement has no time series \"t\"");
   if (t->dt == 0.0) {
     return invalid("measurement " + std::to_string(m.id) +
@@ -219,13 +211,13 @@ Result<FrfMeasurement> frfOfMeasurement(const storage::RunRecord& run,
   out.offset_samples = *offset;
   std::vector<const storage::Series*> ys;
   for (auto [series, name] : {std::pair{"motor_pos", "motor"}, {"load_pos", "load"}}) {
-    if (const auto* s = findSeries(m, series)) {
+    if (const auto* s = storage::findSeries(m.series, series)) {
       ys.push_back(s);
       out.channels.emplace_back(name);
     }
   }
   if (ys.empty()) return invalid("the measurement has neither motor_pos nor load_pos");
-  const auto M = static_cast<std::int64_t>(findSeries(m, "t")->values.size());
+  const auto M = static_cast<std::int64_t>(storage::findSeries(m.series, "t")->values.size());
   for (const auto* y : ys) {
     if (static_cast<std::int64_t>(y->values.size()) != M) {
       return invalid("the measurement's series " + y->name + " has another length than t");

@@ -5,14 +5,14 @@
 
 #include "flexteach/io/csv_writer.hpp"
 #include "flexteach/pipeline/frf_measurement.hpp"
+#include "record_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
+using detail::finiteOrNull;
+using detail::kNaN;
 using nlohmann::json;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 const excitation::FrfChannel& channelAt(const FrfMeasurement& r, std::size_t i) {
   return i < r.frf.channels.size() ? r.frf.channels[i] : *r.frf.ratio;
@@ -57,7 +57,7 @@ json settings(const FrfMeasurement& r) {
   return s;
 }
 
-json channelJson(const FrfMeasurement& r, std::size_t i) {
+json frfChannelJson(const FrfMeasurement& r, std::size_t i) {
   const excitation::FrfChannel& c = channelAt(r, i);
   const std::string& name = r.channels[i];
   json lines = json::array();
@@ -66,8 +66,8 @@ json channelJson(const FrfMeasurement& r, std::size_t i) {
                      {"magnitude", c.magnitude[k]},
                      {"phase_deg", c.phase_deg[k]},
                      {"coherence", c.coherence[k]},
-                     {"noise_band", number(c.noise_band[k])},
-                     {"std", c.std_dev.size() > k ? number(c.std_dev[k]) : json(nullptr)}});
+                     {"noise_band", finiteOrNull(c.noise_band[k])},
+                     {"std", c.std_dev.size() > k ? finiteOrNull(c.std_dev[k]) : json(nullptr)}});
   }
   const std::string response = name == "ratio" ? "load_pos/motor_pos" : name + "_pos/u";
   return {{"name", name}, {"response", response}, {"lines", lines}};
@@ -76,7 +76,7 @@ json channelJson(const FrfMeasurement& r, std::size_t i) {
 
 json toJson(const FrfMeasurement& r) {
   json channels = json::array();
-  for (std::size_t i = 0; i < r.channels.size(); ++i) channels.push_back(channelJson(r, i));
+  for (std::size_t i = 0; i < r.channels.size(); ++i) channels.push_back(frfChannelJson(r, i));
   json warnings = json::array();
   for (const auto& w : r.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
   return {{"run_id", r.run_id},

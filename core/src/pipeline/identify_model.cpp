@@ -7,10 +7,12 @@
 
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
+#include "record_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
+using detail::toVector;
 
 using identification::BeltParam;
 
@@ -33,17 +35,6 @@ std::optional<std::size_t> findInput(const io::LogTable& t) {
     }
   }
   return std::nullopt;
-}
-
-const storage::Series* findSeries(const storage::MeasurementRecord& m, std::string_view name) {
-  for (const auto& s : m.series) {
-    if (s.name == name) return &s;
-  }
-  return nullptr;
-}
-
-Eigen::VectorXd toVector(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
 std::string joinFree(const std::vector<BeltParam>& free) {
@@ -176,10 +167,10 @@ Result<ModelIdentification> identifyModel(const io::Project& project, const io::
   auto m = storage::makeMeasurement(0, table, columns.channels, source_name, "");
   if (!m) return fail(m.error());
   identification::IdentifyData data;
-  const storage::Series* t = findSeries(*m, "t");
+  const storage::Series* t = storage::findSeries(m->series, "t");
   data.t = toVector(t->values);
-  if (const auto* s = findSeries(*m, "motor_pos")) data.motor = toVector(s->values);
-  if (const auto* s = findSeries(*m, "load_pos")) data.load = toVector(s->values);
+  if (const auto* s = storage::findSeries(m->series, "motor_pos")) data.motor = toVector(s->values);
+  if (const auto* s = storage::findSeries(m->series, "load_pos")) data.load = toVector(s->values);
   bool from_project = true;
   if (columns.input) {
     auto i = storage::findColumn(table, columns.input->column);
@@ -218,14 +209,16 @@ Result<ModelIdentification> identifyModel(const io::Project& project,
                                           const storage::MeasurementRecord& measurement,
                                           const IdentifyModelOptions& options) {
   if (auto r = requireBelt(project); !r) return fail(r.error());
-  const storage::Series* t = findSeries(measurement, "t");
+  const storage::Series* t = storage::findSeries(measurement.series, "t");
   if (t == nullptr) {
     return fail(ErrorCode::kInvalidArgument, "the measurement has no time series \"t\"");
   }
   identification::IdentifyData data;
   data.t = toVector(t->values);
-  if (const auto* s = findSeries(measurement, "motor_pos")) data.motor = toVector(s->values);
-  if (const auto* s = findSeries(measurement, "load_pos")) data.load = toVector(s->values);
+  if (const auto* s = storage::findSeries(measurement.series, "motor_pos"))
+    data.motor = toVector(s->values);
+  if (const auto* s = storage::findSeries(measurement.series, "load_pos"))
+    data.load = toVector(s->values);
   auto u = projectInput(project, options);
   if (!u) return fail(u.error());
   data.u = std::move(u->first);

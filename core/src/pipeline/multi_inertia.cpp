@@ -13,7 +13,6 @@ namespace flexteach::pipeline::detail {
 
 namespace {
 
-constexpr double kSettleGammas = 30.0;  // as tuneGamma: H settles to 1e-9 within 30/γ
 constexpr int kBisections = 16;
 
 bool passes(const PlantMetrics& m, const MultiRunOptions& o) {

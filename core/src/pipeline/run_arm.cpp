@@ -23,7 +23,7 @@ bool cancelled(const ArmRunOptions& o) {
 void progress(const ArmRunOptions& o, double fraction, std::string_view stage) {
   if (o.progress) o.progress(std::clamp(fraction, 0.0, 1.0), stage);
 }
-tl::unexpected<Error> cancelError() { return fail(ErrorCode::kCancelled, "arm run cancelled"); }
+tl::unexpected<Error> armCancelled() { return fail(ErrorCode::kCancelled, "arm run cancelled"); }
 
 // Inverts in chunks so that progress is reported and a cancel is honoured between them.
 Result<arm::HubInversion> invertChunked(const arm::BeamModel& model, const arm::TipTrajectory& tip,
@@ -36,7 +36,7 @@ Result<arm::HubInversion> invertChunked(const arm::BeamModel& model, const arm::
   all.velocity = Eigen::VectorXd::Zero(n);
   all.error_estimate = Eigen::VectorXd::Zero(n);
   for (std::size_t i0 = 0; i0 < t.size(); i0 += kChunk) {
-    if (cancelled(run)) return cancelError();
+    if (cancelled(run)) return armCancelled();
     const std::size_t i1 = std::min(t.size(), i0 + kChunk);
     const std::vector<double> part(t.begin() + static_cast<std::ptrdiff_t>(i0),
                                    t.begin() + static_cast<std::ptrdiff_t>(i1));
@@ -148,7 +148,7 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   for (Eigen::Index j = 0; j <= 2 * N; ++j)
     fine[static_cast<std::size_t>(j)] = 0.5 * static_cast<double>(j) * T;
   progress(options, 0.05, "model");
-  if (cancelled(options)) return cancelError();
+  if (cancelled(options)) return armCancelled();
 
   arm::HubInversionOptions o;
   o.ilt.a = p.ilt.a;
@@ -186,7 +186,7 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   run.motor = p.arm.gear_ratio * run.hub;
 
   progress(options, 0.9, "forward");
-  if (cancelled(options)) return cancelError();
+  if (cancelled(options)) return armCancelled();
   auto fwd = arm::modalTipResponse(run.model, run.modes, angle->theta, 0.5 * T);
   if (!fwd) return fail(fwd.error());
   Eigen::VectorXd rigid_in(2 * N + 1);

@@ -12,16 +12,17 @@
 #include "flexteach/common/validate.hpp"
 #include "flexteach/compensation/compensator.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
+#include "study_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
+using detail::kSettleHorizon;
 
-constexpr double kSettleHorizon = 5.0;  // s, how long u is held to measure settling
 const std::vector<double> kSettleTolerances = {1e-3, 1e-4, 1e-5};
 
 bool cancelled(const BeltRunOptions& o) { return o.cancel && o.cancel->load(); }
-tl::unexpected<Error> cancelError() { return fail(ErrorCode::kCancelled, "run cancelled"); }
+tl::unexpected<Error> beltCancelled() { return fail(ErrorCode::kCancelled, "run cancelled"); }
 
 // The numeric simulation of one input written straight into a run's series, with what runBelt
 // reads of it taken in the same pass (bench/README.md: the separate passes for the torque, the
@@ -243,7 +244,7 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
   auto model = belt::makeBeltModel(project.belt.drive);
   if (!model) return fail(model.error());
   run.model = std::move(*model);
-  if (cancelled(options)) return cancelError();
+  if (cancelled(options)) return beltCancelled();
 
   // The closed forms, in one pass over the samples (they share the pole at −γ, whose recursion
   // is then advanced once, exact.cpp): the exact F·r (not for method none), the ideal load H·r,
@@ -268,7 +269,7 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
   std::optional<Eigen::VectorXd> ideal_dev;
   if (with_dev) ideal_dev = std::move((*exact)[2].u);
   exact->clear();  // what remains of the closed forms is no longer needed
-  if (cancelled(options)) return cancelError();
+  if (cancelled(options)) return beltCancelled();
 
   // The simulations, each one pass that writes the run's series and takes the metrics (above):
   // the compensated run with the analytic cross-check advanced alongside (not stored), then the
@@ -335,7 +336,7 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
   const double end_envelope =
       residual.envelope(stateRelativeTo(c, pass.stretch_at[1], n - 1, u_hold));
   const double end_stretch = std::abs(pass.stretch_at[1]);
-  if (cancelled(options)) return cancelError();
+  if (cancelled(options)) return beltCancelled();
   if (!options.uncompensated) {
     m.residual_vibration_uncompensated = std::numeric_limits<double>::quiet_NaN();
   } else if (method == compensation::Method::kNone) {
@@ -352,7 +353,7 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
     m.residual_vibration_uncompensated =
         residual.envelope(stateRelativeTo(uc, plain.stretch_at[0], n_motion, D));
   }
-  if (cancelled(options)) return cancelError();
+  if (cancelled(options)) return beltCancelled();
 
   // Metrics.
   m.move_time = r.move_time;

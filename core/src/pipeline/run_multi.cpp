@@ -13,7 +13,7 @@ namespace flexteach::pipeline {
 namespace {
 
 bool cancelled(const MultiRunOptions& o) { return o.cancel && o.cancel->load(); }
-tl::unexpected<Error> cancelError() {
+tl::unexpected<Error> multiCancelled() {
   return fail(ErrorCode::kCancelled, "multi-axis run cancelled");
 }
 
@@ -153,7 +153,7 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
 
   // 2. The synchronised single-axis projects, run by the single-axis pipelines.
   for (std::size_t i = 0; i < axes.size(); ++i) {
-    if (cancelled(options)) return cancelError();
+    if (cancelled(options)) return multiCancelled();
     const io::AxisProject& a = axes[i];
     const std::string label = axisLabel(i, a.name);
     auto p = io::axisProject(project, i);

@@ -4,27 +4,24 @@
 
 #include "flexteach/pipeline/arm_report.hpp"
 #include "flexteach/pipeline/reports.hpp"
+#include "record_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
+using detail::addSeries;
 
-void add(storage::RunRecord& r, const std::string& name, const std::string& unit, double dt,
-         const Eigen::VectorXd& v) {
-  r.series.push_back({name, unit, dt, 0.0, std::vector<double>(v.data(), v.data() + v.size())});
-}
-
-void addBeltSeries(storage::RunRecord& r, const std::string& prefix, double dt,
-                   const BeltSeries& s) {
-  add(r, prefix + "u", "rad", dt, s.u);
-  add(r, prefix + "motor_pos", "rad", dt, s.motor_pos);
-  add(r, prefix + "motor_vel", "rad/s", dt, s.motor_vel);
-  add(r, prefix + "motor_acc", "rad/s²", dt, s.motor_acc);
-  add(r, prefix + "load_pos", "rad", dt, s.load_pos);
-  add(r, prefix + "load_vel", "rad/s", dt, s.load_vel);
-  add(r, prefix + "load_acc", "rad/s²", dt, s.load_acc);
-  add(r, prefix + "motor_torque", "N·m", dt, s.motor_torque);
-  add(r, prefix + "load_error", "rad", dt, s.load_error);
+void addBeltRecordSeries(storage::RunRecord& r, const std::string& prefix, double dt,
+                         const BeltSeries& s) {
+  addSeries(r, prefix + "u", "rad", dt, 0.0, s.u);
+  addSeries(r, prefix + "motor_pos", "rad", dt, 0.0, s.motor_pos);
+  addSeries(r, prefix + "motor_vel", "rad/s", dt, 0.0, s.motor_vel);
+  addSeries(r, prefix + "motor_acc", "rad/s²", dt, 0.0, s.motor_acc);
+  addSeries(r, prefix + "load_pos", "rad", dt, 0.0, s.load_pos);
+  addSeries(r, prefix + "load_vel", "rad/s", dt, 0.0, s.load_vel);
+  addSeries(r, prefix + "load_acc", "rad/s²", dt, 0.0, s.load_acc);
+  addSeries(r, prefix + "motor_torque", "N·m", dt, 0.0, s.motor_torque);
+  addSeries(r, prefix + "load_error", "rad", dt, 0.0, s.load_error);
 }
 
 }  // namespace
@@ -45,12 +42,12 @@ storage::RunRecord beltRunRecord(const io::Project& project, const BeltRun& run)
   if (!r.metrics.is_object()) r.metrics = {{"report", r.metrics}};
   r.status = run.warnings.empty() ? storage::RunStatus::kOk : storage::RunStatus::kWarnings;
   const double dt = m.T;
-  add(r, "r", "rad", dt, run.objective.pos);
-  add(r, "r_vel", "rad/s", dt, run.objective.vel);
-  add(r, "r_acc", "rad/s²", dt, run.objective.acc);
-  add(r, "load_ideal", "rad", dt, run.load_ideal);
-  addBeltSeries(r, "comp_", dt, run.compensated);
-  addBeltSeries(r, "uncomp_", dt, run.uncompensated);
+  addSeries(r, "r", "rad", dt, 0.0, run.objective.pos);
+  addSeries(r, "r_vel", "rad/s", dt, 0.0, run.objective.vel);
+  addSeries(r, "r_acc", "rad/s²", dt, 0.0, run.objective.acc);
+  addSeries(r, "load_ideal", "rad", dt, 0.0, run.load_ideal);
+  addBeltRecordSeries(r, "comp_", dt, run.compensated);
+  addBeltRecordSeries(r, "uncomp_", dt, run.uncompensated);
   return r;
 }
 
@@ -76,14 +73,14 @@ storage::RunRecord armRunRecord(const io::Project& project, const ArmRun& run) {
   if (!r.metrics.is_object()) r.metrics = {{"report", r.metrics}};
   r.status = run.warnings.empty() ? storage::RunStatus::kOk : storage::RunStatus::kWarnings;
   const double dt = m.T;
-  add(r, "tip_target", "rad", dt, run.tip_target);
-  add(r, "tip_forward", "rad", dt, run.tip_forward);
-  add(r, "tip_rigid", "rad", dt, run.tip_rigid);
-  add(r, "hub", "rad", dt, run.hub);
-  add(r, "hub_vel", "rad/s", dt, run.hub_vel);
-  add(r, "hub_acc", "rad/s²", dt, run.hub_acc);
-  add(r, "motor", "rad", dt, run.motor);
-  add(r, "hub_error_estimate", "rad", dt, run.hub_error_estimate);
+  addSeries(r, "tip_target", "rad", dt, 0.0, run.tip_target);
+  addSeries(r, "tip_forward", "rad", dt, 0.0, run.tip_forward);
+  addSeries(r, "tip_rigid", "rad", dt, 0.0, run.tip_rigid);
+  addSeries(r, "hub", "rad", dt, 0.0, run.hub);
+  addSeries(r, "hub_vel", "rad/s", dt, 0.0, run.hub_vel);
+  addSeries(r, "hub_acc", "rad/s²", dt, 0.0, run.hub_acc);
+  addSeries(r, "motor", "rad", dt, 0.0, run.motor);
+  addSeries(r, "hub_error_estimate", "rad", dt, 0.0, run.hub_error_estimate);
   return r;
 }
 

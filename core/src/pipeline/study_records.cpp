@@ -8,8 +8,8 @@ namespace flexteach::pipeline {
 namespace {
 
 template <typename T, typename F>
-void add(storage::RunRecord& r, const std::string& name, const std::string& unit,
-         const std::vector<T>& items, F value) {
+void addItemSeries(storage::RunRecord& r, const std::string& name, const std::string& unit,
+                   const std::vector<T>& items, F value) {
   storage::Series s{name, unit, 0.0, 0.0, {}};
   s.values.reserve(items.size());
   for (const auto& x : items) s.values.push_back(value(x));
@@ -39,18 +39,19 @@ storage::RunRecord tuneRecord(const io::Project& project, const TuneResult& resu
   r.metrics = std::move(j);
   r.status = result.recommended ? storage::RunStatus::kOk : storage::RunStatus::kWarnings;
   const auto& s = result.scan;
-  add(r, "gamma", "rad/s", s, [](const TunePoint& p) { return p.gamma; });
-  add(r, "settling_time", "s", s, [](const TunePoint& p) {
+  addItemSeries(r, "gamma", "rad/s", s, [](const TunePoint& p) { return p.gamma; });
+  addItemSeries(r, "settling_time", "s", s, [](const TunePoint& p) {
     return p.settling_time.value_or(std::numeric_limits<double>::quiet_NaN());
   });
-  add(r, "peak_torque", "N·m", s, [](const TunePoint& p) { return p.peak_torque; });
-  add(r, "peak_torque_rate", "N·m/s", s, [](const TunePoint& p) { return p.peak_torque_rate; });
-  add(r, "taught_peak_velocity", "rad/s", s,
-      [](const TunePoint& p) { return p.taught_peak_velocity; });
-  add(r, "taught_peak_acceleration", "rad/s²", s,
-      [](const TunePoint& p) { return p.taught_peak_acceleration; });
-  add(r, "spike_height", "rad/s", s, [](const TunePoint& p) { return p.spike_height; });
-  add(r, "feasible", "", s, [](const TunePoint& p) { return p.feasible() ? 1.0 : 0.0; });
+  addItemSeries(r, "peak_torque", "N·m", s, [](const TunePoint& p) { return p.peak_torque; });
+  addItemSeries(r, "peak_torque_rate", "N·m/s", s,
+                [](const TunePoint& p) { return p.peak_torque_rate; });
+  addItemSeries(r, "taught_peak_velocity", "rad/s", s,
+                [](const TunePoint& p) { return p.taught_peak_velocity; });
+  addItemSeries(r, "taught_peak_acceleration", "rad/s²", s,
+                [](const TunePoint& p) { return p.taught_peak_acceleration; });
+  addItemSeries(r, "spike_height", "rad/s", s, [](const TunePoint& p) { return p.spike_height; });
+  addItemSeries(r, "feasible", "", s, [](const TunePoint& p) { return p.feasible() ? 1.0 : 0.0; });
   return r;
 }
 
@@ -68,17 +69,19 @@ storage::RunRecord robustnessRecord(const io::Project& project, const Robustness
   r.metrics = std::move(j);
   if (result.params.grid.size() == 1) {
     const auto& g = result.grid;
-    add(r, "error", "", g, [](const RobustnessSample& x) { return x.errors[0]; });
-    add(r, "residual_vibration", "rad", g,
-        [](const RobustnessSample& x) { return x.residual_vibration; });
-    add(r, "residual_vibration_uncompensated", "rad", g,
-        [](const RobustnessSample& x) { return x.residual_vibration_uncompensated; });
-    add(r, "final_error", "rad", g, [](const RobustnessSample& x) { return x.final_error; });
-    add(r, "spike_height", "rad/s", g, [](const RobustnessSample& x) { return x.spike_height; });
+    addItemSeries(r, "error", "", g, [](const RobustnessSample& x) { return x.errors[0]; });
+    addItemSeries(r, "residual_vibration", "rad", g,
+                  [](const RobustnessSample& x) { return x.residual_vibration; });
+    addItemSeries(r, "residual_vibration_uncompensated", "rad", g,
+                  [](const RobustnessSample& x) { return x.residual_vibration_uncompensated; });
+    addItemSeries(r, "final_error", "rad", g,
+                  [](const RobustnessSample& x) { return x.final_error; });
+    addItemSeries(r, "spike_height", "rad/s", g,
+                  [](const RobustnessSample& x) { return x.spike_height; });
   }
   if (!result.monte_carlo.empty()) {
-    add(r, "mc_residual_vibration", "rad", result.monte_carlo,
-        [](const RobustnessSample& x) { return x.residual_vibration; });
+    addItemSeries(r, "mc_residual_vibration", "rad", result.monte_carlo,
+                  [](const RobustnessSample& x) { return x.residual_vibration; });
   }
   return r;
 }

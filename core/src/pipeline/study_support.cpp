@@ -11,8 +11,6 @@ namespace flexteach::pipeline::detail {
 
 namespace {
 
-constexpr double kSettleHorizon = 5.0;  // s, as runBelt
-
 // Last crossing of |e| = tol on (t, e), linearly interpolated; empty when |e| > tol at the end.
 std::optional<double> lastCrossing(const Eigen::VectorXd& t, const Eigen::VectorXd& e, double tol) {
   const Eigen::Index n = e.size();

@@ -14,13 +14,21 @@
 
 namespace flexteach::pipeline::detail {
 
+// s: how long runBelt and the studies hold u after a run that is too short to tell whether the
+// load has settled.
+inline constexpr double kSettleHorizon = 5.0;
+
+// H = γ⁴/(s+γ)⁴ settles to 1e-9 of its step within 30/γ: the minimum settle_time of the runs a
+// γ study (tune, multi-axis inertia) makes.
+inline constexpr double kSettleGammas = 30.0;
+
 // Threads for a study: `requested`, or every core when 0.
 int studyThreads(int requested);
 
 // Settling time of the compensated load to `tolerance` (rad), from t = 0: the last crossing of
 // |θ_L − D| = tolerance, interpolated linearly between samples so that it varies continuously
-// with the parameters (a sample-quantised time would make ties). u is held for up to 5 s after
-// the run when the run is too short to tell (as runBelt does). Empty: not settled by then.
+// with the parameters (a sample-quantised time would make ties). u is held for up to kSettleHorizon
+// after the run when the run is too short to tell (as runBelt does). Empty: not settled by then.
 Result<std::optional<double>> settlingTime(const BeltRun& run, double tolerance);
 
 double peakRate(const Eigen::VectorXd& x, double T);             // max |x_{k+1} − x_k| / T

@@ -15,10 +15,10 @@
 namespace flexteach::pipeline {
 
 namespace {
+using detail::kSettleGammas;
 
 constexpr int kBoundaryIterations = 40;  // bisection cap; stops earlier at kRefineRelative
 constexpr double kRefineRelative = 1e-3;
-constexpr double kSettleGammas = 30.0;
 constexpr double kMaxScale = 64.0;  // maxLimits brackets up to this factor
 
 std::string exceeds(std::string_view what, double value, double limit, std::string_view unit) {

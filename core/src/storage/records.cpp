@@ -43,6 +43,13 @@ Result<void> checkObject(std::string_view field, const nlohmann::json& j) {
 
 }  // namespace
 
+const Series* findSeries(const std::vector<Series>& all, std::string_view name) {
+  for (const Series& s : all) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
 Result<void> Series::validate() const {
   if (auto r = checkLength("series name", name, 1, 200); !r) return r;
   if (auto r = checkLength("series \"" + name + "\" unit", unit, 0, 64); !r) return r;

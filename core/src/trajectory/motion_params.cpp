@@ -8,7 +8,6 @@ namespace flexteach::trajectory {
 
 namespace {
 // Longest period accepted: far above any servo period, but it keeps sample counts meaningful.
-constexpr double kMaxPeriod = 1.0;     // s
 constexpr double kMaxSettle = 1000.0;  // s
 }  // namespace
 
@@ -29,7 +28,7 @@ Result<void> MotionParams::validate() const {
   }
   if (auto r = requirePositive("motion.v_max", v_max, "rad/s"); !r) return r;
   if (auto r = requirePositive("motion.a_max", a_max, "rad/s²"); !r) return r;
-  if (auto r = requireInRange("motion.T", T, 0.0, kMaxPeriod, "s"); !r) return r;
+  if (auto r = requireInRange("motion.T", T, 0.0, kMaxServoPeriod, "s"); !r) return r;
   if (!(T > 0)) return requirePositive("motion.T", T, "s");
   if (auto r = requireInRange("motion.settle_time", settle_time, 0.0, kMaxSettle, "s"); !r) {
     return r;

@@ -18,7 +18,6 @@ namespace flexteach::excitation {
 namespace {
 
 using C = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 constexpr double kT = 0.00025;
 
 struct Plant {
@@ -26,7 +25,7 @@ struct Plant {
   lti::DiscreteSystem zoh;
   // [θ_M, θ_L] at f (Hz).
   [[nodiscard]] std::array<C, 2> at(double f_hz) const {
-    const auto g = lti::discreteResponse(zoh, 2 * kPi * f_hz).value();
+    const auto g = lti::discreteResponse(zoh, 2 * std::numbers::pi * f_hz).value();
     return {g[0], g[2]};
   }
 };
@@ -86,7 +85,7 @@ TEST(PeriodicFrf, NoiseFreeMultisineEqualsTheZohResponse) {
               f->lines.size());
   // Unwrapped phase of θ_L: 0 at low f, −180° past the belt mode, continuing (no 360° jumps).
   const auto& ph = f->channels[1].phase_deg;
-  EXPECT_NEAR(ph[0], std::arg(plant.at(f->f_hz[0])[1]) * 180 / kPi, 1e-6);
+  EXPECT_NEAR(ph[0], std::arg(plant.at(f->f_hz[0])[1]) * 180 / std::numbers::pi, 1e-6);
   for (Eigen::Index i = 1; i < ph.size(); ++i) ASSERT_LT(std::abs(ph[i] - ph[i - 1]), 180.0);
   EXPECT_LT(ph[ph.size() - 1], -180.0);
 }
@@ -207,7 +206,7 @@ struct WelchCase {
 };
 
 double hann(double x, double len) {
-  return x < 0 || x >= len ? 0.0 : 0.5 - 0.5 * std::cos(2 * kPi * x / len);
+  return x < 0 || x >= len ? 0.0 : 0.5 - 0.5 * std::cos(2 * std::numbers::pi * x / len);
 }
 
 // Term 3 for a linear chirp; 0 for other signals.
@@ -248,7 +247,7 @@ void checkWelchAgainstModel(const WelchCase& wc) {
       const double hs = df / 4;
       const C hp = plant.at(fi + hs)[ci], hm = plant.at(fi - hs)[ci];
       const double lead = df * df / 6.0 * std::abs((hp - 2.0 * h + hm) / (hs * hs)) / std::abs(h);
-      const double tau = -std::arg(hp / hm) / (2 * kPi * 2 * hs);
+      const double tau = -std::arg(hp / hm) / (2 * std::numbers::pi * 2 * hs);
       const double chirp = chirpTerm(wc.signal, fi, tau, f->averages, 2048, 4096);
       const double err = std::abs(ch.H[i] - h) / std::abs(h);
       const double tol = 3.0 * (lead + ch.noise_band[i]) + wc.chirp_factor * chirp + wc.floor;

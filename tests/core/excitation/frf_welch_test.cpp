@@ -17,7 +17,6 @@ namespace flexteach::excitation {
 namespace {
 
 using C = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 // Welch by the definitions, O(K·L²): window (periodic), mean detrend, direct DFT, sums.
 struct Naive {
@@ -32,7 +31,7 @@ Naive naiveWelch(const Eigen::VectorXd& u, const Eigen::VectorXd& y, int L, int 
     const double mu = detrend ? u.segment(start, L).mean() : 0.0;
     const double my = detrend ? y.segment(start, L).mean() : 0.0;
     for (int n = 0; n < L; ++n) {
-      const double c = std::cos(2 * kPi * n / L);
+      const double c = std::cos(2 * std::numbers::pi * n / L);
       const double w = win == Window::kHann      ? 0.5 - 0.5 * c
                        : win == Window::kHamming ? 0.54 - 0.46 * c
                                                  : 1.0;
@@ -42,7 +41,7 @@ Naive naiveWelch(const Eigen::VectorXd& u, const Eigen::VectorXd& y, int L, int 
     for (int k = 0; k < bins; ++k) {
       C U = 0, Y = 0;
       for (int n = 0; n < L; ++n) {
-        const C e = std::polar(1.0, -2 * kPi * ((n * k) % L) / L);
+        const C e = std::polar(1.0, -2 * std::numbers::pi * ((n * k) % L) / L);
         U += a[n] * e;
         Y += b[n] * e;
       }
@@ -96,7 +95,7 @@ TEST(Welch, H1H2AndCoherenceEqualTheDefinitionsOnRandomData) {
       // One-sided density: 2 T/(K Σw²) Σ|U|² (Nyquist line 100 not doubled).
       double sw2 = 0;
       for (int n = 0; n < 200; ++n) {
-        const double c = std::cos(2 * kPi * n / 200);
+        const double c = std::cos(2 * std::numbers::pi * n / 200);
         const double w = win == Window::kHann      ? 0.5 - 0.5 * c
                          : win == Window::kHamming ? 0.54 - 0.46 * c
                                                    : 1.0;

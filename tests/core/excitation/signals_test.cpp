@@ -14,7 +14,6 @@ namespace flexteach::excitation {
 namespace {
 
 using C = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 // Every cyclic window of n consecutive bits of a sequence of length 2^n − 1 is a distinct
 // non-zero n-bit word: the defining property of an m-sequence (so its period is 2^n − 1).
@@ -76,7 +75,7 @@ std::vector<C> naiveDft(const Eigen::VectorXd& x) {
   for (Eigen::Index k = 0; k < N; ++k) {
     C acc = 0.0;
     for (Eigen::Index j = 0; j < N; ++j) {
-      acc += x[j] * std::polar(1.0, -2.0 * kPi * static_cast<double>((j * k) % N) /
+      acc += x[j] * std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>((j * k) % N) /
                                         static_cast<double>(N));
     }
     X[static_cast<std::size_t>(k)] = acc;
@@ -116,7 +115,7 @@ TEST(Multisine, DftOfOnePeriodIsNonZeroExactlyAtTheChosenLines) {
   // Schroeder phases, relative to the first line: φ_i − φ_1 = −π i(i−1)/K.
   for (std::size_t i = 1; i <= 160; i += 17) {
     const C ratio = X[20 + i] / X[21];
-    const double expected = -kPi * static_cast<double>(i * (i - 1)) / 160.0;
+    const double expected = -std::numbers::pi * static_cast<double>(i * (i - 1)) / 160.0;
     EXPECT_NEAR(std::abs(ratio - std::polar(1.0, expected)), 0.0, 1e-11) << i;
   }
 }
@@ -134,7 +133,7 @@ TEST(Multisine, SchroederCrestFactorIsFarBelowZeroPhases) {
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(4096);
   for (auto k : s->lines) {
     for (Eigen::Index j = 0; j < 4096; ++j) {
-      zero[j] += std::cos(2.0 * kPi * static_cast<double>((k * j) % 4096) / 4096.0);
+      zero[j] += std::cos(2.0 * std::numbers::pi * static_cast<double>((k * j) % 4096) / 4096.0);
     }
   }
   const double zero_crest = zero.cwiseAbs().maxCoeff() / std::sqrt(zero.squaredNorm() / 4096.0);
@@ -161,17 +160,17 @@ TEST(Chirp, FollowsTheSweepFormulasAndFadesToRest) {
     EXPECT_LE(s->e.cwiseAbs().maxCoeff(), 0.5);
     for (Eigen::Index k : {150, 777, 1500}) {  // outside the fades
       const double t = static_cast<double>(k) * 1e-3;
-      const double phase =
-          kind == SignalKind::kChirpLinear
-              ? 2.0 * kPi * (2.0 * t + 98.0 * t * t / 4.0)
-              : 2.0 * kPi * 2.0 * 2.0 / std::log(50.0) * (std::pow(50.0, t / 2.0) - 1.0);
+      const double phase = kind == SignalKind::kChirpLinear
+                               ? 2.0 * std::numbers::pi * (2.0 * t + 98.0 * t * t / 4.0)
+                               : 2.0 * std::numbers::pi * 2.0 * 2.0 / std::log(50.0) *
+                                     (std::pow(50.0, t / 2.0) - 1.0);
       EXPECT_NEAR(s->e[k], 0.5 * std::sin(phase), 1e-12) << k;
     }
     const double t = 0.05;  // inside the fade-in: half of the raised cosine
     const double phase =
         kind == SignalKind::kChirpLinear
-            ? 2.0 * kPi * (2.0 * t + 98.0 * t * t / 4.0)
-            : 2.0 * kPi * 2.0 * 2.0 / std::log(50.0) * (std::pow(50.0, t / 2.0) - 1.0);
+            ? 2.0 * std::numbers::pi * (2.0 * t + 98.0 * t * t / 4.0)
+            : 2.0 * std::numbers::pi * 2.0 * 2.0 / std::log(50.0) * (std::pow(50.0, t / 2.0) - 1.0);
     EXPECT_NEAR(s->e[50], 0.5 * 0.5 * std::sin(phase), 1e-12);
   }
 }
@@ -230,7 +229,7 @@ TEST(SignalParams, ErrorsNameTheField) {
 TEST(AmplitudeSpectrum, ShowsASinusoidOnALineAsItsAmplitude) {
   Eigen::VectorXd x(400);
   for (Eigen::Index k = 0; k < 400; ++k)
-    x[k] = 0.3 * std::sin(2.0 * kPi * 7.0 * static_cast<double>(k) / 400.0) + 0.1;
+    x[k] = 0.3 * std::sin(2.0 * std::numbers::pi * 7.0 * static_cast<double>(k) / 400.0) + 0.1;
   const auto s = amplitudeSpectrum(x, 1e-3);
   ASSERT_EQ(s.f_hz.size(), 201);
   EXPECT_NEAR(s.f_hz[7], 7.0 / 0.4, 1e-12);

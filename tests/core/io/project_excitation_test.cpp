@@ -16,7 +16,7 @@ std::string withExcitation(const std::string& section) {
          section + "}";
 }
 
-std::string errorOf(const std::string& section) {
+std::string excitationErrorOf(const std::string& section) {
   auto p = parseProject(withExcitation(section));
   return p ? std::string("accepted") : p.error().message;
 }
@@ -70,34 +70,40 @@ TEST(ProjectExcitation, EmptySectionTakesTheDefaults) {
 }
 
 TEST(ProjectExcitation, StrictParsingNamesThePath) {
-  EXPECT_NE(errorOf(R"({"f_hi_hz":100})").find("unknown key excitation.f_hi_hz"),
+  EXPECT_NE(excitationErrorOf(R"({"f_hi_hz":100})").find("unknown key excitation.f_hi_hz"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"f_high_hz":null})").find("excitation.f_high_hz must not be null"),
+  EXPECT_NE(
+      excitationErrorOf(R"({"f_high_hz":null})").find("excitation.f_high_hz must not be null"),
+      std::string::npos);
+  EXPECT_NE(excitationErrorOf("null").find("excitation must be an object"), std::string::npos);
+  EXPECT_NE(excitationErrorOf("[]").find("excitation must be a JSON object"), std::string::npos);
+  EXPECT_NE(excitationErrorOf(R"({"periods":"4"})").find("excitation.periods must be an integer"),
             std::string::npos);
-  EXPECT_NE(errorOf("null").find("excitation must be an object"), std::string::npos);
-  EXPECT_NE(errorOf("[]").find("excitation must be a JSON object"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"periods":"4"})").find("excitation.periods must be an integer"),
+  EXPECT_NE(excitationErrorOf(R"({"periods":2.5})").find("excitation.periods must be an integer"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"periods":2.5})").find("excitation.periods must be an integer"),
+  EXPECT_NE(
+      excitationErrorOf(R"({"amplitude":"big"})").find("excitation.amplitude must be a number"),
+      std::string::npos);
+  EXPECT_NE(excitationErrorOf(R"({"kind":"sine"})").find("excitation.kind must be"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"amplitude":"big"})").find("excitation.amplitude must be a number"),
+  EXPECT_NE(excitationErrorOf(R"({"base":"moving"})").find("excitation.base must be"),
             std::string::npos);
-  EXPECT_NE(errorOf(R"({"kind":"sine"})").find("excitation.kind must be"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"base":"moving"})").find("excitation.base must be"), std::string::npos);
 }
 
 TEST(ProjectExcitation, ValidationNamesTheFieldTheValueAndTheRange) {
   // Nyquist at T = 0.25 ms is 2000 Hz.
-  const std::string nyq = errorOf(R"({"f_low_hz":10,"f_high_hz":2500})");
+  const std::string nyq = excitationErrorOf(R"({"f_low_hz":10,"f_high_hz":2500})");
   EXPECT_NE(nyq.find("excitation.f_high_hz"), std::string::npos) << nyq;
   EXPECT_NE(nyq.find("2500"), std::string::npos) << nyq;
-  const std::string dur = errorOf(R"({"kind":"chirp_linear","f_low_hz":1,"duration_s":0.5})");
+  const std::string dur =
+      excitationErrorOf(R"({"kind":"chirp_linear","f_low_hz":1,"duration_s":0.5})");
   EXPECT_NE(dur.find("excitation.duration_s"), std::string::npos) << dur;
-  EXPECT_NE(errorOf(R"({"periods":2,"discard_periods":2})").find("excitation.discard_periods"),
-            std::string::npos);
-  EXPECT_NE(errorOf(R"({"margin":1.5})").find("excitation.margin"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"f_low_hz":-1})").find("excitation.f_low_hz"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"kind":"prbs","prbs_order":30})").find("excitation.prbs_order"),
+  EXPECT_NE(
+      excitationErrorOf(R"({"periods":2,"discard_periods":2})").find("excitation.discard_periods"),
+      std::string::npos);
+  EXPECT_NE(excitationErrorOf(R"({"margin":1.5})").find("excitation.margin"), std::string::npos);
+  EXPECT_NE(excitationErrorOf(R"({"f_low_hz":-1})").find("excitation.f_low_hz"), std::string::npos);
+  EXPECT_NE(excitationErrorOf(R"({"kind":"prbs","prbs_order":30})").find("excitation.prbs_order"),
             std::string::npos);
 }
 

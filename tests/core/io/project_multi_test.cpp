@@ -21,7 +21,7 @@ std::string multi(const std::string& belt_extra, const std::string& top_extra = 
          R"("axes":[{"name":"a","kind":"arm"},{"name":"b","kind":"belt")" + belt_extra + "}]}";
 }
 
-std::string errorOf(const std::string& json) {
+std::string multiErrorOf(const std::string& json) {
   auto p = parseProject(json);
   return p ? std::string("(parsed)") : p.error().message;
 }
@@ -73,55 +73,61 @@ TEST(ProjectMulti, SingleAxisProjectsOfVersionOneStillRead) {
 }
 
 TEST(ProjectMulti, ErrorsNameTheJsonPath) {
-  EXPECT_EQ(errorOf(multi(R"(,"drive":{"K_L":-1})")),
+  EXPECT_EQ(multiErrorOf(multi(R"(,"drive":{"K_L":-1})")),
             "axes[1].drive.K_L must be > 0 N·m/rad, got -1");
-  EXPECT_EQ(errorOf(multi(R"(,"motion":{"v_max":0})")),
+  EXPECT_EQ(multiErrorOf(multi(R"(,"motion":{"v_max":0})")),
             "axes[1].motion.v_max must be > 0 rad/s, got 0");
-  EXPECT_NE(errorOf(multi(R"(,"drive":{"Kx":1})")).find("unknown key axes[1].drive.Kx"),
+  EXPECT_NE(multiErrorOf(multi(R"(,"drive":{"Kx":1})")).find("unknown key axes[1].drive.Kx"),
             std::string::npos);
-  EXPECT_NE(errorOf(multi(R"(,"speed":1)")).find("unknown key axes[1].speed"), std::string::npos);
-  EXPECT_NE(errorOf(multi(R"(,"tip_motion":{})")).find("unknown key axes[1].tip_motion"),
+  EXPECT_NE(multiErrorOf(multi(R"(,"speed":1)")).find("unknown key axes[1].speed"),
+            std::string::npos);
+  EXPECT_NE(multiErrorOf(multi(R"(,"tip_motion":{})")).find("unknown key axes[1].tip_motion"),
             std::string::npos);  // an arm section on a belt axis
   EXPECT_NE(
-      errorOf(multi(R"(,"drive":{"K_L":"stiff"})")).find("axes[1].drive.K_L must be a number"),
+      multiErrorOf(multi(R"(,"drive":{"K_L":"stiff"})")).find("axes[1].drive.K_L must be a number"),
       std::string::npos);
-  EXPECT_NE(errorOf(multi(R"(,"motion":{"profile":"smooth"})")).find("axes[1].motion.profile"),
+  EXPECT_NE(multiErrorOf(multi(R"(,"motion":{"profile":"smooth"})")).find("axes[1].motion.profile"),
             std::string::npos);
-  EXPECT_NE(errorOf(multi(R"(,"motion":{"moves":[{"distance":1}]})"))
+  EXPECT_NE(multiErrorOf(multi(R"(,"motion":{"moves":[{"distance":1}]})"))
                 .find("axes[1].motion.moves must be empty"),
             std::string::npos);
-  EXPECT_NE(
-      errorOf(multi(R"(,"motion":{"moves":[{"distanse":1}]})")).find("axes[1].motion.moves[0]"),
-      std::string::npos);
+  EXPECT_NE(multiErrorOf(multi(R"(,"motion":{"moves":[{"distanse":1}]})"))
+                .find("axes[1].motion.moves[0]"),
+            std::string::npos);
   // Arm axis fields.
   const std::string arm_bad =
       R"({"format":"flexteach-project","version":1,"kind":"multi",
           "axes":[{"name":"a","kind":"arm","tip_motion":{"duration":-1}}]})";
-  EXPECT_NE(errorOf(arm_bad).find("axes[0].tip_motion.duration"), std::string::npos)
-      << errorOf(arm_bad);
+  EXPECT_NE(multiErrorOf(arm_bad).find("axes[0].tip_motion.duration"), std::string::npos)
+      << multiErrorOf(arm_bad);
   // Axis list and names.
   const std::string head = R"({"format":"flexteach-project","version":1,"kind":"multi",)";
-  EXPECT_NE(errorOf(head + R"("name":"x"})").find("axes is required"), std::string::npos);
-  EXPECT_NE(errorOf(head + R"("axes":[]})").find("axes must hold 1"), std::string::npos);
-  EXPECT_NE(errorOf(head + R"("axes":[{"kind":"belt"}]})").find("axes[0].name is required"),
+  EXPECT_NE(multiErrorOf(head + R"("name":"x"})").find("axes is required"), std::string::npos);
+  EXPECT_NE(multiErrorOf(head + R"("axes":[]})").find("axes must hold 1"), std::string::npos);
+  EXPECT_NE(multiErrorOf(head + R"("axes":[{"kind":"belt"}]})").find("axes[0].name is required"),
             std::string::npos);
-  EXPECT_NE(errorOf(head + R"("axes":[{"name":""}]})").find("axes[0].name must be a non-empty"),
-            std::string::npos);
-  EXPECT_NE(errorOf(head + R"("axes":[{"name":"x"},{"name":"x"}]})").find("axes[1].name \"x\""),
-            std::string::npos);
-  EXPECT_NE(errorOf(head + R"("axes":[{"name":"x","kind":"linear"}]})").find("axes[0].kind"),
+  EXPECT_NE(
+      multiErrorOf(head + R"("axes":[{"name":""}]})").find("axes[0].name must be a non-empty"),
+      std::string::npos);
+  EXPECT_NE(
+      multiErrorOf(head + R"("axes":[{"name":"x"},{"name":"x"}]})").find("axes[1].name \"x\""),
+      std::string::npos);
+  EXPECT_NE(multiErrorOf(head + R"("axes":[{"name":"x","kind":"linear"}]})").find("axes[0].kind"),
             std::string::npos);
   std::string many = head + R"("axes":[)";
   for (int i = 0; i < 17; ++i)
     many += (i ? "," : "") + std::string(R"({"name":"a)") + std::to_string(i) + "\"}";
-  EXPECT_NE(errorOf(many + "]}").find("axes must hold 1 … 16 axes, got 17"), std::string::npos);
-  EXPECT_NE(
-      errorOf(R"({"format":"flexteach-project","version":1,"kind":"robot"})").find("\"multi\""),
-      std::string::npos);
+  EXPECT_NE(multiErrorOf(many + "]}").find("axes must hold 1 … 16 axes, got 17"),
+            std::string::npos);
+  EXPECT_NE(multiErrorOf(R"({"format":"flexteach-project","version":1,"kind":"robot"})")
+                .find("\"multi\""),
+            std::string::npos);
 }
 
 TEST(ProjectMulti, BadInertiaTablesAreRejected) {
-  auto table = [](const std::string& t) { return errorOf(multi(R"(,"load_inertia_table":)" + t)); };
+  auto table = [](const std::string& t) {
+    return multiErrorOf(multi(R"(,"load_inertia_table":)" + t));
+  };
   EXPECT_NE(table(R"({"position":[0,2,1],"J_L":[1e-5,1e-5,1e-5]})")
                 .find("axes[1].load_inertia_table.position must be strictly increasing"),
             std::string::npos);

@@ -14,7 +14,7 @@ namespace {
 using namespace flexteach::laplace;
 using flexteach::ErrorCode;
 
-std::vector<double> times() {
+std::vector<double> derivativeTimes() {
   std::vector<double> t;
   for (int i = 1; i <= 40; ++i) t.push_back(0.25 * i);
   return t;
@@ -34,7 +34,7 @@ TEST(HosonoDerivative, ExactPairsForTheValueAndTheDerivative) {
       {[](Complex s) { return 1.0 / (s * s); }, [](double t) { return t; },
        [](double) { return 1.0; }},
   };
-  const auto t = times();
+  const auto t = derivativeTimes();
   HosonoOptions o;
   o.k = 40;  // t·|Im p| up to 10 (docs/design.md §8: k ≳ 20 + t·max|Im p|/π)
   for (const Pair& p : pairs) {
@@ -52,7 +52,7 @@ TEST(HosonoDerivative, SameValuesAsSeparateInversionsOfFAndSF) {
   // the k sequence or the values of either series.
   const Transform F = [](Complex s) { return std::exp(-s) / (s * s * (s + 2.0)); };
   const Transform sF = [&F](Complex s) { return s * F(s); };
-  const auto t = times();
+  const auto t = derivativeTimes();
   HosonoOptions o;
   o.adaptive = true;
   o.tolerance = 1e-8;

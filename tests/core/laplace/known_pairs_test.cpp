@@ -62,7 +62,7 @@ std::vector<Pair> kinkedPairs() {
 }
 
 // 60 points in [0.05, 4.5], none on the kinks 0.5, 1, 1.5 (the step is 0.0754…).
-std::vector<double> times() {
+std::vector<double> pairTimes() {
   std::vector<double> t(60);
   for (int i = 0; i < 60; ++i) t[static_cast<std::size_t>(i)] = 0.05 + 4.45 * i / 59.0;
   return t;
@@ -71,7 +71,7 @@ std::vector<double> times() {
 TEST(HosonoKnownPairs, SmoothSetMeetsTheDiscretisationAndRoundOffBound) {
   // Theory (hosono.hpp): |error| <= e^(−2a)|f(3t)| + round-off ~1e−10; asserted as
   // 2e^(−2a)|f(3t)| + 2e−10 at the defaults a = 12, k = 20, m = 15.
-  const auto t = times();
+  const auto t = pairTimes();
   for (const Pair& p : smoothPairs()) {
     auto r = hosonoInvert(p.F, t);
     ASSERT_TRUE(r) << r.error().message;
@@ -88,7 +88,7 @@ TEST(HosonoKnownPairs, SmoothSetMeetsTheDiscretisationAndRoundOffBound) {
 
 // The estimate bounds the error within a factor 2 (the round-off part is statistical).
 TEST(HosonoKnownPairs, ErrorEstimateBracketsTheActualErrorOnTheSmoothSet) {
-  const auto t = times();
+  const auto t = pairTimes();
   for (const Pair& p : smoothPairs()) {
     auto r = hosonoInvert(p.F, t);
     ASSERT_TRUE(r);
@@ -107,7 +107,7 @@ TEST(HosonoKnownPairs, ErrorEstimateBracketsTheActualErrorOnTheSmoothSet) {
 TEST(HosonoKnownPairs, CorrectedValueRemovesTheDiscretisationError) {
   // f + e^(−2a) f(3t) is a corrected value: with a = 6 the raw error is e^(−12) f(3t) ≈ 6e−6·3t
   // for 1/s², the corrected one is e^(−24)·5t.
-  const auto t = times();
+  const auto t = pairTimes();
   HosonoOptions o;
   o.a = 6.0;
   auto r = hosonoInvert([](Complex s) { return 1.0 / (s * s); }, t, o);
@@ -121,7 +121,7 @@ TEST(HosonoKnownPairs, CorrectedValueRemovesTheDiscretisationError) {
 TEST(HosonoKnownPairs, KinkedSetConvergesAlgebraicallyAndAdaptivelyToItsRate) {
   // Delays and kinks: the default k = 20 reaches ~1e−4…1e−6 only; the adaptive mode reaches
   // the 1e−7 level with k in the thousands (docs/design.md §8).
-  const auto t = times();
+  const auto t = pairTimes();
   for (const Pair& p : kinkedPairs()) {
     auto fixed = hosonoInvert(p.F, t);
     ASSERT_TRUE(fixed);
@@ -148,7 +148,7 @@ TEST(HosonoKnownPairs, KinkedSetConvergesAlgebraicallyAndAdaptivelyToItsRate) {
 }
 
 TEST(TalbotKnownPairs, SmoothSetToTenDigits) {
-  const auto t = times();
+  const auto t = pairTimes();
   for (const Pair& p : smoothPairs()) {
     auto r = talbotInvert(p.F, t);
     ASSERT_TRUE(r) << r.error().message;

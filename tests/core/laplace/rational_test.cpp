@@ -67,7 +67,7 @@ Random makeRandom(std::mt19937& gen) {
   return x;
 }
 
-std::vector<double> times() {
+std::vector<double> rationalTimes() {
   std::vector<double> t(60);
   for (int i = 0; i < 60; ++i) t[static_cast<std::size_t>(i)] = 0.02 + 8.0 * i / 59.0;
   return t;
@@ -75,7 +75,7 @@ std::vector<double> times() {
 
 TEST(HosonoRational, RandomStableFunctionsMatchTheirPartialFractions) {
   std::mt19937 gen(20261214);
-  const auto t = times();
+  const auto t = rationalTimes();
   for (int trial = 0; trial < 30; ++trial) {
     const Random x = makeRandom(gen);
     ASSERT_TRUE(x.params.validate());
@@ -144,7 +144,7 @@ TEST(PrincipalParts, RightHalfPlanePoleRemovedGivesCausalAndAntiCausalInverses) 
 
 TEST(HosonoOptionsTest, AdaptiveCapIsReportedAndThreadsAgree) {
   const Transform F = [](Complex s) { return std::exp(-s) / (s * s); };
-  const auto t = times();
+  const auto t = rationalTimes();
   HosonoOptions o;
   o.adaptive = true;
   o.tolerance = 1e-15;
@@ -186,7 +186,7 @@ TEST(HosonoOptionsTest, BadInputIsRejectedWithClearMessages) {
   std::atomic<bool> cancel{true};
   o = {};
   o.cancel = &cancel;
-  EXPECT_EQ(hosonoInvert(F, times(), o).error().code, ErrorCode::kCancelled);
+  EXPECT_EQ(hosonoInvert(F, rationalTimes(), o).error().code, ErrorCode::kCancelled);
 }
 
 }  // namespace

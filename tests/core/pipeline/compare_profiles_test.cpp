@@ -20,7 +20,7 @@ const ProfileComparisonRow& row(const ProfileComparison& c, const std::string& p
   return missing;
 }
 
-io::Project slowBelt() {
+io::Project slowProfileBelt() {
   // The soft belt (36.9 Hz) with a_max low enough that the acceleration lasts 60 ms, more than
   // two belt periods, so the S-curve's jerk phases can last a whole period.
   io::Project p = io::defaultProject();
@@ -52,7 +52,7 @@ TEST(CompareProfiles, MoveTimesEqualTheClosedForms) {
 }
 
 TEST(CompareProfiles, JerkLimitComesFromOptionProjectOrBeltMode) {
-  io::Project p = slowBelt();
+  io::Project p = slowProfileBelt();
   auto model = belt::makeBeltModel(p.belt.drive);
   ASSERT_TRUE(model);
   auto c = compareProfiles(p);
@@ -78,7 +78,7 @@ double rampFactor(lti::Complex p, double tau) {
 }
 
 TEST(CompareProfiles, JerkPhaseFiltersTheBeltModeAsTheoryPredicts) {
-  io::Project p = slowBelt();
+  io::Project p = slowProfileBelt();
   auto model = belt::makeBeltModel(p.belt.drive);
   ASSERT_TRUE(model);
   auto one = compareProfiles(p);
@@ -102,7 +102,7 @@ TEST(CompareProfiles, JerkPhaseFiltersTheBeltModeAsTheoryPredicts) {
 }
 
 TEST(CompareProfiles, FeedForwardRemovesTheVibrationOfBoth) {
-  io::Project p = slowBelt();
+  io::Project p = slowProfileBelt();
   auto c = compareProfiles(p);
   ASSERT_TRUE(c) << c.error().message;
   const double trap = row(*c, "trapezoid", "none").residual_vibration;

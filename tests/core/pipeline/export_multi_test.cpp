@@ -13,7 +13,7 @@ namespace {
 
 namespace ex = io::exporting;
 
-io::Project twoAxis() {
+io::Project twoAxisExport() {
   for (const auto& e : io::embeddedExamples()) {
     if (e.file_name == "two-axis.json") return *io::parseProject(e.json);
   }
@@ -44,7 +44,7 @@ std::vector<std::vector<std::string>> csvRows(const std::string& text) {
 }
 
 TEST(ExportMulti, TheCsvColumnsShareTheTimeAndEachIsItsAxisOwnTaughtData) {
-  const io::Project p = twoAxis();
+  const io::Project p = twoAxisExport();
   const MultiRun run = quickRun(p);
   ASSERT_EQ(run.axes.size(), 2u);
   flexteach::test::TempDir dir;
@@ -77,7 +77,7 @@ TEST(ExportMulti, TheCsvColumnsShareTheTimeAndEachIsItsAxisOwnTaughtData) {
 }
 
 TEST(ExportMulti, JsonHoldsTheSameColumns) {
-  const io::Project p = twoAxis();
+  const io::Project p = twoAxisExport();
   const MultiRun run = quickRun(p);
   flexteach::test::TempDir dir;
   ex::ExportParams params;
@@ -94,7 +94,7 @@ TEST(ExportMulti, JsonHoldsTheSameColumns) {
 }
 
 TEST(ExportMulti, Cia402WritesOneFilePerAxisEqualToTheSingleAxisExport) {
-  const io::Project p = twoAxis();
+  const io::Project p = twoAxisExport();
   const MultiRun run = quickRun(p);
   flexteach::test::TempDir dir;
   ex::ExportParams params;
@@ -127,7 +127,7 @@ TEST(ExportMulti, Cia402WritesOneFilePerAxisEqualToTheSingleAxisExport) {
 }
 
 TEST(ExportMulti, DifferentPeriodsAreAClearErrorForTheCombinedTable) {
-  io::Project p = twoAxis();
+  io::Project p = twoAxisExport();
   p.multi.axes[1].belt.motion.T = 0.0005;
   const MultiRun run = quickRun(p);
   flexteach::test::TempDir dir;

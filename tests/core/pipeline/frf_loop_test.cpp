@@ -43,7 +43,7 @@ constexpr double kT = 0.25e-3;
 constexpr double kCountsPerRev = 10000.0;
 constexpr double kPi = std::numbers::pi;
 
-belt::BeltParams softBelt() {
+belt::BeltParams softLoopBelt() {
   belt::BeltParams p;
   p.K_L /= 5.0;
   return p;
@@ -146,7 +146,7 @@ double coherenceNear(const excitation::Frf& frf, std::size_t channel, double f) 
 }
 
 TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
-  const belt::BeltParams truth = softBelt();
+  const belt::BeltParams truth = softLoopBelt();
   auto model = belt::makeBeltModel(truth);
   ASSERT_TRUE(model);
   const double fr_true = model->resonance_hz;
@@ -233,7 +233,7 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
 // The same run identified in the time domain (identifyBelt on u and the measured positions): the
 // two fits agree within their intervals' scale, and the comparison's rows and JSON are complete.
 TEST(FrfLoop, ComparedWithTheTimeDomainFitOfTheSameRun) {
-  const belt::BeltParams truth = softBelt();
+  const belt::BeltParams truth = softLoopBelt();
   auto model = belt::makeBeltModel(truth);
   ASSERT_TRUE(model);
   Excitation setup;

@@ -13,7 +13,7 @@ namespace {
 // The soft belt (37 Hz, ζ 0.18): the uncompensated move leaves 1.8 mrad, so the residual left by
 // a model error is far above the rounding floor (on the paper's stiff belt both are ~1e-12 rad:
 // H·r hardly excites a 389 Hz mode whatever the model).
-io::Project softBelt() {
+io::Project softRobustBelt() {
   for (const auto& e : io::embeddedExamples()) {
     if (e.file_name == "soft-belt.json") {
       auto p = io::parseProject(e.json);
@@ -57,7 +57,7 @@ TEST(Robustness, TheResidualGrowsWithTheErrorAsTheoryPredicts) {
     rp.range_low = -0.2;
     rp.range_high = 0.2;
     rp.points = 21;
-    auto r = robustness(softBelt(), rp);
+    auto r = robustness(softRobustBelt(), rp);
     ASSERT_TRUE(r) << r.error().message;
     const auto& g = r->grid;
     for (std::size_t i = 11; i < g.size(); ++i) {
@@ -72,7 +72,7 @@ TEST(Robustness, TheResidualGrowsWithTheErrorAsTheoryPredicts) {
     small.range_low = -0.01;
     small.range_high = 0.01;
     small.points = 5;
-    auto sm = robustness(softBelt(), small);
+    auto sm = robustness(softRobustBelt(), small);
     ASSERT_TRUE(sm) << sm.error().message;
     const auto& h = sm->grid;
     EXPECT_NEAR((h[0].residual_vibration + h[4].residual_vibration) /
@@ -90,7 +90,7 @@ TEST(Robustness, TheResidualGrowsWithTheErrorAsTheoryPredicts) {
 }
 
 TEST(Robustness, TheBandEndsWhereTheResidualCrossesTheThreshold) {
-  const io::Project p = softBelt();
+  const io::Project p = softRobustBelt();
   RobustnessParams rp;
   rp.grid = {PlantParam::kKL};
   rp.range_low = -0.6;

@@ -13,7 +13,7 @@
 namespace flexteach::pipeline {
 namespace {
 
-io::Project twoAxis() {
+io::Project twoAxisRun() {
   for (const auto& e : io::embeddedExamples()) {
     if (e.file_name == "two-axis.json") {
       auto p = io::parseProject(e.json);
@@ -38,7 +38,7 @@ MultiRunOptions quick() {
 }
 
 TEST(RunMulti, TheSlowestAxisSetsTheTimeAndTheOthersFinishWithIt) {
-  const io::Project p = twoAxis();
+  const io::Project p = twoAxisRun();
   auto run = runMulti(p, quick());
   ASSERT_TRUE(run) << run.error().message;
   ASSERT_EQ(run->axes.size(), 2u);
@@ -67,7 +67,7 @@ TEST(RunMulti, TheSlowestAxisSetsTheTimeAndTheOthersFinishWithIt) {
 }
 
 TEST(RunMulti, EachAxisIsExactlyTheSingleAxisRunOfItsSynchronisedProject) {
-  const io::Project p = twoAxis();
+  const io::Project p = twoAxisRun();
   auto run = runMulti(p, quick());
   ASSERT_TRUE(run) << run.error().message;
   for (const AxisRun& a : run->axes) {
@@ -88,7 +88,7 @@ TEST(RunMulti, EachAxisIsExactlyTheSingleAxisRunOfItsSynchronisedProject) {
 }
 
 TEST(RunMulti, TheInertiaStudyCoversTheTableAndItsWorstCaseIsIndependentlyReproduced) {
-  const io::Project p = twoAxis();
+  const io::Project p = twoAxisRun();
   auto run = runMulti(p, quick());
   ASSERT_TRUE(run) << run.error().message;
   const AxisRun& w = run->axes[1];
@@ -147,7 +147,7 @@ TEST(RunMulti, TheInertiaStudyCoversTheTableAndItsWorstCaseIsIndependentlyReprod
 }
 
 TEST(RunMulti, TheSafeGammaPassesEveryJLAndTheNextFailingGammaDoesNot) {
-  const io::Project p = twoAxis();
+  const io::Project p = twoAxisRun();
   MultiRunOptions o;
   o.gamma_points = 13;
   auto run = runMulti(p, o);
@@ -186,7 +186,7 @@ TEST(RunMulti, TheSafeGammaPassesEveryJLAndTheNextFailingGammaDoesNot) {
 }
 
 TEST(RunMulti, AnArmAxisTakesTheCommonDurationAndShiftsTheBeltAxes) {
-  io::Project p = twoAxis();
+  io::Project p = twoAxisRun();
   p.multi.axes.resize(1);
   io::AxisProject arm;
   arm.name = "arm";
@@ -215,26 +215,26 @@ TEST(RunMulti, ErrorsAndCancellation) {
   auto belt = runMulti(io::defaultProject());
   ASSERT_FALSE(belt);
   EXPECT_EQ(belt.error().code, ErrorCode::kInvalidArgument);
-  io::Project p = twoAxis();
+  io::Project p = twoAxisRun();
   p.multi.axes[1].belt.motion.a_max = -1;
   auto bad = runMulti(p);
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().message.find("axes[1].motion.a_max"), std::string::npos);
   MultiRunOptions o;
   o.inertia_points = 5;
-  auto opt = runMulti(twoAxis(), o);
+  auto opt = runMulti(twoAxisRun(), o);
   ASSERT_FALSE(opt);
   EXPECT_NE(opt.error().message.find("multi.inertia_points"), std::string::npos);
   std::atomic<bool> cancel{true};
   MultiRunOptions c;
   c.cancel = &cancel;
-  auto cancelled = runMulti(twoAxis(), c);
+  auto cancelled = runMulti(twoAxisRun(), c);
   ASSERT_FALSE(cancelled);
   EXPECT_EQ(cancelled.error().code, ErrorCode::kCancelled);
 }
 
 TEST(RunMulti, TheReportNamesTheCommonTimeAndTheStretchFactors) {
-  auto run = runMulti(twoAxis(), quick());
+  auto run = runMulti(twoAxisRun(), quick());
   ASSERT_TRUE(run);
   const nlohmann::json j = toJson(*run);
   EXPECT_EQ(j["move_time_s"].get<double>(), run->move_time);

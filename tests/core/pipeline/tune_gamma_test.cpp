@@ -24,7 +24,7 @@ constexpr double kFineT = 5e-5;
 // A long acceleration phase (t_a = 0.12 s ≫ 12/γ) and no load damping: every switch is an
 // isolated jump of ±a_max and the spike of the ideally compensated motor is exactly
 // (J_L/K_L)·a_max·γ·27e⁻³/6 (analysis::predictedSpikePeak), linear in γ.
-io::Project slowBelt() {
+io::Project slowTuneBelt() {
   io::Project p = io::defaultProject();
   p.belt.drive.D_L = 0.0;
   p.belt.motion.a_max = 200.0;
@@ -39,7 +39,7 @@ Result<BeltRun> runAt(io::Project p, double gamma) {
 }
 
 TEST(TuneGamma, ASpikeLimitBindsAtTheAnalyticGamma) {
-  const io::Project p = slowBelt();
+  const io::Project p = slowTuneBelt();
   const double per_gamma = analysis::predictedSpikePeak(p.belt.drive, 1.0, p.belt.motion.a_max);
   const double expected_gamma = 400.0;
   TuneParams tp;
@@ -178,7 +178,7 @@ TEST(TuneGamma, ProgressCountsEveryRunAndEndsAtTheTotal) {
 }
 
 TEST(MaxLimits, TheLargestAccelerationUnderASpikeLimitIsAnalytic) {
-  const io::Project p = slowBelt();
+  const io::Project p = slowTuneBelt();
   const double gamma = 400.0, a_expected = 300.0;
   TuneParams tp;
   tp.limits = TuneLimits{};

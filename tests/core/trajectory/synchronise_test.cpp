@@ -12,7 +12,7 @@ namespace {
 
 // Closed-form minimum time of a rest-to-rest trapezoid/triangle (docs/design.md §3), independent of
 // the planner.
-double optimalTime(double D, double v, double a) {
+double trapezoidTime(double D, double v, double a) {
   D = std::abs(D);
   if (D == 0) return 0;
   return D >= v * v / a ? D / v + v / a : 2.0 * std::sqrt(D / a);
@@ -45,7 +45,7 @@ TEST(Synchronise, StretchedTrapezoidMatchesTheQuadraticsRootForRandomCases) {
       stretch(1.0, 6.0);
   for (int i = 0; i < 500; ++i) {
     const double D = dist(rng), v = vel(rng), a = acc(rng);
-    const double t_min = optimalTime(D, v, a);
+    const double t_min = trapezoidTime(D, v, a);
     const double T = t_min * stretch(rng);
     auto s = stretchedTrapezoidVelocity(D, v, a, T);
     ASSERT_TRUE(s) << s.error().message;
@@ -53,7 +53,7 @@ TEST(Synchronise, StretchedTrapezoidMatchesTheQuadraticsRootForRandomCases) {
     const double expected = 0.5 * (a * T - std::sqrt(a * a * T * T - 4 * a * D));
     EXPECT_NEAR(*s, expected, 1e-9 * expected) << i;
     EXPECT_LE(*s, v * (1 + 1e-15));
-    EXPECT_NEAR(optimalTime(D, *s, a), T, 1e-12 * T) << i;
+    EXPECT_NEAR(trapezoidTime(D, *s, a), T, 1e-12 * T) << i;
   }
 }
 
@@ -74,7 +74,8 @@ TEST(Synchronise, ExactModeAxesFinishTogetherWithinTheirLimits) {
   std::size_t slowest = 0;
   for (std::size_t i = 0; i < p.axes.size(); ++i) {
     const auto& a = p.axes[i];
-    const double t = a.j_max ? r->axes[i].min_duration : optimalTime(a.distance, a.v_max, a.a_max);
+    const double t =
+        a.j_max ? r->axes[i].min_duration : trapezoidTime(a.distance, a.v_max, a.a_max);
     if (t > t_move) {
       t_move = t;
       slowest = i;

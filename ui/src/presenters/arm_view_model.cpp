@@ -16,7 +16,7 @@ using plot_series::toQVector;
 
 const Group kTarget{"target", "tip target W_s/l", {QColor(0x70, 0x70, 0x70), Qt::DashLine, 1.6}};
 const Group kHub{"hub", "hub angle θ", {QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.8}};
-const Group kMotor{"motor", "motor angle n·θ", {QColor(0xe6, 0x7e, 0x22), Qt::SolidLine, 1.5}};
+const Group kArmMotor{"motor", "motor angle n·θ", {QColor(0xe6, 0x7e, 0x22), Qt::SolidLine, 1.5}};
 const Group kForward{
     "forward", "tip, forward check", {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.8}};
 const Group kRigid{
@@ -30,7 +30,7 @@ PlotSpec armPlotSpec(const pipeline::ArmRun& run) {
   const QVector<double> t = toQVector(run.t);
   PlotSpec spec;
   spec.x_label = QStringLiteral("time t [s]");
-  for (const Group* g : {&kTarget, &kForward, &kRigid, &kHub, &kMotor, &kEstimate}) {
+  for (const Group* g : {&kTarget, &kForward, &kRigid, &kHub, &kArmMotor, &kEstimate}) {
     spec.legend.push_back({QString::fromLatin1(g->id), QString::fromUtf8(g->label), g->style});
   }
   PlotPanelSpec tip{"tip", "tip W_s/l [rad]", "rad", {}, {}, true, QStringLiteral("W/l [rad]")};
@@ -42,7 +42,7 @@ PlotSpec armPlotSpec(const pipeline::ArmRun& run) {
                 series(kHub, "hub", "θ", t, run.hub)};
   PlotPanelSpec motor{"motor", "motor angle n·θ [rad]",    "rad", {}, {},
                       true,    QStringLiteral("n·θ [rad]")};
-  motor.series = {series(kMotor, "motor", "n·θ", t, run.motor)};
+  motor.series = {series(kArmMotor, "motor", "n·θ", t, run.motor)};
   PlotPanelSpec vel{"hub_vel", "hub velocity θ̇ [rad/s]",   "rad/s", {}, {},
                     true,      QStringLiteral("θ̇ [rad/s]")};
   vel.series = {series(kHub, "hub_vel", "θ̇", t, run.hub_vel)};

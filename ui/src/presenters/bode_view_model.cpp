@@ -10,18 +10,16 @@
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/lti/frequency_response.hpp"
+#include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-const QColor kMotor(0x1f, 0x6f, 0xc5), kLoad(0xd6, 0x3a, 0x2f), kRatio(0x2a, 0x9d, 0x3f);
-const QColor kResonance(0xb0, 0x40, 0xb0), kAnti(0x20, 0x90, 0x90);
-
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
-
-QVector<double> toQ(const std::vector<double>& v) { return QVector<double>(v.begin(), v.end()); }
+const QColor kBodeMotor(0x1f, 0x6f, 0xc5), kBodeLoad(0xd6, 0x3a, 0x2f),
+    kBodeRatio(0x2a, 0x9d, 0x3f);
+const QColor kBodeResonance(0xb0, 0x40, 0xb0), kBodeAnti(0x20, 0x90, 0x90);
 
 }  // namespace
 
@@ -86,9 +84,9 @@ Result<BodeData> beltModelBode(const io::BeltProject& belt, std::vector<double> 
     QString name;
     QColor color;
   };
-  const Channel channels[] = {{"motor", QStringLiteral("G_M"), kMotor},
-                              {"load", QStringLiteral("G_L"), kLoad},
-                              {"ratio", QStringLiteral("G_L/G_M"), kRatio}};
+  const Channel channels[] = {{"motor", QStringLiteral("G_M"), kBodeMotor},
+                              {"load", QStringLiteral("G_L"), kBodeLoad},
+                              {"ratio", QStringLiteral("G_L/G_M"), kBodeRatio}};
   for (int sampled_kind = 0; sampled_kind < 2; ++sampled_kind) {
     const bool zoh = sampled_kind == 1;
     std::vector<std::complex<double>> H[3];
@@ -105,7 +103,7 @@ Result<BodeData> beltModelBode(const io::BeltProject& belt, std::vector<double> 
                             (zoh ? QStringLiteral("_zoh") : QString());
       const QString name =
           channels[c].name +
-          (zoh ? QObject::tr(" ZOH, T = %1 ms").arg(num(T * 1e3)) : QStringLiteral("(jω)"));
+          (zoh ? QObject::tr(" ZOH, T = %1 ms").arg(numberText(T * 1e3)) : QStringLiteral("(jω)"));
       const SeriesStyle style{channels[c].color, zoh ? Qt::DashLine : Qt::SolidLine,
                               zoh ? 1.4 : 2.0};
       data.curves.push_back({group,
@@ -120,18 +118,19 @@ Result<BodeData> beltModelBode(const io::BeltProject& belt, std::vector<double> 
   }
   if (model->has_belt_mode) {
     data.markers.push_back({model->resonance_hz,
-                            QObject::tr("resonance %1 Hz").arg(num(model->resonance_hz)),
-                            kResonance, Qt::DashLine});
+                            QObject::tr("resonance %1 Hz").arg(numberText(model->resonance_hz)),
+                            kBodeResonance, Qt::DashLine});
   }
   data.markers.push_back(
-      {f_a, QObject::tr("anti-resonance %1 Hz").arg(num(f_a)), kAnti, Qt::DotLine});
-  data.summary =
-      QObject::tr(
-          "Belt model: resonance %1 Hz (ζ = %2), anti-resonance √(K_L/J_L)/2π = %3 Hz "
-          "(ζ = %4). Solid: continuous G(jω); dashed: ZOH-sampled G_d(e^{jωT}) at the "
-          "servo period T = %5 ms (what a periodic measurement of the samples gives).")
-          .arg(model->has_belt_mode ? num(model->resonance_hz) : QObject::tr("— (overdamped)"),
-               num(model->resonance_zeta), num(f_a), num(data.antiresonance_zeta), num(T * 1e3));
+      {f_a, QObject::tr("anti-resonance %1 Hz").arg(numberText(f_a)), kBodeAnti, Qt::DotLine});
+  data.summary = QObject::tr(
+                     "Belt model: resonance %1 Hz (ζ = %2), anti-resonance √(K_L/J_L)/2π = %3 Hz "
+                     "(ζ = %4). Solid: continuous G(jω); dashed: ZOH-sampled G_d(e^{jωT}) at the "
+                     "servo period T = %5 ms (what a periodic measurement of the samples gives).")
+                     .arg(model->has_belt_mode ? numberText(model->resonance_hz)
+                                               : QObject::tr("— (overdamped)"),
+                          numberText(model->resonance_zeta), numberText(f_a),
+                          numberText(data.antiresonance_zeta), numberText(T * 1e3));
   return data;
 }
 
@@ -147,7 +146,7 @@ Result<BodeData> armModelBode(const arm::ArmProject& project) {
   const std::vector<double> f_hz = logFrequencies(f1 / 20.0, 3.0 * f3, 800);
   std::vector<std::complex<double>> H;
   for (double f : f_hz) H.push_back(beam->tipTransfer(arm::Complex(0.0, kTwoPi * f)));
-  const SeriesStyle style{kMotor, Qt::SolidLine, 2.0};
+  const SeriesStyle style{kBodeMotor, Qt::SolidLine, 2.0};
   data.curves.push_back(
       {QStringLiteral("tip"), QStringLiteral("tip"), QObject::tr("G_tip(jω)"), f_hz, H, {}, style});
   data.legend.push_back(
@@ -155,9 +154,9 @@ Result<BodeData> armModelBode(const arm::ArmProject& project) {
   QStringList modes_text;
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const double f = modes[i].omega / kTwoPi;
-    data.markers.push_back({f, QObject::tr("mode %1: %2 Hz").arg(i + 1).arg(num(f)),
-                            i == 0 ? kResonance : kAnti, Qt::DashLine});
-    modes_text << QObject::tr("%1 Hz (ζ = %2)").arg(num(f), num(modes[i].zeta));
+    data.markers.push_back({f, QObject::tr("mode %1: %2 Hz").arg(i + 1).arg(numberText(f)),
+                            i == 0 ? kBodeResonance : kBodeAnti, Qt::DashLine});
+    modes_text << QObject::tr("%1 Hz (ζ = %2)").arg(numberText(f), numberText(modes[i].zeta));
   }
   data.resonance_hz = f1;
   data.resonance_zeta = modes.front().zeta;
@@ -205,13 +204,13 @@ PlotSpec bodePlotSpec(const BodeData& data) {
                             QObject::tr("γ² [–]"));
   coh.y_range = std::make_pair(0.0, 1.05);
   for (const BodeCurve& c : data.curves) {
-    const QVector<double> f = toQ(c.f_hz);
-    mag.series.push_back({c.id, c.group, c.name, f, toQ(magnitudeDb(c.H)), c.style});
+    const QVector<double> f = toQVector(c.f_hz);
+    mag.series.push_back({c.id, c.group, c.name, f, toQVector(magnitudeDb(c.H)), c.style});
     phase.series.push_back({c.id, c.group, c.name, f,
-                            toQ(c.phase_deg.empty() ? unwrappedPhaseDeg(c.H) : c.phase_deg),
+                            toQVector(c.phase_deg.empty() ? unwrappedPhaseDeg(c.H) : c.phase_deg),
                             c.style});
     if (!c.coherence.empty()) {
-      coh.series.push_back({c.id, c.group, c.name, f, toQ(c.coherence), c.style});
+      coh.series.push_back({c.id, c.group, c.name, f, toQVector(c.coherence), c.style});
     }
   }
   const bool with_coherence = !coh.series.empty();

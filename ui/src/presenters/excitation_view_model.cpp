@@ -5,18 +5,17 @@
 #include <cmath>
 
 #include "flexteach/common/validate.hpp"
+#include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
 
 const SeriesStyle kCommand{QColor(0x70, 0x70, 0x70), Qt::SolidLine, 1.2};
-const SeriesStyle kMotor{QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.2};
-const SeriesStyle kLoad{QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 1.2};
+const SeriesStyle kExcitationMotor{QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.2};
+const SeriesStyle kExcitationLoad{QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 1.2};
 const SeriesStyle kSpectrum{QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.4};
 const QColor kBand(0xb0, 0x40, 0xb0);
-
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
 
 // At most ~20000 points per curve: a long excitation is decimated for the preview only.
 QVector<double> decimated(const Eigen::VectorXd& v, Eigen::Index step) {
@@ -47,17 +46,18 @@ PlotSpec excitationSignalSpec(const pipeline::ExcitationRun& run) {
   if (run.motor_pos.size() == n) {
     p.series.push_back({QStringLiteral("motor"), QStringLiteral("motor"),
                         QObject::tr("θ_M − start (simulated)"), t,
-                        decimated(run.motor_pos - shift, step), kMotor});
+                        decimated(run.motor_pos - shift, step), kExcitationMotor});
   }
   if (run.load_pos.size() == n) {
     p.series.push_back({QStringLiteral("load"), QStringLiteral("load"),
                         QObject::tr("θ_L − start (simulated)"), t,
-                        decimated(run.load_pos - shift, step), kLoad});
+                        decimated(run.load_pos - shift, step), kExcitationLoad});
   }
   spec.panels.push_back(std::move(p));
-  spec.legend = {{QStringLiteral("u"), QObject::tr("taught data u"), kCommand, true},
-                 {QStringLiteral("motor"), QObject::tr("motor (simulated)"), kMotor, true},
-                 {QStringLiteral("load"), QObject::tr("load (simulated)"), kLoad, true}};
+  spec.legend = {
+      {QStringLiteral("u"), QObject::tr("taught data u"), kCommand, true},
+      {QStringLiteral("motor"), QObject::tr("motor (simulated)"), kExcitationMotor, true},
+      {QStringLiteral("load"), QObject::tr("load (simulated)"), kExcitationLoad, true}};
   return spec;
 }
 
@@ -86,11 +86,11 @@ PlotSpec excitationSpectrumSpec(const pipeline::ExcitationRun& run) {
   spec.legend = {
       {QStringLiteral("spectrum"), QObject::tr("amplitude spectrum of e"), kSpectrum, true}};
   // One label, at the low end (a label at the high end would start at the plot's right edge).
-  spec.vlines = {
-      {run.section.f_low_hz,
-       QObject::tr("band %1 … %2 Hz").arg(num(run.section.f_low_hz), num(run.section.f_high_hz)),
-       kBand, Qt::DashLine},
-      {run.section.f_high_hz, QString(), kBand, Qt::DashLine}};
+  spec.vlines = {{run.section.f_low_hz,
+                  QObject::tr("band %1 … %2 Hz")
+                      .arg(numberText(run.section.f_low_hz), numberText(run.section.f_high_hz)),
+                  kBand, Qt::DashLine},
+                 {run.section.f_high_hz, QString(), kBand, Qt::DashLine}};
   return spec;
 }
 
@@ -131,10 +131,11 @@ QString excitationSummary(const pipeline::ExcitationRun& run) {
                   "%1, band %2 … %3 Hz, amplitude %4 rad, crest factor %5, %6 samples "
                   "(%7 s at T = %8 ms)")
                   .arg(QString::fromLatin1(excitation::signalKindName(run.section.kind).data()),
-                       num(run.section.f_low_hz), num(run.section.f_high_hz),
-                       num(run.design.amplitude), QString::number(sig.crest_factor, 'g', 3))
+                       numberText(run.section.f_low_hz), numberText(run.section.f_high_hz),
+                       numberText(run.design.amplitude), QString::number(sig.crest_factor, 'g', 3))
                   .arg(run.signal_samples)
-                  .arg(num(static_cast<double>(run.signal_samples) * run.T), num(run.T * 1e3));
+                  .arg(numberText(static_cast<double>(run.signal_samples) * run.T),
+                       numberText(run.T * 1e3));
   if (sig.periodic) {
     s += QObject::tr(", %1 periods of %2 samples (%3 discarded as transient)")
              .arg(sig.periods)

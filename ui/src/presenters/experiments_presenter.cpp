@@ -11,14 +11,11 @@
 #include "flexteach/pipeline/run_records.hpp"
 #include "flexteach/storage/experiment_log.hpp"
 #include "flexteach/ui/presenters/experiments_overlay.hpp"
+#include "text.hpp"
 
 namespace flexteach::ui {
 
-namespace {
-
-QString qs(const std::string& s) { return QString::fromStdString(s); }
-
-}  // namespace
+namespace {}  // namespace
 
 void addOverlays(PlotSpec& spec, const std::vector<PlotOverlay>& overlays) {
   for (const PlotOverlay& o : overlays) {
@@ -70,7 +67,7 @@ void ExperimentsPresenter::openDatabase(const QString& path) {
     --pending_;
     if (!opened) {
       emit failed(tr("Cannot open the experiment database %1: %2")
-                      .arg(QDir::toNativeSeparators(path), qs(opened.error().message)));
+                      .arg(QDir::toNativeSeparators(path), utf8Text(opened.error().message)));
       return;
     }
     log_ = std::move(*opened);
@@ -96,7 +93,7 @@ void ExperimentsPresenter::refresh() {
       [this, generation](Result<std::vector<storage::RunSummary>> runs) {
         if (generation != list_generation_) return;  // a newer filter is on its way
         if (!runs) {
-          emit failed(qs(runs.error().message));
+          emit failed(utf8Text(runs.error().message));
           return;
         }
         runs_ = std::move(*runs);
@@ -110,7 +107,7 @@ void ExperimentsPresenter::saveRecord(storage::RunRecord record) {
       [record = std::move(record)](storage::ExperimentLog& log) { return log.addRun(record); },
       [this, kind](Result<std::int64_t> id) {
         if (!id) {
-          emit failed(tr("The study was not saved: %1").arg(qs(id.error().message)));
+          emit failed(tr("The study was not saved: %1").arg(utf8Text(id.error().message)));
           return;
         }
         emit runSaved(*id);
@@ -134,7 +131,7 @@ void ExperimentsPresenter::saveRun(const RunOutcome& outcome) {
       },
       [this, key](Result<std::int64_t> id) {
         if (!id) {
-          emit failed(tr("The run was not saved: %1").arg(qs(id.error().message)));
+          emit failed(tr("The run was not saved: %1").arg(utf8Text(id.error().message)));
           return;
         }
         saved_run_ = key;
@@ -158,7 +155,7 @@ void ExperimentsPresenter::openRun(std::int64_t id) {
       },
       [this, id](Result<io::Project> project) {
         if (!project) {
-          emit failed(tr("Cannot open run #%1: %2").arg(id).arg(qs(project.error().message)));
+          emit failed(tr("Cannot open run #%1: %2").arg(id).arg(utf8Text(project.error().message)));
           return;
         }
         emit projectRestored(*project, id);
@@ -181,7 +178,7 @@ void ExperimentsPresenter::loadLatestMeasurement(std::int64_t run_id) {
       },
       [this, run_id](Result<storage::MeasurementRecord> m) {
         if (!m) {
-          emit failed(tr("Run #%1: %2").arg(run_id).arg(qs(m.error().message)));
+          emit failed(tr("Run #%1: %2").arg(run_id).arg(utf8Text(m.error().message)));
           return;
         }
         emit measurementLoaded(*m);
@@ -211,7 +208,7 @@ void ExperimentsPresenter::loadRunWithMeasurement(std::int64_t run_id) {
       },
       [this, run_id](Result<Pair> r) {
         if (!r) {
-          emit failed(tr("Run #%1: %2").arg(run_id).arg(qs(r.error().message)));
+          emit failed(tr("Run #%1: %2").arg(run_id).arg(utf8Text(r.error().message)));
           return;
         }
         emit runMeasurementLoaded(r->first, r->second);
@@ -221,7 +218,7 @@ void ExperimentsPresenter::loadRunWithMeasurement(std::int64_t run_id) {
 void ExperimentsPresenter::modifyAndRefresh(
     std::function<Result<void>(storage::ExperimentLog&)> change) {
   submit<Result<void>>(std::move(change), [this](Result<void> done) {
-    if (!done) emit failed(qs(done.error().message));
+    if (!done) emit failed(utf8Text(done.error().message));
     refresh();
   });
 }
@@ -262,7 +259,7 @@ void ExperimentsPresenter::emptyTrash() {
       [](storage::ExperimentLog& log) { return log.emptyTrash(); },
       [this](Result<std::int64_t> n) {
         if (!n) {
-          emit failed(qs(n.error().message));
+          emit failed(utf8Text(n.error().message));
         } else {
           emit info(tr("%n run(s) deleted for good", nullptr, static_cast<int>(*n)));
         }
@@ -291,7 +288,7 @@ void ExperimentsPresenter::importMeasurement(std::int64_t run_id, const QString&
       },
       [this, run_id](Result<std::int64_t> id) {
         if (!id) {
-          emit failed(tr("Nothing was imported: %1").arg(qs(id.error().message)));
+          emit failed(tr("Nothing was imported: %1").arg(utf8Text(id.error().message)));
           return;
         }
         emit measurementImported(run_id, *id);
@@ -306,7 +303,7 @@ void ExperimentsPresenter::overlayRuns(const std::vector<std::int64_t>& ids) {
       [ids](storage::ExperimentLog& log) { return loadOverlays(log, ids); },
       [this](Result<OverlayBundle> bundle) {
         if (!bundle) {
-          emit failed(tr("Cannot overlay: %1").arg(qs(bundle.error().message)));
+          emit failed(tr("Cannot overlay: %1").arg(utf8Text(bundle.error().message)));
           return;
         }
         overlays_ = std::move(bundle->overlays);
@@ -338,7 +335,7 @@ void ExperimentsPresenter::recordExport(const RunOutcome& run,
       [this](Result<std::int64_t> id) {
         if (!id) {
           emit failed(
-              tr("The export was written but not recorded: %1").arg(qs(id.error().message)));
+              tr("The export was written but not recorded: %1").arg(utf8Text(id.error().message)));
           return;
         }
         emit exportRecorded(*id);
@@ -355,7 +352,7 @@ void ExperimentsPresenter::backup(const QString& destination) {
       },
       [this, destination](Result<void> done) {
         if (!done) {
-          emit failed(tr("Backup failed: %1").arg(qs(done.error().message)));
+          emit failed(tr("Backup failed: %1").arg(utf8Text(done.error().message)));
           return;
         }
         emit info(tr("Copy of the experiment log saved to %1")
@@ -368,13 +365,13 @@ void ExperimentsPresenter::check() {
       [](storage::ExperimentLog& log) { return log.check(); },
       [this](Result<storage::CheckReport> report) {
         if (!report) {
-          emit failed(tr("The check could not run: %1").arg(qs(report.error().message)));
+          emit failed(tr("The check could not run: %1").arg(utf8Text(report.error().message)));
         } else if (report->ok) {
           emit info(tr("Experiment log is intact: integrity ok, %1 series checksums verified")
                         .arg(report->series_checked));
         } else {
-          emit failed(
-              tr("The experiment log is damaged: %1").arg(qs(storage::toJson(*report).dump(1))));
+          emit failed(tr("The experiment log is damaged: %1")
+                          .arg(utf8Text(storage::toJson(*report).dump(1))));
         }
       });
 }

@@ -7,6 +7,7 @@
 
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/validate.hpp"
+#include "text.hpp"
 
 namespace flexteach::ui {
 
@@ -14,23 +15,22 @@ namespace {
 
 using identification::FrfChannel;
 
-const SeriesStyle kMeasured[] = {{QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 2.2},
-                                 {QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 2.2},
-                                 {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 2.0}};
-const SeriesStyle kModel{QColor(0x80, 0x80, 0x80), Qt::DashLine, 1.4};
+const SeriesStyle kFrfMeasured[] = {{QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 2.2},
+                                    {QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 2.2},
+                                    {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 2.0}};
+const SeriesStyle kFrfModel{QColor(0x80, 0x80, 0x80), Qt::DashLine, 1.4};
 const SeriesStyle kFit{QColor(0xe0, 0x8a, 0x00), Qt::DashDotLine, 1.8};
-const QColor kResonance(0xb0, 0x40, 0xb0), kAnti(0x20, 0x90, 0x90);
+const QColor kFrfResonance(0xb0, 0x40, 0xb0), kFrfAnti(0x20, 0x90, 0x90);
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
-QString qs(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(s.size())); }
 
 std::vector<std::complex<double>> toStd(const Eigen::VectorXcd& v) {
   return {v.data(), v.data() + v.size()};
 }
 std::vector<double> toStd(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
-QString interval(double lo, double hi) { return QStringLiteral("[%1, %2]").arg(num(lo), num(hi)); }
+QString interval(double lo, double hi) {
+  return QStringLiteral("[%1, %2]").arg(numberText(lo), numberText(hi));
+}
 
 }  // namespace
 
@@ -42,8 +42,9 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
   auto add_measured = [&](const excitation::FrfChannel& ch, int k, const QString& id,
                           const QString& label, bool visible) {
     const QString group = QStringLiteral("measured_") + id;
-    data.curves.push_back({group, group, label, f, toStd(ch.H), toStd(ch.coherence), kMeasured[k]});
-    data.legend.push_back({group, label, kMeasured[k], visible});
+    data.curves.push_back(
+        {group, group, label, f, toStd(ch.H), toStd(ch.coherence), kFrfMeasured[k]});
+    data.legend.push_back({group, label, kFrfMeasured[k], visible});
   };
   for (std::size_t i = 0; i < frf.channels.size() && i < a.measurement.channels.size(); ++i) {
     const QString id = QString::fromStdString(a.measurement.channels[i]);
@@ -69,17 +70,18 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
                            f,
                            c.H,
                            {},
-                           kModel});
+                           kFrfModel});
   }
   data.legend.push_back(
-      {QStringLiteral("model"), QObject::tr("project model (ZOH)"), kModel, true});
+      {QStringLiteral("model"), QObject::tr("project model (ZOH)"), kFrfModel, true});
   if (a.fit) {
     for (const auto& ch : a.fit->channels) {
-      const QString id = QStringLiteral("fit_") + qs(identification::frfChannelName(ch.channel));
+      const QString id =
+          QStringLiteral("fit_") + utf8Text(identification::frfChannelName(ch.channel));
       data.curves.push_back(
           {id,
            QStringLiteral("fit"),
-           QObject::tr("fitted %1").arg(qs(identification::frfChannelName(ch.channel))),
+           QObject::tr("fitted %1").arg(utf8Text(identification::frfChannelName(ch.channel))),
            toStd(a.fit->f_hz),
            toStd(ch.model),
            {},
@@ -96,15 +98,16 @@ Result<BodeData> frfBodeData(const FrfAnalysis& a) {
     }
     if (a.fit->has_resonance) {
       data.resonance_hz = a.fit->resonance_hz.value;
-      data.markers.push_back({data.resonance_hz,
-                              QObject::tr("fitted resonance %1 Hz").arg(num(data.resonance_hz)),
-                              kResonance, Qt::DashLine});
+      data.markers.push_back(
+          {data.resonance_hz,
+           QObject::tr("fitted resonance %1 Hz").arg(numberText(data.resonance_hz)), kFrfResonance,
+           Qt::DashLine});
     }
     data.antiresonance_hz = a.fit->antiresonance_hz.value;
     data.markers.push_back(
         {data.antiresonance_hz,
-         QObject::tr("fitted anti-resonance %1 Hz").arg(num(data.antiresonance_hz)), kAnti,
-         Qt::DotLine});
+         QObject::tr("fitted anti-resonance %1 Hz").arg(numberText(data.antiresonance_hz)),
+         kFrfAnti, Qt::DotLine});
   } else {
     data.markers = model->markers;  // the project model's
   }
@@ -117,14 +120,14 @@ std::vector<FrfTableRow> frfTableRows(const FrfAnalysis& a) {
   if (!a.fit) return rows;
   const auto& fit = *a.fit;
   for (const auto& p : fit.identified) {
-    rows.push_back({qs(identification::beltParamName(p.param)) +
+    rows.push_back({utf8Text(identification::beltParamName(p.param)) +
                         (p.at_bound ? QObject::tr(" (at bound)") : QString()),
-                    num(p.initial), num(p.value), interval(p.ci_low, p.ci_high),
-                    qs(identification::beltParamUnit(p.param))});
+                    numberText(p.initial), numberText(p.value), interval(p.ci_low, p.ci_high),
+                    utf8Text(identification::beltParamUnit(p.param))});
   }
   if (fit.delay_fitted) {
     const double h = fit.t_quantile * fit.delay_std_error;
-    rows.push_back({QObject::tr("delay τ"), QStringLiteral("—"), num(fit.delay_s),
+    rows.push_back({QObject::tr("delay τ"), QStringLiteral("—"), numberText(fit.delay_s),
                     interval(fit.delay_s - h, fit.delay_s + h), QStringLiteral("s")});
   }
   auto model = belt::makeBeltModel(a.project.drive);
@@ -133,7 +136,8 @@ std::vector<FrfTableRow> frfTableRows(const FrfAnalysis& a) {
   const double z_a = d.D_L / (2.0 * std::sqrt(d.K_L * d.J_L));
   auto modal = [&](const QString& name, const identification::ModalEstimate& m, double project,
                    const QString& unit) {
-    rows.push_back({name, num(project), num(m.value), interval(m.ci_low, m.ci_high), unit});
+    rows.push_back(
+        {name, numberText(project), numberText(m.value), interval(m.ci_low, m.ci_high), unit});
   };
   if (fit.has_resonance) {
     modal(QObject::tr("resonance f_r"), fit.resonance_hz, model ? model->resonance_hz : kNaN,
@@ -152,10 +156,10 @@ QString frfSummary(const FrfAnalysis& a) {
                   .arg(m.measurement_id)
                   .arg(QString::fromStdString(m.source))
                   .arg(m.run_id)
-                  .arg(qs(pipeline::frfMethodName(m.method)))
+                  .arg(utf8Text(pipeline::frfMethodName(m.method)))
                   .arg(m.frf.averages)
                   .arg(m.frf.f_hz.size())
-                  .arg(num(m.T * 1e3));
+                  .arg(numberText(m.T * 1e3));
   if (a.fit) {
     const auto& f = *a.fit;
     s += QObject::tr(" Fit: σ = %1, %2 of the lines within 2 noise bands, condition number %3%4.")

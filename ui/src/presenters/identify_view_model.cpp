@@ -3,25 +3,23 @@
 #include <QObject>
 
 #include "flexteach/common/validate.hpp"
+#include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
 
-const SeriesStyle kMeasured{QColor(0x70, 0x70, 0x70), Qt::SolidLine, 2.4};
-const SeriesStyle kModel{QColor(0x1f, 0x6f, 0xc5), Qt::DashLine, 1.6};
+const SeriesStyle kIdentifyMeasured{QColor(0x70, 0x70, 0x70), Qt::SolidLine, 2.4};
+const SeriesStyle kIdentifyModel{QColor(0x1f, 0x6f, 0xc5), Qt::DashLine, 1.6};
 const SeriesStyle kResidual[] = {{QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.4},
                                  {QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 1.4}};
-
-QVector<double> toQ(const Eigen::VectorXd& v) { return QVector<double>(v.begin(), v.end()); }
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
 
 }  // namespace
 
 PlotSpec identifyPlotSpec(const pipeline::ModelIdentification& r) {
   PlotSpec spec;
   spec.x_label = QObject::tr("log time t [s]");
-  const QVector<double> t = toQ(r.fit.t);
+  const QVector<double> t = toQVector(r.fit.t);
   PlotPanelSpec residual;
   residual.id = QStringLiteral("residual");
   residual.y_label = QObject::tr("residual measured − model [rad]");
@@ -36,18 +34,21 @@ PlotSpec identifyPlotSpec(const pipeline::ModelIdentification& r) {
     p.y_short = QObject::tr("θ [rad]");
     p.unit = QStringLiteral("rad");
     p.series.push_back({ch + QStringLiteral("_measured"), QStringLiteral("measured"),
-                        QObject::tr("%1 measured").arg(ch), t, toQ(c.measured), kMeasured});
+                        QObject::tr("%1 measured").arg(ch), t, toQVector(c.measured),
+                        kIdentifyMeasured});
     p.series.push_back({ch + QStringLiteral("_model"), QStringLiteral("model"),
-                        QObject::tr("%1 model").arg(ch), t, toQ(c.model), kModel});
+                        QObject::tr("%1 model").arg(ch), t, toQVector(c.model), kIdentifyModel});
     spec.panels.push_back(std::move(p));
     residual.series.push_back({ch + QStringLiteral("_residual"), ch + QStringLiteral(" residual"),
-                               QObject::tr("%1 residual").arg(ch), t, toQ(c.residual),
+                               QObject::tr("%1 residual").arg(ch), t, toQVector(c.residual),
                                kResidual[k % 2]});
     ++k;
   }
   spec.panels.push_back(std::move(residual));
-  spec.legend.push_back({QStringLiteral("measured"), QObject::tr("measured"), kMeasured, true});
-  spec.legend.push_back({QStringLiteral("model"), QObject::tr("identified model"), kModel, true});
+  spec.legend.push_back(
+      {QStringLiteral("measured"), QObject::tr("measured"), kIdentifyMeasured, true});
+  spec.legend.push_back(
+      {QStringLiteral("model"), QObject::tr("identified model"), kIdentifyModel, true});
   k = 0;
   for (const auto& c : r.fit.channels) {
     const QString ch = QString::fromStdString(c.channel);
@@ -62,11 +63,11 @@ QString identifySummary(const pipeline::ModelIdentification& r) {
   QString s = QObject::tr("Input: %1. Log offset %2 s ± %3 s (%4 samples).")
                   .arg(r.input_from_project ? QObject::tr("the project's taught data")
                                             : QObject::tr("the log's input column"))
-                  .arg(num(f.offset_s), num(f.t_quantile * f.offset_std_error),
+                  .arg(numberText(f.offset_s), numberText(f.t_quantile * f.offset_std_error),
                        QString::number(r.T > 0 ? f.offset_s / r.T : 0.0, 'f', 2));
   for (const auto& c : f.channels) {
-    s +=
-        QObject::tr(" RMS residual %1: %2 rad.").arg(QString::fromStdString(c.channel), num(c.rms));
+    s += QObject::tr(" RMS residual %1: %2 rad.")
+             .arg(QString::fromStdString(c.channel), numberText(c.rms));
   }
   s += QObject::tr(" Condition number %1, %2 iterations.")
            .arg(QString::number(f.condition_number, 'g', 3))

@@ -3,12 +3,11 @@
 #include <QObject>
 
 #include "plot_series.hpp"
+#include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
-
-QString num(double v, int digits = 4) { return QString::number(v, 'g', digits); }
 
 QString sourceText(const std::string& source) {
   if (source == "project") return QObject::tr("the project's j_max");
@@ -31,8 +30,8 @@ const Group kSCurveNone{
 ComparisonTable profileTable(const pipeline::ProfileComparison& c) {
   ComparisonTable t;
   t.title = QObject::tr("S-curve jerk limit j_max = %1 rad/s³ (%2); load settling to %3 rad")
-                .arg(num(c.params.j_max.value_or(0.0), 5), sourceText(c.j_max_source),
-                     num(c.params.tolerance));
+                .arg(shortNumber(c.params.j_max.value_or(0.0), 5), sourceText(c.j_max_source),
+                     shortNumber(c.params.tolerance));
   t.headers = {QObject::tr("Profile"),
                QObject::tr("Compensation"),
                QObject::tr("Move time\n[s]"),
@@ -43,11 +42,13 @@ ComparisonTable profileTable(const pipeline::ProfileComparison& c) {
                QObject::tr("Taught peak\nvelocity [rad/s]"),
                QObject::tr("Taught peak\nacceleration [rad/s²]")};
   for (const auto& r : c.rows) {
-    t.rows.push_back({r.profile == "s-curve" ? QObject::tr("S-curve") : QObject::tr("trapezoid"),
-                      QString::fromStdString(r.compensation), num(r.move_time, 5),
-                      r.settling_time ? num(*r.settling_time, 5) : QObject::tr("not settled"),
-                      num(r.residual_vibration, 3), num(r.spike_height, 4), num(r.peak_torque, 4),
-                      num(r.taught_peak_velocity, 4), num(r.taught_peak_acceleration, 5)});
+    t.rows.push_back(
+        {r.profile == "s-curve" ? QObject::tr("S-curve") : QObject::tr("trapezoid"),
+         QString::fromStdString(r.compensation), shortNumber(r.move_time, 5),
+         r.settling_time ? shortNumber(*r.settling_time, 5) : QObject::tr("not settled"),
+         shortNumber(r.residual_vibration, 3), shortNumber(r.spike_height, 4),
+         shortNumber(r.peak_torque, 4), shortNumber(r.taught_peak_velocity, 4),
+         shortNumber(r.taught_peak_acceleration, 5)});
   }
   t.note = QObject::tr(
       "The S-curve limits the jerk, so the objective has no acceleration steps: it is longer by "

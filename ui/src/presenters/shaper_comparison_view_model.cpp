@@ -2,12 +2,11 @@
 
 #include <QObject>
 #include <algorithm>
+#include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
-
-QString num(double v, int digits = 4) { return QString::number(v, 'g', digits); }
 
 QString percent(double e) {
   return (e > 0 ? QStringLiteral("+") : QString()) + QString::number(e * 100, 'f', 0) +
@@ -21,8 +20,9 @@ ComparisonTable shaperTable(const pipeline::ShaperComparison& c) {
   t.title = QObject::tr(
                 "Belt mode %1 Hz, ζ %2; load settling to %3 rad; band: residual below "
                 "%4 % of the uncompensated one, K_L error scanned ±%5 %")
-                .arg(num(c.mode_hz, 5), num(c.mode_zeta, 3), num(c.params.tolerance),
-                     num(c.params.threshold_ratio * 100), num(c.params.robustness_range * 100));
+                .arg(shortNumber(c.mode_hz, 5), shortNumber(c.mode_zeta, 3),
+                     shortNumber(c.params.tolerance), shortNumber(c.params.threshold_ratio * 100),
+                     shortNumber(c.params.robustness_range * 100));
   t.headers = {QObject::tr("Method"),
                QObject::tr("Shaper length [ms]"),
                QObject::tr("u constant from [s]"),
@@ -36,10 +36,11 @@ ComparisonTable shaperTable(const pipeline::ShaperComparison& c) {
       band = percent(r.band_low) + QStringLiteral(" … ") + percent(r.band_high);
       if (r.band_at_range_edge) band += QObject::tr(" (range edge)");
     }
-    t.rows.push_back({QString::fromStdString(r.method), num(r.shaper_duration * 1e3, 3),
-                      num(r.reference_end, 5),
-                      r.settling_time ? num(*r.settling_time, 5) : QObject::tr("not settled"),
-                      num(r.residual_vibration, 3), num(r.peak_torque, 4), band});
+    t.rows.push_back(
+        {QString::fromStdString(r.method), shortNumber(r.shaper_duration * 1e3, 3),
+         shortNumber(r.reference_end, 5),
+         r.settling_time ? shortNumber(*r.settling_time, 5) : QObject::tr("not settled"),
+         shortNumber(r.residual_vibration, 3), shortNumber(r.peak_torque, 4), band});
   }
   t.note = QObject::tr(
       "Shapers cancel the belt mode and add only their length, but leave the servo loop's lag; "

@@ -7,6 +7,7 @@
 #include <QObject>
 
 #include "flexteach/common/validate.hpp"
+#include "text.hpp"
 
 namespace flexteach::ui {
 
@@ -21,7 +22,6 @@ const QColor kProject(0x70, 0x70, 0x70);
 const QColor kExtra[] = {QColor(0x8e, 0x44, 0xad), QColor(0x16, 0xa0, 0x85),
                          QColor(0xd3, 0x54, 0x00), QColor(0x7f, 0x8c, 0x8d)};
 
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
 QString fmt(double x, int digits = 3) { return QString::number(x, 'g', digits); }
 
 // Log axes cannot show 0: values are floored at a tiny positive number.
@@ -173,7 +173,7 @@ QString tuneSummary(const pipeline::TuneResult& r, const pipeline::MaxLimitsResu
   }
   s += QStringLiteral("\n") + QObject::tr("%1 simulated runs, settling tolerance %2 rad.")
                                   .arg(r.scan.size() + r.refinement.size() + 1)
-                                  .arg(num(r.params.tolerance));
+                                  .arg(numberText(r.params.tolerance));
   return s;
 }
 

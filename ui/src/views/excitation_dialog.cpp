@@ -12,6 +12,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "../presenters/text.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/excitation_presenter.hpp"
@@ -31,8 +32,6 @@ QDoubleSpinBox* spin(QWidget* parent, double lo, double hi, int decimals, const 
   s->setKeyboardTracking(false);
   return s;
 }
-
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
 
 }  // namespace
 
@@ -199,8 +198,8 @@ void ExcitationDialog::showResult() {
   for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
     const ExcitationLimitRow& r = rows[static_cast<std::size_t>(i)];
     const QString cells[] = {
-        r.quantity + (r.binding ? tr("  (binding)") : QString()), num(r.peak),
-        r.limit ? num(*r.limit) : tr("—"),
+        r.quantity + (r.binding ? tr("  (binding)") : QString()), numberText(r.peak),
+        r.limit ? numberText(*r.limit) : tr("—"),
         r.limit ? QString::number(100.0 * r.ratio, 'f', 1) + QStringLiteral(" %") : tr("—"),
         r.unit};
     for (int c = 0; c < 5; ++c) {

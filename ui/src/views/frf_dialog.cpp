@@ -19,8 +19,8 @@ namespace flexteach::ui {
 namespace {
 
 using identification::BeltParam;
-constexpr BeltParam kParams[] = {BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L,
-                                 BeltParam::kD_L, BeltParam::kKp,  BeltParam::kKv};
+constexpr BeltParam kFrfParams[] = {BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L,
+                                    BeltParam::kD_L, BeltParam::kKp,  BeltParam::kKv};
 
 }  // namespace
 
@@ -33,7 +33,7 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
   auto* free_grid = new QGridLayout;
   free_grid->addWidget(new QLabel(tr("Fit"), this), 0, 0);
   for (int i = 0; i < static_cast<int>(identification::kBeltParamCount); ++i) {
-    const BeltParam p = kParams[i];
+    const BeltParam p = kFrfParams[i];
     free_[i] = new QCheckBox(QString::fromUtf8(identification::beltParamName(p).data()), this);
     free_[i]->setToolTip(QString::fromUtf8(identification::beltParamUnit(p).data()));
     free_[i]->setChecked(i < 4);
@@ -109,7 +109,7 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
 std::vector<BeltParam> FrfDialog::freeParams() const {
   std::vector<BeltParam> out;
   for (int i = 0; i < static_cast<int>(identification::kBeltParamCount); ++i) {
-    if (free_[i]->isChecked()) out.push_back(kParams[i]);
+    if (free_[i]->isChecked()) out.push_back(kFrfParams[i]);
   }
   return out;
 }

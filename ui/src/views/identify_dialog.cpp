@@ -14,6 +14,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "../presenters/text.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/identify_presenter.hpp"
@@ -26,10 +27,8 @@ namespace {
 using identification::BeltParam;
 
 const char* const kRoles[] = {"Time", "Input u", "Motor position", "Load position"};
-constexpr BeltParam kParams[] = {BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L,
-                                 BeltParam::kD_L, BeltParam::kKp,  BeltParam::kKv};
-
-QString num(double x) { return QString::fromStdString(formatNumber(x)); }
+constexpr BeltParam kIdentifyParams[] = {BeltParam::kJ_M, BeltParam::kJ_L, BeltParam::kK_L,
+                                         BeltParam::kD_L, BeltParam::kKp,  BeltParam::kKv};
 
 // "#N" of a spec, as a combo index (0-based column), or -1.
 int columnIndex(const std::optional<storage::ChannelSpec>& s) {
@@ -63,7 +62,7 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
          "(the compensated u), the log starting with the move."));
   auto* free_grid = new QGridLayout;
   for (int i = 0; i < static_cast<int>(identification::kBeltParamCount); ++i) {
-    const BeltParam p = kParams[i];
+    const BeltParam p = kIdentifyParams[i];
     free_[i] = new QCheckBox(QString::fromUtf8(identification::beltParamName(p).data()), this);
     free_[i]->setToolTip(QString::fromUtf8(identification::beltParamUnit(p).data()));
     free_[i]->setChecked(i < 4);
@@ -189,7 +188,7 @@ pipeline::IdentifyColumns IdentifyDialog::columns() const {
 std::vector<BeltParam> IdentifyDialog::freeParams() const {
   std::vector<BeltParam> out;
   for (int i = 0; i < static_cast<int>(identification::kBeltParamCount); ++i) {
-    if (free_[i]->isChecked()) out.push_back(kParams[i]);
+    if (free_[i]->isChecked()) out.push_back(kIdentifyParams[i]);
   }
   return out;
 }
@@ -219,15 +218,15 @@ void IdentifyDialog::showResult() {
     set(row, 0,
         QString::fromUtf8(identification::beltParamName(p.param).data()) +
             (p.at_bound ? tr(" (at bound)") : QString()));
-    set(row, 1, num(p.initial));
-    set(row, 2, num(p.value));
+    set(row, 1, numberText(p.initial));
+    set(row, 2, numberText(p.value));
     set(row, 3, QString::number(f.t_quantile * p.std_error, 'g', 3));
     set(row, 4, QString::fromUtf8(identification::beltParamUnit(p.param).data()));
     ++row;
   }
   set(row, 0, tr("log offset"));
-  set(row, 1, num(f.offset_initial_s));
-  set(row, 2, num(f.offset_s));
+  set(row, 1, numberText(f.offset_initial_s));
+  set(row, 2, numberText(f.offset_s));
   set(row, 3, QString::number(f.t_quantile * f.offset_std_error, 'g', 3));
   set(row, 4, tr("s"));
   plot_->setSpec(identifyPlotSpec(r));

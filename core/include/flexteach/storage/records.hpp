@@ -27,6 +27,9 @@ struct Series {
   [[nodiscard]] Result<void> validate() const;
 };
 
+// The series called `name` in `all`, or nullptr (names are unique within a run or measurement).
+const Series* findSeries(const std::vector<Series>& all, std::string_view name);
+
 // What the log knows about a stored series without reading its samples.
 struct SeriesInfo {
   std::int64_t id = 0;

@@ -30,6 +30,10 @@ struct MotorLimits {
   [[nodiscard]] bool any() const { return velocity || acceleration || torque; }
 };
 
+// s: the longest servo (sample) period any FlexTeach input accepts (motion.T, excitation.T,
+// frf.T).
+inline constexpr double kMaxServoPeriod = 1.0;
+
 struct MotionParams {
   double distance = 6.28;  // rad (ignored when `moves` is not empty)
   double v_max = 24.0;     // rad/s

@@ -14,7 +14,7 @@ namespace flexteach::io::exporting {
 namespace {
 constexpr double kInt32Max = 2147483647.0;
 constexpr double kInt32Min = -2147483648.0;
-constexpr double kRelTol = 1e-9;
+constexpr double kCountsRelTol = 1e-9;
 
 // 10^k for k = 0 … 22, exact in double.
 double pow10(int k) {
@@ -76,7 +76,7 @@ Result<CiaCycle> encodeCiaCycle(double cycle, std::optional<int> exponent) {
   for (int e = first; e >= last; --e) {
     const double m = cycle * pow10(-e);
     const double mr = std::round(m);
-    if (mr >= 1.0 && mr <= 255.0 && std::abs(m - mr) <= kRelTol * mr) {
+    if (mr >= 1.0 && mr <= 255.0 && std::abs(m - mr) <= kCountsRelTol * mr) {
       return CiaCycle{static_cast<int>(mr), e};
     }
     for (double cand : {std::floor(m), std::ceil(m)}) {
@@ -102,8 +102,8 @@ Result<GalilTiming> chooseGalilTiming(double T, std::optional<double> cycle, dou
   for (int n = 1; n <= 8; ++n) allowed += (n > 1 ? ", " : "") + cycleText(segment(n));
   const double want = cycle ? *cycle : T;
   for (int n = 1; n <= 8; ++n) {
-    if (std::abs(segment(n) - want) <= kRelTol * want) {
-      return GalilTiming{n, tm_us, segment(n), std::abs(segment(n) - T) > kRelTol * T};
+    if (std::abs(segment(n) - want) <= kCountsRelTol * want) {
+      return GalilTiming{n, tm_us, segment(n), std::abs(segment(n) - T) > kCountsRelTol * T};
     }
   }
   if (cycle) {
