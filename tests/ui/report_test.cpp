@@ -219,6 +219,7 @@ TEST(Report, TheExecutableWritesTheReportOfEveryExample) {
     ReportInput input;
     input.project = r.project;
     input.run = r.run;
+    if (auto page = modelBodePage(r.project)) input.bode.push_back(std::move(*page));  // as the GUI
     const ReportContent content = reportContent(input);
     const int pages = pdfPages(pdf);
     EXPECT_GE(pages, minimumPages(content));

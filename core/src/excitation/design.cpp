@@ -9,35 +9,7 @@
 namespace flexteach::excitation {
 
 namespace {
-constexpr double kTailSeconds = 0.1;     // held after the signal: the stop is part of the test
 constexpr double kMinAmplitude = 1e-12;  // rad: below this a limit allows no excitation
-
-// Peaks of the unit-amplitude signal e (followed by the held tail) on the model.
-Result<ExcitationPeaks> unitPeaks(const belt::BeltModel& model, const Eigen::VectorXd& e,
-                                  double T) {
-  const auto tail = static_cast<Eigen::Index>(std::ceil(kTailSeconds / T));
-  Eigen::VectorXd u(e.size() + tail);
-  u.head(e.size()) = e;
-  u.tail(tail).setConstant(e.size() > 0 ? e[e.size() - 1] : 0.0);
-  ExcitationPeaks p;
-  double prev = 0.0, prev_vel = 0.0;  // at rest at 0 before the signal
-  for (Eigen::Index k = 0; k < u.size(); ++k) {
-    const double vel = (u[k] - prev) / T;
-    p.command_velocity = std::max(p.command_velocity, std::abs(vel));
-    p.command_acceleration = std::max(p.command_acceleration, std::abs(vel - prev_vel) / T);
-    prev = u[k];
-    prev_vel = vel;
-  }
-  auto sim = simulation::simulateNumeric(model, u, T);
-  if (!sim) return fail(sim.error());
-  for (Eigen::Index k = 0; k < u.size(); ++k) {
-    p.motor_velocity = std::max(p.motor_velocity, std::abs(sim->motor_vel[k]));
-    p.motor_acceleration = std::max(p.motor_acceleration, std::abs(sim->motor_acc[k]));
-    const double tau = belt::motorTorque(model.params, u[k], sim->motor_pos[k], sim->motor_vel[k]);
-    p.motor_torque = std::max(p.motor_torque, std::abs(tau));
-  }
-  return p;
-}
 
 Result<void> validateLimits(const trajectory::MotorLimits& limits) {
   if (limits.velocity) {
@@ -60,6 +32,35 @@ ExcitationPeaks scaled(const ExcitationPeaks& p, double a) {
 }
 }  // namespace
 
+Result<SimulatedPeaks> simulatePeaks(const belt::BeltModel& model, const Eigen::VectorXd& x,
+                                     double T) {
+  const auto tail = static_cast<Eigen::Index>(std::ceil(kPeakTailSeconds / T));
+  Eigen::VectorXd u(x.size() + tail);
+  u.head(x.size()) = x;
+  u.tail(tail).setConstant(x.size() > 0 ? x[x.size() - 1] : 0.0);
+  SimulatedPeaks s;
+  ExcitationPeaks& p = s.peaks;
+  double prev = 0.0, prev_vel = 0.0;  // at rest at 0 before the signal
+  for (Eigen::Index k = 0; k < u.size(); ++k) {
+    const double vel = (u[k] - prev) / T;
+    p.command_velocity = std::max(p.command_velocity, std::abs(vel));
+    p.command_acceleration = std::max(p.command_acceleration, std::abs(vel - prev_vel) / T);
+    prev = u[k];
+    prev_vel = vel;
+  }
+  auto sim = simulation::simulateNumeric(model, u, T);
+  if (!sim) return fail(sim.error());
+  for (Eigen::Index k = 0; k < u.size(); ++k) {
+    p.motor_velocity = std::max(p.motor_velocity, std::abs(sim->motor_vel[k]));
+    p.motor_acceleration = std::max(p.motor_acceleration, std::abs(sim->motor_acc[k]));
+    const double tau = belt::motorTorque(model.params, u[k], sim->motor_pos[k], sim->motor_vel[k]);
+    p.motor_torque = std::max(p.motor_torque, std::abs(tau));
+  }
+  s.motor_pos = sim->motor_pos.head(x.size());
+  s.load_pos = sim->load_pos.head(x.size());
+  return s;
+}
+
 Result<ExcitationDesign> designExcitation(const belt::BeltModel& model,
                                           const trajectory::MotorLimits& limits,
                                           const DesignParams& params) {
@@ -75,8 +76,9 @@ Result<ExcitationDesign> designExcitation(const belt::BeltModel& model,
   unit.amplitude = 1.0;
   auto signal = makeSignal(unit);
   if (!signal) return fail(signal.error());
-  auto peaks = unitPeaks(model, signal->e, unit.T);
-  if (!peaks) return fail(peaks.error());
+  auto unit_sim = simulatePeaks(model, signal->e, unit.T);
+  if (!unit_sim) return fail(unit_sim.error());
+  const ExcitationPeaks& peaks = unit_sim->peaks;
 
   // Largest amplitude each limit allows: margin·L / (peak at unit amplitude).
   struct Bound {
@@ -88,10 +90,10 @@ Result<ExcitationDesign> designExcitation(const belt::BeltModel& model,
     if (lim && unit_peak > 0.0) bounds.push_back({name, params.margin * *lim / unit_peak});
   };
   add("motor_limits.velocity", limits.velocity,
-      std::max(peaks->command_velocity, peaks->motor_velocity));
+      std::max(peaks.command_velocity, peaks.motor_velocity));
   add("motor_limits.acceleration", limits.acceleration,
-      std::max(peaks->command_acceleration, peaks->motor_acceleration));
-  add("motor_limits.torque", limits.torque, peaks->motor_torque);
+      std::max(peaks.command_acceleration, peaks.motor_acceleration));
+  add("motor_limits.torque", limits.torque, peaks.motor_torque);
 
   ExcitationDesign d;
   d.amplitude = requested > 0.0 ? requested : HUGE_VAL;
@@ -114,7 +116,7 @@ Result<ExcitationDesign> designExcitation(const belt::BeltModel& model,
                           "amplitude reduced from " + formatNumber(requested) + " rad to " +
                               formatNumber(d.amplitude) + " rad by " + d.binding_limit});
   }
-  d.peaks = scaled(*peaks, d.amplitude);
+  d.peaks = scaled(peaks, d.amplitude);
   d.signal = std::move(*signal);
   d.signal.e *= d.amplitude;
   const auto P = static_cast<Eigen::Index>(d.signal.period_samples);

@@ -162,8 +162,10 @@ Result<std::vector<FrfChannel>> chosenChannels(const FrfData& d, const FitFrfPar
     const bool given = c == FrfChannel::kMotor  ? d.motor.has_value()
                        : c == FrfChannel::kLoad ? d.load.has_value()
                                                 : d.ratio.has_value();
+    // By default a measured ratio is left out when motor and load are there: it carries their
+    // information a second time (too narrow intervals) and the estimator's H1 ratio is biased.
     const bool asked = p.channels.empty()
-                           ? given
+                           ? given && !(c == FrfChannel::kRatio && d.motor && d.load)
                            : std::find(p.channels.begin(), p.channels.end(), c) != p.channels.end();
     if (!asked) continue;
     if (!given && !(c == FrfChannel::kRatio && d.motor && d.load)) {

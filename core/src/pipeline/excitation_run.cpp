@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include "flexteach/common/validate.hpp"
-#include "flexteach/simulation/belt_simulation.hpp"
 #include "flexteach/storage/records.hpp"
 #include "flexteach/trajectory/planner.hpp"
 
@@ -15,43 +14,8 @@ namespace {
 
 using excitation::ExcitationPeaks;
 using excitation::SignalKind;
-constexpr double kTailSeconds = 0.1;  // as designExcitation: the stop is part of the test
 
 bool periodicKind(SignalKind k) { return k == SignalKind::kPrbs || k == SignalKind::kMultisine; }
-
-struct Simulated {
-  ExcitationPeaks peaks;
-  Eigen::VectorXd motor_pos, load_pos;  // the first x.size() samples
-};
-
-// designExcitation's peaks of x (from rest at 0, then held kTailSeconds), and the preview.
-Result<Simulated> simulate(const belt::BeltModel& model, const Eigen::VectorXd& x, double T) {
-  const auto tail = static_cast<Eigen::Index>(std::ceil(kTailSeconds / T));
-  Eigen::VectorXd u(x.size() + tail);
-  u.head(x.size()) = x;
-  u.tail(tail).setConstant(x.size() > 0 ? x[x.size() - 1] : 0.0);
-  Simulated s;
-  ExcitationPeaks& p = s.peaks;
-  double prev = 0.0, prev_vel = 0.0;
-  for (Eigen::Index k = 0; k < u.size(); ++k) {
-    const double vel = (u[k] - prev) / T;
-    p.command_velocity = std::max(p.command_velocity, std::abs(vel));
-    p.command_acceleration = std::max(p.command_acceleration, std::abs(vel - prev_vel) / T);
-    prev = u[k];
-    prev_vel = vel;
-  }
-  auto sim = simulation::simulateNumeric(model, u, T);
-  if (!sim) return fail(sim.error());
-  for (Eigen::Index k = 0; k < u.size(); ++k) {
-    p.motor_velocity = std::max(p.motor_velocity, std::abs(sim->motor_vel[k]));
-    p.motor_acceleration = std::max(p.motor_acceleration, std::abs(sim->motor_acc[k]));
-    const double tau = belt::motorTorque(model.params, u[k], sim->motor_pos[k], sim->motor_vel[k]);
-    p.motor_torque = std::max(p.motor_torque, std::abs(tau));
-  }
-  s.motor_pos = sim->motor_pos.head(x.size());
-  s.load_pos = sim->load_pos.head(x.size());
-  return s;
-}
 
 // The limits left for e on top of the move: L − peak(move). kInfeasible when none is left.
 Result<trajectory::MotorLimits> limitsLeft(const trajectory::MotorLimits& l,
@@ -146,7 +110,7 @@ Result<ExcitationRun> runExcitation(const io::Project& project, const Excitation
     auto r = trajectory::planTrajectory(b.motion);
     if (!r) return fail(r.error());
     move = r->pos;
-    auto sim = simulate(*model, move, run.T);
+    auto sim = excitation::simulatePeaks(*model, move, run.T);
     if (!sim) return fail(sim.error());
     auto left = limitsLeft(b.motion.motor_limits, sim->peaks);
     if (!left) return fail(left.error());
@@ -165,7 +129,7 @@ Result<ExcitationRun> runExcitation(const io::Project& project, const Excitation
     rel.head(move.size()) += move;
     rel.tail(n - move.size()).array() += move[move.size() - 1];
   }
-  auto sim = simulate(*model, rel, run.T);
+  auto sim = excitation::simulatePeaks(*model, rel, run.T);
   if (!sim) return fail(sim.error());
   const double start = run.section.start_position;
   run.peaks = sim->peaks;

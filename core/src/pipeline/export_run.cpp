@@ -47,7 +47,7 @@ void attachExactTaughtData(ExportData& d, const BeltRun& run) {
   }
   d.signal.exact_position = [shared](double t) { return shared->evaluate(t).pos; };
   d.signal.exact_velocity = [shared](double t) { return shared->evaluate(t).vel; };
-  d.signal.exact_form = "closed form u = F r (DESIGN.md section 5)";
+  d.signal.exact_form = "closed form u = F r (docs/design.md §5)";
 }
 }  // namespace
 
@@ -76,7 +76,7 @@ Result<ExportData> beltExportData(const io::Project& project, const BeltRun& run
       const trajectory::PiecewiseQuadratic exact = obj.exact;
       d.signal.exact_position = [exact](double t) { return exact.evaluate(t).pos; };
       d.signal.exact_velocity = [exact](double t) { return exact.evaluate(t).vel; };
-      d.signal.exact_form = "piecewise-quadratic objective (DESIGN.md section 3)";
+      d.signal.exact_form = "piecewise-quadratic objective (docs/design.md §3)";
       d.meta.signal_name = "r";
       d.meta.signal_description = "objective trajectory r (rad)";
       break;

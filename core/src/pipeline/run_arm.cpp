@@ -235,7 +235,7 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
     run.warnings.push_back({"plain_procedure",
                             "ilt.removed_poles = 0: the right-half-plane poles of 1/G_tip are "
                             "not removed; the result is right only while R_1 e^a/2 is "
-                            "negligible (DESIGN.md §9.3)"});
+                            "negligible (docs/design.md §9.3)"});
   }
   computeMetrics(run);
   run.compute_seconds =

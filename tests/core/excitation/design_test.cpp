@@ -133,5 +133,22 @@ TEST(DesignExcitation, ErrorsNameTheFieldOrTheLimit) {
   EXPECT_NE(margin.error().message.find("excitation.margin"), std::string::npos);
 }
 
+// A ramp x_k = a·k: commanded velocity a/T, acceleration a/T² at the start (and at the held
+// end); the motor and load positions are the simulation's over x only.
+TEST(SimulatePeaks, ARampHasItsAnalyticCommandedPeaksAndThePreviewCoversTheSignal) {
+  const auto m = paperModel();
+  const double T = 0.00025, a = 1e-4;
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(400, 0.0, 399 * a);
+  auto s = simulatePeaks(m, x, T);
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_NEAR(s->peaks.command_velocity, a / T, 1e-9 * a / T);
+  EXPECT_NEAR(s->peaks.command_acceleration, a / (T * T), 1e-9 * a / (T * T));
+  ASSERT_EQ(s->motor_pos.size(), x.size());
+  ASSERT_EQ(s->load_pos.size(), x.size());
+  const auto sim = simulation::simulateNumeric(m, x, T).value();
+  EXPECT_NEAR((s->motor_pos - sim.motor_pos).cwiseAbs().maxCoeff(), 0.0, 1e-15);
+  EXPECT_GT(s->peaks.motor_torque, 0.0);
+}
+
 }  // namespace
 }  // namespace flexteach::excitation

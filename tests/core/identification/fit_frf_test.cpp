@@ -53,6 +53,29 @@ TEST(FitFrf, TheoryMatchesLtiDiscreteResponse) {
   }
 }
 
+// A measured ratio next to motor and load repeats their information: by default only motor and
+// load are fitted; asked for, the ratio alone is.
+TEST(FitFrf, DefaultChannelsLeaveOutAMeasuredRatioWhenMotorAndLoadAreThere) {
+  const BeltParams truth = softBelt();
+  FrfData d = makeData(truth);
+  d.ratio =
+      FrfChannelData{d.load->H.cwiseQuotient(d.motor->H), std::nullopt, std::nullopt, std::nullopt};
+  FitFrfParams p;
+  p.initial = startFrom(truth);
+  auto r = fitFrf(d, p);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->channels.size(), 2u);
+  EXPECT_EQ(r->channels[0].channel, FrfChannel::kMotor);
+  EXPECT_EQ(r->channels[1].channel, FrfChannel::kLoad);
+  p.channels = {FrfChannel::kRatio};
+  p.free = {BeltParam::kK_L, BeltParam::kD_L};
+  p.fit_delay = false;
+  auto ratio = fitFrf(d, p);
+  ASSERT_TRUE(ratio) << ratio.error().message;
+  ASSERT_EQ(ratio->channels.size(), 1u);
+  EXPECT_EQ(ratio->channels[0].channel, FrfChannel::kRatio);
+}
+
 TEST(FitFrf, NoiseFreeRecoversParameters) {
   for (const BeltParams& truth : {paperBelt(), softBelt()}) {
     FitFrfParams p;

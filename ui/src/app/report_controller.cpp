@@ -52,9 +52,7 @@ ReportInput ReportController::input() const {
     in.overlays = &experiments_->overlays();
   }
   // The model's Bode plot (a few hundred LU solves: cheap enough on the GUI thread).
-  if (auto bode = modelBode(in.project)) {
-    in.bode.push_back({tr("Frequency response of the model"), bode->summary, bodePlotSpec(*bode)});
-  }
+  if (auto page = modelBodePage(in.project)) in.bode.push_back(std::move(*page));
   if (frf_ && frf_->result()) {
     if (auto measured = frfBodeData(*frf_->result())) {
       in.bode.push_back({tr("Measured frequency response and fitted model"), measured->summary,

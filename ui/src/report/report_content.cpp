@@ -4,6 +4,7 @@
 
 #include "flexteach/common/version.hpp"
 #include "flexteach/ui/presenters/arm_view_model.hpp"
+#include "flexteach/ui/presenters/bode_view_model.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/report/report_writer.hpp"
 
@@ -96,6 +97,13 @@ ReportContent reportContent(const ReportInput& input) {
   c.exports = input.exports;
   c.bode = input.bode;
   return c;
+}
+
+std::optional<ReportBode> modelBodePage(const io::Project& project) {
+  auto bode = modelBode(project);
+  if (!bode) return std::nullopt;
+  return ReportBode{QObject::tr("Frequency response of the model"), bode->summary,
+                    bodePlotSpec(*bode)};
 }
 
 }  // namespace flexteach::ui

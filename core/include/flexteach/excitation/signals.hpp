@@ -125,6 +125,21 @@ struct ExcitationPeaks {
   double motor_torque = 0.0;          // N·m
 };
 
+// Seconds the last value is held after a signal when its peaks are checked: the stop is part
+// of the test.
+inline constexpr double kPeakTailSeconds = 0.1;
+
+struct SimulatedPeaks {
+  ExcitationPeaks peaks;
+  Eigen::VectorXd motor_pos, load_pos;  // rad, simulated, the first x.size() samples
+};
+
+// The ExcitationPeaks of the commanded motor position x (rad, sampled at T s, from rest at 0,
+// then held kPeakTailSeconds) on the model, and the simulated motor and load positions over x.
+// The one definition of the peaks the design and the runs report. Errors: the simulation's.
+Result<SimulatedPeaks> simulatePeaks(const belt::BeltModel& model, const Eigen::VectorXd& x,
+                                     double T);
+
 struct DesignParams {
   // signal.amplitude: the requested peak; 0 = as large as the limits allow.
   SignalParams signal;

@@ -1,5 +1,5 @@
 #pragma once
-// Fit of the belt model (DESIGN.md §4) to a measured frequency response (FRF): J_M, J_L, K_L, D_L
+// Fit of the belt model (docs/design.md §4) to a measured frequency response (FRF): J_M, J_L, K_L, D_L
 // (and optionally the servo gains Kp, Kv) and a pure delay τ, by nonlinear least squares on the
 // complex logarithm of the FRF. The FRF itself is estimated elsewhere; here it is plain data.
 // Pure numerics, any thread; cancellable. No JSON here (see the io layer for serialisation).
@@ -117,8 +117,9 @@ struct FitFrfParams {
   belt::BeltParams initial{};                               // start; the fixed parameters' values
   std::vector<BeltParam> free = defaultFreeParams();        // 1…6 distinct parameters
   std::vector<std::pair<BeltParam, ParamBounds>> bounds{};  // user bounds (others (0, ∞))
-  // Channels to fit, distinct; empty: every channel in the data. kRatio without a measured ratio
-  // is formed from the motor and load channels.
+  // Channels to fit, distinct; empty: every channel in the data, except a measured ratio when
+  // the motor and load channels are both given (it repeats their information). kRatio without a
+  // measured ratio is formed from the motor and load channels.
   std::vector<FrfChannel> channels{};
   FrfModel model = FrfModel::kSampled;
   bool fit_delay = true;         // fit τ (not with the ratio alone: it cancels there)

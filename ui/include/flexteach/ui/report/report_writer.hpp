@@ -80,6 +80,10 @@ std::vector<std::pair<std::size_t, std::size_t>> reportPlotPages(std::size_t pan
 // The value of a field as the parameter panel shows it.
 QString reportParamValue(const ParamMeta& meta, const io::Project& project);
 ReportContent reportContent(const ReportInput& input);
+// The report's page with the model's Bode plot (presenters/bode_view_model.hpp's modelBode),
+// empty when the project has no model response to show. The GUI's report adds it to every
+// single-axis report.
+std::optional<ReportBode> modelBodePage(const io::Project& project);
 
 // Writes the PDF (A4 portrait) to `path`; returns the number of pages. kIo when it cannot be
 // written.
