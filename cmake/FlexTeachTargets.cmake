@@ -38,6 +38,12 @@ if(FLEXTEACH_UNITY)
   set(CMAKE_UNITY_BUILD_BATCH_SIZE ${FLEXTEACH_UNITY_BATCH})
 endif()
 
+# Test translation units without optimisation: a test's own code (assertions, fixtures, reference
+# values) runs for microseconds, while the code under test is in the libraries, which keep the
+# build type's flags. -O0 halves the compile time of the test TUs (37 % of a fresh build/) and
+# more under the sanitizers (docs/build.md).
+option(FLEXTEACH_TEST_O0 "Compile the test sources at -O0 (the libraries keep their flags)" ON)
+
 # Per-target build settings: warnings and sanitizers are applied to FlexTeach's own targets only,
 # never globally, so third-party headers and Qt's generated code are not affected.
 function(flexteach_target_settings target)
@@ -110,6 +116,9 @@ function(flexteach_add_test_dir name dir)
     # Tests that repeat a costly study for statistics run fewer repetitions under the sanitizers.
     target_compile_definitions(${name} PRIVATE FLEXTEACH_SANITIZED=1)
   endif()
+  if(FLEXTEACH_TEST_O0)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   flexteach_use_pch(${name} ${ARG_PCH})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
@@ -177,6 +186,9 @@ function(flexteach_use_pch target group)
     flexteach_target_settings(${carrier})
     if(FLEXTEACH_SANITIZE AND group STREQUAL "test")
       target_compile_options(${carrier} PRIVATE -Wno-maybe-uninitialized)
+    endif()
+    if(FLEXTEACH_TEST_O0 AND group STREQUAL "test")
+      target_compile_options(${carrier} PRIVATE -O0)  # as the tests that reuse it
     endif()
   endif()
   # The headers' include paths, so a TU that includes them itself finds them; nothing is linked.
