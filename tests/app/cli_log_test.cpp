@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "flexteach/io/project.hpp"
 #include "support/cli_runner.hpp"
 #include "support/csv_columns.hpp"
 
@@ -52,6 +53,31 @@ std::vector<std::string> seriesNames(const json& show) {
 
 bool contains(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+// One project, one hash: `export` writes and `log add` stores io::projectHash of the project
+// file as parsed — the hash the GUI's run, Save Run, export and report carry
+// (tests/ui/project_hash_test.cpp).
+TEST(CliLog, ExportAndLogAddCarryTheProjectHashOfTheFile) {
+  Log log;
+  for (const char* name : {"paper-belt.json", "soft-belt-excitation.json", "paper-arm.json"}) {
+    SCOPED_TRACE(name);
+    std::ifstream in(example(name));
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    auto project = flexteach::io::parseProject(text);
+    ASSERT_TRUE(project) << project.error().message;
+    const std::string want = flexteach::io::projectHash(*project);
+    const auto out = log.tmp / (std::string(name) + ".out.json");
+    CliResult r = runCli("export " + example(name) + " --format json --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream file(out);
+    const json exported = json::parse(file, nullptr, false);
+    ASSERT_FALSE(exported.is_discarded());
+    EXPECT_EQ(exported["metadata"]["project_hash"], want);
+    const std::int64_t id = log.add(name);
+    const json shown = log.ok("show " + std::to_string(id));
+    EXPECT_EQ(shown["project_hash"], want) << shown.dump().substr(0, 400);
+  }
 }
 
 TEST(CliLog, BeltAndArmRunsAreStoredAndReadBackBitForBit) {

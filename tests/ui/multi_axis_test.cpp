@@ -150,6 +150,7 @@ TEST(MultiAxisWindow, RunsPlotsEveryAxisAndEditsTheChosenOne) {
     const auto multi = window.runPresenter()->lastResult().multi;
     RunOutcome first;
     first.belt = std::shared_ptr<const pipeline::BeltRun>(multi, &*multi->axes[0].belt);
+    first.project = std::shared_ptr<const io::Project>(multi, &multi->axes[0].project);
     ExportPresenter presenter(first);
     ExportDialog dialog(&presenter);
     QTemporaryDir tmp;

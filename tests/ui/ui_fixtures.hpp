@@ -18,6 +18,7 @@ inline RunOutcome paperRun() {
   auto run = pipeline::runBelt(io::defaultProject());
   EXPECT_TRUE(run) << run.error().message;
   RunOutcome out;
+  out.project = std::make_shared<const io::Project>(io::defaultProject());
   if (run) out.belt = std::make_shared<pipeline::BeltRun>(std::move(*run));
   return out;
 }

@@ -28,6 +28,7 @@ RunOutcome firstAxis(const RunOutcome& run) {
   if (!run.multi || run.multi->axes.empty()) return run;
   RunOutcome first;
   const pipeline::AxisRun& a = run.multi->axes.front();
+  first.project = std::shared_ptr<const io::Project>(run.multi, &a.project);
   if (a.belt) first.belt = std::shared_ptr<const pipeline::BeltRun>(run.multi, &*a.belt);
   if (a.arm) first.arm = std::shared_ptr<const ArmRunResult>(run.multi, &*a.arm);
   return first;
@@ -72,7 +73,7 @@ void ExportController::runDialog(ExportDialog& dialog) {
 
 bool ExportController::exportMultiTo(ExportDialog& dialog, const QString& path) {
   const RunOutcome& run = runner_->lastResult();
-  auto result = pipeline::exportMulti(*run.multi_project, *run.multi, dialog.presenter()->params(),
+  auto result = pipeline::exportMulti(*run.project, *run.multi, dialog.presenter()->params(),
                                       path.toStdString());
   if (!result) {
     QMessageBox::warning(

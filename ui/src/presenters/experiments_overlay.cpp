@@ -72,19 +72,11 @@ QString comparisonText(const pipeline::MeasurementComparison& c) {
   return lines.join(QLatin1Char('\n'));
 }
 
-storage::RunRecord runRecord(const std::shared_ptr<const pipeline::BeltRun>& belt,
-                             const std::shared_ptr<const ArmRunResult>& arm) {
-  io::Project project;
-  if (belt) {
-    project.kind = io::ProjectKind::kBelt;
-    project.name = belt->name;
-    project.belt = belt->project;
-    return pipeline::beltRunRecord(project, *belt);
-  }
-  project.kind = io::ProjectKind::kArm;
-  project.name = arm->name;
-  project.arm = arm->project;
-  return pipeline::armRunRecord(project, *arm);
+Result<storage::RunRecord> runRecord(const RunOutcome& outcome) {
+  if (!outcome.project) return fail(ErrorCode::kInvalidArgument, "the run has no project");
+  if (outcome.belt) return pipeline::beltRunRecord(*outcome.project, *outcome.belt);
+  if (outcome.arm) return pipeline::armRunRecord(*outcome.project, *outcome.arm);
+  return fail(ErrorCode::kInvalidArgument, "there is no valid run to save");
 }
 
 PlotOverlay runOverlay(const storage::RunRecord& run, int index) {

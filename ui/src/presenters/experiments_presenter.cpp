@@ -126,8 +126,10 @@ void ExperimentsPresenter::saveRun(const RunOutcome& outcome) {
   std::shared_ptr<const void> key = outcome.belt;
   if (!key) key = outcome.arm;
   submit<Result<std::int64_t>>(
-      [belt = outcome.belt, arm = outcome.arm](storage::ExperimentLog& log) {
-        return log.addRun(runRecord(belt, arm));
+      [outcome](storage::ExperimentLog& log) -> Result<std::int64_t> {
+        auto record = runRecord(outcome);
+        if (!record) return fail(record.error());
+        return log.addRun(*record);
       },
       [this, key](Result<std::int64_t> id) {
         if (!id) {

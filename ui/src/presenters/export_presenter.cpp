@@ -73,18 +73,12 @@ void ExportPresenter::setParams(const ex::ExportParams& params) {
 
 Result<ex::ExportData> ExportPresenter::data() const {
   if (source_) return source_(params_.signal);
-  io::Project project;
-  if (run_.belt) {
-    project.kind = io::ProjectKind::kBelt;
-    project.name = run_.belt->name;
-    project.belt = run_.belt->project;
-    return pipeline::beltExportData(project, *run_.belt, params_.signal);
+  // The project as run, so the file's project hash is the run's, the log's and the report's.
+  if (run_.project && run_.belt) {
+    return pipeline::beltExportData(*run_.project, *run_.belt, params_.signal);
   }
-  if (run_.arm) {
-    project.kind = io::ProjectKind::kArm;
-    project.name = run_.arm->name;
-    project.arm = run_.arm->project;
-    return pipeline::armExportData(project, *run_.arm, params_.signal);
+  if (run_.project && run_.arm) {
+    return pipeline::armExportData(*run_.project, *run_.arm, params_.signal);
   }
   return fail(ErrorCode::kInvalidArgument, "there is no valid run to export");
 }

@@ -9,6 +9,7 @@ namespace flexteach::ui {
 RunFunction pipelineRunFunction() {
   return [](const io::Project& project, RunControl& control) {
     RunOutcome outcome;
+    outcome.project = std::make_shared<const io::Project>(project);
     if (project.kind == io::ProjectKind::kMulti) {
       pipeline::MultiRunOptions options;
       options.cancel = &control.cancel;
@@ -16,7 +17,6 @@ RunFunction pipelineRunFunction() {
       auto run = pipeline::runMulti(project, options);
       if (run) {
         outcome.multi = std::make_shared<const pipeline::MultiRun>(std::move(*run));
-        outcome.multi_project = std::make_shared<const io::Project>(project);
       } else {
         outcome.error = run.error();
       }

@@ -95,6 +95,7 @@ void RunPresenter::startPending() {
   watcher->setFuture(QtConcurrent::run([run = run_, project = std::move(project), control] {
     const auto t0 = std::chrono::steady_clock::now();
     RunOutcome outcome = run(project, *control);
+    if (!outcome.project) outcome.project = std::make_shared<const io::Project>(project);
     outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return outcome;
   }));

@@ -22,9 +22,9 @@ struct MeasurementComparison;
 
 namespace flexteach::ui {
 
-// The record `log add` would store for this run (belt or arm; exactly one is set).
-storage::RunRecord runRecord(const std::shared_ptr<const pipeline::BeltRun>& belt,
-                             const std::shared_ptr<const ArmRunResult>& arm);
+// The record `log add` would store for this run: its project as run (RunOutcome::project) and
+// the belt or arm run. kInvalidArgument when the outcome has no project or no belt/arm run.
+Result<storage::RunRecord> runRecord(const RunOutcome& outcome);
 
 struct OverlayBundle {
   std::vector<PlotOverlay> overlays;

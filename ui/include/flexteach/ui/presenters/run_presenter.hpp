@@ -29,7 +29,9 @@ struct RunOutcome {
   std::shared_ptr<const pipeline::BeltRun> belt;
   std::shared_ptr<const ArmRunResult> arm;
   std::shared_ptr<const pipeline::MultiRun> multi;
-  std::shared_ptr<const io::Project> multi_project;  // the multi project that `multi` ran
+  // The project exactly as run (every kind): what Save Run stores, what exports and the report
+  // hash, so the controller file, the log and the report carry one project hash.
+  std::shared_ptr<const io::Project> project;
   std::optional<Error> error;
   double seconds = 0.0;  // wall time of the run function
 };
