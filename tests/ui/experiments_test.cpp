@@ -117,9 +117,8 @@ TEST_F(ExperimentsPresenterTest, OpeningARunRestoresItsProject) {
   ASSERT_TRUE(idle());
   ASSERT_EQ(restored.count(), 1);
   const auto project = restored.at(0).at(0).value<io::Project>();
-  io::Project expected = io::defaultProject();
-  expected.notes.clear();  // a run keeps the inputs, not the project's notes
-  EXPECT_EQ(io::serializeProject(project), io::serializeProject(expected));
+  // The project as run, notes included: the same JSON, so the same project hash.
+  EXPECT_EQ(io::serializeProject(project), io::serializeProject(io::defaultProject()));
   QSignalSpy failed(&presenter_, &ExperimentsPresenter::failed);
   presenter_.openRun(id + 100);
   ASSERT_TRUE(idle());

@@ -47,13 +47,8 @@ TEST(ExportDialog, PreviewAndTotalsAreTheExportersAndABadSettingIsStopped) {
   ASSERT_TRUE(dialog.exportButton()->isEnabled()) << dialog.totalsText().toStdString();
   // The same settings through the core directly: the preview is the file's first lines and the
   // totals carry its final count.
-  auto data = pipeline::beltExportData(
-      [] {
-        io::Project p = io::defaultProject();
-        p.notes.clear();
-        return p;
-      }(),
-      *paperRun().belt, ex::SignalKind::kTaught);
+  auto data =
+      pipeline::beltExportData(io::defaultProject(), *paperRun().belt, ex::SignalKind::kTaught);
   ASSERT_TRUE(data);
   auto rendered = ex::makeExporter(ex::Format::kGalil)->render(*data, presenter.params());
   ASSERT_TRUE(rendered) << rendered.error().message;
