@@ -149,7 +149,9 @@ void registerExcite(CLI::App& app, Action& action) {
   cmd->add_option("--duration", o->duration,
                   "s: the chirp's length; periodic kinds: periods = ceil(duration/period)");
   cmd->add_option("--periods", o->periods, "periods of a multisine or PRBS");
-  cmd->add_option("--amplitude", o->amplitude, "rad, peak of e (0: the largest within the limits)");
+  cmd->add_option("--amplitude", o->amplitude,
+                  "rad: peak of e (multisine), sine amplitude (chirps), ±A (PRBS); 0: the largest "
+                  "within the limits");
   cmd->add_option("--export", o->export_format,
                   "write u in this format: csv | json | cia402 | galil | pvt | pmac | linuxcnc | "
                   "c | mat (with --out)");

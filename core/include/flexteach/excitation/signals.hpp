@@ -40,7 +40,8 @@ inline constexpr double kMaxSamples = 1e8;  // longest signal accepted
 struct SignalParams {
   SignalKind kind = SignalKind::kMultisine;
   double T = 0.00025;         // s, servo period
-  double amplitude = 1e-3;    // rad, the peak max_k |e_k| (chirp and multisine), ±A (PRBS)
+  double amplitude = 1e-3;    // rad: the peak max_k |e_k| (multisine), the sine amplitude (chirps:
+                              // max_k |e_k| ≤ A), ±A (PRBS)
   double f_low_hz = 10.0;     // Hz, > 0
   double f_high_hz = 1000.0;  // Hz, > f_low_hz, < 1/(2T) (PRBS: ≤ 1/(2·divider·T))
   // Chirps: length of the sweep (≥ 1/f_low_hz).
