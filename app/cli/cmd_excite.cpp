@@ -84,7 +84,7 @@ int writeExport(const Options& o, const pipeline::ExcitationRun& run, nlohmann::
   auto data = pipeline::excitationExportData(run, ex::SignalKind::kTaught);
   if (!data) return reportError(data.error());
   auto summary = ex::exportToFile(*data, p, o.out);
-  if (!summary) return reportError(summary.error().withContext("export rejected, nothing written"));
+  if (!summary) return reportExportError(summary.error());
   report["export"] = ex::summaryJson(*summary);
   return kExitOk;
 }

@@ -86,7 +86,7 @@ int runExport(const ExportOptions& o) {
   }
   if (!data) return reportError(data.error());
   auto summary = ex::exportToFile(*data, *params, o.out);
-  if (!summary) return reportError(summary.error().withContext("export rejected, nothing written"));
+  if (!summary) return reportExportError(summary.error());
   nlohmann::json j = ex::summaryJson(*summary);
   j["signal"] = data->meta.signal_name;
   j["project"] = project->name;

@@ -66,6 +66,10 @@ int multiUnsupported(std::string_view command);
 std::optional<io::Project> loadProjectOrReport(const std::string& path);
 // Prints an error to stderr and returns the exit code that fits its kind.
 int reportError(const Error& error);
+// reportError for a failed export: "export rejected, nothing written: …" when the data or the
+// parameters were refused, "export failed: …" when the file could not be written (kIo; the
+// message says whether an existing file is unchanged).
+int reportExportError(const Error& error);
 // Prints JSON to stdout with full double precision.
 void printJson(const nlohmann::json& j);
 

@@ -32,6 +32,11 @@ int reportError(const Error& error) {
   }
 }
 
+int reportExportError(const Error& error) {
+  return reportError(error.withContext(
+      error.code == ErrorCode::kIo ? "export failed" : "export rejected, nothing written"));
+}
+
 void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 
 }  // namespace flexteach::cli

@@ -5,12 +5,14 @@
 // presenter says so; no fixed delay), saved as PNG, and the program exits 0. --report waits the
 // same way and writes the commissioning report (PDF) instead.
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QRegularExpression>
 #include <QTimer>
 #include <iostream>
 
+#include "flexteach/common/atomic_file.hpp"
 #include "flexteach/common/process_tuning.hpp"
 #include "flexteach/common/version.hpp"
 #include "flexteach/io/project.hpp"
@@ -26,8 +28,18 @@ namespace {
 int saveScreenshot(flexteach::ui::MainWindow& window, const QString& path) {
   QApplication::processEvents();  // let layouts settle after the result arrived
   window.plotPanel()->finishDraft();
-  if (!window.grab().save(path, "PNG")) {
-    std::cerr << "flexteach: cannot write " << path.toStdString() << "\n";
+  // Encoded in memory, then written with the checked, atomic writer (a full disk is an error
+  // and leaves an old screenshot intact).
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!window.grab().save(&buffer, "PNG")) {
+    std::cerr << "flexteach: cannot encode the screenshot as PNG\n";
+    return 1;
+  }
+  const std::string_view bytes(png.constData(), static_cast<std::size_t>(png.size()));
+  if (auto w = flexteach::common::writeFileAtomically(path.toStdString(), bytes); !w) {
+    std::cerr << "flexteach: " << w.error().message << "\n";
     return 1;
   }
   return 0;

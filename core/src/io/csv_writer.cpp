@@ -1,9 +1,47 @@
 #include "flexteach/io/csv_writer.hpp"
 
 #include <cstdio>
-#include <memory>
+#include <string>
+
+#include "flexteach/common/atomic_file.hpp"
 
 namespace flexteach::io {
+
+namespace {
+
+constexpr std::size_t kChunkBytes = 1 << 16;  // written (and checked) a chunk at a time
+
+void appendNumber(std::string& out, double value) {
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, "%.17g", value);
+  out.append(buf, static_cast<std::size_t>(n));
+}
+
+Result<void> writeRows(common::TempFile& file, const std::vector<CsvColumn>& columns,
+                       const std::vector<std::string>& comment_lines) {
+  std::string chunk;
+  for (const auto& line : comment_lines) chunk += "#" + line + "\n";
+  for (std::size_t j = 0; j < columns.size(); ++j) {
+    if (j) chunk += ',';
+    chunk += columns[j].name;
+  }
+  chunk += '\n';
+  const Eigen::Index n = columns.front().values->size();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < columns.size(); ++j) {
+      if (j) chunk += ',';
+      appendNumber(chunk, (*columns[j].values)[i]);
+    }
+    chunk += '\n';
+    if (chunk.size() >= kChunkBytes) {
+      if (auto r = file.write(chunk); !r) return r;
+      chunk.clear();
+    }
+  }
+  return file.write(chunk);
+}
+
+}  // namespace
 
 Result<void> writeCsv(const std::filesystem::path& path, const std::vector<CsvColumn>& columns,
                       const std::vector<std::string>& comment_lines) {
@@ -16,29 +54,8 @@ Result<void> writeCsv(const std::filesystem::path& path, const std::vector<CsvCo
                                                    " rows, expected " + std::to_string(n));
     }
   }
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(tmp.c_str(), "wb"), &std::fclose);
-  if (!f) return fail(ErrorCode::kIo, tmp.string() + ": cannot open the file for writing");
-  for (const auto& line : comment_lines) std::fprintf(f.get(), "#%s\n", line.c_str());
-  for (std::size_t j = 0; j < columns.size(); ++j) {
-    std::fprintf(f.get(), "%s%s", j ? "," : "", columns[j].name.c_str());
-  }
-  std::fputc('\n', f.get());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (std::size_t j = 0; j < columns.size(); ++j) {
-      std::fprintf(f.get(), j ? ",%.17g" : "%.17g", (*columns[j].values)[i]);
-    }
-    std::fputc('\n', f.get());
-  }
-  if (std::ferror(f.get()) || std::fflush(f.get()) != 0) {
-    return fail(ErrorCode::kIo, tmp.string() + ": write error (disk full?)");
-  }
-  f.reset();
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) return fail(ErrorCode::kIo, path.string() + ": cannot write (" + ec.message() + ")");
-  return {};
+  return common::writeFileAtomically(
+      path, [&](common::TempFile& file) { return writeRows(file, columns, comment_lines); });
 }
 
 }  // namespace flexteach::io

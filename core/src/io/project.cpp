@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "embedded_examples.hpp"
+#include "flexteach/common/atomic_file.hpp"
 #include "project_sections.hpp"
 
 namespace flexteach::io {
@@ -127,23 +128,7 @@ std::string serializeProject(const Project& project) {
 }
 
 Result<void> saveProject(const Project& project, const std::filesystem::path& path) {
-  const std::string text = serializeProject(project);
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return fail(ErrorCode::kIo, tmp.string() + ": cannot open the file for writing");
-    out << text;
-    out.flush();
-    if (!out) return fail(ErrorCode::kIo, tmp.string() + ": write error");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return fail(ErrorCode::kIo, path.string() + ": cannot replace the file (" + ec.message() + ")");
-  }
-  return {};
+  return common::writeFileAtomically(path, serializeProject(project));
 }
 
 std::string projectHash(const Project& project) {

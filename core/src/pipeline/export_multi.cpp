@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "flexteach/common/atomic_file.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/common/version.hpp"
-#include "flexteach/io/export/atomic_file.hpp"
 #include "flexteach/pipeline/export_run.hpp"
 
 namespace flexteach::pipeline {
@@ -141,7 +141,7 @@ Result<io::exporting::ExportSummary> writeCombined(const io::Project& project, c
     j["axes"] = axes;
     text = j.dump(1) + "\n";
   }
-  if (auto w = io::exporting::writeTextAtomically(path, text); !w) return fail(w.error());
+  if (auto w = common::writeFileAtomically(path, text); !w) return fail(w.error());
   io::exporting::ExportSummary s;
   s.format = params.format;
   s.file = path.string();

@@ -1,9 +1,11 @@
 // Opening, checking and backing up the experiment log.
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <system_error>
 
+#include "flexteach/common/atomic_file.hpp"
 #include "log_impl.hpp"
 
 namespace flexteach::storage {
@@ -198,45 +200,56 @@ Result<CheckReport> ExperimentLog::check() const {
   return report;
 }
 
-Result<void> ExperimentLog::backup(const std::filesystem::path& dest) const {
-  std::filesystem::path tmp = dest;
-  tmp += ".tmp";
-  std::error_code ec;
-  std::filesystem::remove(tmp, ec);
-  {
-    auto out = sql::Db::open(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
-    if (!out) return fail(out.error());
-    sqlite3_backup* b = sqlite3_backup_init(out->get(), "main", impl_->db.get(), "main");
-    if (b == nullptr)
-      return fail(
-          sql::sqliteError(out->get(), sqlite3_errcode(out->get()), tmp.string() + ": backup"));
-    int rc = SQLITE_OK;
-    for (int attempt = 0; attempt < 1000; ++attempt) {  // busy: at most ~10 s
-      rc = sqlite3_backup_step(b, -1);
-      if (rc != SQLITE_OK && rc != SQLITE_BUSY && rc != SQLITE_LOCKED) break;
-      if (rc != SQLITE_OK) sqlite3_sleep(10);
-    }
-    const int finish = sqlite3_backup_finish(b);
-    if (rc != SQLITE_DONE || finish != SQLITE_OK) {
-      auto err =
-          sql::sqliteError(out->get(), rc != SQLITE_DONE ? rc : finish, tmp.string() + ": backup");
-      out->close();
-      std::filesystem::remove(tmp, ec);
-      return fail(err);
-    }
-    // The copy is one self-contained file: no -wal next to it.
-    if (auto r = out->exec("PRAGMA journal_mode = DELETE"); !r) {
-      out->close();
-      std::filesystem::remove(tmp, ec);
-      return fail(r.error().withContext(tmp.string()));
-    }
+namespace {
+
+// SQLite says "database or disk is full"; the user needs to know it is the disk, and which.
+Error backupError(sqlite3* db, int rc, const std::filesystem::path& dest) {
+  if ((rc & 0xff) == SQLITE_FULL) return common::fileError(dest, "write the backup", ENOSPC);
+  return sql::sqliteError(db, rc, dest.string() + ": cannot write the backup: SQLite backup");
+}
+
+// SQLite's online backup into the (empty) file `tmp`, left as one self-contained file.
+Result<void> backupInto(sqlite3* source, const std::filesystem::path& tmp,
+                        const std::filesystem::path& dest) {
+  auto out = sql::Db::open(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  if (!out) return fail(out.error());
+  sqlite3_backup* b = sqlite3_backup_init(out->get(), "main", source, "main");
+  if (b == nullptr) {
+    return fail(backupError(out->get(), sqlite3_errcode(out->get()), dest));
   }
-  std::filesystem::rename(tmp, dest, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    return fail(ErrorCode::kIo, dest.string() + ": cannot write the backup (" + ec.message() + ")");
+  int rc = SQLITE_OK;
+  for (int attempt = 0; attempt < 1000; ++attempt) {  // busy: at most ~10 s
+    rc = sqlite3_backup_step(b, -1);
+    if (rc != SQLITE_OK && rc != SQLITE_BUSY && rc != SQLITE_LOCKED) break;
+    if (rc != SQLITE_OK) sqlite3_sleep(10);
   }
+  const int finish = sqlite3_backup_finish(b);
+  if (rc != SQLITE_DONE || finish != SQLITE_OK) {
+    return fail(backupError(out->get(), rc != SQLITE_DONE ? rc : finish, dest));
+  }
+  // The copy is one self-contained file: no -wal next to it.
+  if (auto r = out->exec("PRAGMA journal_mode = DELETE"); !r) {
+    return fail(r.error().withContext(dest.string() + ": cannot write the backup"));
+  }
+  out->close();
   return {};
+}
+
+}  // namespace
+
+Result<void> ExperimentLog::backup(const std::filesystem::path& dest) const {
+  return common::writeFileAtomically(dest, [this](common::TempFile& file) -> Result<void> {
+    auto r = backupInto(impl_->db.get(), file.path(), file.target());
+    if (!r) {
+      // A failed transaction can leave SQLite's side files next to the temporary file.
+      std::error_code ec;
+      for (const char* side : {"-journal", "-wal", "-shm"}) {
+        std::filesystem::remove(std::filesystem::path(file.path()) += side, ec);
+      }
+      return fail(r.error());
+    }
+    return {};
+  });
 }
 
 }  // namespace flexteach::storage

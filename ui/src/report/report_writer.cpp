@@ -3,6 +3,7 @@
 // paint them with "Page n of N" in the footer.
 #include <qcustomplot.h>
 #include <QAbstractTextDocumentLayout>
+#include <QBuffer>
 #include <QFileInfo>
 #include <QImage>
 #include <QPageLayout>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <functional>
 
+#include "flexteach/common/atomic_file.hpp"
 #include "flexteach/common/version.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/report/report_writer.hpp"
@@ -260,7 +262,11 @@ Result<int> writeReport(const ReportContent& content, const QString& path) {
   if (info.isDir() || !info.absoluteDir().exists()) {
     return fail(QStringLiteral("the folder does not exist"));
   }
-  QPdfWriter writer(path);
+  // Painted into memory, then written with the checked, atomic writer: QPdfWriter on a file
+  // would leave a truncated PDF in place of the old one on a full disk.
+  QBuffer pdf;
+  pdf.open(QIODevice::WriteOnly);
+  QPdfWriter writer(&pdf);
   writer.setResolution(kDpi);
   writer.setPageLayout(
       QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
@@ -294,9 +300,11 @@ Result<int> writeReport(const ReportContent& content, const QString& path) {
   painter.setRenderHint(QPainter::Antialiasing);
   Pages pages(writer, &painter, content, total);
   layout(pages, content, &panel);
-  if (!painter.end()) return fail(QStringLiteral("cannot be written"));
-  QFile check(path);
-  if (!check.exists() || check.size() == 0) return fail(QStringLiteral("cannot be written"));
+  if (!painter.end() || pdf.data().isEmpty()) return fail(QStringLiteral("cannot be painted"));
+  const QByteArray& bytes = pdf.data();
+  const std::string_view content(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+  auto written = common::writeFileAtomically(path.toStdString(), content);
+  if (!written) return tl::unexpected(written.error());
   return total;
 }
 

@@ -17,8 +17,9 @@ struct CsvColumn {
   const Eigen::VectorXd* values = nullptr;
 };
 
-// Errors: kInvalidArgument when columns differ in length, kIo when the file cannot be written
-// (written to a temporary file first, then renamed).
+// Written with common::writeFileAtomically: a failure (a full disk, ...) leaves an existing file
+// intact and no temporary file behind. Errors: kInvalidArgument when columns differ in length,
+// kIo naming the file and the cause when it cannot be written.
 Result<void> writeCsv(const std::filesystem::path& path, const std::vector<CsvColumn>& columns,
                       const std::vector<std::string>& comment_lines = {});
 

@@ -127,8 +127,9 @@ Result<Project> parseProject(std::string_view json_text);
 Result<Project> loadProject(const std::filesystem::path& path);
 // Canonical JSON text (sorted keys, 2-space indent, every field written, %.17g round trip).
 std::string serializeProject(const Project& project);
-// Writes atomically (temporary file in the same folder, then rename): a crash never leaves a
-// half-written project. kIo on failure.
+// Written with common::writeFileAtomically (temporary file in the same folder, checked writes,
+// fsync, rename; mode kept, symlinks followed): a crash or a full disk never leaves a
+// half-written project. Errors: kIo naming the file and the cause; the old file is unchanged.
 Result<void> saveProject(const Project& project, const std::filesystem::path& path);
 // 64-bit FNV-1a of the canonical JSON, as 16 hex digits: identifies a project's content.
 std::string projectHash(const Project& project);

@@ -95,7 +95,8 @@ class ExperimentLog {
   // checks cannot run; findings are in the report.
   Result<CheckReport> check() const;
   // A consistent copy made with SQLite's online backup API while others keep writing; written
-  // to "<dest>.tmp" and renamed, so dest is complete or absent. Errors: kIo.
+  // with common::writeFileAtomically, so dest is complete or as it was (a full disk leaves no
+  // temporary file). Errors: kIo naming dest and the cause.
   Result<void> backup(const std::filesystem::path& dest) const;
 
   struct Impl;

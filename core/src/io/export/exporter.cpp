@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include "flexteach/common/atomic_file.hpp"
 #include "flexteach/common/version.hpp"
-#include "flexteach/io/export/atomic_file.hpp"
 #include "flexteach/io/export/formats.hpp"
 #include "text_common.hpp"
 
@@ -132,7 +132,7 @@ Result<ExportSummary> Exporter::write(const ExportData& data, const ExportParams
                                       const std::filesystem::path& path) const {
   auto r = render(data, params);
   if (!r) return fail(r.error());
-  if (auto w = writeTextAtomically(path, r->text); !w) return fail(w.error());
+  if (auto w = common::writeFileAtomically(path, r->text); !w) return fail(w.error());
   r->summary.file = path.string();
   return r->summary;
 }

@@ -1,12 +1,15 @@
 #include <matio.h>
 
+#include <cerrno>
+
 #include <cctype>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "flexteach/io/export/atomic_file.hpp"
+#include "flexteach/common/atomic_file.hpp"
 #include "flexteach/io/export/formats.hpp"
+#include "mat_verify.hpp"
 #include "text_common.hpp"
 
 namespace flexteach::io::exporting {
@@ -41,12 +44,43 @@ MatVar text(const std::string& s) {
       Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(s.data()), 0));
 }
 
-Result<void> put(mat_t* mat, MatVar var, const std::string& what) {
-  if (!var || Mat_VarWrite(mat, var.get(), MAT_COMPRESSION_NONE) != 0) {
-    return fail(ErrorCode::kIo, "cannot write the MATLAB variable " + what);
+// libmatio does not set errno itself; what the C library left there is the best cause known.
+int lastError() { return errno != 0 ? errno : EIO; }
+
+// Writes one variable and records its name for the check of the closed file.
+class MatWriter {
+ public:
+  explicit MatWriter(common::TempFile& file) : file_(file) {}
+
+  Result<void> create() {
+    errno = 0;
+    mat_.reset(Mat_CreateVer(file_.path().c_str(), nullptr, MAT_FT_MAT5));
+    if (!mat_) return fail(common::fileError(file_.target(), "create the .mat file", lastError()));
+    return {};
   }
-  return {};
-}
+  Result<void> put(MatVar var, const std::string& name) {
+    if (!var) return fail(ErrorCode::kInternal, "cannot build the MATLAB variable " + name);
+    if (Mat_VarWrite(mat_.get(), var.get(), MAT_COMPRESSION_NONE) != 0) {
+      return fail(
+          common::fileError(file_.target(), "write the MATLAB variable " + name, lastError()));
+    }
+    names_.push_back(name);
+    return {};
+  }
+  // Closes the file (its result checked), flushes it to the disk and checks what is there.
+  Result<void> finish() {
+    if (Mat_Close(mat_.release()) != 0) {
+      return fail(common::fileError(file_.target(), "close the .mat file", lastError()));
+    }
+    if (auto r = file_.sync(); !r) return r;
+    return detail::verifyMatFile(file_.path(), file_.target(), names_);
+  }
+
+ private:
+  common::TempFile& file_;
+  MatFile mat_;
+  std::vector<std::string> names_;
+};
 }  // namespace
 
 Result<Rendered> MatExporter::render(const ExportData&, const ExportParams&) const {
@@ -68,31 +102,31 @@ Result<ExportSummary> MatExporter::write(const ExportData& data, const ExportPar
   kv.emplace_back("variables", "t [s], " + name + " [" + std::string(unitName(params.unit)) +
                                    "], run_* series of the run in SI on run_t [s]");
 
-  auto produce = [&](const std::filesystem::path& tmp) -> Result<void> {
-    MatFile mat(Mat_CreateVer(tmp.c_str(), nullptr, MAT_FT_MAT5));
-    if (!mat) return fail(ErrorCode::kIo, tmp.string() + ": cannot create the .mat file");
-    if (auto r = put(mat.get(), column("t", p->t.data(), n), "t"); !r) return r;
-    if (auto r = put(mat.get(), column(name.c_str(), p->value.data(), n), name); !r) return r;
+  auto produce = [&](common::TempFile& file) -> Result<void> {
+    MatWriter mat(file);
+    if (auto r = mat.create(); !r) return r;
+    if (auto r = mat.put(column("t", p->t.data(), n), "t"); !r) return r;
+    if (auto r = mat.put(column(name.c_str(), p->value.data(), n), name); !r) return r;
     if (velocity) {
       const std::string v = name + "_vel";
-      if (auto r = put(mat.get(), column(v.c_str(), p->velocity.data(), n), v); !r) return r;
+      if (auto r = mat.put(column(v.c_str(), p->velocity.data(), n), v); !r) return r;
     }
     if (p->counts) {
       const std::string c = name + "_counts";
       size_t dims[2] = {n, 1};
       MatVar var(Mat_VarCreate(c.c_str(), MAT_C_INT32, MAT_T_INT32, 2, dims,
                                p->counts->positions.data(), 0));
-      if (auto r = put(mat.get(), std::move(var), c); !r) return r;
+      if (auto r = mat.put(std::move(var), c); !r) return r;
     }
     const auto nrun = static_cast<std::size_t>(data.signal.values.size());
     Eigen::VectorXd t_run(static_cast<Eigen::Index>(nrun));
     for (std::size_t k = 0; k < nrun; ++k) {
       t_run[static_cast<Eigen::Index>(k)] = static_cast<double>(k) * data.signal.T;
     }
-    if (auto r = put(mat.get(), column("run_t", t_run.data(), nrun), "run_t"); !r) return r;
+    if (auto r = mat.put(column("run_t", t_run.data(), nrun), "run_t"); !r) return r;
     for (const auto& s : data.series) {
       const std::string v = "run_" + matlabName(s.name, "s");
-      if (auto r = put(mat.get(), column(v.c_str(), s.values.data(), nrun), v); !r) return r;
+      if (auto r = mat.put(column(v.c_str(), s.values.data(), nrun), v); !r) return r;
     }
     std::vector<std::string> fields;
     for (const auto& [k, v] : kv) fields.push_back(k);
@@ -110,9 +144,10 @@ Result<ExportSummary> MatExporter::write(const ExportData& data, const ExportPar
     for (const auto& s : data.series) {
       Mat_VarSetStructFieldByName(meta.get(), fields[i++].c_str(), 0, text(s.unit).release());
     }
-    return put(mat.get(), std::move(meta), "meta");
+    if (auto r = mat.put(std::move(meta), "meta"); !r) return r;
+    return mat.finish();
   };
-  if (auto w = writeAtomically(path, produce); !w) return fail(w.error());
+  if (auto w = common::writeFileAtomically(path, produce); !w) return fail(w.error());
   ExportSummary s = detail::summaryOf(params, *p);
   s.file = path.string();
   s.details = {

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "export_test_util.hpp"
-#include "flexteach/io/export/atomic_file.hpp"
+#include "flexteach/common/atomic_file.hpp"
 #include "flexteach/io/export/exporter.hpp"
 
 namespace flexteach::io::exporting {
@@ -28,12 +28,12 @@ TEST(AtomicWrite, FailureMidwayLeavesTheOldFileIntact) {
   TempDir tmp;
   const fs::path file = tmp.dir / "u.csv";
   std::ofstream(file) << "old content\n";
-  auto r = writeAtomically(file, [](const fs::path& t) -> Result<void> {
-    std::ofstream(t) << "half a fi";  // written, then the export fails
+  auto r = common::writeFileAtomically(file, [](common::TempFile& t) -> Result<void> {
+    std::ofstream(t.path()) << "half a fi";  // written, then the export fails
     return fail(ErrorCode::kIo, "simulated failure midway");
   });
   ASSERT_FALSE(r);
-  EXPECT_EQ(r.error().message, "simulated failure midway");
+  EXPECT_EQ(r.error().message, "simulated failure midway; the existing file is unchanged");
   EXPECT_EQ(test::readFile(file.string()), "old content\n");
   EXPECT_EQ(tmp.entries(), 1u) << "the temporary file is removed";
 }

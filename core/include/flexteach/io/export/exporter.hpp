@@ -1,8 +1,10 @@
 #pragma once
 // One interface for every controller format; one class per format (formats.hpp). An export
 // checks everything a controller would reject (INT32 overflow, per-segment limits, cycle times)
-// before anything is written, and writes the file atomically (temporary file, then rename): a
-// failed export leaves an existing file untouched.
+// before anything is written, and writes the file with common::writeFileAtomically (checked
+// writes, fsync, rename; mode kept, symlinks followed): a failed export, a full disk included,
+// leaves an existing file untouched and no temporary file. The .mat file is checked after
+// libmatio closes it, since libmatio does not report its own write errors.
 
 #include <cstdint>
 #include <filesystem>
@@ -57,7 +59,8 @@ class Exporter {
   // Checks and renders the file content without writing. kUnsupported for binary formats.
   [[nodiscard]] virtual Result<Rendered> render(const ExportData& data,
                                                 const ExportParams& params) const = 0;
-  // Checks, renders and writes `path` atomically. Errors: those of render, kIo.
+  // Checks, renders and writes `path` atomically. Errors: those of render; kIo naming the file
+  // and the cause ("No space left on device", ...) when it cannot be written.
   [[nodiscard]] virtual Result<ExportSummary> write(const ExportData& data,
                                                     const ExportParams& params,
                                                     const std::filesystem::path& path) const;

@@ -70,8 +70,9 @@ std::vector<std::pair<std::size_t, std::size_t>> reportPlotPages(std::size_t pan
 QString reportParamValue(const ParamMeta& meta, const io::Project& project);
 ReportContent reportContent(const ReportInput& input);
 
-// Writes the PDF (A4 portrait) to `path`; returns the number of pages. kIo when it cannot be
-// written.
+// Paints the PDF (A4 portrait) in memory and writes it to `path` with
+// common::writeFileAtomically (a full disk leaves an old report intact); returns the number of
+// pages. Errors: kIo naming the file and the cause when it cannot be painted or written.
 Result<int> writeReport(const ReportContent& content, const QString& path);
 
 }  // namespace flexteach::ui
