@@ -32,8 +32,7 @@ int saveScreenshot(flexteach::ui::MainWindow& window, const QString& path) {
   // and leaves an old screenshot intact).
   QByteArray png;
   QBuffer buffer(&png);
-  buffer.open(QIODevice::WriteOnly);
-  if (!window.grab().save(&buffer, "PNG")) {
+  if (!buffer.open(QIODevice::WriteOnly) || !window.grab().save(&buffer, "PNG")) {
     std::cerr << "flexteach: cannot encode the screenshot as PNG\n";
     return 1;
   }

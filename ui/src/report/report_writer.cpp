@@ -265,7 +265,7 @@ Result<int> writeReport(const ReportContent& content, const QString& path) {
   // Painted into memory, then written with the checked, atomic writer: QPdfWriter on a file
   // would leave a truncated PDF in place of the old one on a full disk.
   QBuffer pdf;
-  pdf.open(QIODevice::WriteOnly);
+  if (!pdf.open(QIODevice::WriteOnly)) return fail(QStringLiteral("cannot be painted"));
   QPdfWriter writer(&pdf);
   writer.setResolution(kDpi);
   writer.setPageLayout(
@@ -302,8 +302,8 @@ Result<int> writeReport(const ReportContent& content, const QString& path) {
   layout(pages, content, &panel);
   if (!painter.end() || pdf.data().isEmpty()) return fail(QStringLiteral("cannot be painted"));
   const QByteArray& bytes = pdf.data();
-  const std::string_view content(bytes.constData(), static_cast<std::size_t>(bytes.size()));
-  auto written = common::writeFileAtomically(path.toStdString(), content);
+  const std::string_view pdf_bytes(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+  auto written = common::writeFileAtomically(path.toStdString(), pdf_bytes);
   if (!written) return tl::unexpected(written.error());
   return total;
 }
