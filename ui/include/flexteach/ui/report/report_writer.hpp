@@ -85,8 +85,9 @@ ReportContent reportContent(const ReportInput& input);
 // single-axis report.
 std::optional<ReportBode> modelBodePage(const io::Project& project);
 
-// Writes the PDF (A4 portrait) to `path`; returns the number of pages. kIo when it cannot be
-// written.
+// Paints the PDF (A4 portrait) in memory and writes it to `path` with
+// common::writeFileAtomically (a full disk leaves an old report intact); returns the number of
+// pages. Errors: kIo naming the file and the cause when it cannot be painted or written.
 Result<int> writeReport(const ReportContent& content, const QString& path);
 
 }  // namespace flexteach::ui
