@@ -4,6 +4,9 @@ add_executable(flexteach-cli ${cli_sources})
 target_link_libraries(flexteach-cli PRIVATE flexteach::core CLI11::CLI11)
 flexteach_target_settings(flexteach-cli)
 flexteach_use_pch(flexteach-cli cli)
+if(FLEXTEACH_SANITIZE)
+  flexteach_fast_start(flexteach-cli)  # the CLI tests start it ~300 times; keep PIE when shipped
+endif()
 
 if(FLEXTEACH_BUILD_GUI)
   file(GLOB gui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)

@@ -2,13 +2,16 @@
 # ccache when present: a rebuilt tree (a fresh clone, CI on the same machine, a switched branch)
 # compiles from the cache in the user's cache folder. Paths are relative to the source root
 # (CCACHE_BASEDIR), so another clone of the same commit hits too; the sloppiness is what ccache
-# needs to cache compilations with precompiled headers (-fpch-preprocess below).
+# needs to cache compilations with precompiled headers (-fpch-preprocess below). Depend mode:
+# ccache hashes the dependency file the compiler writes anyway (-MD) instead of running the
+# preprocessor first, so a cold cache costs (almost) nothing over a plain compile.
 option(FLEXTEACH_CCACHE "Compile through ccache when it is installed" ON)
 find_program(FLEXTEACH_CCACHE_PROGRAM ccache)
 if(FLEXTEACH_CCACHE AND FLEXTEACH_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER
       ${CMAKE_COMMAND} -E env
       "CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime"
+      "CCACHE_DEPEND=1"
       "CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}" ${FLEXTEACH_CCACHE_PROGRAM})
   set(FLEXTEACH_USING_CCACHE ON)
 endif()
@@ -66,6 +69,15 @@ function(flexteach_target_settings target)
   endif()
 endfunction()
 
+# Executables that start hundreds of times in the tests (one process per test, and the CLI the
+# CLI tests run) link without PIE: a sanitized PIE test executable carries ~900,000 dynamic
+# relocations (ASan's global descriptors, vtables), which cost ~6,000 page faults and 0.1–0.15 s
+# at every start (docs/build.md). Not for Qt executables: Qt's data symbols must not be copied
+# into a non-PIE executable (copy relocations break Qt's protected visibility).
+function(flexteach_fast_start target)
+  target_link_options(${target} PRIVATE -no-pie)
+endfunction()
+
 # One static library per core area: flexteach_<area>, alias flexteach::<area>. Sources are the
 # .cpp files under core/src/<area>/; public headers live in core/include/flexteach/<area>/.
 function(flexteach_add_area area)
@@ -118,6 +130,9 @@ function(flexteach_add_test_dir name dir)
   endif()
   if(FLEXTEACH_TEST_O0)
     target_compile_options(${name} PRIVATE -O0)
+  endif()
+  if(ARG_PCH STREQUAL "test")
+    flexteach_fast_start(${name})
   endif()
   flexteach_use_pch(${name} ${ARG_PCH})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
