@@ -17,6 +17,7 @@ namespace flexteach::identification::detail {
 struct FrfFitChannel {
   FrfChannel channel = FrfChannel::kMotor;
   Eigen::VectorXcd measured;        // rad/rad (a formed ratio: load/motor)
+  Eigen::VectorXcd log_measured;    // log(measured): ln|H| + j·arg H, arg in (−π, π]
   Eigen::VectorXd weight;           // w per line, 0 outside the band
   Eigen::VectorXd eps;              // relative noise ε per line; empty without coherence and N
   std::vector<Eigen::Index> lines;  // the band's lines with w > 0
@@ -34,9 +35,12 @@ struct FrfPrepared {
 // identifiability refusals of the ratio alone (kInfeasible).
 Result<FrfPrepared> prepareFrfData(const FrfData& data, const FitFrfParams& params);
 
-// The model's motor and load responses (rad/rad, no delay) at every line.
+// The model's motor and load responses (rad/rad, no delay) at every line, and their logarithms
+// (ln|H| + j·arg H) where a fitted channel needs them (else empty): the residuals are differences
+// of logarithms, so a delay scan or the ratio costs no further log or exp per line.
 struct FrfResponse {
   Eigen::VectorXcd motor, load;
+  Eigen::VectorXcd log_motor, log_load;
 };
 
 // x = [θ_1 … θ_p, (τ − τ₀)/T (if fitted)]; residuals per channel: [Re; Im] of w·log(H/H_model).
@@ -59,7 +63,9 @@ class FrfProblem {
   void residualsOf(const FrfResponse& r, double tau, Eigen::VectorXd& out) const;
   // Residuals at x; a large constant vector for an invalid candidate. False on cancel.
   bool residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r);
-  bool jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& J);  // central differences
+  // Central differences in θ; the delay's column is exact: ∂/∂(τ/T) of w·arg(H_meas/H_model)
+  // is w·ω·T (0 for the real parts and the ratio).
+  bool jacobian(const Eigen::VectorXd& x, Eigen::MatrixXd& J);
   [[nodiscard]] bool cancelled() const { return cancelled_; }
   [[nodiscard]] int evaluations() const { return evaluations_; }
   [[nodiscard]] const std::vector<ParamMap>& maps() const { return maps_; }
@@ -68,6 +74,9 @@ class FrfProblem {
   const FrfPrepared& data_;
   const FitFrfParams& params_;
   std::vector<ParamMap> maps_;
+  Eigen::VectorXcd points_;  // per line: z = e^{jωT} (sampled model) or jω (continuous)
+  bool need_log_motor_ = false, need_log_load_ = false;
+  Eigen::VectorXd rp_, rm_;   // the Jacobian's residual buffers
   double delay_start_ = 0.0;  // s, τ at x_last = 0 (the fixed τ when not fitted)
   int values_ = 0;
   double penalty_ = 1.0;

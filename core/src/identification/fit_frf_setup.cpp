@@ -245,6 +245,7 @@ FrfFitChannel makeChannel(FrfChannel c, const FrfData& d, const Eigen::Array<boo
     eps = relativeNoise(src);
     has_n = src.averages.has_value() || src.noise_band.has_value();
   }
+  out.log_measured = out.measured.array().log().matrix();
   const Eigen::Index n = out.measured.size();
   out.weight = Eigen::VectorXd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i) {

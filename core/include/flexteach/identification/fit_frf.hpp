@@ -30,7 +30,12 @@
 //   scale). Lines with ε > max_noise_band are dropped (the log-linear error model fails there).
 // - Free parameters through the bounded maps of identifyBelt (identify_belt.hpp, Method); τ
 //   unbounded, fitted in samples. Minimiser: Eigen's Levenberg–Marquardt with a central-
-//   difference Jacobian.
+//   difference Jacobian in θ (the delay's column is exact: w·ω·T on the phase rows).
+// - Evaluation: per parameter vector one complex Schur decomposition of the balanced A_d (or A),
+//   then per line a triangular 4×4 solve; agrees with lti::discreteResponse (continuousResponse)
+//   to ~1e-12 relative up to 0.45/T, ~2e-11 up to 1/(2T) near the load's sampling zero
+//   (tests/core/identification/fit_frf_model_test.cpp). 2000 lines, 4 parameters and τ: ~0.1 s
+//   (bench/README.md, sixth round).
 // - Starts: the project's values and data-driven starts: the anti-resonance ω_a (the dip of
 //   |H_M| relative to the rigid-body response of the project's total inertia, or the peak of the
 //   ratio) gives K_L/J_L = ω_a², the resonance ω_r (the peak of |H_M| or |H_L| relative to the
