@@ -1,6 +1,6 @@
 #pragma once
-// Fit of the belt model (docs/design.md §4) to a measured frequency response (FRF): J_M, J_L, K_L, D_L
-// (and optionally the servo gains Kp, Kv) and a pure delay τ, by nonlinear least squares on the
+// Fit of the belt model (docs/design.md §4) to a measured frequency response (FRF): J_M, J_L, K_L,
+// D_L (and optionally the servo gains Kp, Kv) and a pure delay τ, by nonlinear least squares on the
 // complex logarithm of the FRF. The FRF itself is estimated elsewhere; here it is plain data.
 // Pure numerics, any thread; cancellable. No JSON here (see the io layer for serialisation).
 //
