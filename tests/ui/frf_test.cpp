@@ -126,6 +126,10 @@ TEST(FrfDialog, EstimatesFitsShowsTheBodeAndAppliesAsOneUndoStep) {
                                             numberText(fit->identified[2].ci_high)));
   EXPECT_EQ(t->item(2, 4)->text(), QStringLiteral("N·m/rad"));
   EXPECT_NEAR(fit->params.K_L, frfTruth(project).K_L, 0.03 * frfTruth(project).K_L);
+  // The fit explains the measurement within its noise (the dialog shows no warning).
+  EXPECT_NEAR(fit->sigma, 1.0, 0.15);
+  EXPECT_NEAR(fit->params.D_L, frfTruth(project).D_L, 0.12 * frfTruth(project).D_L);
+  for (const auto& w : a.fit->warnings) ADD_FAILURE() << w.code << ": " << w.message;
   EXPECT_NEAR(fit->params.J_L, frfTruth(project).J_L, 0.03 * frfTruth(project).J_L);
   bool modal = false;
   for (int r = 0; r < t->rowCount(); ++r) {

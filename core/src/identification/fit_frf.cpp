@@ -79,7 +79,9 @@ void fillChannels(FitFrfResult& out, const FrfProblem& problem, const FrfPrepare
     f.rms_log_magnitude = std::sqrt(ss_mag / k);
     f.rms_phase_rad = std::sqrt(ss_phase / k);
     if (c.eps.size() > 0) {
-      f.noise_band = c.eps.cwiseProduct(f.measured.cwiseAbs());
+      f.noise_band = c.sigma.size() > 0
+                         ? Eigen::VectorXd(c.sigma / std::sqrt(2.0))
+                         : Eigen::VectorXd(c.eps.cwiseProduct(f.measured.cwiseAbs()));
       std::size_t in = 0;
       for (Eigen::Index i : c.lines) {
         if (std::abs(f.measured[i] - f.model[i]) <= 2.0 * f.noise_band[i]) ++in;
@@ -104,6 +106,45 @@ void fillChannels(FitFrfResult& out, const FrfProblem& problem, const FrfPrepare
   }
 }
 
+// New weights √2|H_model|/σ on the fixed lines of every channel with an absolute σ; false when
+// no channel has one or the model at x is invalid.
+bool reweight(FrfProblem& problem, FrfPrepared& data, const Eigen::VectorXd& x) {
+  bool any = false;
+  for (const detail::FrfFitChannel& c : data.channels) any = any || c.sigma.size() > 0;
+  if (!any) return false;
+  const double tau = problem.delayAt(x);
+  const auto resp = problem.response(problem.paramsAt(x));
+  if (!resp) return false;
+  for (detail::FrfFitChannel& c : data.channels) {
+    if (c.sigma.size() == 0) continue;
+    const Eigen::VectorXcd model = problem.channelModel(*resp, c, tau);
+    for (Eigen::Index i : c.lines) {
+      c.eps[i] = c.sigma[i] / (std::sqrt(2.0) * std::abs(model[i]));
+      c.weight[i] = 1.0 / c.eps[i];
+    }
+  }
+  problem.weightsChanged();
+  return true;
+}
+
+// Iteratively reweighted least squares for channels with an absolute σ (fit_frf.hpp, Method):
+// each round re-evaluates the weights at the optimum and solves again from there.
+Result<Minimum> reweightedMinimum(FrfProblem& problem, FrfPrepared& data, Minimum best,
+                                  const FitFrfParams& params) {
+  for (int round = 0; round < kFrfReweightRounds; ++round) {
+    if (!reweight(problem, data, best.x)) break;
+    auto next = minimise(problem, {best.x}, params);
+    if (!next) return next;
+    const double moved = (next->x - best.x).cwiseAbs().maxCoeff();
+    next->start = best.start;
+    next->iterations += best.iterations;
+    best = *next;
+    if (moved < 1e-7) break;
+  }
+  if (problem.cancelled()) return fail(cancelled());
+  return best;
+}
+
 }  // namespace
 
 Result<FitFrfResult> fitFrf(const FrfData& data, const FitFrfParams& params) {
@@ -115,6 +156,8 @@ Result<FitFrfResult> fitFrf(const FrfData& data, const FitFrfParams& params) {
   const auto starts = detail::frfStartingPoints(problem, *prepared, params);
   if (problem.cancelled()) return fail(cancelled());
   auto best = minimise(problem, starts, params);
+  if (!best) return fail(best.error());
+  best = reweightedMinimum(problem, *prepared, *best, params);
   if (!best) return fail(best.error());
   const Eigen::VectorXd& x = best->x;
 

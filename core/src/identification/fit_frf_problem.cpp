@@ -41,14 +41,12 @@ double wrapPhase(double a) {
 FrfProblem::FrfProblem(const FrfPrepared& data, const FitFrfParams& params,
                        std::vector<ParamMap> maps)
     : data_(data), params_(params), maps_(std::move(maps)), delay_start_(params.delay_initial_s) {
-  double wmax = 0.0;
   for (const FrfFitChannel& c : data.channels) {
     values_ += 2 * static_cast<int>(c.lines.size());
-    wmax = std::max(wmax, c.weight.maxCoeff());
     need_log_motor_ = need_log_motor_ || c.channel != FrfChannel::kLoad;
     need_log_load_ = need_log_load_ || c.channel != FrfChannel::kMotor;
   }
-  penalty_ = 1e3 * (1.0 + wmax);
+  weightsChanged();
   points_.resize(data.omega.size());
   for (Eigen::Index i = 0; i < points_.size(); ++i) {
     const double w = data.omega[i];
@@ -142,6 +140,12 @@ void FrfProblem::residualsOf(const FrfResponse& r, double tau, Eigen::VectorXd& 
     }
     at += 2 * k;
   }
+}
+
+void FrfProblem::weightsChanged() {
+  double wmax = 0.0;
+  for (const FrfFitChannel& c : data_.channels) wmax = std::max(wmax, c.weight.maxCoeff());
+  penalty_ = 1e3 * (1.0 + wmax);
 }
 
 bool FrfProblem::residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r) {

@@ -20,6 +20,7 @@ struct FrfFitChannel {
   Eigen::VectorXcd log_measured;    // log(measured): ln|H| + j·arg H, arg in (−π, π]
   Eigen::VectorXd weight;           // w per line, 0 outside the band
   Eigen::VectorXd eps;              // relative noise ε per line; empty without coherence and N
+  Eigen::VectorXd sigma;            // absolute σ of Ĥ per line (reweighted channels); else empty
   std::vector<Eigen::Index> lines;  // the band's lines with w > 0
 };
 
@@ -61,6 +62,8 @@ class FrfProblem {
                                               double tau) const;
   // The weighted residuals of a response with delay tau.
   void residualsOf(const FrfResponse& r, double tau, Eigen::VectorXd& out) const;
+  // The data's weights were changed (reweighting): refreshes what depends on them.
+  void weightsChanged();
   // Residuals at x; a large constant vector for an invalid candidate. False on cancel.
   bool residuals(const Eigen::VectorXd& x, Eigen::VectorXd& r);
   // Central differences in θ; the delay's column is exact: ∂/∂(τ/T) of w·arg(H_meas/H_model)

@@ -134,15 +134,31 @@ Result<void> checkChannel(std::string_view name, const FrfChannelData& c, Eigen:
       }
     }
   }
+  if (c.std_dev) {
+    if (c.std_dev->size() != n) {
+      return invalid(ch + ".std_dev has " + std::to_string(c.std_dev->size()) +
+                     " lines but f_hz has " + std::to_string(n));
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double e = (*c.std_dev)[i];
+      if (!(e >= 0.0)) {
+        return invalid(ch + ".std_dev[" + std::to_string(i) + "] must be >= 0 (or inf), got " +
+                       formatNumber(e));
+      }
+    }
+  }
   if (c.averages && !(std::isfinite(*c.averages) && *c.averages >= 1.0)) {
     return invalid(ch + ".averages must be finite and >= 1, got " + formatNumber(*c.averages));
   }
   return {};
 }
 
-// The given noise band, else ε = √((1 − γ²)/(2 γ² N)) per line (∞ for γ² = 0); empty without
-// coherence; N = 1 if absent.
+// σ/(√2|Ĥ|) for an absolute σ (the start of the reweighting), else the given noise band, else
+// ε = √((1 − γ²)/(2 γ² N)) per line (∞ for γ² = 0); empty without coherence; N = 1 if absent.
 Eigen::VectorXd relativeNoise(const FrfChannelData& c) {
+  if (c.std_dev) {
+    return (c.std_dev->array() / (std::sqrt(2.0) * c.H.array().abs())).matrix();
+  }
   if (c.noise_band) return *c.noise_band;
   if (!c.coherence) return {};
   const double N = c.averages.value_or(1.0);
@@ -187,7 +203,7 @@ Result<void> checkConsistent(
   for (bool coherence : {true, false}) {
     std::string with, without;
     for (const auto& [name, c] : s) {
-      const bool has = c->noise_band.has_value() ||
+      const bool has = c->noise_band.has_value() || c->std_dev.has_value() ||
                        (coherence ? c->coherence.has_value() : c->averages.has_value());
       std::string& list = has ? with : without;
       list += (list.empty() ? "" : ", ") + std::string(name);
@@ -238,14 +254,16 @@ FrfFitChannel makeChannel(FrfChannel c, const FrfData& d, const Eigen::Array<boo
     out.measured = d.load->H.cwiseQuotient(d.motor->H);
     const Eigen::VectorXd em = relativeNoise(*d.motor), el = relativeNoise(*d.load);
     if (em.size() > 0) eps = (em.array().square() + el.array().square()).sqrt().matrix();
-    has_n = d.motor->averages.has_value() || d.motor->noise_band.has_value();
+    has_n = d.motor->averages.has_value() || d.motor->noise_band.has_value() ||
+            d.motor->std_dev.has_value();
   } else {
     const FrfChannelData& src = c == FrfChannel::kMotor  ? *d.motor
                                 : c == FrfChannel::kLoad ? *d.load
                                                          : *d.ratio;
     out.measured = src.H;
     eps = relativeNoise(src);
-    has_n = src.averages.has_value() || src.noise_band.has_value();
+    has_n = src.averages.has_value() || src.noise_band.has_value() || src.std_dev.has_value();
+    if (src.std_dev) out.sigma = *src.std_dev;
   }
   out.log_measured = out.measured.array().log().matrix();
   const Eigen::Index n = out.measured.size();

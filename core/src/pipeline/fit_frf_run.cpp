@@ -45,30 +45,23 @@ Eigen::VectorXd phaseDeg(const Eigen::VectorXcd& H) {
   return p;
 }
 
-// ε_i = √(mean σ_H²)/(√2 exp(mean ln|Ĥ|)), both means over the lines i − h … i + h (clipped at
-// the ends). The per-period spread σ_H (absolute, complex) of one line has only 2(M − 1) degrees
-// of freedom, and dividing by that line's own |Ĥ| would make the weight |Ĥ|/σ_H grow with the
-// line's own error (lines whose noise raised |Ĥ| weigh more): a bias of ln|H| of ≈ +2ε², −0.25 %
-// on K_L in the acceptance test. Averaging over 2h + 1 lines divides both effects by ≈ 2h + 1;
-// the weights then vary smoothly, and a smooth weight error only costs efficiency, not bias.
-Eigen::VectorXd smoothedNoiseBand(const excitation::FrfChannel& c, int half_width) {
+// σ_i = √(mean σ_H²) over the lines i − h … i + h (clipped at the ends); see
+// FrfChannelRoles::noise_half_width for why the spread is averaged and not divided by |Ĥ| here.
+Eigen::VectorXd smoothedStdDev(const excitation::FrfChannel& c, int half_width) {
   const Eigen::Index n = c.H.size();
-  Eigen::VectorXd var(n), logmag(n), eps(n);
+  Eigen::VectorXd var(n), sd(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double sd = c.std_dev[i];
-    var[i] = std::isfinite(sd) ? sd * sd : std::numeric_limits<double>::infinity();
-    logmag[i] = std::log(std::abs(c.H[i]));
+    const double s = c.std_dev[i];
+    var[i] = std::isfinite(s) ? s * s : std::numeric_limits<double>::infinity();
   }
   const Eigen::Index h = half_width;
   for (Eigen::Index i = 0; i < n; ++i) {
     const Eigen::Index lo = std::max<Eigen::Index>(0, i - h), hi = std::min(n - 1, i + h);
     const auto k = static_cast<double>(hi - lo + 1);
-    const double v = var.segment(lo, hi - lo + 1).sum() / k;
-    const double m = std::exp(logmag.segment(lo, hi - lo + 1).sum() / k);
-    eps[i] = std::sqrt(v) / (std::sqrt(2.0) * m);
-    if (!(eps[i] >= 0.0)) eps[i] = std::numeric_limits<double>::infinity();
+    sd[i] = std::sqrt(var.segment(lo, hi - lo + 1).sum() / k);
+    if (!(sd[i] >= 0.0)) sd[i] = std::numeric_limits<double>::infinity();
   }
-  return eps;
+  return sd;
 }
 
 Result<identification::FrfChannelData> mapChannel(const excitation::FrfChannel& c,
@@ -84,7 +77,7 @@ Result<identification::FrfChannelData> mapChannel(const excitation::FrfChannel& 
   d.coherence = c.coherence;
   d.averages = static_cast<double>(averages);
   if (spread && c.std_dev.size() == lines && averages >= 2) {
-    d.noise_band = smoothedNoiseBand(c, half_width);
+    d.std_dev = smoothedStdDev(c, half_width);
   }
   return d;
 }

@@ -54,8 +54,8 @@ FitFrfResult fitAt(const BeltParams& b, FrfModel model, double tau) {
   d.T = kT;
   d.f_hz = testLines();
   const TrueFrf h = trueFrf(b, d.f_hz, tau, model == FrfModel::kSampled);
-  d.motor = FrfChannelData{h.motor, std::nullopt, std::nullopt, std::nullopt};
-  d.load = FrfChannelData{h.load, std::nullopt, std::nullopt, std::nullopt};
+  d.motor = channelOf(h.motor);
+  d.load = channelOf(h.load);
   FitFrfParams p;
   p.initial = b;
   p.initial.D_L *= 1.1;

@@ -58,8 +58,7 @@ TEST(FitFrf, TheoryMatchesLtiDiscreteResponse) {
 TEST(FitFrf, DefaultChannelsLeaveOutAMeasuredRatioWhenMotorAndLoadAreThere) {
   const BeltParams truth = softBelt();
   FrfData d = makeData(truth);
-  d.ratio =
-      FrfChannelData{d.load->H.cwiseQuotient(d.motor->H), std::nullopt, std::nullopt, std::nullopt};
+  d.ratio = channelOf(d.load->H.cwiseQuotient(d.motor->H));
   FitFrfParams p;
   p.initial = startFrom(truth);
   auto r = fitFrf(d, p);
@@ -240,8 +239,7 @@ TEST(FitFrf, RatioRecoversAntiresonanceAndRefusesServoGains) {
   // Continuous: the ratio is exactly K_L/(J_L s² + D_L s + K_L), for every J_L.
   {
     FrfData d = makeData(truth, 0.0, false);
-    d.ratio = FrfChannelData{d.load->H.cwiseQuotient(d.motor->H), std::nullopt, std::nullopt,
-                             std::nullopt};
+    d.ratio = channelOf(d.load->H.cwiseQuotient(d.motor->H));
     d.motor.reset();
     d.load.reset();
     FitFrfParams pc = p;

@@ -23,6 +23,13 @@ using cd = std::complex<double>;
 constexpr double kT = 0.25e-3;
 constexpr double kPi = std::numbers::pi;
 
+// A channel with H only (no noise model).
+inline FrfChannelData channelOf(Eigen::VectorXcd H) {
+  FrfChannelData c;
+  c.H = std::move(H);
+  return c;
+}
+
 inline BeltParams paperBelt() { return BeltParams{}; }
 inline BeltParams softBelt() {
   BeltParams p;
@@ -116,8 +123,8 @@ inline FrfData makeData(const BeltParams& truth, double delay_samples = 0.0, boo
   d.T = kT;
   d.f_hz = logLines();
   const TrueFrf h = trueFrf(truth, d.f_hz, delay_samples * kT, sampled);
-  d.motor = FrfChannelData{h.motor, std::nullopt, std::nullopt, std::nullopt};
-  d.load = FrfChannelData{h.load, std::nullopt, std::nullopt, std::nullopt};
+  d.motor = channelOf(h.motor);
+  d.load = channelOf(h.load);
   return d;
 }
 

@@ -10,7 +10,8 @@
 // dominated lines (γ̂² ≥ ~1/N), underestimating the load's weak high-frequency lines' error
 // 3–10×; (2) weights from a line's own |Ĥ| grow with that line's error (a +2ε² bias of ln|H|).
 // Fixed in the method: frfDataFromEstimate now passes the per-period spread averaged over ±10
-// lines as FrfChannelData::noise_band, and fitFrf drops lines with ε > max_noise_band (0.2).
+// lines as FrfChannelData::std_dev (fitFrf divides it by the model's |H|), and fitFrf drops
+// lines with ε > max_noise_band (0.2).
 // Quantisation without enough noise is periodic, invisible to both noise bands (σ = 1 µrad:
 // errors 30–5000× the band); the noise here (0.3 mrad ≈ half a count) dithers it.
 
@@ -77,6 +78,7 @@ struct Excitation {
   std::int64_t period = 8192;
   int periods = 9;  // the first is discarded
   bool quantised = true;
+  double f_low_hz = 0.0, f_high_hz = 0.0;  // Hz; 0: excitation::defaultBand of the model
 };
 
 struct Measurement {
@@ -93,8 +95,8 @@ Measurement measure(const belt::BeltModel& model, const Excitation& s, unsigned 
   sp.amplitude = s.amplitude;
   auto band = excitation::defaultBand(model, kT);
   EXPECT_TRUE(band);
-  sp.f_low_hz = band->f_low_hz;
-  sp.f_high_hz = band->f_high_hz;
+  sp.f_low_hz = s.f_low_hz > 0.0 ? s.f_low_hz : band->f_low_hz;
+  sp.f_high_hz = s.f_high_hz > 0.0 ? s.f_high_hz : band->f_high_hz;
   sp.period_samples = s.period;
   sp.periods = s.periods;
   auto sig = excitation::makeSignal(sp);
@@ -228,6 +230,54 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
     EXPECT_GT(std::sqrt(z / kSeeds), 0.75);
     EXPECT_LT(std::sqrt(z / kSeeds), 1.25);
   }
+}
+
+// resources/examples/soft-belt-excitation.json measured on a drive 15–30 % off its project:
+// Kp = 15 1/s, f_a ≈ 30 Hz with ζ_a ≈ 0.002, so |H_M| falls by ~50 dB within a line of the
+// anti-resonance; 3 averaged periods, white noise only. An earlier relative noise band from the
+// average of ln|Ĥ| over ±10 lines overweighted the dip's lines ~30×: here σ 1.09–1.25 and D_L
+// up to 16 % off (σ 2.15, D_L −54 % and 77 % within 2 noise bands on the GUI test's noise).
+// With the absolute per-period spread divided by the model's |H| (iteratively reweighted):
+// σ 0.96–1.04, D_L within 3 %, 84–88 % within 2 noise bands.
+TEST(FrfLoop, DeepAntiResonanceDipOfTheSoftBeltExampleIsWeightedByTheModel) {
+  belt::BeltParams truth;
+  truth.Kp = 15.0;
+  truth.Kv = 0.0023;
+  truth.J_M = 1.5e-5;
+  truth.J_L = 1.7e-5;
+  truth.K_L = 0.6;
+  truth.D_L = 2.6e-5;
+  auto model = belt::makeBeltModel(truth);
+  ASSERT_TRUE(model);
+  Excitation setup;
+  setup.amplitude = 0.43;
+  setup.noise_rad = 2e-3 * setup.amplitude;
+  setup.periods = 4;
+  setup.quantised = false;
+  setup.f_low_hz = 5.0;
+  setup.f_high_hz = 120.0;
+  const int seeds = kSanitized ? 1 : 6;
+  double band_sum = 0.0;
+  for (unsigned seed = 1; seed <= static_cast<unsigned>(seeds); ++seed) {
+    const Measurement m = measure(*model, setup, seed, 0);
+    auto frf = estimate(m);
+    ASSERT_TRUE(frf) << frf.error().message;
+    auto data = frfDataFromEstimate(*frf, kT);
+    ASSERT_TRUE(data) << data.error().message;
+    auto r = identification::fitFrf(*data, fitParams(truth));
+    ASSERT_TRUE(r) << r.error().message;
+    std::printf("[ seed %2u  ] sigma %.3f D_L %+.2f%% K_L %+.3f%% in2band %.3f\n", seed, r->sigma,
+                100 * (r->params.D_L / truth.D_L - 1), 100 * (r->params.K_L / truth.K_L - 1),
+                r->within_noise_band);
+    EXPECT_GT(r->sigma, 0.85) << "seed " << seed;
+    EXPECT_LT(r->sigma, 1.15) << "seed " << seed;
+    EXPECT_NEAR(r->params.D_L, truth.D_L, 0.12 * truth.D_L) << "seed " << seed;
+    EXPECT_NEAR(r->params.K_L, truth.K_L, 0.005 * truth.K_L) << "seed " << seed;
+    EXPECT_NEAR(r->delay_s / kT, 0.0, 0.05) << "seed " << seed;
+    EXPECT_GT(r->within_noise_band, 0.7) << "seed " << seed;
+    band_sum += r->within_noise_band;
+  }
+  EXPECT_GT(band_sum / seeds, 0.8);
 }
 
 // The same run identified in the time domain (identifyBelt on u and the measured positions): the

@@ -28,6 +28,12 @@
 //   (or a direct noise band, FrfChannelData::noise_band, which replaces them) must be given for
 //   every fitted channel or for none (mixing weighted and unweighted channels has no common
 //   scale). Lines with ε > max_noise_band are dropped (the log-linear error model fails there).
+// - Absolute noise (FrfChannelData::std_dev, σ per line): additive noise on Ĥ has the relative
+//   size σ/(√2|H|) of the *true* |H|, unknown before the fit. The first solve uses σ/(√2|Ĥ|);
+//   then the weights are re-evaluated with the model's |H| at the optimum and the problem solved
+//   again from there (iteratively reweighted least squares, at most kFrfReweightRounds rounds,
+//   until x moves < 1e-7; the weights are constants within a solve, so the fit gains nothing by
+//   shrinking |H_model|). The set of lines is fixed by the first round.
 // - Free parameters through the bounded maps of identifyBelt (identify_belt.hpp, Method); τ
 //   unbounded, fitted in samples. Minimiser: Eigen's Levenberg–Marquardt with a central-
 //   difference Jacobian in θ (the delay's column is exact: w·ω·T on the phase rows).
@@ -50,10 +56,10 @@
 //   ζ_r = −Re p/|p|, as belt::BeltModel); anti-resonance = the zeros of J_L s² + D_L s + K_L
 //   (f_a = √(K_L/J_L)/2π, ζ_a = D_L/(2√(K_L J_L))). Their standard errors by the delta method:
 //   central-difference gradient in x times Cov_x.
-// - Noise-band check (when coherence and N are given): the fraction of band lines with
-//   |H_meas − H_model| ≤ 2·ε·|H_meas|. For a correct model and circular Gaussian errors of
-//   standard deviation ε per component, |δH|/(ε|H|) is Rayleigh: the expected fraction is
-//   1 − e⁻² = 86.5 %, hence the default warning threshold of 80 %.
+// - Noise-band check (when coherence and N, or σ, are given): the fraction of band lines with
+//   |H_meas − H_model| ≤ 2·b, b = ε·|H_meas| (b = σ/√2 with std_dev). For a correct model and
+//   circular Gaussian errors of standard deviation ε per component, |δH|/(ε|H|) is Rayleigh: the
+//   expected fraction is 1 − e⁻² = 86.5 %, hence the default warning threshold of 80 %.
 //
 // Accuracy (tests/core/identification/fit_frf_test.cpp, FRFs from the closed-form ZOH
 // partial fractions): noise-free sampled FRFs of the paper's belt and a soft belt (K_L/5; 200
@@ -91,6 +97,9 @@
 namespace flexteach::identification {
 
 enum class FrfChannel { kMotor, kLoad, kRatio };
+
+// Reweighting rounds of the fit with absolute noise (FrfChannelData::std_dev, see Method).
+inline constexpr int kFrfReweightRounds = 5;
 std::string_view frfChannelName(FrfChannel c);  // "motor", "load", "ratio"
 
 // One measured FRF channel at the lines FrfData::f_hz.
@@ -103,6 +112,12 @@ struct FrfChannelData {
   // it replaces the coherence formula (which saturates: with N averages γ̂² ≥ ~1/N, so ε from γ̂²
   // never exceeds ≈ √((N − 1)/(2N)) however noisy the line). Entries >= 0 or +inf (weight 0).
   std::optional<Eigen::VectorXd> noise_band;
+  // The absolute standard deviation σ of Ĥ per line (rad/rad, E|Ĥ − H|² = σ²), e.g. a periodic
+  // measurement's per-period spread of the mean. When given it replaces noise_band and the
+  // coherence formula: the relative noise is σ/(√2 |H|) of the *model* at the optimum (iteratively
+  // reweighted, see Method), so a deep anti-resonance dip, where |Ĥ| varies by orders of magnitude
+  // between neighbouring lines, is weighted by its own magnitude. Entries >= 0 or +inf.
+  std::optional<Eigen::VectorXd> std_dev;
 };
 
 struct FrfData {
@@ -154,11 +169,12 @@ struct ModalEstimate {
 
 struct FrfChannelFit {
   FrfChannel channel = FrfChannel::kMotor;
-  Eigen::VectorXcd measured;       // rad/rad at every line of f_hz
-  Eigen::VectorXcd model;          // the fitted model (with e^{−jωτ}) at every line
-  Eigen::VectorXcd log_residual;   // log(H_meas/H_model): ln-magnitude + j·wrapped phase (rad)
-  Eigen::VectorXd weight;          // w per line; 0 outside the band
-  Eigen::VectorXd noise_band;      // ε·|H_meas| per line (rad/rad); empty without coherence and N
+  Eigen::VectorXcd measured;      // rad/rad at every line of f_hz
+  Eigen::VectorXcd model;         // the fitted model (with e^{−jωτ}) at every line
+  Eigen::VectorXcd log_residual;  // log(H_meas/H_model): ln-magnitude + j·wrapped phase (rad)
+  Eigen::VectorXd weight;         // w per line; 0 outside the band
+  Eigen::VectorXd noise_band;  // b per line (rad/rad, 1 σ per component): ε·|H_meas|, or σ/√2
+                               // with std_dev; empty without a noise model
   double rms_log_magnitude = 0.0;  // RMS of Re log_residual over the band (unweighted)
   double rms_phase_rad = 0.0;      // RMS of Im log_residual over the band
   // Fraction of the band's lines with |H_meas − H_model| <= 2·noise_band; NaN without a band.

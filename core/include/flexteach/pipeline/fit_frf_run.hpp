@@ -32,21 +32,27 @@ struct FrfChannelRoles {
   // (fitFrf forms an unbiased ratio from them when asked) rather than this ratio.
   bool ratio = true;
   // Periodic estimates (FrfChannel::std_dev present, averages >= 2): give fitFrf the measured
-  // noise band ε = σ_H/(√2 |H|) from the per-period spread instead of the coherence formula.
+  // absolute noise σ_H from the per-period spread (FrfChannelData::std_dev; the fit divides it
+  // by the model's |H|) instead of the coherence formula.
   // The coherence formula saturates on noise-dominated lines (γ̂² ≥ ~1/n_d, so ε ≤ ≈ 0.66 for
   // n_d = 8, while the true relative error grows without bound): on the soft-belt acceptance
   // test it underestimated the error of the load's weak high-frequency lines 3–10×, which
   // biased K_L and J_L by −0.5 % and left K_L's truth outside its interval in 20 of 20 seeds.
   bool period_spread = true;
-  // The noise band is averaged over ±noise_half_width lines (σ_H² and ln|Ĥ|; see
-  // fit_frf_run.cpp, smoothedNoiseBand): per-line weights from the line's own |Ĥ| and spread
-  // are correlated with its error and bias the fit. [0, 1000].
+  // σ_H² is averaged over ±noise_half_width lines (fit_frf_run.cpp, smoothedStdDev): one line's
+  // spread has only 2(M − 1) degrees of freedom, and a weight from it is correlated with that
+  // line's error, which biases the fit. Additive output noise makes σ_H smooth in f (it follows
+  // 1/|U|, flat for a multisine), so the average loses nothing. Dividing by the model's |H|
+  // rather than by an average of |Ĥ| keeps a deep anti-resonance dip right: an earlier average
+  // of ln|Ĥ| over the lines overweighted the dip's lines ~30× (σ = 1.6–2.2 instead of 1, D_L
+  // 40 % off on the soft belt example). [0, 1000].
   int noise_half_width = 10;
 };
 
 // FrfData on the estimate's lines: H, coherence γ² and the number of averages n_d
-// (Frf::averages: periods or Welch segments) of each mapped channel, the noise band from the
-// per-period spread averaged over neighbouring lines (periodic estimates, see period_spread),
+// (Frf::averages: periods or Welch segments) of each mapped channel, the absolute noise σ_H
+// from the per-period spread averaged over neighbouring lines (periodic estimates, see
+// period_spread),
 // T as given. A channel index
 // beyond the estimate is skipped when it is a default role (a one-channel estimate maps only the
 // motor) and an error when the caller named it. Errors (kInvalidArgument): T not finite > 0
