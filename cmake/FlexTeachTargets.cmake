@@ -135,7 +135,8 @@ function(flexteach_add_test_dir name dir)
     flexteach_fast_start(${name})
   endif()
   flexteach_use_pch(${name} ${ARG_PCH})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  # The label names the executable: scripts/common.sh's test cache keys on it.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name} ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen;LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;UBSAN_OPTIONS=print_stacktrace=1")
 endfunction()
 

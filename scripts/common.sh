@@ -68,3 +68,82 @@ flexteach_build() {
   flexteach_configure "$@"
   cmake --build "$1" -j "$(nproc)"
 }
+
+# flexteach_ctest <build-dir>: runs the tree's tests with ctest. Outside CI a passed test
+# executable is not run again while nothing it depends on changed (a test-result cache, as
+# Bazel's): its key is the SHA-256 of the executable, of the FlexTeach programs it starts
+# (flexteach-cli for test_cli; flexteach and flexteach-cli for test_ui), of the data the tests
+# read at run time (resources/, the non-source files under tests/), of these scripts, of the
+# sanitizer and Qt environment and of the installed package versions. Every test of a changed
+# or failed executable runs. CI=true (unless FLEXTEACH_TEST_CACHE=1) or FLEXTEACH_TEST_CACHE=0
+# runs every test; the cache lives in <build-dir>/test-cache/ (delete it to force a full run).
+flexteach_ctest() {
+  local dir="$1"
+  shift
+  local use_cache=1
+  [ "${CI:-}" = "true" ] && use_cache=0
+  if [ "${FLEXTEACH_TEST_CACHE:-$use_cache}" = "0" ]; then
+    ctest --test-dir "$dir" --output-on-failure "$@"
+    return
+  fi
+  local cache="$dir/test-cache" salt labels=() stale=() fresh=0 label key status=0
+  mkdir -p "$cache"
+  salt="$({
+    find "$FLEXTEACH_ROOT/resources" "$FLEXTEACH_ROOT/tests" -type f \
+      ! -name '*.cpp' ! -name '*.hpp' -print0 | sort -z | xargs -0 sha256sum
+    sha256sum "$FLEXTEACH_ROOT/scripts/common.sh" "$FLEXTEACH_ROOT/scripts/test"
+    env | grep -E '^(ASAN|LSAN|UBSAN|QT_QPA)_' | sort
+    dpkg-query -W 2>/dev/null
+  } | sha256sum | cut -c1-64)"
+  mapfile -t labels < <(ctest --test-dir "$dir" --print-labels | sed -n 's/^  //p')
+  for label in "${labels[@]}"; do
+    key="$(flexteach_test_key "$dir" "$label" "$salt")"
+    if [ -n "$key" ] && [ -f "$cache/$label" ] && [ "$(cat "$cache/$label")" = "$key" ]; then
+      fresh=$((fresh + $(ctest --test-dir "$dir" -N -L "^$label\$" | sed -n 's/^Total Tests: //p')))
+    else
+      stale+=("$label")
+    fi
+  done
+  # Unlabelled tests (Architecture.Includes: it reads the sources) always run.
+  ctest --test-dir "$dir" --output-on-failure -LE '.' "$@" || status=$?
+  local lstatus=0 failed="$dir/Testing/Temporary/LastTestsFailed.log"
+  if [ ${#stale[@]} -eq 0 ]; then
+    echo "FlexTeach: the other $fresh tests are cached (executables and inputs unchanged since" \
+      "they passed; CI=true or FLEXTEACH_TEST_CACHE=0 runs them)"
+  else
+    [ "$fresh" -gt 0 ] && echo "FlexTeach: $fresh tests cached (unchanged since they passed);" \
+      "running ${stale[*]}"
+    local regex
+    regex="^($(IFS='|'; echo "${stale[*]}"))\$"
+    rm -f "$failed"
+    ctest --test-dir "$dir" --output-on-failure -L "$regex" "$@" || lstatus=$?
+  fi
+  for label in "${stale[@]}"; do
+    key="$(flexteach_test_key "$dir" "$label" "$salt")"
+    rm -f "$cache/$label"
+    [ -n "$key" ] || continue
+    if [ "$lstatus" -ne 0 ]; then
+      [ -f "$failed" ] || continue
+      # Passed only when none of its tests is in ctest's list of failures.
+      if ctest --test-dir "$dir" -N -L "^$label\$" | sed -n 's/^ *Test *#[0-9]*: //p' |
+        grep -qxFf <(sed 's/^[0-9]*://' "$failed"); then
+        continue
+      fi
+    fi
+    echo "$key" >"$cache/$label"
+  done
+  [ "$lstatus" -eq 0 ] || status=$lstatus
+  return "$status"
+}
+
+# The cache key of one test executable (label = its target name); empty when it is missing.
+flexteach_test_key() {
+  local dir="$1" label="$2" salt="$3" files=()
+  files+=("$dir/tests/$label")
+  case "$label" in
+    test_cli) files+=("$dir/app/flexteach-cli") ;;
+    test_ui) files+=("$dir/app/flexteach" "$dir/app/flexteach-cli") ;;
+  esac
+  for f in "${files[@]}"; do [ -f "$f" ] || return 0; done
+  { echo "$salt"; sha256sum "${files[@]}"; } | sha256sum | cut -c1-64
+}

@@ -1,21 +1,15 @@
 #include "flexteach/io/csv_writer.hpp"
 
-#include <cstdio>
 #include <string>
 
 #include "flexteach/common/atomic_file.hpp"
+#include "flexteach/common/validate.hpp"
 
 namespace flexteach::io {
 
 namespace {
 
 constexpr std::size_t kChunkBytes = 1 << 16;  // written (and checked) a chunk at a time
-
-void appendNumber(std::string& out, double value) {
-  char buf[32];
-  const int n = std::snprintf(buf, sizeof buf, "%.17g", value);
-  out.append(buf, static_cast<std::size_t>(n));
-}
 
 Result<void> writeRows(common::TempFile& file, const std::vector<CsvColumn>& columns,
                        const std::vector<std::string>& comment_lines) {
@@ -30,7 +24,7 @@ Result<void> writeRows(common::TempFile& file, const std::vector<CsvColumn>& col
   for (Eigen::Index i = 0; i < n; ++i) {
     for (std::size_t j = 0; j < columns.size(); ++j) {
       if (j) chunk += ',';
-      appendNumber(chunk, (*columns[j].values)[i]);
+      appendRoundTrip(chunk, (*columns[j].values)[i]);
     }
     chunk += '\n';
     if (chunk.size() >= kChunkBytes) {

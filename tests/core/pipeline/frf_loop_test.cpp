@@ -223,9 +223,12 @@ TEST(FrfLoop, SimulatedSoftBeltMeasurementRecoversModesAndParameters) {
   // P(X >= 19) = 0.74, P(X >= 17) = 0.984; so ">= 19 of 20" for each of six correlated quantities
   // fails often for a right method. Asserted: >= 17 of 20 each, and the calibration itself, the
   // RMS of (estimate − truth)/SE within 0.75 … 1.25 (≈ 1 for right intervals). Figures of seeds
-  // 1–60 (SEEDS=60): 57–59 of 60 inside, RMS 0.90–0.99.
+  // 1–60 (SEEDS=60): 56–59 of 60 inside, RMS 0.89–1.03. For other seed counts the coverage bound
+  // is the mean minus 2.3 standard deviations of Binomial(n, 0.95) (17 of 20, 54 of 60).
   if (kSeeds < 20) return;  // too few seeds for the coverage statistics (sanitizer tree)
-  for (int in : {in_jm, in_jl, in_kl, in_dl, in_fr, in_fa}) EXPECT_GE(in, kSeeds - 3);
+  const double n = kSeeds;
+  const double least = 0.95 * n - 2.3 * std::sqrt(n * 0.05 * 0.95);
+  for (int in : {in_jm, in_jl, in_kl, in_dl, in_fr, in_fa}) EXPECT_GE(in, least);
   for (double z : z2) {
     EXPECT_GT(std::sqrt(z / kSeeds), 0.75);
     EXPECT_LT(std::sqrt(z / kSeeds), 1.25);

@@ -74,7 +74,7 @@
 // multisine, white noise, 10,000-count quantisation and a 1–2 sample delay, estimated by
 // excitation::estimateFrfPeriodic, mapped by pipeline::frfDataFromEstimate with the per-period
 // noise band): f_r within 0.04 %, f_a within 0.2 %, K_L, J_L within 0.4 % over 20 seeds, σ ≈ 1,
-// 86 % of the lines within 2 noise bands; truth inside the 95 % intervals in 57–59 of 60 seeds.
+// 86 % of the lines within 2 noise bands; truth inside the 95 % intervals in 56–59 of 60 seeds.
 // Kv is not identifiable together with J_M, J_L, K_L, D_L from position FRFs: scaling all five
 // together leaves H_M and H_L unchanged (no torque is measured); the rank check names them.
 

@@ -1,6 +1,7 @@
 #pragma once
-// Writes equal-length numeric columns as CSV with a header row, every value as %.17g (exact
-// round trip of a double). Used by the CLI and the neutral export.
+// Writes equal-length numeric columns as CSV with a header row, every value in the shortest form
+// that reads back to the same double (appendRoundTrip: 0.00025, not 0.00025000000000000001). Used
+// by the CLI and the neutral export.
 
 #include <filesystem>
 #include <string>
