@@ -3,6 +3,7 @@
 #include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -211,20 +212,22 @@ int runCompare(const LogOptions& o) {
   if (!log) return reportOpenError(log.error());
   auto run = log->loadRun(o.id, true);
   if (!run) return reportError(run.error());
-  std::int64_t mid = o.measurement;
-  if (mid == 0) {
-    auto list = log->listMeasurements(o.id);
-    if (!list) return reportError(list.error());
-    if (list->empty()) {
+  std::optional<storage::MeasurementRecord> m;
+  if (o.measurement == 0) {
+    auto latest = log->loadLatestMeasurement(o.id);
+    if (!latest) return reportError(latest.error());
+    if (!*latest) {
       return reportError(Error{ErrorCode::kInvalidArgument,
                                "run " + std::to_string(o.id) +
                                    " has no measurements; import one with `log import " +
                                    std::to_string(o.id) + " FILE`"});
     }
-    mid = list->back().id;  // listed by id: the last one is the latest
+    m = std::move(*latest);
+  } else {
+    auto loaded = log->loadMeasurement(o.measurement);
+    if (!loaded) return reportError(loaded.error());
+    m = std::move(*loaded);
   }
-  auto m = log->loadMeasurement(mid);
-  if (!m) return reportError(m.error());
   auto c = pipeline::compareMeasurement(*run, *m, params);
   if (!c) return reportError(c.error());
   printJson(pipeline::toJson(*c));

@@ -76,6 +76,16 @@ Result<std::vector<MeasurementSummary>> ExperimentLog::listMeasurements(std::int
   return out;
 }
 
+Result<std::optional<MeasurementRecord>> ExperimentLog::loadLatestMeasurement(
+    std::int64_t run_id) const {
+  auto list = listMeasurements(run_id);
+  if (!list) return fail(list.error());
+  if (list->empty()) return std::optional<MeasurementRecord>{};
+  auto m = loadMeasurement(list->back().id);  // listed by id: the last is the latest
+  if (!m) return fail(m.error());
+  return std::optional<MeasurementRecord>(std::move(*m));
+}
+
 Result<MeasurementRecord> ExperimentLog::loadMeasurement(std::int64_t measurement_id) const {
   const sql::Db& db = impl_->db;
   auto txn = sql::Transaction::beginDeferred(db);

@@ -255,6 +255,37 @@ TEST(ExperimentLog, MeasurementsAndExports) {
   EXPECT_TRUE(log->check()->ok);
 }
 
+// One rule for "the run's measurement" (GUI, CLI `log compare`, overlays): the last imported.
+TEST(ExperimentLog, LatestMeasurementIsTheLastImported) {
+  TempDir dir;
+  auto log = ExperimentLog::open(dir.file("log.sqlite"));
+  ASSERT_TRUE(log);
+  const auto run_id = *log->addRun(sampleRun("run", 100));
+  const auto other = *log->addRun(sampleRun("other", 100));
+  auto none = log->loadLatestMeasurement(run_id);
+  ASSERT_TRUE(none) << none.error().message;
+  EXPECT_FALSE(*none);
+  MeasurementRecord m;
+  m.source_hash = "fnv1a64:0000000000000001";
+  m.format = "csv";
+  m.series.push_back({"motor_pos", "rad", 0.001, 0.0, test::awkwardValues(20)});
+  std::int64_t last = 0;
+  for (const char* name : {"first.csv", "second.csv", "third.csv"}) {
+    m.run_id = run_id;
+    m.source_name = name;
+    last = *log->addMeasurement(m);
+    m.run_id = other;  // interleaved ids of another run do not count
+    m.source_name = "other.csv";
+    ASSERT_TRUE(log->addMeasurement(m));
+  }
+  auto latest = log->loadLatestMeasurement(run_id);
+  ASSERT_TRUE(latest && *latest);
+  EXPECT_EQ((*latest)->id, last);
+  EXPECT_EQ((*latest)->source_name, "third.csv");
+  EXPECT_EQ((*latest)->series.size(), 1u);
+  EXPECT_EQ(log->loadLatestMeasurement(12345).error().code, ErrorCode::kInvalidArgument);
+}
+
 TEST(ExperimentLog, BackupIsACompleteSelfContainedCopy) {
   TempDir dir;
   auto log = ExperimentLog::open(dir.file("log.sqlite"));

@@ -141,11 +141,10 @@ Result<OverlayBundle> loadOverlays(storage::ExperimentLog& log,
     auto run = log.loadRun(id, /*with_series=*/true);
     if (!run) return tl::unexpected(run.error());
     bundle.overlays.push_back(runOverlay(*run, index));
-    auto measurements = log.listMeasurements(id);
-    if (!measurements) return tl::unexpected(measurements.error());
-    if (!measurements->empty()) {
-      auto m = log.loadMeasurement(measurements->back().id);  // the latest
-      if (!m) return tl::unexpected(m.error());
+    auto latest = log.loadLatestMeasurement(id);
+    if (!latest) return tl::unexpected(latest.error());
+    if (*latest) {
+      const storage::MeasurementRecord* m = &**latest;
       bundle.overlays.push_back(measurementOverlay(*m, index));
       auto compared = pipeline::compareMeasurement(*run, *m);
       const QString text = compared ? comparisonText(*compared)

@@ -164,19 +164,25 @@ void ExperimentsPresenter::openRun(std::int64_t id) {
       });
 }
 
+namespace {
+// The run's latest measurement, or an error that says how to import one.
+Result<storage::MeasurementRecord> latestMeasurement(storage::ExperimentLog& log,
+                                                     std::int64_t run_id) {
+  auto m = log.loadLatestMeasurement(run_id);
+  if (!m) return tl::unexpected(m.error());
+  if (!*m) {
+    return fail(ErrorCode::kInvalidArgument,
+                "run " + std::to_string(run_id) +
+                    " has no measurement: import one first (Import Measurement)");
+  }
+  return std::move(**m);
+}
+}  // namespace
+
 void ExperimentsPresenter::loadLatestMeasurement(std::int64_t run_id) {
   submit<Result<storage::MeasurementRecord>>(
       [run_id](storage::ExperimentLog& log) -> Result<storage::MeasurementRecord> {
-        auto list = log.listMeasurements(run_id);
-        if (!list) return tl::unexpected(list.error());
-        if (list->empty()) {
-          return fail(ErrorCode::kInvalidArgument,
-                      "run " + std::to_string(run_id) +
-                          " has no measurement: import one first (Import Measurement)");
-        }
-        std::int64_t latest = 0;
-        for (const auto& m : *list) latest = std::max(latest, m.id);
-        return log.loadMeasurement(latest);
+        return latestMeasurement(log, run_id);
       },
       [this, run_id](Result<storage::MeasurementRecord> m) {
         if (!m) {
@@ -194,16 +200,7 @@ void ExperimentsPresenter::loadRunWithMeasurement(std::int64_t run_id) {
       [run_id](storage::ExperimentLog& log) -> Result<Pair> {
         auto run = log.loadRun(run_id, /*with_series=*/true);
         if (!run) return tl::unexpected(run.error());
-        auto list = log.listMeasurements(run_id);
-        if (!list) return tl::unexpected(list.error());
-        if (list->empty()) {
-          return fail(ErrorCode::kInvalidArgument,
-                      "run " + std::to_string(run_id) +
-                          " has no measurement: import one first (Import Measurement)");
-        }
-        std::int64_t latest = 0;
-        for (const auto& m : *list) latest = std::max(latest, m.id);
-        auto m = log.loadMeasurement(latest);
+        auto m = latestMeasurement(log, run_id);
         if (!m) return tl::unexpected(m.error());
         return Pair{std::make_shared<const storage::RunRecord>(std::move(*run)),
                     std::make_shared<const storage::MeasurementRecord>(std::move(*m))};

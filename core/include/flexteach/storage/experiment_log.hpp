@@ -86,6 +86,9 @@ class ExperimentLog {
   Result<std::vector<MeasurementSummary>> listMeasurements(std::int64_t run_id) const;
   // With its series, verified (kCorrupt as for loadSeries).
   Result<MeasurementRecord> loadMeasurement(std::int64_t measurement_id) const;
+  // The run's latest measurement (the largest id: the last imported), loaded as above; nullopt
+  // when the run has none. The one rule for "the run's measurement" (GUI, CLI, overlays).
+  Result<std::optional<MeasurementRecord>> loadLatestMeasurement(std::int64_t run_id) const;
   Result<std::int64_t> recordExport(const ExportRecord& record);
   // All exports, or those of one run; newest first.
   Result<std::vector<ExportRecord>> listExports(std::optional<std::int64_t> run_id = {}) const;
