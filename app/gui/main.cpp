@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QBuffer>
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QIcon>
 #include <QRegularExpression>
 #include <QTimer>
@@ -102,8 +103,10 @@ int main(int argc, char** argv) {
                          : (shot ? flexteach::ui::Theme::kLight : flexteach::ui::savedTheme()));
 
   flexteach::io::Project project = flexteach::io::defaultProject();
+  QString project_file;
   if (!parser.positionalArguments().isEmpty()) {
-    auto loaded = flexteach::io::loadProject(parser.positionalArguments().first().toStdString());
+    project_file = QFileInfo(parser.positionalArguments().first()).absoluteFilePath();
+    auto loaded = flexteach::io::loadProject(project_file.toStdString());
     if (!loaded) {
       std::cerr << "flexteach: " << loaded.error().message << "\n";
       return 2;
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
   }
   flexteach::ui::MainWindow window(project, nullptr, flexteach::ui::pipelineRunFunction(),
                                    parser.value(db));
+  if (!project_file.isEmpty()) window.document()->linkFile(project_file);  // title, Ctrl+S
   if (!shot) {
     window.show();
     return QApplication::exec();

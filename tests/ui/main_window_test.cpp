@@ -180,6 +180,37 @@ TEST_F(MainWindowTest, SaveAsThenOpenGivesTheSameProject) {
   EXPECT_EQ(window_->document()->undoStack()->count(), 0);
 }
 
+// A project given on the command line (app/gui/main.cpp: loaded, then linked) is the window's
+// file: its name in the title, Save (Ctrl+S) writes it without a file chooser; Save As has
+// Ctrl+Shift+S on every platform.
+TEST_F(MainWindowTest, AProjectFromTheCommandLineIsTheWindowsFile) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath("axis 3.json");
+  ASSERT_TRUE(io::saveProject(io::defaultProject(), path.toStdString()));
+  window_->document()->linkFile(path);
+  EXPECT_EQ(window_->document()->filePath(), path);
+  EXPECT_TRUE(window_->windowTitle().contains("axis 3.json"))
+      << window_->windowTitle().toStdString();
+  EXPECT_FALSE(window_->isWindowModified());
+  type("drive.K_L", "41");
+  ASSERT_TRUE(waitIdle());
+  EXPECT_TRUE(window_->isWindowModified());
+  ASSERT_TRUE(window_->files()->save());  // no dialog: the linked file
+  auto back = io::loadProject(path.toStdString());
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->belt.drive.K_L, 41.0);
+  QAction* save_as = nullptr;
+  QAction* save = nullptr;
+  for (QAction* a : window_->findChildren<QAction*>()) {
+    if (a->text() == QStringLiteral("Save &As…")) save_as = a;
+    if (a->text() == QStringLiteral("&Save")) save = a;
+  }
+  ASSERT_NE(save_as, nullptr);
+  ASSERT_NE(save, nullptr);
+  EXPECT_EQ(save_as->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S));
+  EXPECT_EQ(save->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_S));
+}
+
 TEST_F(MainWindowTest, ACorruptFileShowsAnErrorAndKeepsTheProject) {
   QTemporaryDir dir;
   const QString path = dir.filePath("broken.json");

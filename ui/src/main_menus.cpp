@@ -57,7 +57,9 @@ void MainWindow::createMenus() {
   }
   file->addSeparator();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { files_->save(); });
-  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { files_->saveAs(); });
+  // Explicit: QKeySequence::SaveAs is empty on platforms without a desktop theme (plain X11).
+  file->addAction(tr("Save &As…"), QKeySequence(tr("Ctrl+Shift+S")), this,
+                  [this] { files_->saveAs(); });
   file->addSeparator();
   file->addAction(tr("&Export Taught Data…"), QKeySequence(tr("Ctrl+E")), exporter_,
                   &ExportController::showDialog);

@@ -108,6 +108,12 @@ void ProjectDocument::reset(io::Project project, const QString& path) {
   emit stateChanged();
 }
 
+void ProjectDocument::linkFile(const QString& path) {
+  path_ = path;
+  undo_.setClean();
+  emit stateChanged();
+}
+
 Result<void> ProjectDocument::open(const QString& path) {
   auto loaded = io::loadProject(path.toStdString());
   if (!loaded) return fail(loaded.error());

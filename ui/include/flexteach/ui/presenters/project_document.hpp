@@ -47,6 +47,9 @@ class ProjectDocument : public QObject {
 
   // Replaces the whole project (New, Open, an example). Clears the undo history.
   void reset(io::Project project, const QString& path);
+  // The project (unchanged, unmodified) came from `path`, e.g. loaded from the command line
+  // before the window existed: the title shows the file and Save writes it.
+  void linkFile(const QString& path);
   // Loads a file; on failure the current project stays and the error is returned.
   Result<void> open(const QString& path);
   Result<void> saveAs(const QString& path);
