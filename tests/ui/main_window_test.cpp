@@ -229,6 +229,41 @@ TEST_F(MainWindowTest, ACorruptFileShowsAnErrorAndKeepsTheProject) {
   box->accept();
 }
 
+// The belt-only studies are disabled, with the reason, for arm and multi-axis projects — not
+// offered and then failing after Run.
+TEST_F(MainWindowTest, BeltOnlyStudiesAreDisabledForOtherProjects) {
+  const QStringList belt_only = {QStringLiteral("&Tune γ…"),
+                                 QStringLiteral("&Robustness…"),
+                                 QStringLiteral("&Identify Model…"),
+                                 QStringLiteral("&Excitation…"),
+                                 QStringLiteral("Compare Input &Shapers…"),
+                                 QStringLiteral("Compare Trapezoid / S-&curve…")};
+  auto actions = [&] {
+    QList<QAction*> found;
+    for (QAction* a : window_->findChildren<QAction*>()) {
+      if (belt_only.contains(a->text())) found.push_back(a);
+    }
+    return found;
+  };
+  ASSERT_EQ(actions().size(), belt_only.size());
+  for (QAction* a : actions()) EXPECT_TRUE(a->isEnabled()) << a->text().toStdString();
+  ASSERT_TRUE(window_->files()->openExample("paper-arm.json"));
+  for (QAction* a : actions()) {
+    EXPECT_FALSE(a->isEnabled()) << a->text().toStdString();
+    EXPECT_TRUE(a->toolTip().contains("arm project")) << a->toolTip().toStdString();
+  }
+  ASSERT_TRUE(waitIdle());
+  ASSERT_TRUE(window_->files()->openExample("two-axis.json"));
+  for (QAction* a : actions()) {
+    EXPECT_FALSE(a->isEnabled()) << a->text().toStdString();
+    EXPECT_TRUE(a->toolTip().contains("multi-axis")) << a->toolTip().toStdString();
+  }
+  ASSERT_TRUE(waitIdle());
+  ASSERT_TRUE(window_->files()->openExample("paper-belt.json"));
+  for (QAction* a : actions()) EXPECT_TRUE(a->isEnabled()) << a->text().toStdString();
+  ASSERT_TRUE(waitIdle());
+}
+
 TEST_F(MainWindowTest, MetricsAreCopiedAsText) {
   window_->copyMetrics();
   const QString text = QApplication::clipboard()->text();

@@ -125,13 +125,17 @@ void MainWindow::createMenus() {
                  [this] { runner_->runNow(document_->project()); });
   run->addAction(tr("&Cancel Run"), QKeySequence(Qt::Key_Escape), runner_, &RunPresenter::cancel);
   run->addSeparator();
-  run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune);
-  run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness);
-  run->addAction(tr("&Identify Model…"), identify_, &IdentifyController::showDialog);
-  run->addAction(tr("&Excitation…"), excitation_, &ExcitationController::showDialog);
-  run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog);
-  run->addAction(tr("Compare Trapezoid / S-&curve…"), profiles_,
-                 &ProfileCompareController::showDialog);
+  belt_only_ = {
+      run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune),
+      run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness),
+      run->addAction(tr("&Identify Model…"), identify_, &IdentifyController::showDialog),
+      run->addAction(tr("&Excitation…"), excitation_, &ExcitationController::showDialog),
+      run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog),
+      run->addAction(tr("Compare Trapezoid / S-&curve…"), profiles_,
+                     &ProfileCompareController::showDialog)};
+  run->setToolTipsVisible(true);
+  connect(document_, &ProjectDocument::projectReset, this, &MainWindow::updateKindActions);
+  updateKindActions();
 
   experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));
 
@@ -146,6 +150,20 @@ void MainWindow::createMenus() {
             .arg(QString::fromLatin1(kVersionString)));
   });
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
+
+void MainWindow::updateKindActions() {
+  const io::ProjectKind kind = document_->kind();
+  const bool belt = kind == io::ProjectKind::kBelt;
+  const QString why = kind == io::ProjectKind::kArm
+                          ? tr("Belt projects only: this is a flexible-arm project")
+                          : tr("Belt projects only: for a multi-axis project, open the axis "
+                               "as a belt project");
+  for (QAction* a : belt_only_) {
+    a->setEnabled(belt);
+    a->setToolTip(belt ? QString() : why);
+    a->setStatusTip(belt ? QString() : why);
+  }
 }
 
 void MainWindow::rebuildRecentMenu() {

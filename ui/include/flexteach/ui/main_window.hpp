@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include <QList>
 #include <QMainWindow>
 
 #include "flexteach/io/project.hpp"
@@ -70,6 +71,8 @@ class MainWindow : public QMainWindow {
  private:
   void createMenus();
   void rebuildRecentMenu();
+  // Enables the belt-only studies for belt projects only (they explain why otherwise).
+  void updateKindActions();
   void updateTitle();
   void showValues();
   void showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run);
@@ -100,6 +103,7 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_;
   QToolButton* cancel_;
   QMenu* recent_menu_ = nullptr;
+  QList<QAction*> belt_only_;  // Run menu: the studies that need a belt project
   QTimer* progress_timer_ = nullptr;
   bool fit_next_ = true;
 };
