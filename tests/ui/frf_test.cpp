@@ -165,10 +165,15 @@ TEST(FrfDialog, EstimatesFitsShowsTheBodeAndAppliesAsOneUndoStep) {
   const int steps = doc->undoStack()->count();
   ASSERT_TRUE(dialog->applyButton()->isEnabled());
   dialog->applyButton()->click();
-  EXPECT_EQ(doc->project().belt.drive.K_L, a.fit->params.K_L);
-  EXPECT_EQ(doc->project().belt.drive.J_L, a.fit->params.J_L);
-  EXPECT_EQ(doc->project().belt.drive.J_M, a.fit->params.J_M);
-  EXPECT_EQ(doc->project().belt.drive.D_L, a.fit->params.D_L);
+  // Each value as far as its standard error allows (within SE/20), not 10 digits of noise.
+  ASSERT_EQ(a.fit->identified.size(), 4u);
+  for (const auto& p : a.fit->identified) {
+    const double applied = identification::getParam(doc->project().belt.drive, p.param);
+    EXPECT_NEAR(applied, p.value, p.std_error / 20) << identification::beltParamName(p.param);
+    std::string text;
+    appendRoundTrip(text, applied);
+    EXPECT_LE(text.size(), 10u) << text;  // e.g. "1.7047e-05", "0.60012"
+  }
   EXPECT_EQ(doc->project().belt.drive.Kp, before.Kp);
   EXPECT_EQ(doc->undoStack()->count(), steps + 1);
   doc->undoStack()->undo();

@@ -18,6 +18,8 @@
 #include <random>
 
 #include "flexteach/belt/belt_model.hpp"
+#include "flexteach/common/validate.hpp"
+#include "flexteach/identification/identify_belt.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
 #include "flexteach/trajectory/planner.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
@@ -117,10 +119,12 @@ TEST(IdentifyDialog, FitsShowsTheTableAndAppliesAsOneUndoStep) {
   const int steps = doc->undoStack()->count();
   ASSERT_TRUE(dialog->applyButton()->isEnabled());
   dialog->applyButton()->click();
-  const auto& fit = presenter->result()->fit.params;
-  EXPECT_EQ(doc->project().belt.drive.J_M, fit.J_M);
-  EXPECT_EQ(doc->project().belt.drive.K_L, fit.K_L);
-  EXPECT_EQ(doc->project().belt.drive.D_L, fit.D_L);
+  // Each value as far as its standard error allows (within SE/20), not 10 digits of noise.
+  for (const auto& p : presenter->result()->fit.identified) {
+    const double applied = identification::getParam(doc->project().belt.drive, p.param);
+    EXPECT_NEAR(applied, p.value, p.std_error / 20) << identification::beltParamName(p.param);
+    EXPECT_EQ(applied, roundToUncertainty(p.value, p.std_error));
+  }
   EXPECT_EQ(doc->project().belt.drive.Kp, before.Kp);
   EXPECT_EQ(doc->undoStack()->count(), steps + 1);
   doc->undoStack()->undo();

@@ -6,13 +6,16 @@
 #include <QClipboard>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QWheelEvent>
 #include <fstream>
 
 #include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/ui/app/file_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/metrics_view.hpp"
@@ -130,6 +133,50 @@ TEST_F(MainWindowTest, AnEditReRunsAndUndoRestoresTheOldRun) {
   EXPECT_EQ(graph("velocity", "motor_vel"), before);
   EXPECT_EQ(resultText(window_->metricsView()->report()), metrics_before);
   EXPECT_FALSE(window_->isWindowModified());
+}
+
+// "1e400" + Enter: refused with a message at the field, the value and the run unchanged — not
+// silently replaced by the old value.
+TEST_F(MainWindowTest, ANonFiniteTypedValueIsRefusedVisibly) {
+  auto* spin = qobject_cast<NumberSpinBox*>(window_->parameterPanel()->editor("drive.K_L"));
+  ASSERT_NE(spin, nullptr);
+  const double before = window_->document()->project().belt.drive.K_L;
+  QSignalSpy rejected(spin, &NumberSpinBox::inputRejected);
+  type("drive.K_L", "1e400");
+  ASSERT_EQ(rejected.count(), 1);
+  EXPECT_TRUE(spin->rejection().contains("1e400")) << spin->rejection().toStdString();
+  EXPECT_TRUE(spin->rejection().contains(formatValue(before))) << spin->rejection().toStdString();
+  EXPECT_EQ(window_->document()->project().belt.drive.K_L, before);
+  type("drive.K_L", "41");
+  EXPECT_EQ(rejected.count(), 1);
+  EXPECT_TRUE(spin->rejection().isEmpty());
+  ASSERT_TRUE(waitIdle());
+  EXPECT_EQ(window_->document()->project().belt.drive.K_L, 41.0);
+}
+
+// The wheel over a field without focus scrolls the dock instead of changing the value (a 3 s
+// arm run started by scrolling).
+TEST_F(MainWindowTest, TheWheelChangesOnlyAFocusedField) {
+  auto* spin = qobject_cast<NumberSpinBox*>(window_->parameterPanel()->editor("drive.K_L"));
+  ASSERT_NE(spin, nullptr);
+  window_->plotPanel()->setFocus();
+  ASSERT_FALSE(spin->hasFocus());
+  const double before = spin->value();
+  const QPoint at = spin->rect().center();
+  QWheelEvent wheel(at, spin->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(spin, &wheel);
+  EXPECT_EQ(spin->value(), before);
+  EXPECT_EQ(spin->focusPolicy(), Qt::StrongFocus);
+  window_->activateWindow();
+  QApplication::setActiveWindow(window_.get());
+  spin->setFocus();
+  ASSERT_TRUE(waitFor([&] { return spin->hasFocus(); }));
+  QWheelEvent focused(at, spin->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(spin, &focused);
+  EXPECT_NE(spin->value(), before);
+  ASSERT_TRUE(waitIdle());
 }
 
 TEST_F(MainWindowTest, ASpinBoxDragIsOneUndoStep) {

@@ -108,8 +108,12 @@ TEST(StudyDialogs, TuneRunsAppliesTheGammaAndSavesTheStudy) {
   EXPECT_TRUE(dialog->summaryText().contains(QStringLiteral("a_max = ")));
   saveShot(dialog, "tune-gamma.png");
   ASSERT_TRUE(dialog->applyButton()->isEnabled());
+  // What the button says is what is set: 4 significant digits, not above the recommendation.
+  const double shown = dialog->applyButton()->text().section(' ', 3, 3).toDouble();
+  EXPECT_LE(shown, r->recommended->gamma);
+  EXPECT_GT(shown, r->recommended->gamma * (1 - 2e-3));
   dialog->applyButton()->click();
-  EXPECT_DOUBLE_EQ(window.document()->project().belt.compensation.gamma, r->recommended->gamma);
+  EXPECT_EQ(window.document()->project().belt.compensation.gamma, shown);
   window.document()->undoStack()->undo();
   EXPECT_DOUBLE_EQ(window.document()->project().belt.compensation.gamma, 130.0);
   // Save to Log stores a "tune" run.

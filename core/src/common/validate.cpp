@@ -1,8 +1,10 @@
 #include "flexteach/common/validate.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace flexteach {
 
@@ -40,6 +42,31 @@ std::string formatNumber(double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", value);
   return buf;
+}
+
+double roundSignificant(double value, int digits, Rounding mode) {
+  if (!std::isfinite(value) || value == 0.0) return value;
+  const int d = std::clamp(digits, 1, 17);
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*e", d - 1, value);
+  double r = std::strtod(buf, nullptr);
+  if (mode == Rounding::kTowardZero && std::abs(r) > std::abs(value)) {
+    // One unit of the last kept digit back towards zero, at the decade of the rounded value.
+    const int e = static_cast<int>(std::floor(std::log10(std::abs(r))));
+    std::snprintf(buf, sizeof buf, "%.*e", d - 1, r - std::copysign(std::pow(10.0, e - d + 1), r));
+    r = std::strtod(buf, nullptr);
+  }
+  return r;
+}
+
+double roundToUncertainty(double value, double se) {
+  if (!std::isfinite(value) || value == 0.0) return value;
+  if (!(std::isfinite(se) && se > 0.0)) return roundSignificant(value, 6);
+  const double lowest_decade = std::floor(std::log10(se)) - 1.0;  // a tenth of se
+  const double top_decade = std::floor(std::log10(std::abs(value)));
+  const double digits = top_decade - lowest_decade + 1.0;
+  if (digits < 1.0) return roundSignificant(value, 1);
+  return roundSignificant(value, static_cast<int>(std::min(digits, 17.0)));
 }
 
 void appendRoundTrip(std::string& out, double value) {

@@ -2,6 +2,7 @@
 
 #include "flexteach/pipeline/fit_frf_run.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
+#include "identified_edits.hpp"
 
 namespace flexteach::ui {
 
@@ -88,12 +89,9 @@ void FrfPresenter::cancel() { job_.cancel(); }
 
 bool FrfPresenter::applyFitted() {
   if (!result_ || !result_->fit || document_->kind() != io::ProjectKind::kBelt) return false;
-  std::vector<std::pair<std::string, double>> edits;
-  for (const auto& p : result_->fit->identified) {
-    edits.emplace_back("drive." + std::string(identification::beltParamName(p.param)), p.value);
-  }
   document_->setParameters(
-      edits, tr("Use Fitted Model (measurement #%1)").arg(result_->measurement.measurement_id));
+      identifiedEdits(result_->fit->identified),
+      tr("Use Fitted Model (measurement #%1)").arg(result_->measurement.measurement_id));
   return true;
 }
 

@@ -3,6 +3,7 @@
 #include <QFileInfo>
 
 #include "flexteach/ui/presenters/project_document.hpp"
+#include "identified_edits.hpp"
 
 namespace flexteach::ui {
 
@@ -94,12 +95,9 @@ void IdentifyPresenter::cancel() { job_.cancel(); }
 
 bool IdentifyPresenter::applyIdentified() {
   if (!result_ || document_->kind() != io::ProjectKind::kBelt) return false;
-  std::vector<std::pair<std::string, double>> edits;
-  for (const auto& p : result_->fit.identified) {
-    edits.emplace_back("drive." + std::string(identification::beltParamName(p.param)), p.value);
-  }
   document_->setParameters(
-      edits, tr("Use Identified Model (%1)").arg(QString::fromStdString(result_->source)));
+      identifiedEdits(result_->fit.identified),
+      tr("Use Identified Model (%1)").arg(QString::fromStdString(result_->source)));
   return true;
 }
 

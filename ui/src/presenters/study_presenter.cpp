@@ -3,6 +3,7 @@
 #include <QMetaObject>
 #include <QPointer>
 
+#include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/study_records.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 
@@ -85,8 +86,15 @@ void StudyPresenter::cancel() { job_.cancel(); }
 bool StudyPresenter::applyRecommendedGamma() {
   if (!tune_ || !tune_->recommended || document_->kind() != io::ProjectKind::kBelt) return false;
   // Session −1: its own undo step, never merged with a typed edit.
-  document_->setParameter("compensation.gamma", tune_->recommended->gamma, -1);
+  document_->setParameter("compensation.gamma", *gammaToApply(), -1);
   return true;
+}
+
+std::optional<double> StudyPresenter::gammaToApply() const {
+  if (!tune_ || !tune_->recommended) return std::nullopt;
+  // Towards zero: the recommendation is the largest γ within the limits, so the value shown
+  // and set must not exceed it.
+  return roundSignificant(tune_->recommended->gamma, kShownGammaDigits, Rounding::kTowardZero);
 }
 
 std::optional<storage::RunRecord> StudyPresenter::tuneRecord() const {

@@ -1,6 +1,10 @@
 #include "flexteach/ui/views/number_spin_box.hpp"
 
+#include <QFocusEvent>
+#include <QKeyEvent>
 #include <QLineEdit>
+#include <QToolTip>
+#include <QWheelEvent>
 #include <cfloat>
 #include <cmath>
 
@@ -15,6 +19,38 @@ NumberSpinBox::NumberSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
   setAccelerated(true);
   setCorrectionMode(QAbstractSpinBox::CorrectToPreviousValue);
   setAlignment(Qt::AlignRight);
+  setFocusPolicy(Qt::StrongFocus);  // not WheelFocus: a wheel over the dock scrolls it
+}
+
+void NumberSpinBox::checkText() {
+  QString text = lineEdit()->text();
+  int pos = 0;
+  if (validate(text, pos) == QValidator::Acceptable || text.trimmed().isEmpty()) {
+    rejection_.clear();
+    return;
+  }
+  rejection_ = tr("“%1” is not a finite number (|x| ≤ 1.8e308); the value stays %2")
+                   .arg(text.trimmed(), textFromValue(value()));
+  QToolTip::showText(mapToGlobal(rect().bottomLeft()), rejection_, this);
+  emit inputRejected(rejection_);
+}
+
+void NumberSpinBox::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) checkText();
+  QDoubleSpinBox::keyPressEvent(event);
+}
+
+void NumberSpinBox::focusOutEvent(QFocusEvent* event) {
+  checkText();
+  QDoubleSpinBox::focusOutEvent(event);
+}
+
+void NumberSpinBox::wheelEvent(QWheelEvent* event) {
+  if (!hasFocus()) {
+    event->ignore();  // to the scroll area
+    return;
+  }
+  QDoubleSpinBox::wheelEvent(event);
 }
 
 QString NumberSpinBox::textFromValue(double value) const { return formatValue(value); }

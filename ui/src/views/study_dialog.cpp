@@ -254,7 +254,9 @@ void StudyDialog::showResult() {
     summary_->setText(tuneSummary(r, max ? &*max : nullptr));
     apply_->setEnabled(r.recommended.has_value());
     if (r.recommended) {
-      apply_->setText(tr("Use γ = %1 rad/s").arg(r.recommended->gamma, 0, 'g', 4));
+      apply_->setText(tr("Use γ = %1 rad/s")
+                          .arg(presenter_->gammaToApply().value_or(r.recommended->gamma), 0, 'g',
+                               kShownGammaDigits));
     }
   } else {
     const auto& r = *presenter_->robustnessResult();

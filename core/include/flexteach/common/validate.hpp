@@ -11,6 +11,18 @@ namespace flexteach {
 
 // Formats a double the way messages show it: shortest round-trip-ish %.6g ("nan", "inf" too).
 std::string formatNumber(double value);
+// `value` rounded to `digits` significant decimal digits (clamped to 1 … 17), exactly as its
+// decimal text reads back (so 304.9886909 at 4 digits is the double of "305"); NaN, ±inf and 0
+// unchanged.
+// kTowardZero truncates instead (e.g. a largest-safe value that must not grow: 304.9886909 at 4
+// digits → 304.9).
+enum class Rounding { kNearest, kTowardZero };
+double roundSignificant(double value, int digits, Rounding mode = Rounding::kNearest);
+// A fitted value rounded to what its standard error says is known: down to the decade of se/10
+// (two significant digits of se), e.g. 0.600124 ± 0.00031 → 0.60012; 6 significant digits when
+// se is not finite and > 0. The result differs from value by at most se/20.
+double roundToUncertainty(double value, double se);
+
 // Appends the shortest text that reads back (strtod) to exactly `value` (std::to_chars), e.g.
 // "0.00025" where %.17g writes "0.00025000000000000001"; "nan", "inf", "-inf" otherwise. For data
 // files (CSV), where every digit must survive and none should be noise.

@@ -19,6 +19,10 @@ namespace flexteach::ui {
 
 class ProjectDocument;
 
+// Significant digits of the recommended γ that the Tune dialog shows ("Use γ = 304.9 rad/s")
+// and that applyRecommendedGamma sets: what is shown is what is set.
+inline constexpr int kShownGammaDigits = 4;
+
 class StudyPresenter : public QObject {
   Q_OBJECT
  public:
@@ -32,6 +36,9 @@ class StudyPresenter : public QObject {
   [[nodiscard]] bool isBusy() const { return job_.isBusy(); }
 
   [[nodiscard]] const std::optional<pipeline::TuneResult>& tuneResult() const { return tune_; }
+  // The recommended γ as shown and applied: kShownGammaDigits, rounded towards zero (never
+  // above the recommendation). nullopt without a recommendation.
+  [[nodiscard]] std::optional<double> gammaToApply() const;
   // The largest a_max and v_max that fit at the recommended γ (computed with the tune study).
   [[nodiscard]] const std::optional<pipeline::MaxLimitsResult>& maxLimits() const {
     return max_limits_;
