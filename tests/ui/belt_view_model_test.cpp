@@ -1,6 +1,8 @@
 // The belt preview's plot spec and metrics report, from a hand-made run (no pipeline).
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "flexteach/ui/presenters/belt_view_model.hpp"
 
 namespace flexteach::ui {
@@ -73,13 +75,30 @@ TEST(BeltViewModel, MetricsListSpikesSettlingAndWarnings) {
   const QString text = metricsText(report);
   EXPECT_TRUE(text.contains("Belt resonance f = 389.5 Hz")) << text.toStdString();
   EXPECT_TRUE(text.contains("Poles p2,3 = −5 ± j2447 rad/s")) << text.toStdString();
-  EXPECT_TRUE(text.contains("Spike 1 (switch 0.00 ms) = 2 rad/s at 2.00 ms")) << text.toStdString();
-  EXPECT_TRUE(text.contains("ideal peak (closed form) = 1.9 rad/s"));
-  EXPECT_TRUE(text.contains("Settling to 1e-5 rad = not settled\n"));
+  EXPECT_TRUE(text.contains("Spike 1 = 2 rad/s at 2.00 ms\n  after = switch 0.00 ms"))
+      << text.toStdString();
+  EXPECT_TRUE(text.contains("ideal peak = 1.9 rad/s"));
+  EXPECT_TRUE(text.contains("Settling\n  u constant from = "));
+  EXPECT_TRUE(text.contains("  to 1e-5 rad = not settled\n"));
+  EXPECT_TRUE(text.contains("Residual vibration\n  compensated = ")) << text.toStdString();
   EXPECT_TRUE(text.contains("motor torque 1.2 N·m exceeds the limit"));
   bool warned = false;
   for (const auto& r : report.rows) warned |= r.severity == Severity::kWarning;
   EXPECT_TRUE(warned);
+  // Distinct names within a section, short enough for the dock, a full sentence as tooltip.
+  // (An indented row belongs to the row above it: "Spike 2 / peak-to-peak".)
+  std::set<QString> seen;
+  QString parent;
+  for (const auto& r : report.rows) {
+    if (r.section == QStringLiteral("Warnings")) continue;
+    const bool sub = r.name.startsWith(QLatin1Char(' '));
+    if (!sub) parent = r.name;
+    const QString key = r.section + QLatin1Char('/') +
+                        (sub ? parent + QLatin1Char('/') : QString()) + r.name.trimmed();
+    EXPECT_TRUE(seen.insert(key).second) << key.toStdString();
+    EXPECT_LE(r.name.trimmed().size(), 26) << r.name.toStdString();
+    EXPECT_TRUE(r.tooltip.endsWith(QLatin1Char('.'))) << r.name.toStdString();
+  }
   EXPECT_TRUE(report.summary.contains("1 warning"));
 }
 

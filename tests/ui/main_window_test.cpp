@@ -316,7 +316,7 @@ TEST_F(MainWindowTest, MetricsAreCopiedAsText) {
   const QString text = QApplication::clipboard()->text();
   EXPECT_TRUE(text.contains("Velocity spikes")) << text.toStdString();
   EXPECT_TRUE(text.contains("Belt resonance f = ")) << text.toStdString();
-  EXPECT_TRUE(text.contains("Residual vibration, compensated = ")) << text.toStdString();
+  EXPECT_TRUE(text.contains("Residual vibration\n  compensated = ")) << text.toStdString();
 }
 
 }  // namespace
