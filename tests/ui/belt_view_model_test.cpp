@@ -70,12 +70,45 @@ TEST(BeltViewModel, PanelsHoldTheRunsSeriesWithUnits) {
   EXPECT_FALSE(panel(spec, "torque")->visible);
 }
 
+// The taught data's velocity and acceleration are plotted (their peaks are in the metrics): u
+// of smallRun rises 0.25 rad per 1 ms sample, so Δu/T = 250 rad/s after the first sample and
+// Δ²u/T² = 250000 rad/s² at the first step, 0 after. No label uses θ̇, θ̈ or ṙ (their dots are
+// lost at axis-label size): ω, α, d/dt.
+TEST(BeltViewModel, TaughtVelocityAndAccelerationArePlotted) {
+  const PlotSpec spec = beltPlotSpec(smallRun());
+  auto find = [&](const QString& panel_id, const QString& id) -> const PlotSeries* {
+    for (const auto& s : panel(spec, panel_id)->series) {
+      if (s.id == id) return &s;
+    }
+    return nullptr;
+  };
+  const PlotSeries* v = find("velocity", "u_vel");
+  const PlotSeries* a = find("acceleration", "u_acc");
+  ASSERT_NE(v, nullptr);
+  ASSERT_NE(a, nullptr);
+  EXPECT_EQ(v->group, QStringLiteral("taught"));
+  ASSERT_EQ(v->y.size(), 5);
+  EXPECT_EQ(v->y[0], 0.0);
+  for (int k = 1; k < 5; ++k) EXPECT_NEAR(v->y[k], 250.0, 1e-9) << k;
+  EXPECT_NEAR(a->y[1], 250000.0, 1e-6);
+  for (int k = 2; k < 5; ++k) EXPECT_NEAR(a->y[k], 0.0, 1e-6) << k;
+  for (const auto& p : spec.panels) {
+    for (const QString& text : {p.y_label, p.y_short}) {
+      for (const char16_t dotted : {u'\u0307', u'\u0308'}) {  // combining dot, diaeresis
+        EXPECT_FALSE(text.contains(QChar(dotted))) << text.toStdString();
+      }
+    }
+    for (const auto& s : p.series)
+      EXPECT_FALSE(s.name.contains(QChar(u'\u0307'))) << s.name.toStdString();
+  }
+}
+
 TEST(BeltViewModel, MetricsListSpikesSettlingAndWarnings) {
   const MetricsReport report = beltMetricsReport(smallRun());
   const QString text = metricsText(report);
   EXPECT_TRUE(text.contains("Belt resonance f = 389.5 Hz")) << text.toStdString();
   EXPECT_TRUE(text.contains("Poles p2,3 = −5 ± j2447 rad/s")) << text.toStdString();
-  EXPECT_TRUE(text.contains("Spike 1 = 2 rad/s at 2.00 ms\n  after = switch 0.00 ms"))
+  EXPECT_TRUE(text.contains("Spike 1 = 2 rad/s\n  at = 2.00 ms\n  after switch = 0.00 ms"))
       << text.toStdString();
   EXPECT_TRUE(text.contains("ideal peak = 1.9 rad/s"));
   EXPECT_TRUE(text.contains("Settling\n  u constant from = "));

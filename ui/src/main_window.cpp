@@ -13,6 +13,7 @@
 #include <QToolButton>
 
 #include "flexteach/ui/app/bode_controller.hpp"
+#include "flexteach/ui/app/dock_layout.hpp"
 #include "flexteach/ui/app/excitation_controller.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
@@ -60,6 +61,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   resizeDocks({left, right}, {340, 390}, Qt::Horizontal);
   experiments_ = new ExperimentsController(this, document_, runner_, database);
   resizeDocks({experiments_->dock()}, {190}, Qt::Vertical);
+  dock_layout_ = new DockLayout(this, left, right, experiments_->dock());
   exporter_ = new ExportController(this, runner_, experiments_->presenter());
   shapers_ = new ShapersController(this, document_, experiments_->presenter());
   studies_ = new StudyController(this, document_, experiments_->presenter());
@@ -153,6 +155,7 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
   if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
+  dock_layout_->sync();
   document_->reset(std::move(project), QString());
 }
 

@@ -3,27 +3,36 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
-#include "flow_layout.hpp"
 #include "plot_panel_items.hpp"
 
 namespace flexteach::ui {
 
 using plot_detail::adapt;
 
-PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
-  legend_bar_ = new QWidget(this);
-  legend_layout_ = new FlowLayout(legend_bar_);
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot) {
+  // The legend is one row: in a narrow window it scrolls sideways instead of stacking into
+  // rows that take the plots' height or cutting the labels.
+  legend_scroll_ = new QScrollArea(this);
+  legend_scroll_->setObjectName(QStringLiteral("legendScroll"));
+  legend_scroll_->setFrameShape(QFrame::NoFrame);
+  legend_scroll_->setWidgetResizable(true);
+  legend_scroll_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  legend_scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  legend_scroll_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+  legend_bar_ = new QWidget(legend_scroll_);
+  legend_layout_ = new QHBoxLayout(legend_bar_);
   legend_layout_->setContentsMargins(6, 2, 6, 2);
-  // The legend wraps onto more rows in a narrow window rather than widen it or cut labels.
-  QSizePolicy legend_policy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  legend_policy.setHeightForWidth(true);
-  legend_bar_->setSizePolicy(legend_policy);
+  legend_layout_->setSpacing(2);
+  legend_layout_->addStretch(1);
+  legend_scroll_->setWidget(legend_bar_);
   cursor_label_ = new QLabel(this);
   cursor_label_->setObjectName(QStringLiteral("cursorLabel"));
   auto* reset = new QToolButton(this);
@@ -36,14 +45,21 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   connect(reset, &QToolButton::clicked, this, &PlotPanel::resetView);
   auto* top = new QHBoxLayout;
   top->setContentsMargins(0, 0, 6, 0);
-  top->addWidget(legend_bar_, 1);
+  top->addWidget(legend_scroll_, 1);
   top->addWidget(cursor_label_);
   top->addWidget(reset, 0, Qt::AlignTop);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   layout->addLayout(top);
-  layout->addWidget(plot_, 1);
+  // Each panel keeps kMinPanelHeight: the plot scrolls vertically when they do not all fit.
+  plot_scroll_ = new QScrollArea(this);
+  plot_scroll_->setObjectName(QStringLiteral("plotScroll"));
+  plot_scroll_->setFrameShape(QFrame::NoFrame);
+  plot_scroll_->setWidgetResizable(true);
+  plot_scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  plot_scroll_->setWidget(plot_);
+  layout->addWidget(plot_scroll_, 1);
 
   plot_->setAutoAddPlottableToLegend(false);
   plot_->setNoAntialiasingOnDrag(true);
@@ -153,7 +169,7 @@ void PlotPanel::rebuild() {
     items->rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
     items->rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
     items->rect->setRangeZoom(Qt::Horizontal);
-    items->rect->setMinimumSize(100, 36);  // small windows still fit every panel
+    items->rect->setMinimumSize(100, 36);
     QCPAxis* xa = items->rect->axis(QCPAxis::atBottom);
     QCPAxis* ya = items->rect->axis(QCPAxis::atLeft);
     ya->setLabel(ps.y_label);
@@ -206,6 +222,17 @@ void PlotPanel::rebuild() {
   applyTheme();
   updateGraphVisibility();
   updateCursorItems();
+  updatePlotMinimumHeight();
+}
+
+void PlotPanel::updatePlotMinimumHeight() {
+  plot_->setMinimumHeight(static_cast<int>(panels_.size()) * kMinPanelHeight);
+}
+
+std::vector<int> PlotPanel::panelHeights() const {
+  std::vector<int> out;
+  for (const auto* p : panels_) out.push_back(p->rect->outerRect().height());
+  return out;
 }
 
 QFont PlotPanel::markerFont() const {

@@ -2,6 +2,8 @@
 #include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QToolButton>
 #include <algorithm>
 
@@ -10,11 +12,12 @@
 namespace flexteach::ui {
 
 void PlotPanel::rebuildLegend() {
-  while (QLayoutItem* item = legend_layout_->takeAt(0)) {
-    if (item->widget()) item->widget()->deleteLater();
-    delete item;
+  for (auto& [group, b] : legend_buttons_) {
+    legend_layout_->removeWidget(b);
+    b->deleteLater();
   }
   legend_buttons_.clear();
+  int at = 0;  // before the trailing stretch
   const auto theme = plot_detail::themeOf(palette());
   for (const LegendEntry& e : spec_.legend) {
     auto* b = new QToolButton(legend_bar_);
@@ -29,9 +32,23 @@ void PlotPanel::rebuildLegend() {
     b->setToolTip(tr("Show or hide “%1” in every panel").arg(e.label));
     connect(b, &QToolButton::toggled, this,
             [this, group = e.group](bool on) { setGroupVisible(group, on); });
-    legend_layout_->addWidget(b);
+    legend_layout_->insertWidget(at++, b);
     legend_buttons_[e.group] = b;
   }
+  // One row of buttons plus room for the sideways scroll bar, so the plots below do not move
+  // when it appears.
+  legend_scroll_->setFixedHeight(
+      legend_buttons_.empty() ? 0
+                              : legend_bar_->sizeHint().height() +
+                                    legend_scroll_->horizontalScrollBar()->sizeHint().height());
+}
+
+std::vector<QToolButton*> PlotPanel::legendButtons() const {
+  std::vector<QToolButton*> out;
+  for (int i = 0; i < legend_layout_->count(); ++i) {
+    if (auto* b = qobject_cast<QToolButton*>(legend_layout_->itemAt(i)->widget())) out.push_back(b);
+  }
+  return out;
 }
 
 void PlotPanel::onMouseMove(QMouseEvent* event) {

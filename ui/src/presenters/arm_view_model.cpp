@@ -43,12 +43,12 @@ PlotSpec armPlotSpec(const pipeline::ArmRun& run) {
   PlotPanelSpec motor{"motor", "motor angle n·θ [rad]",    "rad", {}, {},
                       true,    QStringLiteral("n·θ [rad]")};
   motor.series = {series(kArmMotor, "motor", "n·θ", t, run.motor)};
-  PlotPanelSpec vel{"hub_vel", "hub velocity θ̇ [rad/s]",   "rad/s", {}, {},
-                    true,      QStringLiteral("θ̇ [rad/s]")};
-  vel.series = {series(kHub, "hub_vel", "θ̇", t, run.hub_vel)};
-  PlotPanelSpec acc{"hub_acc", "hub acceleration θ̈ [rad/s²]", "rad/s²", {}, {},
-                    true,      QStringLiteral("θ̈ [rad/s²]")};
-  acc.series = {series(kHub, "hub_acc", "θ̈", t, run.hub_acc)};
+  PlotPanelSpec vel{"hub_vel", "hub velocity ω [rad/s]",   "rad/s", {}, {},
+                    true,      QStringLiteral("ω [rad/s]")};
+  vel.series = {series(kHub, "hub_vel", "ω", t, run.hub_vel)};
+  PlotPanelSpec acc{"hub_acc", "hub acceleration α [rad/s²]", "rad/s²", {}, {},
+                    true,      QStringLiteral("α [rad/s²]")};
+  acc.series = {series(kHub, "hub_acc", "α", t, run.hub_acc)};
   PlotPanelSpec err{
       "tip_error", "tip error [rad]", "rad", {}, {}, true, QStringLiteral("e_tip [rad]")};
   err.series = {series(kRigid, "tip_error_rigid", "rigid", t, run.tip_rigid - run.tip_target),
@@ -66,61 +66,83 @@ MetricsReport armMetricsReport(const pipeline::ArmRun& run) {
   report.title = QString::fromStdString(run.name);
   const auto& m = run.metrics;
   auto add = [&](const QString& section, const QString& name, const QString& value,
-                 const QString& unit, Severity sev = Severity::kInfo) {
-    report.rows.push_back({section, name, value, unit, QString(), sev});
+                 const QString& unit, const QString& tooltip, Severity sev = Severity::kInfo) {
+    report.rows.push_back({section, name, value, unit, tooltip, sev});
   };
+  // Short names, distinct within their section (the dock is narrow), sentences as tooltips.
   const QString model = QStringLiteral("Model");
   for (std::size_t i = 0; i < run.modes.size() && i < 4; ++i) {
     const auto& mode = run.modes[i];
-    add(model, QStringLiteral("Mode %1 frequency").arg(i + 1),
-        formatQuantity(mode.omega / (2 * std::numbers::pi)), QStringLiteral("Hz"));
-    if (mode.zeta > 0)
-      add(model, QStringLiteral("Mode %1 ζ").arg(i + 1), formatQuantity(mode.zeta), "1");
+    add(model, QStringLiteral("Mode %1 f").arg(i + 1),
+        formatQuantity(mode.omega / (2 * std::numbers::pi)), QStringLiteral("Hz"),
+        QStringLiteral("Natural frequency of the arm's bending mode %1 (clamped hub).").arg(i + 1));
+    if (mode.zeta > 0) {
+      add(model, QStringLiteral("Mode %1 ζ").arg(i + 1), formatQuantity(mode.zeta), "1",
+          QStringLiteral("Damping ratio of mode %1.").arg(i + 1));
+    }
   }
   for (std::size_t i = 0; i < run.zeros.size() && i < 3; ++i) {
-    add(model, QStringLiteral("Zero pair %1 ±σ").arg(i + 1),
-        formatQuantity(run.zeros[i].positive) + QStringLiteral(" / ") +
-            formatQuantity(run.zeros[i].negative),
-        QStringLiteral("1/s"));
+    const QString tip =
+        QStringLiteral("Zero pair %1 of G_tip: the real zeros ±σ (positive and negative).")
+            .arg(i + 1);
+    add(model, QStringLiteral("Zero %1 +σ").arg(i + 1), formatQuantity(run.zeros[i].positive),
+        QStringLiteral("1/s"), tip);
+    add(model, QStringLiteral("Zero %1 −σ").arg(i + 1), formatQuantity(run.zeros[i].negative),
+        QStringLiteral("1/s"), tip);
   }
-  add(model, QStringLiteral("Removed RHP poles"), QString::number(run.removed_poles.size()), "");
-  const QString hub = QStringLiteral("Hub angle");
-  add(hub, QStringLiteral("θ min / max"),
-      formatQuantity(m.hub_min) + QStringLiteral(" / ") + formatQuantity(m.hub_max),
-      QStringLiteral("rad"));
-  add(hub, QStringLiteral("θ̇ min / max"),
-      formatQuantity(m.hub_min_velocity) + QStringLiteral(" / ") +
-          formatQuantity(m.hub_max_velocity),
-      QStringLiteral("rad/s"));
+  add(model, QStringLiteral("Removed RHP poles"), QString::number(run.removed_poles.size()), "",
+      QStringLiteral("Right-half-plane poles of the inverse removed for the stable non-causal "
+                     "solution."));
+  const QString hub = QStringLiteral("Hub angle θ");
+  add(hub, QStringLiteral("min"), formatQuantity(m.hub_min), QStringLiteral("rad"),
+      QStringLiteral("Smallest hub angle of the computed input."));
+  add(hub, QStringLiteral("max"), formatQuantity(m.hub_max), QStringLiteral("rad"),
+      QStringLiteral("Largest hub angle of the computed input."));
+  add(hub, QStringLiteral("min ω"), formatQuantity(m.hub_min_velocity), QStringLiteral("rad/s"),
+      QStringLiteral("Smallest hub velocity dθ/dt."));
+  add(hub, QStringLiteral("max ω"), formatQuantity(m.hub_max_velocity), QStringLiteral("rad/s"),
+      QStringLiteral("Largest hub velocity dθ/dt."));
   add(hub, QStringLiteral("Swing-back"),
       m.swing_back ? QStringLiteral("yes") : QStringLiteral("no"), "",
+      QStringLiteral("Whether the hub first moves against the direction of the move."),
       m.swing_back ? Severity::kWarning : Severity::kInfo);
-  add(hub, QStringLiteral("Pre-actuation"), formatQuantity(m.pre_actuation_s), QStringLiteral("s"));
+  add(hub, QStringLiteral("Pre-actuation"), formatQuantity(m.pre_actuation_s), QStringLiteral("s"),
+      QStringLiteral("How long before the tip starts the hub must move (non-causal inverse)."));
   add(hub, QStringLiteral("Post-actuation"), formatQuantity(m.post_actuation_s),
-      QStringLiteral("s"));
+      QStringLiteral("s"),
+      QStringLiteral("How long after the tip has arrived the hub still moves."));
   const QString tip = QStringLiteral("Tip");
-  add(tip, QStringLiteral("Forward check max error"), formatQuantity(m.forward_check_max_error),
-      QStringLiteral("of final"));
-  add(tip, QStringLiteral("Residual vibration, computed θ"),
-      formatQuantity(m.compensated_residual_vibration), QStringLiteral("of final"),
+  add(tip, QStringLiteral("Forward check"), formatQuantity(m.forward_check_max_error),
+      QStringLiteral("of final"),
+      QStringLiteral("Largest error of the tip simulated on the modal model with the computed "
+                     "hub angle, relative to the final angle."));
+  add(tip, QStringLiteral("Residual, computed θ"), formatQuantity(m.compensated_residual_vibration),
+      QStringLiteral("of final"),
+      QStringLiteral("Residual vibration of the tip with the computed hub angle, relative to the "
+                     "final angle."),
       Severity::kGood);
-  add(tip, QStringLiteral("Residual vibration, rigid input"),
-      formatQuantity(m.rigid_input_residual_vibration), QStringLiteral("of final"));
+  add(tip, QStringLiteral("Residual, rigid input"),
+      formatQuantity(m.rigid_input_residual_vibration), QStringLiteral("of final"),
+      QStringLiteral("Residual vibration with the rigid input θ = W_s/l, for comparison."));
   const QString ilt = QStringLiteral("Inverse Laplace transform");
   add(ilt, QStringLiteral("a, k, m"),
-      QStringLiteral("%1, %2, %3").arg(formatQuantity(m.ilt_a)).arg(m.ilt_k).arg(m.ilt_m), "");
+      QStringLiteral("%1, %2, %3").arg(formatQuantity(m.ilt_a)).arg(m.ilt_k).arg(m.ilt_m), "",
+      QStringLiteral("Hosono's abscissa a, the terms k and the Euler-averaged terms m used."));
   add(ilt, QStringLiteral("Error estimate"), formatQuantity(m.ilt_error_estimate),
-      QStringLiteral("rad"), m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
+      QStringLiteral("rad"), QStringLiteral("The method's estimate of its error in the hub angle."),
+      m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
   add(ilt, QStringLiteral("Tolerance met"),
       m.ilt_tolerance_met ? QStringLiteral("yes") : QStringLiteral("no"), "",
+      QStringLiteral("Whether the error estimate is within ilt.tolerance."),
       m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
-  add(ilt, QStringLiteral("Run time"), formatQuantity(run.compute_seconds * 1e3), "ms");
+  add(ilt, QStringLiteral("Run time"), formatQuantity(run.compute_seconds * 1e3), "ms",
+      QStringLiteral("Wall-clock time of the core's run."));
   const QString warnings = QStringLiteral("Warnings");
   for (const Warning& w : run.warnings) {
     add(warnings, QString::fromStdString(w.code), QString::fromStdString(w.message), "",
-        Severity::kWarning);
+        QString::fromStdString(w.message), Severity::kWarning);
   }
-  if (run.warnings.empty()) add(warnings, QStringLiteral("none"), "", "", Severity::kGood);
+  if (run.warnings.empty()) add(warnings, QStringLiteral("none"), "", "", "", Severity::kGood);
   report.summary = QStringLiteral(
                        "arm · k = %1 · forward check %2 · residual %3 (rigid input %4) · %5 "
                        "warning(s)")

@@ -68,9 +68,10 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
         QStringLiteral("Servo periods simulated (motion and settle time)."));
 
   b.section(QStringLiteral("Taught data u"));
-  b.num(QStringLiteral("min / max"), m.taught_min, QStringLiteral("rad"),
-        QStringLiteral("Smallest and largest value of the taught data u sent to the drive."));
-  report.rows.back().value += QStringLiteral(" / ") + formatQuantity(m.taught_max);
+  b.num(QStringLiteral("min"), m.taught_min, QStringLiteral("rad"),
+        QStringLiteral("Smallest value of the taught data u sent to the drive."));
+  b.num(QStringLiteral("max"), m.taught_max, QStringLiteral("rad"),
+        QStringLiteral("Largest value of the taught data u sent to the drive."));
   b.num(QStringLiteral("max |du/dt|"), m.taught_max_abs_velocity, QStringLiteral("rad/s"),
         QStringLiteral("Largest speed of the taught data: what the drive's position command "
                        "asks."));
@@ -88,10 +89,13 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
   b.section(QStringLiteral("Velocity spikes ω_M − ω_L"));
   index = 1;
   for (const analysis::Spike& s : m.spikes) {
-    QString where = s.switch_count > 1
-                        ? QStringLiteral("switches %1–%2 ms")
-                              .arg(formatTimeMs(s.switch_time), formatTimeMs(s.last_switch_time))
-                        : QStringLiteral("switch %1 ms").arg(formatTimeMs(s.switch_time));
+    const QString switches = s.switch_count > 1
+                                 ? QStringLiteral("%1–%2").arg(formatTimeMs(s.switch_time),
+                                                               formatTimeMs(s.last_switch_time))
+                                 : formatTimeMs(s.switch_time);
+    const QString where =
+        (s.switch_count > 1 ? QStringLiteral("switches ") : QStringLiteral("switch ")) + switches +
+        QStringLiteral(" ms");
     QString tip = QStringLiteral(
                       "Spike %1 of the belt stretch rate after the acceleration %2: Δa = %3 "
                       "rad/s², max %4 rad/s at %5 ms, min %6 rad/s at %7 ms.")
@@ -102,10 +106,11 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
       tip += QStringLiteral(" Ideal peak (J_L/K_L)·ΔA·γ·27e⁻³/6 = %1 rad/s.")
                  .arg(formatQuantity(*s.predicted_peak));
     }
-    b.add(QStringLiteral("Spike %1").arg(index++),
-          QStringLiteral("%1 rad/s at %2 ms").arg(formatQuantity(s.peak), formatTimeMs(s.t_peak)),
-          QString(), tip);
-    b.add(QStringLiteral("    after"), where, QString(), tip);
+    b.num(QStringLiteral("Spike %1").arg(index++), s.peak, QStringLiteral("rad/s"), tip);
+    b.add(QStringLiteral("    at"), formatTimeMs(s.t_peak), QStringLiteral("ms"), tip);
+    b.add(s.switch_count > 1 ? QStringLiteral("    after switches")
+                             : QStringLiteral("    after switch"),
+          switches, QStringLiteral("ms"), tip);
     b.num(QStringLiteral("    peak-to-peak"), s.peak_to_peak, QStringLiteral("rad/s"), tip);
     if (s.predicted_peak) {
       b.num(QStringLiteral("    ideal peak"), *s.predicted_peak, QStringLiteral("rad/s"), tip);

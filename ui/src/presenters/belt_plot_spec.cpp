@@ -27,6 +27,14 @@ QString spikeLabel(const analysis::Spike& s) {
            QString::number(s.t_peak * 1e3, 'f', 1));
 }
 
+// The backward difference (x_k − x_{k−1})/T, 0 at k = 0: the taught data's velocity and
+// acceleration as the drive receives them, sample by sample.
+Eigen::VectorXd backwardDifference(const Eigen::VectorXd& x, double T) {
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(x.size());
+  if (x.size() > 1) d.tail(x.size() - 1) = (x.tail(x.size() - 1) - x.head(x.size() - 1)) / T;
+  return d;
+}
+
 }  // namespace
 
 PlotSpec beltPlotSpec(const pipeline::BeltRun& run) {
@@ -49,20 +57,24 @@ PlotSpec beltPlotSpec(const pipeline::BeltRun& run) {
                 series(kMotor, "motor_pos", "θ_M", t, c.motor_pos),
                 series(kLoad, "load_pos", "θ_L", t, c.load_pos)};
 
-  PlotPanelSpec vel{"velocity", "velocity [rad/s]",         "rad/s", {}, {},
-                    true,       QStringLiteral("θ̇ [rad/s]")};
-  vel.series = {series(kObjective, "r_vel", "ṙ", t, r.vel),
-                series(kMotorUnc, "motor_vel_unc", "θ̇_M(unc)", t, u.motor_vel),
-                series(kLoadUnc, "load_vel_unc", "θ̇_L(unc)", t, u.load_vel),
-                series(kLoad, "load_vel", "θ̇_L", t, c.load_vel),
-                series(kMotor, "motor_vel", "θ̇_M", t, c.motor_vel)};
-
-  PlotPanelSpec stretch{"stretch_rate", "θ̇_M − θ̇_L [rad/s]",         "rad/s", {}, {},
-                        true,           QStringLiteral("Δθ̇ [rad/s]")};
-  stretch.series = {series(kMotorUnc, "stretch_rate_unc", "unc", t, u.motor_vel - u.load_vel),
-                    series(kMotor, "stretch_rate", "θ̇_M − θ̇_L", t, c.motor_vel - c.load_vel)};
-
   const double T = r.T > 0 ? r.T : 1.0;
+  // Velocities as ω and accelerations as α: the dots of θ̇, θ̈ and ṙ are lost or detached at
+  // the axis labels' size.
+  PlotPanelSpec vel{"velocity", "velocity [rad/s]",         "rad/s", {}, {},
+                    true,       QStringLiteral("ω [rad/s]")};
+  const Eigen::VectorXd u_vel = backwardDifference(c.u, T);
+  vel.series = {series(kObjective, "r_vel", "dr/dt", t, r.vel),
+                series(kTaught, "u_vel", "Δu/T", t, u_vel),
+                series(kMotorUnc, "motor_vel_unc", "ω_M(unc)", t, u.motor_vel),
+                series(kLoadUnc, "load_vel_unc", "ω_L(unc)", t, u.load_vel),
+                series(kLoad, "load_vel", "ω_L", t, c.load_vel),
+                series(kMotor, "motor_vel", "ω_M", t, c.motor_vel)};
+
+  PlotPanelSpec stretch{"stretch_rate", "ω_M − ω_L [rad/s]",         "rad/s", {}, {},
+                        true,           QStringLiteral("Δω [rad/s]")};
+  stretch.series = {series(kMotorUnc, "stretch_rate_unc", "unc", t, u.motor_vel - u.load_vel),
+                    series(kMotor, "stretch_rate", "ω_M − ω_L", t, c.motor_vel - c.load_vel)};
+
   for (const analysis::Spike& s : run.metrics.spikes) {
     const auto k = static_cast<Eigen::Index>(std::llround(s.t_peak / T));
     const double v = (k >= 0 && k < c.motor_vel.size()) ? c.motor_vel[k] : 0.0;
@@ -71,12 +83,13 @@ PlotSpec beltPlotSpec(const pipeline::BeltRun& run) {
   }
 
   PlotPanelSpec acc{"acceleration", "acceleration [rad/s²]",     "rad/s²", {}, {},
-                    true,           QStringLiteral("θ̈ [rad/s²]")};
-  acc.series = {series(kObjective, "r_acc", "r̈", t, r.acc),
-                series(kMotorUnc, "motor_acc_unc", "θ̈_M(unc)", t, u.motor_acc),
-                series(kLoadUnc, "load_acc_unc", "θ̈_L(unc)", t, u.load_acc),
-                series(kLoad, "load_acc", "θ̈_L", t, c.load_acc),
-                series(kMotor, "motor_acc", "θ̈_M", t, c.motor_acc)};
+                    true,           QStringLiteral("α [rad/s²]")};
+  acc.series = {series(kObjective, "r_acc", "d²r/dt²", t, r.acc),
+                series(kTaught, "u_acc", "Δ²u/T²", t, backwardDifference(u_vel, T)),
+                series(kMotorUnc, "motor_acc_unc", "α_M(unc)", t, u.motor_acc),
+                series(kLoadUnc, "load_acc_unc", "α_L(unc)", t, u.load_acc),
+                series(kLoad, "load_acc", "α_L", t, c.load_acc),
+                series(kMotor, "motor_acc", "α_M", t, c.motor_acc)};
 
   PlotPanelSpec err{"load_error", "load error θ_L − D [rad]", "rad", {}, {},
                     true,         QStringLiteral("e_L [rad]")};

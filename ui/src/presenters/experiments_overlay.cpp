@@ -18,11 +18,11 @@ struct CurvePlace {
 };
 constexpr std::array kRunCurves{CurvePlace{"comp_motor_pos", "position", "θ_M"},
                                 CurvePlace{"comp_load_pos", "position", "θ_L"},
-                                CurvePlace{"comp_motor_vel", "velocity", "θ̇_M"},
-                                CurvePlace{"comp_load_vel", "velocity", "θ̇_L"},
+                                CurvePlace{"comp_motor_vel", "velocity", "ω_M"},
+                                CurvePlace{"comp_load_vel", "velocity", "ω_L"},
                                 CurvePlace{"comp_load_error", "load_error", "e_L"},
                                 CurvePlace{"hub", "hub", "θ"},
-                                CurvePlace{"hub_vel", "hub_vel", "θ̇"},
+                                CurvePlace{"hub_vel", "hub_vel", "ω"},
                                 CurvePlace{"motor", "motor", "n·θ"},
                                 CurvePlace{"tip_forward", "tip", "W/l"}};
 

@@ -33,7 +33,7 @@ PlotSpec multiPlotSpec(const pipeline::MultiRun& run) {
       panel("load_error", QObject::tr("load error θ_L − D [rad]"), "θ_L−D [rad]", "rad");
   PlotPanelSpec torque = panel("torque", QObject::tr("motor torque τ_M [N·m]"), "τ_M [N·m]", "N·m");
   PlotPanelSpec spike =
-      panel("spike", QObject::tr("motor spike θ̇_M − θ̇_L [rad/s]"), "Δθ̇ [rad/s]", "rad/s");
+      panel("spike", QObject::tr("motor spike ω_M − ω_L [rad/s]"), "Δω [rad/s]", "rad/s");
   for (std::size_t i = 0; i < run.axes.size(); ++i) {
     const pipeline::AxisRun& a = run.axes[i];
     const QString id = QString::fromStdString(a.name);
@@ -49,7 +49,7 @@ PlotSpec multiPlotSpec(const pipeline::MultiRun& run) {
       error.series.push_back(axisSeries(id, QStringLiteral("θ_L − D"), t, s.load_error, style));
       torque.series.push_back(axisSeries(id, QStringLiteral("τ_M"), t, s.motor_torque, style));
       spike.series.push_back(
-          axisSeries(id, QStringLiteral("θ̇_M − θ̇_L"), t, s.motor_vel - s.load_vel, style));
+          axisSeries(id, QStringLiteral("ω_M − ω_L"), t, s.motor_vel - s.load_vel, style));
     } else {
       taught.series.push_back(axisSeries(id, QStringLiteral("θ"), t, a.arm->hub, style));
     }

@@ -62,13 +62,13 @@ ComparisonTable profileTable(const pipeline::ProfileComparison& c) {
 PlotSpec profileComparePlot(const pipeline::ProfileComparison& c) {
   PlotSpec spec;
   spec.x_label = QObject::tr("time t [s]");
-  PlotPanelSpec acc = panel("acceleration", QObject::tr("objective acceleration r̈ [rad/s²]"),
-                            "r̈ [rad/s²]", "rad/s²");
+  PlotPanelSpec acc = panel("acceleration", QObject::tr("objective acceleration d²r/dt² [rad/s²]"),
+                            "d²r/dt² [rad/s²]", "rad/s²");
   PlotPanelSpec torque = panel("torque", QObject::tr("motor torque τ_M [N·m]"), "τ_M [N·m]", "N·m");
   PlotPanelSpec spike =
-      panel("spike", QObject::tr("motor spike θ̇_M − θ̇_L [rad/s]"), "Δθ̇ [rad/s]", "rad/s");
+      panel("spike", QObject::tr("motor spike ω_M − ω_L [rad/s]"), "Δω [rad/s]", "rad/s");
   PlotPanelSpec velocity =
-      panel("motor_velocity", QObject::tr("motor velocity θ̇_M [rad/s]"), "θ̇_M [rad/s]", "rad/s");
+      panel("motor_velocity", QObject::tr("motor velocity ω_M [rad/s]"), "ω_M [rad/s]", "rad/s");
   struct Item {
     const Group& group;
     const pipeline::BeltRun& run;
@@ -84,14 +84,14 @@ PlotSpec profileComparePlot(const pipeline::ProfileComparison& c) {
     const QString g = QString::fromLatin1(it.group.id);
     if (it.compensated) {
       acc.series.push_back(
-          plot_series::series(it.group, g, QStringLiteral("r̈"), t, it.run.objective.acc));
+          plot_series::series(it.group, g, QStringLiteral("d²r/dt²"), t, it.run.objective.acc));
     }
     torque.series.push_back(
         plot_series::series(it.group, g, QStringLiteral("τ_M"), t, s.motor_torque));
     spike.series.push_back(
-        plot_series::series(it.group, g, QStringLiteral("θ̇_M − θ̇_L"), t, s.motor_vel - s.load_vel));
+        plot_series::series(it.group, g, QStringLiteral("ω_M − ω_L"), t, s.motor_vel - s.load_vel));
     velocity.series.push_back(
-        plot_series::series(it.group, g, QStringLiteral("θ̇_M"), t, s.motor_vel));
+        plot_series::series(it.group, g, QStringLiteral("ω_M"), t, s.motor_vel));
     spec.legend.push_back({g, QObject::tr(it.group.label), it.group.style, it.compensated});
   }
   spec.panels = {std::move(acc), std::move(velocity), std::move(torque), std::move(spike)};

@@ -112,14 +112,14 @@ PlotSpec tunePlotSpec(const pipeline::TuneResult& r) {
         QStringLiteral("v [rad/s]"),
         {{"taught_vel", QObject::tr("taught u̇"),
           [](const pipeline::TunePoint& p) { return p.taught_peak_velocity; }, kCurve},
-         {"motor_vel", QObject::tr("motor θ̇_M"),
+         {"motor_vel", QObject::tr("motor ω_M"),
           [](const pipeline::TunePoint& p) { return p.motor_peak_velocity; }, kMotorCurve}},
         r.limits.velocity, true);
   panel(QStringLiteral("acceleration"), QObject::tr("peak acceleration [rad/s²]"),
         QStringLiteral("rad/s²"), QStringLiteral("a [rad/s²]"),
         {{"taught_acc", QObject::tr("taught ü"),
           [](const pipeline::TunePoint& p) { return p.taught_peak_acceleration; }, kCurve},
-         {"motor_acc", QObject::tr("motor θ̈_M"),
+         {"motor_acc", QObject::tr("motor α_M"),
           [](const pipeline::TunePoint& p) { return p.motor_peak_acceleration; }, kMotorCurve}},
         r.limits.acceleration, true);
   panel(QStringLiteral("spike"), QObject::tr("velocity spike [rad/s]"), QStringLiteral("rad/s"),

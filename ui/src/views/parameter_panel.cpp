@@ -1,5 +1,7 @@
 #include "flexteach/ui/views/parameter_panel.hpp"
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QEvent>
@@ -42,16 +44,29 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   axis_row_->hide();
   outer->addWidget(axis_row_);
   connect(axis_box_, qOverload<int>(&QComboBox::activated), this, &ParameterPanel::axisSelected);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  outer->addWidget(scroll);
-  content_ = new QWidget(scroll);
+  scroll_ = new QScrollArea(this);
+  scroll_->setWidgetResizable(true);
+  scroll_->setFrameShape(QFrame::NoFrame);
+  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOn);  // its width is always reserved
+  outer->addWidget(scroll_);
+  content_ = new QWidget(scroll_);
   content_layout_ = new QVBoxLayout(content_);
   content_layout_->setContentsMargins(6, 6, 6, 6);
-  scroll->setWidget(content_);
+  scroll_->setWidget(content_);
   setKind(io::ProjectKind::kBelt);
+}
+
+QSize ParameterPanel::minimumSizeHint() const {
+  const int bar = style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, scroll_);
+  const int width =
+      std::max(content_->minimumSizeHint().width(), axis_row_->minimumSizeHint().width()) + bar +
+      2 * scroll_->frameWidth();
+  return {width, 120};
+}
+
+QSize ParameterPanel::sizeHint() const {
+  return {minimumSizeHint().width(), QWidget::sizeHint().height()};
 }
 
 ParameterPanel::~ParameterPanel() {
@@ -102,6 +117,7 @@ void ParameterPanel::setKind(io::ProjectKind kind) {
     row += 2;
   }
   content_layout_->addStretch(1);
+  updateGeometry();  // other fields, another minimum width
 }
 
 void ParameterPanel::addField(const ParamMeta& meta, QWidget* group, QGridLayout* grid, int row) {
@@ -118,7 +134,7 @@ void ParameterPanel::addField(const ParamMeta& meta, QWidget* group, QGridLayout
     f->combo = new QComboBox(group);
     f->combo->addItems(meta.choice_labels);
     f->combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    f->combo->setMinimumContentsLength(8);
+    f->combo->setMinimumContentsLength(14);
     connect(f->combo, qOverload<int>(&QComboBox::activated), this,
             [this, qkey](int index) { emit editRequested(qkey, index, -1); });
     f->editor = f->combo;

@@ -28,6 +28,7 @@ class ExportController;
 class ShapersController;
 class ProfileCompareController;
 class StudyController;
+class DockLayout;
 class IdentifyController;
 class FileController;
 class MetricsView;
@@ -60,6 +61,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] BodeController* bode() const { return bode_; }
   [[nodiscard]] ExcitationController* excitation() const { return excitation_; }
   [[nodiscard]] FrfController* frf() const { return frf_; }
+  [[nodiscard]] DockLayout* dockLayout() const { return dock_layout_; }
   [[nodiscard]] QString statusText() const;
 
   void copyMetrics();
@@ -99,6 +101,7 @@ class MainWindow : public QMainWindow {
   BodeController* bode_ = nullptr;
   ExcitationController* excitation_ = nullptr;
   FrfController* frf_ = nullptr;
+  DockLayout* dock_layout_ = nullptr;
   QLabel* status_;
   QProgressBar* progress_;
   QToolButton* cancel_;

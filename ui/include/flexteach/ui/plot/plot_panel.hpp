@@ -3,11 +3,14 @@
 // legend bar whose entries show or hide series groups, zoom (wheel: time; Ctrl+wheel: value) and
 // pan (drag), reset view (double-click or button), a cursor with the values of every visible
 // series at one time, spike markers whose labels avoid each other, PNG/PDF export. It is the
-// only code that creates QCustomPlot graphs.
+// only code that creates QCustomPlot graphs. Small windows: the legend is one row that scrolls
+// sideways, and each panel keeps at least kMinPanelHeight pixels, the plot scrolling vertically
+// when the panels do not fit (a 1024×700 laptop, an HMI panel).
 
 #include <map>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include <QStringList>
 #include <QWidget>
@@ -24,6 +27,7 @@ class QFont;
 class QHBoxLayout;
 class QLabel;
 class QMouseEvent;
+class QScrollArea;
 class QTimer;
 class QToolButton;
 
@@ -74,6 +78,13 @@ class PlotPanel : public QWidget {
   [[nodiscard]] QStringList vlineLabels() const;
   [[nodiscard]] std::pair<double, double> timeRange() const;
   [[nodiscard]] QCustomPlot* plot() const { return plot_; }
+  // The scroll areas of the plot and of the legend (tests: what is visible at a window size).
+  [[nodiscard]] QScrollArea* plotScroll() const { return plot_scroll_; }
+  [[nodiscard]] QScrollArea* legendScroll() const { return legend_scroll_; }
+  [[nodiscard]] std::vector<QToolButton*> legendButtons() const;
+  // Height in pixels of each visible panel's axis rect, top to bottom.
+  [[nodiscard]] std::vector<int> panelHeights() const;
+  static constexpr int kMinPanelHeight = 110;  // px per panel, axis labels included
 
  signals:
   void cursorMoved(double t);
@@ -102,9 +113,13 @@ class PlotPanel : public QWidget {
   void onMouseMove(QMouseEvent* event);
   [[nodiscard]] QString panelReadout(const PanelItems& panel, double t) const;
 
+  void updatePlotMinimumHeight();
+
   QCustomPlot* plot_;
+  QScrollArea* plot_scroll_;
+  QScrollArea* legend_scroll_;
   QWidget* legend_bar_;
-  QLayout* legend_layout_;
+  QHBoxLayout* legend_layout_;
   QLabel* cursor_label_;
   PlotSpec spec_;
   std::vector<PanelItems*> panels_;

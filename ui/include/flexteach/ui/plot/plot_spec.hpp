@@ -22,7 +22,7 @@ struct SeriesStyle {
 struct PlotSeries {
   QString id;     // unique within its panel ("motor_vel")
   QString group;  // legend entry that shows/hides it ("motor")
-  QString name;   // for the cursor readout ("θ̇_M")
+  QString name;   // for the cursor readout ("ω_M")
   QVector<double> x, y;
   SeriesStyle style;
 };

@@ -16,6 +16,8 @@ class QGridLayout;
 class QLabel;
 class QVBoxLayout;
 
+class QScrollArea;
+
 namespace flexteach::ui {
 
 struct ParamMeta;
@@ -38,6 +40,11 @@ class ParameterPanel : public QWidget {
   [[nodiscard]] QString errorText(const std::string& key) const;
   // The editor of a field (a NumberSpinBox, QComboBox or, for optional fields, the spin box).
   [[nodiscard]] QWidget* editor(const std::string& key) const;
+  // Wide enough for every field next to the vertical scroll bar: the dock cannot be made so
+  // narrow that a field's right edge (digits, spin arrows) is under the scroll bar.
+  [[nodiscard]] QSize minimumSizeHint() const override;
+  [[nodiscard]] QSize sizeHint() const override;
+  [[nodiscard]] QScrollArea* scrollArea() const { return scroll_; }
 
  signals:
   // The user changed a field. Edits with the same session form one undo step.
@@ -58,6 +65,7 @@ class ParameterPanel : public QWidget {
   QWidget* axis_row_ = nullptr;
   QComboBox* axis_box_ = nullptr;
   QWidget* content_ = nullptr;
+  QScrollArea* scroll_ = nullptr;
   QVBoxLayout* content_layout_ = nullptr;
   QLabel* general_error_ = nullptr;
   std::map<std::string, Field*> fields_;
