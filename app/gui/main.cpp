@@ -21,9 +21,9 @@
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/main_window.hpp"
-#include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
+#include "flexteach/ui/presenters/project_document.hpp"
 
 namespace {
 
