@@ -7,10 +7,10 @@
 
 #include <QApplication>
 #include <QDockWidget>
-#include <QFontMetrics>
 #include <QHeaderView>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QStyleOptionViewItem>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -37,7 +37,9 @@ std::unique_ptr<MainWindow> windowAt(int width, int height, const char* example)
   w->runPresenter()->setDebounce(0);
   w->resize(width, height);
   w->show();
-  if (example != nullptr) EXPECT_TRUE(w->files()->openExample(example));
+  if (example != nullptr) {
+    EXPECT_TRUE(w->files()->openExample(example));
+  }
   EXPECT_TRUE(waitFor([&] {
     return !w->runPresenter()->isBusy() && w->runPresenter()->runsInFlight() == 0 &&
            !w->plotPanel()->spec().panels.empty();
@@ -55,21 +57,24 @@ void expectMetricsNotCut(MainWindow& w) {
   dockNamed(w, "metricsDock")->raise();
   QApplication::processEvents();
   QTreeWidget* tree = w.metricsView()->tree();
-  const QFontMetrics fm(tree->font());
-  const int indent = tree->indentation();
   int rows = 0;
   for (int s = 0; s < tree->topLevelItemCount(); ++s) {
     QTreeWidgetItem* section = tree->topLevelItem(s);
     if (section->text(0) == QStringLiteral("Warnings")) continue;  // sentences: in the tooltip
     for (int i = 0; i < section->childCount(); ++i) {
       QTreeWidgetItem* item = section->child(i);
-      const int icon = item->icon(0).isNull() ? 0 : tree->iconSize().width() + 4;
-      const int name = 2 * indent + icon + fm.horizontalAdvance(item->text(0)) + 8;
-      EXPECT_LE(name, tree->columnWidth(0)) << item->text(0).toStdString();
-      EXPECT_LE(fm.horizontalAdvance(item->text(1)) + 8, tree->columnWidth(1))
-          << item->text(0).toStdString() << " = " << item->text(1).toStdString();
-      EXPECT_LE(fm.horizontalAdvance(item->text(2)) + 8, tree->columnWidth(2))
-          << item->text(2).toStdString();
+      for (int c = 0; c < 3; ++c) {
+        // The delegate's own width for the text (and icon) against the cell it is drawn in:
+        // narrower would elide it.
+        const QModelIndex index = tree->indexFromItem(item, c);
+        QStyleOptionViewItem option;
+        option.initFrom(tree->viewport());
+        option.font = tree->font();
+        option.decorationSize = tree->iconSize();
+        const int needed = tree->itemDelegate()->sizeHint(option, index).width();
+        EXPECT_LE(needed, tree->visualRect(index).width())
+            << item->text(0).toStdString() << " [" << c << "] " << item->text(c).toStdString();
+      }
       ++rows;
     }
   }
@@ -113,7 +118,10 @@ TEST(SmallScreen, At1024x700ThePlotsGetTheSpace) {
 
   PlotPanel* plot = w->plotPanel();
   const QWidget* viewport = plot->plotScroll()->viewport();
-  EXPECT_GE(viewport->width(), 600);  // was ~250 px with three docks beside each other
+  // Was ~250 × 270 px with three docks beside each other; now the tabbed docks are as narrow as
+  // the Parameters' fields allow and the plots get the rest.
+  EXPECT_GE(viewport->width(), 520);
+  EXPECT_LE(params->width(), params->minimumSizeHint().width() + 24);
   EXPECT_GE(viewport->height(), 450);
   const auto heights = plot->panelHeights();
   ASSERT_GE(heights.size(), 5u);

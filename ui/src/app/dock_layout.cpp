@@ -8,6 +8,7 @@ namespace flexteach::ui {
 
 namespace {
 constexpr int kRightWidth = 390;    // px, the Metrics dock beside the plots
+constexpr int kSideWidth = 360;     // px, the tabbed docks (clamped to Parameters' minimum)
 constexpr int kBottomHeight = 190;  // px, the Experiments dock under them
 }  // namespace
 
@@ -53,7 +54,11 @@ void DockLayout::update() {
     changed = true;
   }
   low_ = low;
-  if (changed) side_->raise();  // the parameters stay the visible tab
+  if (changed) {
+    // A tab group takes its widest member's width (the Metrics tree's): give the plots the rest.
+    if (narrow_ || low_) main_->resizeDocks({side_}, {kSideWidth}, Qt::Horizontal);
+    side_->raise();  // the parameters stay the visible tab
+  }
 }
 
 }  // namespace flexteach::ui

@@ -37,10 +37,14 @@ void PlotPanel::rebuildLegend() {
   }
   // One row of buttons plus room for the sideways scroll bar, so the plots below do not move
   // when it appears.
+  // (From the buttons themselves: the bar's own size hint is not updated until its layout runs.)
+  int row = 0;
+  for (const auto& [group, b] : legend_buttons_) row = std::max(row, b->sizeHint().height());
+  const QMargins m = legend_layout_->contentsMargins();
   legend_scroll_->setFixedHeight(
-      legend_buttons_.empty() ? 0
-                              : legend_bar_->sizeHint().height() +
-                                    legend_scroll_->horizontalScrollBar()->sizeHint().height());
+      row == 0 ? 0
+               : row + m.top() + m.bottom() +
+                     legend_scroll_->horizontalScrollBar()->sizeHint().height());
 }
 
 std::vector<QToolButton*> PlotPanel::legendButtons() const {
