@@ -311,6 +311,26 @@ TEST_F(MainWindowTest, BeltOnlyStudiesAreDisabledForOtherProjects) {
   ASSERT_TRUE(waitIdle());
 }
 
+// The cursor readout goes when the mouse leaves the plot and with the project; the status bar
+// never shows the previous project's summary while the next one computes.
+TEST_F(MainWindowTest, CursorAndStatusDoNotOutliveTheirRunOrProject) {
+  PlotPanel* plot = window_->plotPanel();
+  plot->setCursorTime(0.1);
+  EXPECT_FALSE(plot->readoutText().isEmpty());
+  QEvent leave(QEvent::Leave);
+  QApplication::sendEvent(plot->plot(), &leave);
+  EXPECT_TRUE(plot->readoutText().isEmpty());
+  plot->setCursorTime(0.1);
+  const QString belt_summary = window_->statusText();
+  ASSERT_TRUE(belt_summary.startsWith(QStringLiteral("move "))) << belt_summary.toStdString();
+  ASSERT_TRUE(window_->files()->openExample("paper-arm.json"));
+  EXPECT_TRUE(plot->readoutText().isEmpty());
+  EXPECT_TRUE(window_->statusText().startsWith(QStringLiteral("Computing")))
+      << window_->statusText().toStdString();
+  ASSERT_TRUE(waitIdle());
+  ASSERT_TRUE(waitFor([&] { return window_->statusText().startsWith(QStringLiteral("arm")); }));
+}
+
 TEST_F(MainWindowTest, MetricsAreCopiedAsText) {
   window_->copyMetrics();
   const QString text = QApplication::clipboard()->text();

@@ -110,6 +110,9 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
     params_->setAxes(axisLabels(document_->project()), 0);
     plot_->clear();  // the previous project's curves are not this one's
     metrics_->setReport({});
+    // Nor its summary: say what is running until this project's first run arrives.
+    status_->setText(tr("Computing “%1”…").arg(document_->displayName()));
+    status_->setToolTip(QString());
     fit_next_ = true;
   });
   connect(document_, &ProjectDocument::valuesChanged, this, [this] {

@@ -67,6 +67,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot) 
   plot_->plotLayout()->clear();
   plot_->plotLayout()->setRowSpacing(6);
   plot_->setMouseTracking(true);
+  plot_->installEventFilter(this);
   connect(plot_, &QCustomPlot::afterLayout, this, &PlotPanel::layoutMarkerLabels);
   connect(plot_, &QCustomPlot::mouseMove, this, &PlotPanel::onMouseMove);
   connect(plot_, &QCustomPlot::mousePress, this, [this] { user_view_ = true; });
@@ -146,7 +147,15 @@ void PlotPanel::setSpec(PlotSpec spec) {
   }
 }
 
-void PlotPanel::clear() { setSpec({}); }
+void PlotPanel::clear() {
+  cursor_.reset();  // another project: the old cursor time means nothing there
+  setSpec({});
+}
+
+bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == plot_ && event->type() == QEvent::Leave && cursor_) setCursorTime(std::nullopt);
+  return QWidget::eventFilter(watched, event);
+}
 
 void PlotPanel::rebuild() {
   for (auto* p : panels_) delete p;

@@ -55,7 +55,8 @@ class PlotPanel : public QWidget {
   [[nodiscard]] bool isPanelVisible(const QString& panel) const;
   void resetView();
 
-  // The cursor readout at time t (as the mouse sets it); nullopt hides it.
+  // The cursor readout at time t (as the mouse sets it); nullopt hides it. It is hidden when the
+  // mouse leaves the plot and when clear() starts another project.
   void setCursorTime(std::optional<double> t);
   [[nodiscard]] QString readoutText() const;  // all visible series at the cursor
 
@@ -91,6 +92,7 @@ class PlotPanel : public QWidget {
 
  protected:
   void changeEvent(QEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;  // the mouse leaving the plot
 
  private:
   struct PanelItems;
