@@ -51,7 +51,7 @@ TEST(Cli, PlanReportsThePaperMove) {
     last = line;
   }
   EXPECT_EQ(rows, j["samples"].get<std::size_t>());
-  EXPECT_NE(last.find(",6.2800000000000002,0,0"), std::string::npos) << last;
+  EXPECT_NE(last.find(",6.28,0,0"), std::string::npos) << last;
   std::filesystem::remove(csv);
 }
 
@@ -132,7 +132,7 @@ TEST(Cli, PlanJerkLimitedReachesTargetAndReportsJerk) {
   std::getline(in, header);
   EXPECT_EQ(header, "t,r,r_vel,r_acc,r_jerk");
   while (std::getline(in, line)) last = line;
-  EXPECT_NE(last.find(",6.2800000000000002,0,0,0"), std::string::npos) << last;
+  EXPECT_NE(last.find(",6.28,0,0,0"), std::string::npos) << last;
   // Without the option the paper project stays a trapezoid with zero jerk.
   CliResult t = runCli("plan " + kPaperBelt);
   ASSERT_EQ(t.status, 0) << t.err;

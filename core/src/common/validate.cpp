@@ -51,8 +51,9 @@ double roundSignificant(double value, int digits, Rounding mode) {
   std::snprintf(buf, sizeof buf, "%.*e", d - 1, value);
   double r = std::strtod(buf, nullptr);
   if (mode == Rounding::kTowardZero && std::abs(r) > std::abs(value)) {
-    // One unit of the last kept digit back towards zero, at the decade of the rounded value.
-    const int e = static_cast<int>(std::floor(std::log10(std::abs(r))));
+    // One unit of the last kept digit back towards zero, at the decade of the value itself (the
+    // rounding may have carried into the next one: 999.96 → 1000, back to 999.9).
+    const int e = static_cast<int>(std::floor(std::log10(std::abs(value))));
     std::snprintf(buf, sizeof buf, "%.*e", d - 1, r - std::copysign(std::pow(10.0, e - d + 1), r));
     r = std::strtod(buf, nullptr);
   }
@@ -70,8 +71,13 @@ double roundToUncertainty(double value, double se) {
 }
 
 void appendRoundTrip(std::string& out, double value) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, value);
+  char buf[40];
+  // Plain decimals for ordinary magnitudes ("0.0005", not the shorter "5e-04"); the shortest
+  // round-trip digits either way.
+  const double mag = std::abs(value);
+  const bool plain = mag >= 1e-4 && mag < 1e15;
+  const auto r = plain ? std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed)
+                       : std::to_chars(buf, buf + sizeof buf, value);
   out.append(buf, r.ptr);
 }
 

@@ -34,6 +34,8 @@ TEST(RoundTripNumber, ShortestDecimalOfCommonValues) {
   EXPECT_EQ(roundTrip(0.0), "0");
   EXPECT_EQ(roundTrip(-0.0), "-0");
   EXPECT_EQ(roundTrip(1.5e-5), "1.5e-05");
+  EXPECT_EQ(roundTrip(0.0005), "0.0005");  // plain, though "5e-04" is shorter
+  EXPECT_EQ(roundTrip(1e20), "1e+20");
   EXPECT_EQ(roundTrip(std::numeric_limits<double>::infinity()), "inf");
   EXPECT_EQ(roundTrip(-std::numeric_limits<double>::infinity()), "-inf");
   EXPECT_EQ(roundTrip(std::numeric_limits<double>::quiet_NaN()), "nan");

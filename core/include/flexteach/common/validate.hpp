@@ -24,8 +24,9 @@ double roundSignificant(double value, int digits, Rounding mode = Rounding::kNea
 double roundToUncertainty(double value, double se);
 
 // Appends the shortest text that reads back (strtod) to exactly `value` (std::to_chars), e.g.
-// "0.00025" where %.17g writes "0.00025000000000000001"; "nan", "inf", "-inf" otherwise. For data
-// files (CSV), where every digit must survive and none should be noise.
+// "0.00025" where %.17g writes "0.00025000000000000001"; plain decimals for 1e-4 <= |x| < 1e15,
+// else the shortest of plain and exponent form ("1.5e-05"); "nan", "inf", "-inf". For data files
+// (CSV), where every digit must survive and none should be noise.
 void appendRoundTrip(std::string& out, double value);
 
 // value must be finite and > 0.
