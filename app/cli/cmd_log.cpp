@@ -141,9 +141,12 @@ nlohmann::json previewJson(const io::LogTable& t, const storage::ChannelMap& map
 int runAdd(const LogOptions& o) {
   auto project = loadProjectOrReport(o.project);
   if (!project) return kExitBadInput;
-  if (project->kind == io::ProjectKind::kMulti) return multiUnsupported("log add");
   storage::RunRecord record;
-  if (project->kind == io::ProjectKind::kArm) {
+  if (project->kind == io::ProjectKind::kMulti) {
+    auto run = pipeline::runMulti(*project);
+    if (!run) return reportError(run.error());
+    record = pipeline::multiRunRecord(*project, *run);
+  } else if (project->kind == io::ProjectKind::kArm) {
     auto run = pipeline::runArm(*project);
     if (!run) return reportError(run.error());
     record = pipeline::armRunRecord(*project, *run);

@@ -83,6 +83,29 @@ TEST(CliMulti, TheSingleAxisBeltCommandIsUnchanged) {
   EXPECT_FALSE(j.contains("axes"));
 }
 
+// `log add` stores a multi-axis run as one run, its series grouped by axis (the GUI's Save Run
+// stores the same record: pipeline::multiRunRecord).
+TEST(CliMulti, LogAddStoresOneRunWithEveryAxis) {
+  TempDir dir;
+  const std::string db = (dir.path() / "log.sqlite").string();
+  const CliResult add = runCli("log --db '" + db + "' add " + example("two-axis.json"));
+  ASSERT_EQ(add.status, 0) << add.err;
+  const auto added = nlohmann::json::parse(add.out);
+  const CliResult show =
+      runCli("log --db '" + db + "' show " + std::to_string(added["id"].get<long long>()));
+  ASSERT_EQ(show.status, 0) << show.err;
+  const auto j = nlohmann::json::parse(show.out);
+  EXPECT_EQ(j["kind"], "multi");
+  ASSERT_EQ(j["parameters"]["axes"].size(), 2u);
+  for (const auto& axis : j["parameters"]["axes"]) {
+    const std::string prefix = "axes/" + axis["name"].get<std::string>() + "/";
+    bool found = false;
+    for (const auto& s : j["series"])
+      found = found || s["name"].get<std::string>().rfind(prefix, 0) == 0;
+    EXPECT_TRUE(found) << prefix;
+  }
+}
+
 TEST(CliMulti, OtherCommandsSayTheyDoNotSupportMultiAxisProjects) {
   for (const char* cmd : {"plan", "arm", "tune", "robustness", "compare-shapers"}) {
     const CliResult r = runCli(std::string(cmd) + " " + example("two-axis.json"));

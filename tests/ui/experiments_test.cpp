@@ -12,6 +12,7 @@
 #include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/storage/experiment_log.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
+#include "flexteach/ui/app/file_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
@@ -235,6 +236,42 @@ TEST(ExperimentsWindow, SaveRunShowsItInTheTableAndOverlayDrawsIt) {
   view->searchField()->setText(QStringLiteral("zzz"));
   ASSERT_TRUE(idle());
   EXPECT_EQ(view->table()->rowCount(), 0);
+  window.document()->undoStack()->setClean();
+}
+
+// A multi-axis run is saved as one run (Save Run said "there is no run" before), its axes'
+// series grouped by axis.
+TEST(ExperimentsWindow, SaveRunStoresAMultiAxisRun) {
+  QTemporaryDir dir;
+  MainWindow window(io::defaultProject(), nullptr, pipelineRunFunction(),
+                    dir.filePath(QStringLiteral("experiments.sqlite")));
+  window.runPresenter()->setDebounce(0);
+  window.resize(1200, 900);
+  window.show();
+  ExperimentsPresenter* presenter = window.experiments()->presenter();
+  ASSERT_TRUE(window.files()->openExample("two-axis.json"));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return !window.runPresenter()->isBusy() && window.runPresenter()->runsInFlight() == 0 &&
+               window.runPresenter()->lastResult().multi && presenter->pending() == 0;
+      },
+      60000));
+  QSignalSpy saved(presenter, &ExperimentsPresenter::runSaved);
+  window.experiments()->saveCurrentRun();
+  ASSERT_TRUE(waitFor([&] { return saved.count() == 1 && presenter->pending() == 0; }));
+  auto log = storage::ExperimentLog::open(
+      dir.filePath(QStringLiteral("experiments.sqlite")).toStdString());
+  ASSERT_TRUE(log);
+  auto run = log->loadRun(saved.at(0).at(0).toLongLong());
+  ASSERT_TRUE(run) << run.error().message;
+  EXPECT_EQ(run->kind, "multi");
+  const auto& multi = *window.runPresenter()->lastResult().multi;
+  for (const auto& axis : multi.axes) {
+    const std::string prefix = "axes/" + axis.name + "/";
+    bool found = false;
+    for (const auto& s : run->series) found = found || s.name.rfind(prefix, 0) == 0;
+    EXPECT_TRUE(found) << prefix;
+  }
   window.document()->undoStack()->setClean();
 }
 

@@ -84,4 +84,33 @@ storage::RunRecord armRunRecord(const io::Project& project, const ArmRun& run) {
   return r;
 }
 
+storage::RunRecord multiRunRecord(const io::Project& project, const MultiRun& run) {
+  storage::RunRecord r;
+  r.kind = "multi";
+  r.name = run.name.empty() ? project.name : run.name;
+  r.notes = project.notes;
+  r.project_json = io::serializeProject(project);
+  nlohmann::json axes = nlohmann::json::array();
+  for (const AxisRun& a : run.axes) {
+    // The axis' own record, its series regrouped under the axis' name.
+    storage::RunRecord one = a.belt  ? beltRunRecord(a.project, *a.belt)
+                             : a.arm ? armRunRecord(a.project, *a.arm)
+                                     : storage::RunRecord{};
+    for (storage::Series& s : one.series) {
+      s.name = "axes/" + a.name + "/" + s.name;
+      s.t0 += a.time_offset;
+      r.series.push_back(std::move(s));
+    }
+    axes.push_back({{"name", a.name},
+                    {"kind", a.kind == io::AxisKind::kArm ? "arm" : "belt"},
+                    {"time_offset", a.time_offset},
+                    {"T", one.parameters.value("T", 0.0)}});
+  }
+  r.parameters = {{"move_time", run.move_time}, {"motion_start", run.motion_start}, {"axes", axes}};
+  r.metrics = toJson(run);
+  if (!r.metrics.is_object()) r.metrics = {{"report", r.metrics}};
+  r.status = run.warnings.empty() ? storage::RunStatus::kOk : storage::RunStatus::kWarnings;
+  return r;
+}
+
 }  // namespace flexteach::pipeline

@@ -76,6 +76,7 @@ Result<storage::RunRecord> runRecord(const RunOutcome& outcome) {
   if (!outcome.project) return fail(ErrorCode::kInvalidArgument, "the run has no project");
   if (outcome.belt) return pipeline::beltRunRecord(*outcome.project, *outcome.belt);
   if (outcome.arm) return pipeline::armRunRecord(*outcome.project, *outcome.arm);
+  if (outcome.multi) return pipeline::multiRunRecord(*outcome.project, *outcome.multi);
   return fail(ErrorCode::kInvalidArgument, "there is no valid run to save");
 }
 

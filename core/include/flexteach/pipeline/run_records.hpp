@@ -5,6 +5,7 @@
 #include "flexteach/io/project.hpp"
 #include "flexteach/pipeline/run_arm.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
+#include "flexteach/pipeline/run_multi.hpp"
 #include "flexteach/storage/records.hpp"
 
 namespace flexteach::pipeline {
@@ -25,5 +26,13 @@ storage::RunRecord beltRunRecord(const io::Project& project, const BeltRun& run)
 // [rad, rad/s, rad/s²], motor [rad, gear_ratio·θ], hub_error_estimate [rad].
 // Values are copied bit for bit. Never fails.
 storage::RunRecord armRunRecord(const io::Project& project, const ArmRun& run);
+
+// A multi-axis run as ONE RunRecord: kind "multi", name = run.name (or the project's), the
+// canonical project JSON, parameters {"move_time", "motion_start", "axes": [{"name", "kind",
+// "time_offset", "T"}]}, metrics = toJson(run) (run_multi.hpp), status "warnings" when
+// run.warnings is not empty, and each axis' series as beltRunRecord/armRunRecord store them,
+// grouped by the axis: "axes/<axis name>/<series>" (e.g. "axes/x/comp_motor_pos"), with the
+// axis' own dt and its time offset on the common time line as t0. Never fails.
+storage::RunRecord multiRunRecord(const io::Project& project, const MultiRun& run);
 
 }  // namespace flexteach::pipeline
