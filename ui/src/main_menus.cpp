@@ -184,14 +184,14 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::exportPlots(const QString& format) {
   const QString base = document_->filePath().isEmpty()
-                           ? QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
-                                 QStringLiteral("/plots")
-                           : QFileInfo(document_->filePath()).absolutePath() + QLatin1Char('/') +
-                                 QFileInfo(document_->filePath()).completeBaseName();
+                           ? QStringLiteral("plots")
+                           : QFileInfo(document_->filePath()).completeBaseName();
   QString path = QFileDialog::getSaveFileName(
-      this, tr("Export plots"), base + QLatin1Char('.') + format,
+      this, tr("Export plots"),
+      WorkFolder::fileIn(base + QLatin1Char('.') + format, document_->filePath()),
       format == QStringLiteral("pdf") ? tr("PDF (*.pdf)") : tr("PNG image (*.png)"));
   if (path.isEmpty()) return;
+  WorkFolder::remember(path);
   const QSize size = plot_->plot()->size();
   const bool ok = format == QStringLiteral("pdf")
                       ? plot_->exportPdf(path, size.width(), size.height())

@@ -10,6 +10,7 @@
 #include <QSettings>
 
 #include "flexteach/storage/experiment_log.hpp"
+#include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/presenters/run_presenter.hpp"
@@ -160,9 +161,11 @@ void ExperimentsController::chooseDatabase() {
 
 void ExperimentsController::importMeasurement(qint64 run_id) {
   const QString file = QFileDialog::getOpenFileName(
-      window_, tr("Import Measured Log onto Run #%1").arg(run_id), QString(),
+      window_, tr("Import Measured Log onto Run #%1").arg(run_id), WorkFolder::get(),
       tr("Measured logs (*.csv *.txt *.tsv *.dat);;All files (*)"));
-  if (!file.isEmpty()) importMeasurementFile(run_id, file);
+  if (file.isEmpty()) return;
+  WorkFolder::remember(file);
+  importMeasurementFile(run_id, file);
 }
 
 bool ExperimentsController::importMeasurementFile(qint64 run_id, const QString& file) {
@@ -207,10 +210,10 @@ void ExperimentsController::confirmEmptyTrash() {
 }
 
 void ExperimentsController::backup() {
-  const QString dest = QFileDialog::getSaveFileName(
-      window_, tr("Save a Copy of the Experiment Log"),
-      QDir::home().filePath(QStringLiteral("experiments-backup.sqlite")),
-      tr("Experiment logs (*.sqlite *.db)"));
+  const QString dest =
+      QFileDialog::getSaveFileName(window_, tr("Save a Copy of the Experiment Log"),
+                                   WorkFolder::fileIn(QStringLiteral("experiments-backup.sqlite")),
+                                   tr("Experiment logs (*.sqlite *.db)"));
   if (!dest.isEmpty()) presenter_->backup(dest);
 }
 

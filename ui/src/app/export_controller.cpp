@@ -7,6 +7,7 @@
 #include <QSettings>
 
 #include "flexteach/pipeline/export_multi.hpp"
+#include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/export_presenter.hpp"
 #include "flexteach/ui/presenters/run_presenter.hpp"
@@ -58,13 +59,10 @@ void ExportController::showDialogFor(
 void ExportController::runDialog(ExportDialog& dialog) {
   ExportPresenter& presenter = *dialog.presenter();
   connect(&dialog, &ExportDialog::exportRequested, this, [this, &dialog, &presenter] {
-    QSettings settings;
-    const QString folder =
-        settings.value(QStringLiteral("export/folder"), QDir::homePath()).toString();
     const QString path = QFileDialog::getSaveFileName(
-        &dialog, tr("Export Taught Data"), QDir(folder).filePath(presenter.suggestedFileName()));
+        &dialog, tr("Export Taught Data"), WorkFolder::fileIn(presenter.suggestedFileName()));
     if (path.isEmpty()) return;
-    settings.setValue(QStringLiteral("export/folder"), QFileInfo(path).absolutePath());
+    WorkFolder::remember(path);
     if (exportTo(dialog, path)) dialog.accept();
   });
   emit dialogOpened(&dialog);

@@ -80,11 +80,11 @@ void FileController::newProject(io::ProjectKind kind) {
 
 void FileController::open() {
   if (!maybeSave()) return;
-  const QString dir = document_->filePath().isEmpty()
-                          ? QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)
-                          : QFileInfo(document_->filePath()).absolutePath();
-  const QString path = QFileDialog::getOpenFileName(window_, tr("Open project"), dir, kFilter);
-  if (!path.isEmpty()) openPath(path);
+  const QString path = QFileDialog::getOpenFileName(
+      window_, tr("Open project"), WorkFolder::get(document_->filePath()), kFilter);
+  if (path.isEmpty()) return;
+  WorkFolder::remember(path);
+  openPath(path);
 }
 
 bool FileController::save() {
@@ -93,13 +93,12 @@ bool FileController::save() {
 }
 
 bool FileController::saveAs() {
-  QString suggestion = document_->filePath();
-  if (suggestion.isEmpty()) {
-    suggestion = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
-                 QStringLiteral("/project.json");
-  }
+  const QString suggestion = document_->filePath().isEmpty()
+                                 ? WorkFolder::fileIn(QStringLiteral("project.json"))
+                                 : document_->filePath();
   QString path = QFileDialog::getSaveFileName(window_, tr("Save project as"), suggestion, kFilter);
   if (path.isEmpty()) return false;
+  WorkFolder::remember(path);
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   return saveAsPath(path);
 }

@@ -7,6 +7,7 @@
 #include <QSettings>
 
 #include "flexteach/ui/app/export_controller.hpp"
+#include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/presenters/bode_view_model.hpp"
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/frf_presenter.hpp"
@@ -91,17 +92,11 @@ void ReportController::showDialog() {
                              tr("There is no valid run to report yet."));
     return;
   }
-  QSettings settings;
-  const QString folder =
-      settings
-          .value(QStringLiteral("report/folder"),
-                 document_->filePath().isEmpty() ? QDir::homePath()
-                                                 : QFileInfo(document_->filePath()).absolutePath())
-          .toString();
   const QString path = QFileDialog::getSaveFileName(
-      window_, tr("Export Report"), QDir(folder).filePath(suggestedFileName()), tr("PDF (*.pdf)"));
+      window_, tr("Export Report"), WorkFolder::fileIn(suggestedFileName(), document_->filePath()),
+      tr("PDF (*.pdf)"));
   if (path.isEmpty()) return;
-  settings.setValue(QStringLiteral("report/folder"), QFileInfo(path).absolutePath());
+  WorkFolder::remember(path);
   const auto pages = writeTo(path);
   if (!pages) {
     QMessageBox::warning(

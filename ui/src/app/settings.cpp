@@ -1,9 +1,11 @@
 #include "flexteach/ui/app/settings.hpp"
 
 #include <QApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QPalette>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStyle>
 #include <QStyleFactory>
 
@@ -13,6 +15,22 @@ namespace {
 constexpr const char* kRecentKey = "recentFiles";
 constexpr const char* kThemeKey = "view/theme";
 }  // namespace
+
+QString WorkFolder::get(const QString& project_file) {
+  const QString last = QSettings().value(QStringLiteral("files/work_folder")).toString();
+  if (!last.isEmpty() && QFileInfo(last).isDir()) return last;
+  if (!project_file.isEmpty()) return QFileInfo(project_file).absolutePath();
+  return QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+}
+
+QString WorkFolder::fileIn(const QString& name, const QString& project_file) {
+  return QDir(get(project_file)).filePath(name);
+}
+
+void WorkFolder::remember(const QString& chosen_file) {
+  if (chosen_file.isEmpty()) return;
+  QSettings().setValue(QStringLiteral("files/work_folder"), QFileInfo(chosen_file).absolutePath());
+}
 
 QStringList RecentFiles::list() { return QSettings().value(kRecentKey).toStringList(); }
 

@@ -119,12 +119,13 @@ void ExperimentsPresenter::saveRecord(storage::RunRecord record) {
 }
 
 void ExperimentsPresenter::saveRun(const RunOutcome& outcome) {
-  if (!outcome.belt && !outcome.arm) {
+  if (!outcome.belt && !outcome.arm && !outcome.multi) {
     emit failed(tr("There is no valid run to save"));
     return;
   }
   std::shared_ptr<const void> key = outcome.belt;
   if (!key) key = outcome.arm;
+  if (!key) key = outcome.multi;
   submit<Result<std::int64_t>>(
       [outcome](storage::ExperimentLog& log) -> Result<std::int64_t> {
         auto record = runRecord(outcome);
@@ -318,8 +319,9 @@ void ExperimentsPresenter::clearOverlays() {
 }
 
 std::optional<std::int64_t> ExperimentsPresenter::savedRunId(const RunOutcome& run) const {
-  const void* key =
-      run.belt ? static_cast<const void*>(run.belt.get()) : static_cast<const void*>(run.arm.get());
+  const void* key = run.belt  ? static_cast<const void*>(run.belt.get())
+                    : run.arm ? static_cast<const void*>(run.arm.get())
+                              : static_cast<const void*>(run.multi.get());
   if (key != nullptr && key == saved_run_.get()) return saved_run_id_;
   return std::nullopt;
 }

@@ -111,6 +111,8 @@ QString ExportPresenter::suggestedFileName() const {
                                                              : "");
   name = name.simplified().replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")),
                                    QStringLiteral("-"));
+  // "Soft belt (excitation)" → "Soft-belt-excitation", not "…-excitation-".
+  name.remove(QRegularExpression(QStringLiteral("^[-.]+|[-.]+$")));
   if (name.isEmpty()) name = QStringLiteral("taught-data");
   return name + QString::fromLatin1(ex::makeExporter(params_.format)->extension().data());
 }

@@ -16,6 +16,7 @@
 
 #include "../presenters/text.hpp"
 #include "flexteach/common/validate.hpp"
+#include "flexteach/ui/app/settings.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/identify_presenter.hpp"
 #include "flexteach/ui/presenters/identify_view_model.hpp"
@@ -147,9 +148,11 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
 bool IdentifyDialog::setLogPath(const QString& path) { return presenter_->loadLog(path); }
 
 void IdentifyDialog::browse() {
-  const QString file = QFileDialog::getOpenFileName(this, tr("Measured Log"), QString(),
+  const QString file = QFileDialog::getOpenFileName(this, tr("Measured Log"), WorkFolder::get(),
                                                     tr("Logs (*.csv *.txt *.dat);;All files (*)"));
-  if (!file.isEmpty()) setLogPath(file);
+  if (file.isEmpty()) return;
+  WorkFolder::remember(file);
+  setLogPath(file);
 }
 
 void IdentifyDialog::fillColumns() {

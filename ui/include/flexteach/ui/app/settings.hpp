@@ -1,5 +1,5 @@
 #pragma once
-// What the GUI remembers in QSettings: recent files and the colour theme.
+// What the GUI remembers in QSettings: recent files, the work folder and the colour theme.
 
 #include <QString>
 #include <QStringList>
@@ -13,6 +13,16 @@ class RecentFiles {
   static void add(const QString& path);  // moves it to the front
   static void remove(const QString& path);
   static void clear();
+};
+
+// The one folder every file dialog starts in: the folder of the last file chosen in any of them,
+// else the project file's folder, else the user's Documents.
+class WorkFolder {
+ public:
+  [[nodiscard]] static QString get(const QString& project_file = {});
+  // `name` in that folder (a dialog's suggested file).
+  [[nodiscard]] static QString fileIn(const QString& name, const QString& project_file = {});
+  static void remember(const QString& chosen_file);  // its folder becomes the work folder
 };
 
 enum class Theme { kLight, kDark };
