@@ -27,7 +27,7 @@ struct LogOptions {
   double max_offset = analysis::CompareParams{}.max_offset_s;
   storage::RunFilter filter;
   std::string text, tag, kind, from, to;
-  bool trash = false, preview = false, json = true;
+  bool trash = false, preview = false, json = true, resample = false;
 };
 
 Result<storage::ExperimentLog> openLog(const LogOptions& o) {
@@ -107,34 +107,48 @@ Result<storage::ChannelMap> channelMap(const io::LogTable& table, const LogOptio
       spec->scale = v;
     }
   }
+  map.resample = o.resample;
   if (auto r = map.validate(); !r) return fail(r.error());
   return map;
 }
 
-nlohmann::json previewJson(const io::LogTable& t, const storage::ChannelMap& map) {
+nlohmann::json previewJson(const io::LogTable& t, const storage::ChannelMap& map,
+                           const Result<storage::MeasurementRecord>& check) {
   nlohmann::json cols = nlohmann::json::array();
   for (const auto& c : t.columns) {
     nlohmann::json first = nlohmann::json::array();
     for (std::size_t i = 0; i < std::min<std::size_t>(3, c.values.size()); ++i) {
       first.push_back(c.values[i]);
     }
-    cols.push_back({{"name", c.name}, {"unit", c.unit}, {"first", first}});
+    nlohmann::json col = {{"name", c.name}, {"unit", c.unit}, {"first", first}};
+    if (c.time_column) {  // several time bases (TwinCAT Scope): each column's own
+      col["time_column"] = t.columns[*c.time_column].name;
+      col["sample_time_s"] = c.sample_time_s;
+      col["samples"] = c.values.size();
+      for (const auto& [k, v] : c.attributes) col["attributes"][k] = v;
+    }
+    cols.push_back(col);
   }
   nlohmann::json warnings = nlohmann::json::array();
   for (const auto& w : t.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
   auto spec = [](const std::optional<storage::ChannelSpec>& s) {
     return s ? nlohmann::json(s->column) : nlohmann::json();
   };
-  return {
-      {"format", io::logFormatName(t.format)},
-      {"encoding", t.encoding},
-      {"delimiter", std::string(1, t.delimiter)},
-      {"decimal_comma", t.decimal_comma},
-      {"rows", t.rows()},
-      {"first_data_line", t.first_data_line},
-      {"columns", cols},
-      {"map", {{"time", map.time.column}, {"motor", spec(map.motor)}, {"load", spec(map.load)}}},
-      {"warnings", warnings}};
+  return {{"format", io::logFormatName(t.format)},
+          {"encoding", t.encoding},
+          {"delimiter", std::string(1, t.delimiter)},
+          {"decimal_comma", t.decimal_comma},
+          {"rows", t.rows()},
+          {"first_data_line", t.first_data_line},
+          {"columns", cols},
+          {"map",
+           {{"time", map.time.column},
+            {"motor", spec(map.motor)},
+            {"load", spec(map.load)},
+            {"resample", map.resample}}},
+          // Whether the import would succeed with this map (e.g. channels of other time bases).
+          {"map_error", check ? nlohmann::json() : nlohmann::json(check.error().message)},
+          {"warnings", warnings}};
 }
 
 int runAdd(const LogOptions& o) {
@@ -168,7 +182,7 @@ int runImport(const LogOptions& o) {
   auto map = channelMap(*table, o);
   if (!map) return reportError(map.error());
   if (o.preview) {
-    printJson(previewJson(*table, *map));
+    printJson(previewJson(*table, *map, storage::makeMeasurement(o.id, *table, *map, "", "")));
     return kExitOk;
   }
   std::ifstream in(o.file, std::ios::binary);
@@ -182,7 +196,7 @@ int runImport(const LogOptions& o) {
   if (!id) return reportError(id.error());
   printJson({{"measurement_id", *id},
              {"run_id", o.id},
-             {"rows", table->rows()},
+             {"rows", m->series.front().values.size()},
              {"channel_map", m->channel_map}});
   return kExitOk;
 }
@@ -326,7 +340,13 @@ void registerLog(CLI::App& app, Action& action) {
   imp->add_option("--map", o->map, "time=COL,motor=COL,load=COL (name or #number)");
   imp->add_option("--scale", o->scale,
                   "factor to SI per role, e.g. time=0.001,motor=1.5708e-4 (default: from units)");
-  imp->add_flag("--preview", o->preview, "parse and print the preview only");
+  imp->add_flag("--resample", o->resample,
+                "TwinCAT Scope logs of several time bases: resample the mapped channels onto the "
+                "time column's base (only where the sample times are integer multiples; "
+                "default: refuse channels of another base)");
+  imp->add_flag("--preview", o->preview,
+                "parse and print the preview only (columns with their time column and sample "
+                "time, the map, map_error when the import would fail)");
   imp->callback(set(runImport));
 
   CLI::App* compare = log->add_subcommand(

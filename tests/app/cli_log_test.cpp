@@ -19,6 +19,7 @@
 #include "flexteach/io/project.hpp"
 #include "support/cli_runner.hpp"
 #include "support/csv_columns.hpp"
+#include "support/twincat_scope_writer.hpp"
 
 namespace {
 
@@ -190,6 +191,50 @@ TEST(CliLog, ImportedMeasurementIsComparedWithTheRun) {
       log.ok("compare " + sid + " --measurement " + std::to_string(mid) + " --max-offset 0.0001");
   EXPECT_TRUE(lim["channels"][0]["offset_at_limit"].get<bool>());
   EXPECT_LE(std::abs(lim["channels"][0]["offset_s"].get<double>()), 0.0001);
+}
+
+// A TwinCAT Scope export with the motor at 0.2 ms and the load at 1 ms (shared time columns,
+// decimal comma): refused naming both time columns, imported with --resample.
+TEST(CliLog, TwinCatScopeOfTwoTimeBasesIsImportedWithResample) {
+  const Log log;
+  const std::string sid = std::to_string(log.add("paper-belt.json"));
+  flexteach::test::ScopeGenChannel motor{
+      "Achse 1.Position", "° (Degree)", 0.2, 500,
+      [](std::size_t k) { return 0.01 * static_cast<double>(k); }};
+  flexteach::test::ScopeGenChannel load{"Last Position", "rad (Radiant)", 1.0, 100,
+                                        [](std::size_t k) { return 0.5 * static_cast<double>(k); }};
+  flexteach::test::ScopeGenOptions o;
+  o.shared_time = true;
+  o.decimal_comma = true;
+  o.eof = true;
+  const auto file = log.tmp / "scope.csv";
+  std::ofstream(file, std::ios::binary) << flexteach::test::writeScopeCsv({motor, load}, o);
+
+  const json preview = log.ok("import " + sid + " " + file.string() + " --preview");
+  ASSERT_TRUE(preview.is_object());
+  EXPECT_EQ(preview["format"], "twincat-scope");
+  ASSERT_EQ(preview["columns"].size(), 4u);
+  EXPECT_EQ(preview["columns"][1]["name"], "Achse 1.Position");
+  EXPECT_DOUBLE_EQ(preview["columns"][1]["sample_time_s"].get<double>(), 0.0002);
+  EXPECT_EQ(preview["columns"][3]["time_column"], "Last Position time");
+  EXPECT_EQ(preview["columns"][3]["samples"], 100);
+  EXPECT_EQ(preview["map"]["time"], "#1");  // the motor's time column
+  EXPECT_NE(preview["map_error"].get<std::string>().find("\"Last Position time\" (1 ms)"),
+            std::string::npos)
+      << preview["map_error"];
+
+  const std::string map =
+      " --map 'time=Last Position time,motor=Achse 1.Position,load=Last "
+      "Position'";
+  CliResult refused = log.run("import " + sid + " " + file.string() + map);
+  EXPECT_EQ(refused.status, 2) << refused.err;
+  EXPECT_NE(refused.err.find("\"Achse 1.Position time\" (0.2 ms)"), std::string::npos)
+      << refused.err;
+  const json imp = log.ok("import " + sid + " " + file.string() + map + " --resample");
+  ASSERT_TRUE(imp.is_object());
+  EXPECT_EQ(imp["rows"].get<std::size_t>(), 100u);  // the measurement's, on the 1 ms base
+  EXPECT_EQ(imp["channel_map"]["rows"], 100);
+  EXPECT_EQ(imp["channel_map"]["channels"]["motor_pos"]["resampled_from"], "Achse 1.Position time");
 }
 
 TEST(CliLog, CheckBackupAndTrash) {

@@ -34,7 +34,11 @@ inline std::string checkLogImport(std::string_view bytes) {
     if (t.columns.size() < 2) return "a table with fewer than 2 columns";
     if (t.rows() == 0) return "a table without rows";
     for (const auto& c : t.columns) {
-      if (c.values.size() != t.rows()) return "columns of different lengths";
+      // One length per time base: the table's rows, or (TwinCAT Scope) its time column's.
+      if (c.time_column && *c.time_column >= t.columns.size()) return "a time column out of range";
+      const std::size_t n = c.time_column ? t.columns[*c.time_column].values.size() : t.rows();
+      if (c.values.size() != n) return "a column of another length than its time base";
+      if (c.values.empty()) return "an empty column";
       if (c.name.empty()) return "a column without a name";
     }
     if (t.first_data_line == 0 || t.last_data_line < t.first_data_line) {
@@ -49,7 +53,9 @@ inline std::string checkLogImport(std::string_view bytes) {
     if (m->series.empty() || m->series[0].name != "t") return "a measurement without \"t\"";
     const auto& tv = m->series[0].values;
     for (const auto& s : m->series) {
-      if (s.values.size() != t.rows()) return "a series of another length than the table";
+      if (s.values.size() != tv.size() || tv.size() > t.rows()) {
+        return "a series of another length than the time or longer than the table";
+      }
     }
     for (std::size_t i = 1; i < tv.size(); ++i) {
       if (!(tv[i] > tv[i - 1])) return "time not strictly increasing in a measurement";

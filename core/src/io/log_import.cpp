@@ -7,17 +7,47 @@
 #include <optional>
 #include <tuple>
 
+#include "flexteach/io/twincat_scope.hpp"
+#include "log_text.hpp"
+
 namespace flexteach::io {
+
+namespace detail {
+
+Error parseError(std::size_t line, std::size_t column, const std::string& what) {
+  const std::string col = column > 0 ? ", column " + std::to_string(column) : "";
+  return Error{ErrorCode::kParse, "line " + std::to_string(line) + col + ": " + what};
+}
+
+std::string_view trim(std::string_view s, std::size_t* lead) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  std::size_t a = 0, b = s.size();
+  while (a < b && blank(s[a])) ++a;
+  while (b > a && blank(s[b - 1])) --b;
+  if (lead != nullptr) *lead = a;
+  return s.substr(a, b - a);
+}
+
+bool equalsNoCase(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+}  // namespace detail
 
 namespace {
 
 constexpr std::size_t kDetectLines = 4000;  // lines examined to choose delimiter and decimal
 constexpr std::array<char, 4> kDelimiters = {'\t', ';', ',', ' '};
 
-Error parseError(std::size_t line, std::size_t column, const std::string& what) {
-  const std::string col = column > 0 ? ", column " + std::to_string(column) : "";
-  return Error{ErrorCode::kParse, "line " + std::to_string(line) + col + ": " + what};
-}
+using detail::equalsNoCase;
+using detail::Field;
+using detail::parseError;
+using detail::parseNumber;
+using detail::splitFields;
+using detail::trim;
 
 // ---- encoding ---------------------------------------------------------------------------
 bool validUtf8(std::string_view s) {
@@ -54,23 +84,12 @@ std::string cp1252ToUtf8(std::string_view s) {
   return out;
 }
 
-// ---- fields and numbers -------------------------------------------------------------------
-struct Field {
-  std::string_view text;
-  std::size_t column = 0;  // 1-based byte position in the line
-};
-
 bool isBlank(char c) { return c == ' ' || c == '\t'; }
 
-std::string_view trim(std::string_view s, std::size_t* lead = nullptr) {
-  std::size_t a = 0, b = s.size();
-  while (a < b && isBlank(s[a])) ++a;
-  while (b > a && isBlank(s[b - 1])) --b;
-  if (lead != nullptr) *lead = a;
-  return s.substr(a, b - a);
-}
+}  // namespace
 
-std::vector<Field> splitFields(std::string_view line, char d) {
+// ---- fields and numbers -------------------------------------------------------------------
+std::vector<Field> detail::splitFields(std::string_view line, char d) {
   std::vector<Field> out;
   std::size_t i = 0;
   if (d == ' ') {
@@ -101,7 +120,7 @@ std::vector<Field> splitFields(std::string_view line, char d) {
   return out;
 }
 
-bool parseNumber(std::string_view s, bool decimal_comma, double& value) {
+bool detail::parseNumber(std::string_view s, bool decimal_comma, double& value) {
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return false;
   std::array<char, 64> buf{};
@@ -117,6 +136,8 @@ bool parseNumber(std::string_view s, bool decimal_comma, double& value) {
   const auto r = std::from_chars(buf.data(), buf.data() + s.size(), value);
   return r.ec == std::errc() && r.ptr == buf.data() + s.size();
 }
+
+namespace {
 
 // Number of fields when all are numeric; 0 for a blank line, -1 when some field is not a number.
 int numericCount(std::string_view line, char d, bool dc) {
@@ -186,45 +207,56 @@ Error rowError(std::size_t index, std::string_view line, const Choice& c) {
   return parseError(index + 1, 0, "unexpected row");
 }
 
-bool equalsNoCase(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
+std::string scopeNumberText(double v) {
+  std::array<char, 32> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), r.ptr);
 }
 
-// Row with fields[2k] == key for every k (TwinCAT's per-channel header rows).
-bool isPairRow(const std::vector<Field>& f, std::string_view key) {
-  bool ok = f.size() >= 2 && f.size() % 2 == 0;
-  for (std::size_t k = 0; ok && k < f.size(); k += 2) ok = equalsNoCase(f[k].text, key);
-  return ok;
-}
-
-// Builds columns from TwinCAT column pairs; names and units from the channel header rows.
-void twinCatColumns(LogTable& t, const std::vector<std::vector<Field>>& header_rows) {
-  std::vector<std::string> names, units;
-  for (const auto& row : header_rows) {
-    for (std::size_t k = 1; k < row.size(); k += 2) {
-      if (isPairRow(row, "Name")) names.emplace_back(row[k].text);
-      if (isPairRow(row, "Unit")) units.emplace_back(row[k].text);
+// The Scope export as a table: per time group a time column [ms], then the group's channels.
+LogTable twinCatTable(LogTable t, ScopeExport& x) {
+  t.format = LogFormat::kTwinCatScope;
+  t.delimiter = x.delimiter;
+  t.decimal_comma = x.decimal_comma;
+  t.header_line = x.channel_line;
+  t.first_data_line = x.first_data_line;
+  t.last_data_line = x.last_data_line;
+  t.metadata = std::move(x.header);
+  const bool same = std::all_of(x.channels.begin(), x.channels.end(), [&](const ScopeChannel& c) {
+    return c.time_ms == x.channels[0].time_ms;
+  });
+  // A group reuses the time column of an earlier one with the same times (Timelines "All"
+  // writes one per channel), so that such channels can be imported together.
+  std::vector<std::size_t> time_columns;
+  std::size_t time_index = 0;
+  for (std::size_t i = 0; i < x.channels.size(); ++i) {
+    ScopeChannel& c = x.channels[i];
+    if (i == 0 || x.channels[i - 1].group != c.group) {
+      const auto reuse = std::find_if(time_columns.begin(), time_columns.end(), [&](std::size_t k) {
+        return t.columns[k].values == c.time_ms;
+      });
+      if (reuse != time_columns.end()) {
+        time_index = *reuse;
+      } else {
+        time_index = t.columns.size();
+        time_columns.push_back(time_index);
+        t.columns.push_back(LogColumn{same ? "time" : c.name + " time", "ms", c.time_ms, time_index,
+                                      c.sample_time_s});
+      }
     }
+    LogColumn vc{c.name, c.unit, std::move(c.values), time_index, c.sample_time_s};
+    vc.attributes = {{"data_type", c.data_type},
+                     {"comment", c.comment},
+                     {"scale_factor", scopeNumberText(c.scale_factor)},
+                     {"offset", scopeNumberText(c.offset)},
+                     {"unit_scale_factor", scopeNumberText(c.unit_scale_factor)},
+                     {"unit_offset", scopeNumberText(c.unit_offset)}};
+    t.columns.push_back(std::move(vc));
   }
-  std::vector<LogColumn> raw = std::move(t.columns);
-  bool shared = true;
-  for (std::size_t k = 2; k < raw.size(); k += 2) shared = shared && raw[k].values == raw[0].values;
-  t.columns.clear();
-  for (std::size_t k = 0; k + 1 < raw.size(); k += 2) {
-    const std::size_t ch = k / 2;
-    const std::string name = ch < names.size() ? names[ch] : "channel " + std::to_string(ch + 1);
-    if (k == 0 || !shared) {
-      raw[k].name = shared ? "time" : name + " time";
-      raw[k].unit = "ms";
-      t.columns.push_back(std::move(raw[k]));
-    }
-    raw[k + 1].name = name;
-    raw[k + 1].unit = ch < units.size() ? units[ch] : "";
-    t.columns.push_back(std::move(raw[k + 1]));
+  if (x.full_timestamp) {
+    t.warnings.push_back({"full_timestamp", "filetime stamps read as ms since the first one"});
   }
+  return t;
 }
 
 }  // namespace
@@ -292,6 +324,11 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
     lines.push_back(line);
     start = end + 1;
   }
+  if (const auto sep = twinCatSeparator(lines, options.delimiter)) {
+    auto scope = parseTwinCatScope(lines, *sep, options.decimal_comma);
+    if (!scope) return fail(scope.error());
+    return twinCatTable(std::move(t), *scope);
+  }
   const Choice c = detect(lines, options);
   if (c.rows == 0) {
     return fail(ErrorCode::kParse,
@@ -339,22 +376,8 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
                                  "line " +
                                  std::to_string(c.start + 1) + ")"));
   }
-  const bool twincat = std::any_of(above.begin(), above.end(), [&](const auto& f) {
-    return f.size() == t.columns.size() && isPairRow(f, "Name");
-  });
   std::size_t meta_end = above.size();
-  if (twincat) {
-    t.format = LogFormat::kTwinCatScope;
-    std::vector<std::vector<Field>> channel_rows;
-    for (std::size_t k = 0; k < above.size(); ++k) {
-      if (above[k].size() == t.columns.size() && isPairRow(above[k], "Name")) {
-        meta_end = std::min(meta_end, k);
-        if (t.header_line == 0) t.header_line = above_line[k];
-      }
-      if (meta_end <= k) channel_rows.push_back(above[k]);
-    }
-    twinCatColumns(t, channel_rows);
-  } else if (!above.empty() && above.back().size() == t.columns.size()) {
+  if (!above.empty() && above.back().size() == t.columns.size()) {
     const std::size_t name_row = above.size() - 1;
     for (std::size_t k = 0; k < t.columns.size(); ++k) {
       std::tie(t.columns[k].name, t.columns[k].unit) = splitNameAndUnit(above[name_row][k].text);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <sstream>
 
 #include "flexteach/storage/series_codec.hpp"
 
@@ -24,9 +25,11 @@ bool isTimeUnit(std::string_view unit) {
   return u == "s" || u == "ms" || u == "us" || u == "µs" || u == "ns" || u == "sec";
 }
 
+template <class Skip>
 std::optional<std::size_t> findByName(const io::LogTable& t,
-                                      std::initializer_list<std::string_view> keys) {
+                                      std::initializer_list<std::string_view> keys, Skip skip) {
   for (std::size_t i = 0; i < t.columns.size(); ++i) {
+    if (skip(i)) continue;
     const std::string n = lower(t.columns[i].name);
     for (auto k : keys) {
       if (n.find(k) != std::string::npos) return i;
@@ -99,6 +102,7 @@ Result<double> unitScale(std::string_view unit, bool is_time) {
 
 ChannelMap guessChannelMap(const io::LogTable& t) {
   ChannelMap m;
+  auto is_time_column = [&](std::size_t i) { return t.columns[i].time_column == i; };
   std::optional<std::size_t> time;
   for (std::size_t i = 0; i < t.columns.size() && !time; ++i) {
     const std::string n = lower(t.columns[i].name);
@@ -108,19 +112,42 @@ ChannelMap guessChannelMap(const io::LogTable& t) {
     }
   }
   const std::size_t ti = time.value_or(0);
-  m.time.column = "#" + std::to_string(ti + 1);
-  auto motor = findByName(t, {"motor", "mot"});
-  auto load = findByName(t, {"load", "last"});
+  auto motor = findByName(t, {"motor", "mot"}, is_time_column);
+  auto load = findByName(t, {"load", "last"}, is_time_column);
   std::vector<std::size_t> rest;
   for (std::size_t i = 0; i < t.columns.size(); ++i) {
-    if (i != ti && i != motor.value_or(ti) && i != load.value_or(ti)) rest.push_back(i);
+    if (i != ti && i != motor.value_or(ti) && i != load.value_or(ti) && !is_time_column(i)) {
+      rest.push_back(i);
+    }
   }
   if (!motor && !rest.empty()) motor = rest.front(), rest.erase(rest.begin());
   if (!load && !rest.empty()) load = rest.front();
+  // Several time bases: the time column is the motor's (else the load's).
+  const auto first = motor ? motor : load;
+  const std::size_t tc = first ? t.columns[*first].time_column.value_or(ti) : ti;
+  m.time.column = "#" + std::to_string(tc + 1);
   if (motor) m.motor = ChannelSpec{"#" + std::to_string(*motor + 1), std::nullopt};
   if (load) m.load = ChannelSpec{"#" + std::to_string(*load + 1), std::nullopt};
   return m;
 }
+
+namespace {
+
+std::string sampleTimeText(const io::LogColumn& c) {
+  if (!(c.sample_time_s > 0.0)) return "";
+  std::ostringstream o;
+  o.precision(6);
+  o << " (" << c.sample_time_s * 1e3 << " ms)";
+  return o.str();
+}
+
+struct MappedColumn {
+  std::size_t index = 0;
+  std::vector<double> values;  // scaled to SI
+  std::size_t first = 0;       // first instant of the time column it covers
+};
+
+}  // namespace
 
 Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTable& t,
                                           const ChannelMap& map, const std::string& source_name,
@@ -134,7 +161,7 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
   m.format = std::string(io::logFormatName(t.format));
   nlohmann::json channels = nlohmann::json::object();
   auto channel = [&](const ChannelSpec& spec, const std::string& role,
-                     bool is_time) -> Result<std::vector<double>> {
+                     bool is_time) -> Result<MappedColumn> {
     auto index = findColumn(t, spec.column);
     if (!index) return fail(index.error());
     const io::LogColumn& col = t.columns[*index];
@@ -148,13 +175,21 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
     }
     channels[role] = {
         {"column", col.name}, {"index", *index + 1}, {"unit", col.unit}, {"scale", scale}};
-    std::vector<double> v(col.values);
-    for (double& x : v) x *= scale;
-    return v;
+    MappedColumn out{*index, col.values, 0};
+    for (double& x : out.values) x *= scale;
+    return out;
   };
   auto time = channel(map.time, "time", true);
   if (!time) return fail(time.error());
-  const std::vector<double>& tv = *time;
+  const io::LogColumn& tcol = t.columns[time->index];
+  if (tcol.time_column && *tcol.time_column != time->index) {
+    return fail(ErrorCode::kInvalidArgument,
+                "column \"" + tcol.name +
+                    "\" is a channel, not a time column; its time column is \"" +
+                    t.columns[*tcol.time_column].name + "\"");
+  }
+  std::vector<double> tv = std::move(time->values);
+  if (tv.size() < 2) return fail(ErrorCode::kInvalidArgument, "the log has fewer than 2 rows");
   for (std::size_t i = 1; i < tv.size(); ++i) {
     if (!(tv[i] > tv[i - 1])) {
       return fail(ErrorCode::kInvalidArgument,
@@ -162,6 +197,50 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
                       " (line " + std::to_string(t.first_data_line + i) + " if no blank lines)");
     }
   }
+  // The position channels, on the time column's base (resampled when allowed).
+  std::vector<std::pair<const char*, MappedColumn>> mapped;
+  std::size_t lo = 0, hi = tv.size();
+  for (auto [spec, role] : {std::pair{&map.motor, "motor_pos"}, std::pair{&map.load, "load_pos"}}) {
+    if (!*spec) continue;
+    auto v = channel(**spec, role, false);
+    if (!v) return fail(v.error());
+    const io::LogColumn& col = t.columns[v->index];
+    if (col.time_column && *col.time_column != time->index) {
+      const io::LogColumn& own = t.columns[*col.time_column];
+      if (!map.resample) {
+        return fail(ErrorCode::kInvalidArgument,
+                    "channel \"" + col.name + "\" (" + role + ") is sampled on \"" + own.name +
+                        "\"" + sampleTimeText(own) + ", not on the chosen time column \"" +
+                        tcol.name + "\"" + sampleTimeText(tcol) + ": map time to \"" + own.name +
+                        "\" or allow resampling");
+      }
+      auto own_scale = unitScale(own.unit, true);
+      if (!own_scale) return fail(own_scale.error().withContext("column \"" + own.name + "\""));
+      std::vector<double> own_t = own.values;
+      for (double& x : own_t) x *= *own_scale;
+      auto r = resampleChannel(own_t, v->values, tv);
+      if (!r) {
+        return fail(
+            r.error().withContext("resampling \"" + col.name + "\" onto \"" + tcol.name + "\""));
+      }
+      v->first = r->first;
+      v->values = std::move(r->values);
+      channels[role]["resampled_from"] = own.name;
+    } else if (v->values.size() != tv.size()) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "column \"" + col.name + "\" has " + std::to_string(v->values.size()) +
+                      " values, its time column " + std::to_string(tv.size()));
+    }
+    lo = std::max(lo, v->first);
+    hi = std::min(hi, v->first + v->values.size());
+    mapped.emplace_back(role, std::move(*v));
+  }
+  if (hi < lo + 2) {
+    return fail(ErrorCode::kInvalidArgument,
+                "the mapped channels overlap in fewer than 2 instants");
+  }
+  tv = std::vector<double>(tv.begin() + static_cast<std::ptrdiff_t>(lo),
+                           tv.begin() + static_cast<std::ptrdiff_t>(hi));
   const double dt = (tv.back() - tv.front()) / static_cast<double>(tv.size() - 1);
   bool uniform = true;
   for (std::size_t i = 1; i < tv.size() && uniform; ++i) {
@@ -169,15 +248,16 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
   }
   const double series_dt = uniform ? dt : 0.0;
   m.series.push_back({"t", "s", series_dt, tv.front(), tv});
-  for (auto [spec, role] : {std::pair{&map.motor, "motor_pos"}, std::pair{&map.load, "load_pos"}}) {
-    if (!*spec) continue;
-    auto v = channel(**spec, role, false);
-    if (!v) return fail(v.error());
-    m.series.push_back({role, "rad", series_dt, tv.front(), std::move(*v)});
+  for (auto& [role, v] : mapped) {
+    const auto from = static_cast<std::ptrdiff_t>(lo - v.first);
+    std::vector<double> vals(v.values.begin() + from,
+                             v.values.begin() + from + static_cast<std::ptrdiff_t>(tv.size()));
+    m.series.push_back({role, "rad", series_dt, tv.front(), std::move(vals)});
   }
   m.channel_map = {{"channels", channels},
                    {"uniform", uniform},
-                   {"rows", t.rows()},
+                   {"rows", tv.size()},
+                   {"first_row", lo + 1},
                    {"delimiter", std::string(1, t.delimiter)},
                    {"decimal_comma", t.decimal_comma},
                    {"encoding", t.encoding}};

@@ -1,5 +1,8 @@
 #include "flexteach/ui/views/import_dialog.hpp"
 
+#include <algorithm>
+
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileInfo>
@@ -18,10 +21,15 @@ namespace {
 constexpr int kPreviewRows = 200;
 const char* const kChannelNames[3] = {"Time", "Motor position", "Load position"};
 
+// "name [unit]", with the sample time for logs of several time bases (TwinCAT Scope).
 QString columnLabel(const io::LogColumn& c) {
   const QString name = QString::fromStdString(c.name);
-  return c.unit.empty() ? name
-                        : QStringLiteral("%1 [%2]").arg(name, QString::fromStdString(c.unit));
+  QString label =
+      c.unit.empty() ? name : QStringLiteral("%1 [%2]").arg(name, QString::fromStdString(c.unit));
+  if (c.time_column && c.sample_time_s > 0.0) {
+    label += QStringLiteral(" · %1 ms").arg(c.sample_time_s * 1e3, 0, 'g', 6);
+  }
+  return label;
 }
 
 QString delimiterName(char d) {
@@ -65,7 +73,9 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
   preview->setEditTriggers(QAbstractItemView::NoEditTriggers);
   for (int col = 0; col < preview->columnCount(); ++col) {
     const auto& values = table.columns[static_cast<std::size_t>(col)].values;
-    for (int row = 0; row < preview->rowCount(); ++row) {
+    // Columns of a slower time base are shorter (TwinCAT Scope): their rows stay empty.
+    const int n = static_cast<int>(std::min<std::size_t>(values.size(), kPreviewRows));
+    for (int row = 0; row < n; ++row) {
       preview->setItem(
           row, col,
           new QTableWidgetItem(QString::number(values[static_cast<std::size_t>(row)], 'g', 10)));
@@ -104,6 +114,15 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
     connect(scales_[ch], &QLineEdit::textChanged, this, [this, ch] { updateHint(ch); });
     updateHint(ch);
   }
+
+  const bool bases = std::any_of(table.columns.begin(), table.columns.end(),
+                                 [](const io::LogColumn& c) { return c.time_column.has_value(); });
+  resample_ = new QCheckBox(tr("Resample channels of another time base onto the time column "
+                               "(only integer multiples of its sample time)"),
+                            this);
+  resample_->setChecked(guess.resample);
+  resample_->setVisible(bases);
+  form->addRow(QString(), resample_);
 
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   buttons->button(QDialogButtonBox::Ok)->setText(tr("Import"));
@@ -165,6 +184,7 @@ storage::ChannelMap ImportDialog::channelMap() const {
   map.time = specs[0].value_or(storage::ChannelSpec{});
   map.motor = specs[1];
   map.load = specs[2];
+  map.resample = resample_->isChecked();
   return map;
 }
 

@@ -15,10 +15,14 @@
 //   width just before it. Nothing is returned on error.
 // - Column names come from the nearest non-blank line above the block when it has as many
 //   fields; units from "name [unit]" or "name (unit)".
-// - TwinCAT Scope: a channel header block with rows "Name<d>ch1<d>Name<d>ch2…" above data in
-//   column pairs (time in ms, value). Pairs with identical time columns are merged into one
-//   "time" column; otherwise each channel keeps its own "<channel> time" column.
+// - TwinCAT Scope (io/twincat_scope.hpp): a file whose first line is "Name" + a separator (tab,
+//   ';', ',' or a custom one) and that has a channel block ("Name" row of several groups or
+//   attribute rows such as SampleTime[ms]). Each time group becomes a time column [ms] followed by
+//   its channels; when every group has the same times there is one "time" column, otherwise each
+//   is "<first channel of the group> time". Columns then differ in length (each channel keeps its
+//   own time base) and carry time_column and sample_time_s.
 
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -38,13 +42,19 @@ std::string_view logFormatName(LogFormat format);  // "csv", "twincat-scope"
 struct LogColumn {
   std::string name;            // header text without the unit; "column 3" when none
   std::string unit;            // as written ("ms", "°", "rad"), "" when not given
-  std::vector<double> values;  // one per data row
+  std::vector<double> values;  // one per data row (TwinCAT: one per sample of its time base)
+  // Logs with several time bases (TwinCAT Scope): index in LogTable::columns of the column's time
+  // column (a time column points to itself). Empty: every column is one row of the table.
+  std::optional<std::size_t> time_column{};
+  double sample_time_s = 0.0;  // from the file's header, 0 when not given
+  // Further header attributes for the preview, e.g. {"data_type","REAL64"}, {"scale_factor","1"}.
+  std::vector<std::pair<std::string, std::string>> attributes{};
 };
 
 struct LogTable {
   LogFormat format = LogFormat::kDelimited;
   std::string encoding;  // "utf-8", "utf-8-bom" or "cp1252"
-  char delimiter = ',';  // '\t', ';', ',' or ' ' (runs of blanks)
+  char delimiter = ',';  // '\t', ';', ',' or ' ' (runs of blanks); TwinCAT: also custom ones
   bool decimal_comma = false;
   std::size_t header_line = 0;      // 1-based line of the column names, 0: none
   std::size_t first_data_line = 0;  // 1-based
@@ -52,7 +62,12 @@ struct LogTable {
   std::vector<std::pair<std::string, std::string>> metadata;  // "key<d>value" lines above
   std::vector<LogColumn> columns;
   std::vector<Warning> warnings;
-  [[nodiscard]] std::size_t rows() const { return columns.empty() ? 0 : columns[0].values.size(); }
+  // The longest column's length (all columns have it unless they have a time_column).
+  [[nodiscard]] std::size_t rows() const {
+    std::size_t n = 0;
+    for (const auto& c : columns) n = std::max(n, c.values.size());
+    return n;
+  }
 };
 
 struct LogParseOptions {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "flexteach/common/error.hpp"
 #include "flexteach/io/log_import.hpp"
@@ -24,6 +25,9 @@ struct ChannelMap {
   ChannelSpec time{};                  // required; s, ms, us, µs, ns
   std::optional<ChannelSpec> motor{};  // motor position: rad, mrad, deg, °, rev
   std::optional<ChannelSpec> load{};   // load position
+  // Logs with several time bases (TwinCAT Scope): a channel on another time base than `time` is
+  // refused unless this is set; then it is resampled onto `time` (see resampleChannel).
+  bool resample = false;
   // Errors (kInvalidArgument): empty time column, no position channel, scale not finite > 0.
   [[nodiscard]] Result<void> validate() const;
 };
@@ -37,13 +41,32 @@ Result<double> unitScale(std::string_view unit, bool is_time);
 
 // A first guess for the preview: time = a column named "t"/"time…" or with a time unit, else
 // the first; motor/load = names containing "motor"/"mot" and "load"/"last"; else columns 2, 3.
+// With several time bases, motor/load are never time columns and time is the motor's (else the
+// load's) time column.
 ChannelMap guessChannelMap(const io::LogTable& table);
+
+// A channel (t, v) at the instants `target` (t and target strictly increasing and uniform, in one
+// unit), for the target instants [first, first + values.size()) inside t's span (± 1e-6 period).
+// Where target's period is k times t's (k >= 1) every k-th sample is taken: exact, the instants
+// must coincide within 1e-6 of t's period. Where t's period is k times target's (k >= 2) the
+// values are interpolated linearly (exact at the coinciding instants). Errors (kInvalidArgument):
+// periods that are no integer multiples (naming both), instants that do not coincide, fewer than
+// 2 samples, no overlap.
+struct ResampledChannel {
+  std::size_t first = 0;
+  std::vector<double> values;
+};
+Result<ResampledChannel> resampleChannel(const std::vector<double>& t, const std::vector<double>& v,
+                                         const std::vector<double>& target);
 
 // The measurement for run_id: series "t" [s] always, "motor_pos" / "load_pos" [rad] as mapped,
 // all with t0 = first time and dt = the sample period when uniform (|Δt − dt| <= 1e-6·dt for
 // every step), else dt = 0. channel_map records columns, units and scales used; source_hash is
 // "fnv1a64:…" of source_bytes. Errors: those of validate() and findColumn, unknown units,
-// fewer than 2 rows, time not strictly increasing (kInvalidArgument naming the data line).
+// fewer than 2 rows, time not strictly increasing (kInvalidArgument naming the data line); with
+// several time bases: a time column that is a channel, a channel not on the time column's base
+// without map.resample (naming both columns and their sample times), resampling errors. The
+// series then cover the instants where every mapped channel has data (channel_map "rows").
 Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTable& table,
                                           const ChannelMap& map, const std::string& source_name,
                                           std::string_view source_bytes);

@@ -1,7 +1,8 @@
 #pragma once
 // Import of a measured log: the parsed file (format, encoding, delimiter, units) in a preview,
 // and the mapping of its columns to time, motor position and load position, with a scale to SI
-// for each (empty: from the column's unit). Passive: the table and the first guess come in, the
+// for each (empty: from the column's unit); logs of several time bases (TwinCAT Scope) show the
+// sample times and a resampling choice. Passive: the table and the first guess come in, the
 // channel map goes out.
 
 #include <QDialog>
@@ -9,6 +10,7 @@
 #include "flexteach/io/log_import.hpp"
 #include "flexteach/storage/measurement_import.hpp"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
@@ -25,6 +27,7 @@ class ImportDialog : public QDialog {
   [[nodiscard]] storage::ChannelMap channelMap() const;
   [[nodiscard]] QComboBox* columnBox(int channel) const { return columns_[channel]; }
   [[nodiscard]] QLineEdit* scaleField(int channel) const { return scales_[channel]; }
+  [[nodiscard]] QCheckBox* resampleBox() const { return resample_; }
 
  private:
   void updateHint(int channel);
@@ -33,6 +36,7 @@ class ImportDialog : public QDialog {
   QComboBox* columns_[3];  // time, motor, load
   QLineEdit* scales_[3];
   QLabel* hints_[3];
+  QCheckBox* resample_;  // shown for logs of several time bases
 };
 
 }  // namespace flexteach::ui
