@@ -34,6 +34,12 @@ std::string scopeUnit(std::string_view text) {
   return std::string(t);
 }
 
+std::string scopeNumberText(double v) {
+  std::array<char, 32> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), r.ptr);
+}
+
 std::string scopeQuote(std::string_view s) { return "\"" + std::string(s.substr(0, 40)) + "\""; }
 
 struct ScopeLayout {
@@ -290,6 +296,50 @@ Result<ScopeExport> parseTwinCatScope(const std::vector<std::string_view>& lines
     x.last_data_line = i + 1;
   }
   return x;
+}
+
+void detail::twinCatTable(LogTable& t, ScopeExport& x) {
+  t.format = LogFormat::kTwinCatScope;
+  t.delimiter = x.delimiter;
+  t.decimal_comma = x.decimal_comma;
+  t.header_line = x.channel_line;
+  t.first_data_line = x.first_data_line;
+  t.last_data_line = x.last_data_line;
+  t.metadata = std::move(x.header);
+  const bool same = std::all_of(x.channels.begin(), x.channels.end(), [&](const ScopeChannel& c) {
+    return c.time_ms == x.channels[0].time_ms;
+  });
+  // A group reuses the time column of an earlier one with the same times (Timelines "All"
+  // writes one per channel), so that such channels can be imported together.
+  std::vector<std::size_t> time_columns;
+  std::size_t time_index = 0;
+  for (std::size_t i = 0; i < x.channels.size(); ++i) {
+    ScopeChannel& c = x.channels[i];
+    if (i == 0 || x.channels[i - 1].group != c.group) {
+      const auto reuse = std::find_if(time_columns.begin(), time_columns.end(), [&](std::size_t k) {
+        return t.columns[k].values == c.time_ms;
+      });
+      if (reuse != time_columns.end()) {
+        time_index = *reuse;
+      } else {
+        time_index = t.columns.size();
+        time_columns.push_back(time_index);
+        t.columns.push_back(LogColumn{same ? "time" : c.name + " time", "ms", c.time_ms, time_index,
+                                      c.sample_time_s});
+      }
+    }
+    LogColumn vc{c.name, c.unit, std::move(c.values), time_index, c.sample_time_s};
+    vc.attributes = {{"data_type", c.data_type},
+                     {"comment", c.comment},
+                     {"scale_factor", scopeNumberText(c.scale_factor)},
+                     {"offset", scopeNumberText(c.offset)},
+                     {"unit_scale_factor", scopeNumberText(c.unit_scale_factor)},
+                     {"unit_offset", scopeNumberText(c.unit_offset)}};
+    t.columns.push_back(std::move(vc));
+  }
+  if (x.full_timestamp) {
+    t.warnings.push_back({"full_timestamp", "filetime stamps read as ms since the first one"});
+  }
 }
 
 }  // namespace flexteach::io

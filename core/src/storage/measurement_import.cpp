@@ -147,6 +147,41 @@ struct MappedColumn {
   std::size_t first = 0;       // first instant of the time column it covers
 };
 
+// The channel v on the time column's base: as it is, or resampled when map.resample allows.
+Result<void> ontoTimeBase(const io::LogTable& t, const ChannelMap& map, std::size_t time_index,
+                          const std::vector<double>& tv, const std::string& role, MappedColumn& v,
+                          nlohmann::json& channel) {
+  const io::LogColumn& col = t.columns[v.index];
+  const io::LogColumn& tcol = t.columns[time_index];
+  if (col.time_column && *col.time_column != time_index) {
+    const io::LogColumn& own = t.columns[*col.time_column];
+    if (!map.resample) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "channel \"" + col.name + "\" (" + role + ") is sampled on \"" + own.name + "\"" +
+                      sampleTimeText(own) + ", not on the chosen time column \"" + tcol.name +
+                      "\"" + sampleTimeText(tcol) + ": map time to \"" + own.name +
+                      "\" or allow resampling");
+    }
+    auto own_scale = unitScale(own.unit, true);
+    if (!own_scale) return fail(own_scale.error().withContext("column \"" + own.name + "\""));
+    std::vector<double> own_t = own.values;
+    for (double& x : own_t) x *= *own_scale;
+    auto r = resampleChannel(own_t, v.values, tv);
+    if (!r) {
+      return fail(
+          r.error().withContext("resampling \"" + col.name + "\" onto \"" + tcol.name + "\""));
+    }
+    v.first = r->first;
+    v.values = std::move(r->values);
+    channel["resampled_from"] = own.name;
+  } else if (v.values.size() != tv.size()) {
+    return fail(ErrorCode::kInvalidArgument,
+                "column \"" + col.name + "\" has " + std::to_string(v.values.size()) +
+                    " values, its time column " + std::to_string(tv.size()));
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTable& t,
@@ -165,6 +200,12 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
     auto index = findColumn(t, spec.column);
     if (!index) return fail(index.error());
     const io::LogColumn& col = t.columns[*index];
+    if (is_time && col.time_column && *col.time_column != *index) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "column \"" + col.name +
+                      "\" is a channel, not a time column; its time column is \"" +
+                      t.columns[*col.time_column].name + "\"");
+    }
     double scale = 1.0;
     if (spec.scale) {
       scale = *spec.scale;
@@ -181,13 +222,6 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
   };
   auto time = channel(map.time, "time", true);
   if (!time) return fail(time.error());
-  const io::LogColumn& tcol = t.columns[time->index];
-  if (tcol.time_column && *tcol.time_column != time->index) {
-    return fail(ErrorCode::kInvalidArgument,
-                "column \"" + tcol.name +
-                    "\" is a channel, not a time column; its time column is \"" +
-                    t.columns[*tcol.time_column].name + "\"");
-  }
   std::vector<double> tv = std::move(time->values);
   if (tv.size() < 2) return fail(ErrorCode::kInvalidArgument, "the log has fewer than 2 rows");
   for (std::size_t i = 1; i < tv.size(); ++i) {
@@ -204,32 +238,8 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
     if (!*spec) continue;
     auto v = channel(**spec, role, false);
     if (!v) return fail(v.error());
-    const io::LogColumn& col = t.columns[v->index];
-    if (col.time_column && *col.time_column != time->index) {
-      const io::LogColumn& own = t.columns[*col.time_column];
-      if (!map.resample) {
-        return fail(ErrorCode::kInvalidArgument,
-                    "channel \"" + col.name + "\" (" + role + ") is sampled on \"" + own.name +
-                        "\"" + sampleTimeText(own) + ", not on the chosen time column \"" +
-                        tcol.name + "\"" + sampleTimeText(tcol) + ": map time to \"" + own.name +
-                        "\" or allow resampling");
-      }
-      auto own_scale = unitScale(own.unit, true);
-      if (!own_scale) return fail(own_scale.error().withContext("column \"" + own.name + "\""));
-      std::vector<double> own_t = own.values;
-      for (double& x : own_t) x *= *own_scale;
-      auto r = resampleChannel(own_t, v->values, tv);
-      if (!r) {
-        return fail(
-            r.error().withContext("resampling \"" + col.name + "\" onto \"" + tcol.name + "\""));
-      }
-      v->first = r->first;
-      v->values = std::move(r->values);
-      channels[role]["resampled_from"] = own.name;
-    } else if (v->values.size() != tv.size()) {
-      return fail(ErrorCode::kInvalidArgument,
-                  "column \"" + col.name + "\" has " + std::to_string(v->values.size()) +
-                      " values, its time column " + std::to_string(tv.size()));
+    if (auto r = ontoTimeBase(t, map, time->index, tv, role, *v, channels[role]); !r) {
+      return fail(r.error());
     }
     lo = std::max(lo, v->first);
     hi = std::min(hi, v->first + v->values.size());
