@@ -184,6 +184,12 @@ Result<ModelIdentification> identifyModel(const io::Project& project, const io::
       if (!sc) return fail(sc.error().withContext("column \"" + col.name + "\""));
       scale = *sc;
     }
+    if (col.values.size() != static_cast<std::size_t>(data.t.size())) {  // another time base
+      return fail(ErrorCode::kInvalidArgument,
+                  "input column \"" + col.name + "\" has " + std::to_string(col.values.size()) +
+                      " values, the measurement " + std::to_string(data.t.size()) +
+                      " (a channel of another time base?)");
+    }
     data.u = toVector(col.values) * scale;
     const Eigen::Index n = data.t.size();
     data.T = n > 1 ? (data.t[n - 1] - data.t[0]) / static_cast<double>(n - 1) : 0.0;
