@@ -60,6 +60,9 @@ QStringList IdentifyPresenter::columnLabels() const {
   for (const auto& c : table_->columns) {
     QString label = QString::fromStdString(c.name);
     if (!c.unit.empty()) label += QStringLiteral(" [%1]").arg(QString::fromStdString(c.unit));
+    if (c.time_column && c.sample_time_s > 0.0) {  // several time bases (TwinCAT Scope)
+      label += QStringLiteral(" · %1 ms").arg(c.sample_time_s * 1e3, 0, 'g', 6);
+    }
     out << label;
   }
   return out;
