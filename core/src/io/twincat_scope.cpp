@@ -295,6 +295,13 @@ Result<ScopeExport> parseTwinCatScope(const std::vector<std::string_view>& lines
     if (!r) return fail(r.error());
     x.last_data_line = i + 1;
   }
+  for (const ScopeChannel& c : x.channels) {
+    if (c.values.empty()) {
+      return fail(detail::parseError(x.channel_line, 0,
+                                     "channel " + scopeQuote(c.name) + " (field " +
+                                         std::to_string(c.value_field) + ") has no samples"));
+    }
+  }
   return x;
 }
 

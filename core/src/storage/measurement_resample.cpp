@@ -31,6 +31,13 @@ Result<ResampledChannel> resampleChannel(const std::vector<double>& t, const std
     return fail(ErrorCode::kInvalidArgument,
                 "resampling needs at least 2 samples of the channel and of the time column");
   }
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    if (!(t[i] > t[i - 1])) {
+      return fail(
+          ErrorCode::kInvalidArgument,
+          "the channel's time is not strictly increasing at sample " + std::to_string(i + 1));
+    }
+  }
   const double ts = resamplePeriod(t), tt = resamplePeriod(target);
   if (!(ts > 0.0) || !(tt > 0.0)) {
     return fail(ErrorCode::kInvalidArgument, "resampling needs increasing times");

@@ -314,6 +314,9 @@ TEST(TwinCatScope, MalformedExportsNameLineAndColumn) {
   EXPECT_NE(e.find("line 7, column 9: 5 fields, expected at most 4"), std::string::npos) << e;
   e = scopeErr(head + "0\t1\t0\t1\nEOF\n1\t1\t1\t1\n");
   EXPECT_NE(e.find("line 8, column 1: \"EOF\" before the end"), std::string::npos) << e;
+  // A channel without samples.
+  e = scopeErr(head + "0\t1\t \t \n1\t2\t \t \n");
+  EXPECT_NE(e.find("line 4: channel \"b\" (field 4) has no samples"), std::string::npos) << e;
   // A time group without channels.
   e = scopeErr("Name\ta\tName\nFile\tx\n0\t1\n");
   EXPECT_NE(e.find("starts a time group without channels"), std::string::npos) << e;

@@ -72,7 +72,7 @@ std::optional<char> twinCatSeparator(const std::vector<std::string_view>& lines,
 // (1-based) and where it applies the column: no channel Name row above the data, a group without
 // channels, an attribute row whose keys are not where the Name row starts its groups, a bad
 // number (field and text), a value without a time, a group's time column resuming after it ended,
-// a row wider than the channel block, text after the "EOF" line.
+// a row wider than the channel block, an "EOF" line before the end, a channel without samples.
 Result<ScopeExport> parseTwinCatScope(const std::vector<std::string_view>& lines, char delimiter,
                                       std::optional<bool> decimal_comma = std::nullopt);
 

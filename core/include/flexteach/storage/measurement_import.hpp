@@ -51,7 +51,7 @@ ChannelMap guessChannelMap(const io::LogTable& table);
 // must coincide within 1e-6 of t's period. Where t's period is k times target's (k >= 2) the
 // values are interpolated linearly (exact at the coinciding instants). Errors (kInvalidArgument):
 // periods that are no integer multiples (naming both), instants that do not coincide, fewer than
-// 2 samples, no overlap.
+// 2 samples, t not strictly increasing, no overlap.
 struct ResampledChannel {
   std::size_t first = 0;
   std::vector<double> values;
