@@ -6,11 +6,13 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
+#include <QLineEdit>
 #include <QPixmap>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTest>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -73,6 +75,33 @@ void writeLog(const std::string& file) {
                   m * deg, l * deg);
     out << line;
   }
+}
+
+// A path typed into "Measured log" and Enter loads the log (the field was read-only); a wrong
+// path says why.
+TEST(IdentifyDialog, ATypedPathLoadsTheLog) {
+  QTemporaryDir dir;
+  const QString log = dir.filePath(QStringLiteral("typed.csv"));
+  writeLog(log.toStdString());
+  MainWindow window(startProject(), nullptr, pipelineRunFunction(),
+                    dir.filePath(QStringLiteral("e.sqlite")));
+  IdentifyDialog* dialog = window.identify()->showDialog();
+  ASSERT_NE(dialog, nullptr);
+  auto* presenter = window.identify()->presenter();
+  QSignalSpy failed(presenter, &IdentifyPresenter::failed);
+  QLineEdit* field = dialog->pathField();
+  ASSERT_FALSE(field->isReadOnly());
+  field->setText(dir.filePath(QStringLiteral("missing.csv")));
+  QTest::keyClick(field, Qt::Key_Return);
+  ASSERT_EQ(failed.count(), 1);
+  EXPECT_TRUE(failed.at(0).at(0).toString().contains(QStringLiteral("missing.csv")))
+      << failed.at(0).at(0).toString().toStdString();
+  EXPECT_FALSE(dialog->fitButton()->isEnabled());
+  field->setText(log);
+  QTest::keyClick(field, Qt::Key_Return);
+  EXPECT_EQ(presenter->logPath(), log);
+  EXPECT_EQ(dialog->columnBox(2)->currentText(), QStringLiteral("motor [deg]"));
+  EXPECT_TRUE(dialog->fitButton()->isEnabled());
 }
 
 TEST(IdentifyDialog, FitsShowsTheTableAndAppliesAsOneUndoStep) {

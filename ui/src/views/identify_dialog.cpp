@@ -46,8 +46,8 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   auto* form = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
   path_ = new QLineEdit(this);
-  path_->setReadOnly(true);
-  path_->setPlaceholderText(tr("CSV or TwinCAT Scope log"));
+  path_->setPlaceholderText(
+      tr("CSV or TwinCAT Scope log: type a path and press Enter, or Browse…"));
   auto* browse = new QPushButton(tr("Browse…"), this);
   auto* file_row = new QHBoxLayout;
   file_row->addWidget(path_, 1);
@@ -127,6 +127,10 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   resize(1250, 760);
 
   connect(browse, &QPushButton::clicked, this, &IdentifyDialog::browse);
+  connect(path_, &QLineEdit::returnPressed, this, [this] {
+    const QString typed = path_->text().trimmed();
+    if (!typed.isEmpty() && typed != presenter_->logPath()) setLogPath(typed);
+  });
   connect(fit_, &QPushButton::clicked, this, [this] {
     summary_->setText(tr("Fitting…"));
     presenter_->run(columns(), freeParams());

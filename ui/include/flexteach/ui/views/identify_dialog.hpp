@@ -36,6 +36,8 @@ class IdentifyDialog : public QDialog {
   [[nodiscard]] std::vector<identification::BeltParam> freeParams() const;
 
   [[nodiscard]] QPushButton* fitButton() const { return fit_; }
+  // The log's path: typed (Enter loads it) or chosen with Browse….
+  [[nodiscard]] QLineEdit* pathField() const { return path_; }
   [[nodiscard]] QPushButton* applyButton() const { return apply_; }
   [[nodiscard]] QTableWidget* table() const { return table_; }
   [[nodiscard]] PlotPanel* plot() const { return plot_; }
