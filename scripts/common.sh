@@ -11,6 +11,7 @@ FLEXTEACH_PACKAGES=(
   libeigen3-dev libsqlite3-dev nlohmann-json3-dev libcli11-dev libexpected-dev
   libgtest-dev libgmock-dev libbenchmark-dev libmatio-dev libfftw3-dev
   xvfb xauth fonts-dejavu-core poppler-utils
+  linuxcnc-uspace  # halrun/halstreamer/halsampler: the LinuxCNC export's HAL round-trip test
 )
 
 flexteach_install_packages() {

@@ -1,6 +1,7 @@
 // flexteach-cli excite: the excitation signal that measures a belt axis (issue 24), designed
 // within the motor limits, reported, exported, stored in the experiment log.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -19,6 +20,8 @@ struct ExciteOptions {
   std::optional<double> duration, amplitude;
   std::optional<int> periods;
   double counts_per_rev = 0.0;
+  int cia_exponent = -3;           // --export cia402: 0x60C2:02
+  std::optional<double> galil_tm;  // --export galil: TM [µs]
   StudyStore store;
 };
 
@@ -81,6 +84,8 @@ int writeExport(const ExciteOptions& o, const pipeline::ExcitationRun& run,
   p.format = *f;
   p.unit = *u;
   p.counts_per_rev = o.counts_per_rev;
+  p.cia402.exponent = o.cia_exponent;
+  p.galil.tm_us = o.galil_tm;
   if (auto v = p.validate(); !v) return reportError(v.error());
   auto data = pipeline::excitationExportData(run, ex::SignalKind::kTaught);
   if (!data) return reportError(data.error());
@@ -158,6 +163,8 @@ void registerExcite(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "file of --export (written atomically)");
   cmd->add_option("--unit", o->unit, "--export unit: rad (default) | deg | mm | counts");
   cmd->add_option("--counts-per-rev", o->counts_per_rev, "--export: encoder counts per rev");
+  cmd->add_option("--cia-exponent", o->cia_exponent, "--export cia402: 0x60C2:02 (default -3)");
+  cmd->add_option("--galil-tm", o->galil_tm, "--export galil: servo sample time TM [µs]");
   cmd->add_option("--csv", o->csv, "write t, u, excitation, sim_motor_pos, sim_load_pos here");
   o->store.addOptions(cmd);
   cmd->callback([o, &action] { action = [o] { return runExcite(*o); }; });

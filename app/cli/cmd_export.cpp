@@ -17,11 +17,14 @@ namespace ex = io::exporting;
 struct ExportOptions {
   std::string project, format, out, signal = "u", unit = "rad";
   double counts_per_rev = 0.0, gear_ratio = 1.0, pulley_radius = 0.0;
-  bool invert = false, relative = false;
+  bool invert = false, relative = false, galil_keep_tm = false, cia_velocity_ff = false,
+       cia_torque_ff = false;
   std::optional<double> cycle, segment_time, galil_tm;
-  std::optional<int> cia_exponent;
-  std::string cia_cycles, galil_axis = "A", pmac_axis = "X", c_name = "flexteach_taught_data";
-  std::int64_t galil_max_increment = 32767;
+  int cia_exponent = -3, galil_block = 128;
+  double cia_velocity_scale = 1.0, cia_rated_torque = 0.0;
+  std::string cia_cycles, galil_axis = "A", pmac_axis = "X", c_name = "flexteach_taught_data",
+                          pmac_time_base = "ms";
+  std::int64_t galil_max_increment = ex::kGalilMaxIncrement;
   int pmac_program = 1;
 };
 
@@ -43,6 +46,10 @@ Result<ex::ExportParams> toParams(const ExportOptions& o) {
   p.cycle = o.cycle;
   p.cia402.relative = o.relative;
   p.cia402.exponent = o.cia_exponent;
+  p.cia402.velocity_feedforward = o.cia_velocity_ff;
+  p.cia402.velocity_scale = o.cia_velocity_scale;
+  p.cia402.torque_feedforward = o.cia_torque_ff;
+  p.cia402.rated_torque = o.cia_rated_torque;
   std::stringstream list(o.cia_cycles);
   for (std::string c; std::getline(list, c, ',');) {
     try {
@@ -52,7 +59,12 @@ Result<ex::ExportParams> toParams(const ExportOptions& o) {
                   "--cia-cycles must be a comma-separated list of seconds, got \"" + c + "\"");
     }
   }
-  if (o.galil_tm) p.galil.tm_us = *o.galil_tm;
+  p.galil.tm_us = o.galil_tm;
+  p.galil.set_tm = !o.galil_keep_tm;
+  p.galil.block = o.galil_block;
+  auto base = ex::parsePmacTimeBase(o.pmac_time_base);
+  if (!base) return fail(base.error().withContext("--pmac-time-base"));
+  p.pvt.pmac_time_base = *base;
   if (o.galil_axis.size() != 1 || o.pmac_axis.size() != 1) {
     return fail(ErrorCode::kInvalidArgument,
                 "--galil-axis and --pmac-axis take one letter, got \"" + o.galil_axis +
@@ -129,16 +141,33 @@ void registerExport(CLI::App& app, Action& action) {
                   "controller cycle [s] (default T); resampled by the exact closed form where the "
                   "signal has one, else by linear interpolation (stated in the file)");
   cmd->add_flag("--relative", o->relative, "cia402: targets relative to the first sample");
-  cmd->add_option("--cia-exponent", o->cia_exponent, "cia402: force 0x60C2:02 (e.g. -3)");
+  cmd->add_option("--cia-exponent", o->cia_exponent,
+                  "cia402: 0x60C2:02, -12 … 0 (default -3: whole ms, what most drives accept)");
   cmd->add_option("--cia-cycles", o->cia_cycles,
                   "cia402: cycles [s] the drive family accepts, comma-separated");
-  cmd->add_option("--galil-tm", o->galil_tm, "galil: servo sample time TM [µs] (default 1000)");
+  cmd->add_flag("--cia-velocity-ff", o->cia_velocity_ff,
+                "cia402: add the velocity feed-forward column 0x60B1 (INTEGER32)");
+  cmd->add_option("--cia-velocity-scale", o->cia_velocity_scale,
+                  "cia402: drive velocity units per count/s for 0x60B1 (default 1)");
+  cmd->add_flag("--cia-torque-ff", o->cia_torque_ff,
+                "cia402: add the torque feed-forward column 0x60B2 (INTEGER16, ‰ of rated)");
+  cmd->add_option("--cia-rated-torque", o->cia_rated_torque,
+                  "cia402: rated torque 0x6076 [N·m] for 0x60B2 (required with --cia-torque-ff)");
+  cmd->add_option("--galil-tm", o->galil_tm,
+                  "galil: servo sample time TM [µs] the program runs at (required)");
+  cmd->add_flag("--galil-keep-tm", o->galil_keep_tm,
+                "galil: do not set TM; the program checks _TM and stops when it differs");
+  cmd->add_option("--galil-block", o->galil_block,
+                  "galil: segments sent after each wait for buffer space (1 … 255, default 128)");
   cmd->add_option("--galil-axis", o->galil_axis, "galil: axis A … H (default A)");
   cmd->add_option("--galil-max-increment", o->galil_max_increment,
-                  "galil: largest |CD| increment per segment [counts] (default 32767)");
+                  "galil: largest |CD| increment per segment [counts] (default and max 32762)");
   cmd->add_option("--segment-time", o->segment_time, "pvt/pmac: segment time [s] (default 0.001)");
   cmd->add_option("--pmac-program", o->pmac_program, "pmac: program number (default 1)");
   cmd->add_option("--pmac-axis", o->pmac_axis, "pmac: axis letter (default X)");
+  cmd->add_option("--pmac-time-base", o->pmac_time_base,
+                  "pmac: PVT time steps: ms (PMAC, Turbo I42=1; default) | quarter-us (Turbo "
+                  "I42=0)");
   cmd->add_option("--c-name", o->c_name, "c: array name (default flexteach_taught_data)");
   cmd->callback([o, &action] { action = [o] { return runExport(*o); }; });
 }

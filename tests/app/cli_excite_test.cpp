@@ -93,7 +93,7 @@ TEST(CliExcite, ExportsTheSignalInCsvAndCia402) {
   for (const auto& [name, values] : exported) found = found || values == u;
   EXPECT_TRUE(found) << "the exported csv has no column equal to u";
   const json b = ok("excite " + kExample + " --export cia402 --unit counts --counts-per-rev " +
-                    "131072 --out " + cia.string());
+                    "131072 --cia-exponent -5 --out " + cia.string());
   ASSERT_TRUE(b.is_object());
   EXPECT_EQ(b["export"]["format"], "cia402");
   EXPECT_EQ(b["export"]["samples"], 4 * 8192);

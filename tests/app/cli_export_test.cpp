@@ -37,7 +37,7 @@ TEST(CliExport, EveryFormatFromThePaperProject) {
   const std::vector<std::pair<std::string, std::string>> cases{
       {"csv", ""},
       {"json", "--unit deg"},
-      {"cia402", "--unit counts --counts-per-rev 131072"},
+      {"cia402", "--unit counts --counts-per-rev 131072 --cia-exponent -5"},
       {"galil", "--unit counts --counts-per-rev 10000 --galil-tm 125"},
       {"pvt", "--segment-time 0.002"},
       {"pmac", "--segment-time 0.002 --unit mm --pulley-radius 0.02"},
@@ -110,10 +110,16 @@ TEST(CliExport, RejectedExportsExitTwoAndWriteNothing) {
            {"--format galil --unit counts --counts-per-rev 10000 --galil-tm 125 "
             "--galil-max-increment 10",
             "per-segment limit ±10"},
-           {"--format cia402 --unit counts --counts-per-rev 10000 --cycle 0.0000625", "0x60C2:01"},
-           {"--format cia402 --unit counts --counts-per-rev 10000 --cia-cycles 0.001,0.002",
+           {"--format cia402 --unit counts --counts-per-rev 10000 --cycle 0.0000625 "
+            "--cia-exponent -7",
+            "0x60C2:01"},
+           {"--format cia402 --unit counts --counts-per-rev 10000", "nearest: 0.001 s"},
+           {"--format galil --unit counts --counts-per-rev 10000", "galil.tm_us"},
+           {"--format pmac --segment-time 0.0025", "whole number of ms"},
+           {"--format cia402 --unit counts --counts-per-rev 10000 --cia-exponent -5 "
+            "--cia-cycles 0.001,0.002",
             "not accepted by the drive family"},
-           {"--format cia402 --unit counts --counts-per-rev 1e10", "INT32"},
+           {"--format cia402 --unit counts --counts-per-rev 1e10 --cycle 0.001", "INT32"},
            {"--format galil", "unit must be counts"},
            {"--format csv --unit counts", "counts_per_rev must be in [1, 1e+12] counts, got 0"},
            {"--format csv --unit inch", "unit must be one of rad, deg, mm, counts"},

@@ -64,7 +64,7 @@ TEST(CliMulti, ExportWritesOneTableOrOneFilePerAxis) {
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["files"].size(), 1u);
   r = runCli("export " + example("two-axis.json") +
-             " --format cia402 --unit counts --counts-per-rev 131072 --out " +
+             " --format cia402 --unit counts --counts-per-rev 131072 --cia-exponent -5 --out " +
              (tmp / "ax.csv").string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(fs::exists(tmp / "ax-base.csv"));

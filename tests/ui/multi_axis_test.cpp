@@ -165,6 +165,7 @@ TEST(MultiAxisWindow, RunsPlotsEveryAxisAndEditsTheChosenOne) {
     p.format = io::exporting::Format::kCia402;
     p.unit = io::exporting::Unit::kCounts;
     p.counts_per_rev = 131072;
+    p.cia402.exponent = -5;  // 250 µs = 25 × 10^-5 s (the default -3 cannot encode it)
     presenter.setParams(p);
     ASSERT_TRUE(window.exporter()->exportTo(dialog, tmp.filePath(QStringLiteral("axis.csv"))));
     EXPECT_TRUE(QFileInfo::exists(tmp.filePath(QStringLiteral("axis-base.csv"))));

@@ -64,6 +64,9 @@ Result<ExportData> beltExportData(const io::Project& project, const BeltRun& run
   switch (signal) {
     case SignalKind::kTaught:
       d.signal.values = run.compensated.u;
+      if (run.compensated.motor_torque.size() == d.signal.values.size()) {
+        d.signal.torque = run.compensated.motor_torque;  // for CiA 402 torque feed-forward
+      }
       attachExactTaughtData(d, run);
       d.meta.signal_name = "u";
       d.meta.signal_description =

@@ -138,8 +138,20 @@ ex::ExportParams ExportPresenter::rememberedParams() {
   p.invert = s.value(QStringLiteral("export/invert"), p.invert).toBool();
   if (s.contains(QStringLiteral("export/cycle")))
     p.cycle = s.value(QStringLiteral("export/cycle")).toDouble();
-  p.galil.tm_us = s.value(QStringLiteral("export/galil_tm_us"), p.galil.tm_us).toDouble();
+  if (s.contains(QStringLiteral("export/galil_tm_us")))
+    p.galil.tm_us = s.value(QStringLiteral("export/galil_tm_us")).toDouble();
+  p.galil.set_tm = s.value(QStringLiteral("export/galil_set_tm"), p.galil.set_tm).toBool();
   p.cia402.relative = s.value(QStringLiteral("export/cia402_relative"), p.cia402.relative).toBool();
+  p.cia402.exponent = s.value(QStringLiteral("export/cia402_exponent"), p.cia402.exponent).toInt();
+  p.cia402.velocity_feedforward =
+      s.value(QStringLiteral("export/cia402_velocity_ff"), p.cia402.velocity_feedforward).toBool();
+  p.cia402.velocity_scale =
+      s.value(QStringLiteral("export/cia402_velocity_scale"), p.cia402.velocity_scale).toDouble();
+  p.cia402.torque_feedforward =
+      s.value(QStringLiteral("export/cia402_torque_ff"), p.cia402.torque_feedforward).toBool();
+  p.cia402.rated_torque =
+      s.value(QStringLiteral("export/cia402_rated_torque"), p.cia402.rated_torque).toDouble();
+  if (auto b = ex::parsePmacTimeBase(text("pmac_time_base"))) p.pvt.pmac_time_base = *b;
   p.pvt.segment_time =
       s.value(QStringLiteral("export/pvt_segment_time"), p.pvt.segment_time).toDouble();
   return p;
@@ -160,8 +172,16 @@ void ExportPresenter::rememberParams(const ex::ExportParams& p) {
   } else {
     s.remove(QStringLiteral("export/cycle"));
   }
-  s.setValue(QStringLiteral("export/galil_tm_us"), p.galil.tm_us);
+  if (p.galil.tm_us) s.setValue(QStringLiteral("export/galil_tm_us"), *p.galil.tm_us);
+  s.setValue(QStringLiteral("export/galil_set_tm"), p.galil.set_tm);
   s.setValue(QStringLiteral("export/cia402_relative"), p.cia402.relative);
+  s.setValue(QStringLiteral("export/cia402_exponent"), p.cia402.exponent);
+  s.setValue(QStringLiteral("export/cia402_velocity_ff"), p.cia402.velocity_feedforward);
+  s.setValue(QStringLiteral("export/cia402_velocity_scale"), p.cia402.velocity_scale);
+  s.setValue(QStringLiteral("export/cia402_torque_ff"), p.cia402.torque_feedforward);
+  s.setValue(QStringLiteral("export/cia402_rated_torque"), p.cia402.rated_torque);
+  s.setValue(QStringLiteral("export/pmac_time_base"),
+             QString::fromLatin1(ex::pmacTimeBaseName(p.pvt.pmac_time_base).data()));
   s.setValue(QStringLiteral("export/pvt_segment_time"), p.pvt.segment_time);
 }
 

@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include "flexteach/ui/presenters/export_presenter.hpp"
@@ -71,8 +72,22 @@ ExportDialog::ExportDialog(ExportPresenter* presenter, QWidget* parent)
                   tr("Controller cycle; 0 = the servo period T (no resampling)"));
   cycle_->setSpecialValueText(tr("T (no resampling)"));
   galil_tm_ = number(this, 31.25, 20000, 2, tr(" µs"), tr("Galil servo sample time TM"));
+  galil_set_tm_ = new QCheckBox(tr("Galil program sets TM (else checks _TM)"), this);
   relative_ = new QCheckBox(tr("CiA 402 targets relative to the start"), this);
+  cia_exponent_ = new QSpinBox(this);
+  cia_exponent_->setRange(-12, 0);
+  cia_exponent_->setToolTip(tr("0x60C2:02; −3 (whole ms) is what most drives accept"));
+  cia_velocity_ff_ = new QCheckBox(tr("CiA 402 velocity feed-forward 0x60B1"), this);
+  cia_velocity_scale_ =
+      number(this, 1e-9, 1e9, 6, QString(), tr("Drive velocity units per count/s (0x60B1)"));
+  cia_torque_ff_ = new QCheckBox(tr("CiA 402 torque feed-forward 0x60B2"), this);
+  cia_rated_torque_ = number(this, 0, 1e6, 4, tr(" N·m"), tr("Rated torque 0x6076 (0x60B2 in ‰)"));
   segment_ = number(this, 0.001, 4095, 3, tr(" ms"), tr("PVT / PMAC segment time"));
+  pmac_time_base_ = new QComboBox(this);
+  pmac_time_base_->addItem(tr("whole ms (PMAC, Turbo I42 = 1)"),
+                           static_cast<int>(ex::PmacTimeBase::kWholeMs));
+  pmac_time_base_->addItem(tr("0.25 µs (Turbo PMAC, I42 = 0)"),
+                           static_cast<int>(ex::PmacTimeBase::kQuarterUs));
 
   auto* form = new QFormLayout;
   form->addRow(tr("Format:"), format_);
@@ -84,8 +99,15 @@ ExportDialog::ExportDialog(ExportPresenter* presenter, QWidget* parent)
   form->addRow(QString(), invert_);
   form->addRow(tr("Controller cycle:"), cycle_);
   form->addRow(tr("Galil TM:"), galil_tm_);
+  form->addRow(QString(), galil_set_tm_);
   form->addRow(QString(), relative_);
+  form->addRow(tr("CiA 402 0x60C2:02:"), cia_exponent_);
+  form->addRow(QString(), cia_velocity_ff_);
+  form->addRow(tr("Velocity scale:"), cia_velocity_scale_);
+  form->addRow(QString(), cia_torque_ff_);
+  form->addRow(tr("Rated torque:"), cia_rated_torque_);
   form->addRow(tr("PVT segment time:"), segment_);
+  form->addRow(tr("PMAC PVT time steps:"), pmac_time_base_);
 
   preview_ = new QPlainTextEdit(this);
   preview_->setReadOnly(true);
@@ -122,16 +144,26 @@ ExportDialog::ExportDialog(ExportPresenter* presenter, QWidget* parent)
   radius_->setValue(p.pulley_radius);
   invert_->setChecked(p.invert);
   cycle_->setValue(p.cycle ? *p.cycle * 1e3 : 0.0);
-  galil_tm_->setValue(p.galil.tm_us);
+  galil_tm_->setValue(p.galil.tm_us.value_or(1000.0));
+  galil_set_tm_->setChecked(p.galil.set_tm);
   relative_->setChecked(p.cia402.relative);
+  cia_exponent_->setValue(p.cia402.exponent);
+  cia_velocity_ff_->setChecked(p.cia402.velocity_feedforward);
+  cia_velocity_scale_->setValue(p.cia402.velocity_scale);
+  cia_torque_ff_->setChecked(p.cia402.torque_feedforward);
+  cia_rated_torque_->setValue(p.cia402.rated_torque);
   segment_->setValue(p.pvt.segment_time * 1e3);
-  for (QComboBox* c : {format_, signal_, unit_}) {
+  pmac_time_base_->setCurrentIndex(
+      pmac_time_base_->findData(static_cast<int>(p.pvt.pmac_time_base)));
+  connect(cia_exponent_, &QSpinBox::valueChanged, this, &ExportDialog::pushParams);
+  for (QComboBox* c : {format_, signal_, unit_, pmac_time_base_}) {
     connect(c, &QComboBox::currentIndexChanged, this, &ExportDialog::pushParams);
   }
-  for (QDoubleSpinBox* s : {counts_, gear_, radius_, cycle_, galil_tm_, segment_}) {
+  for (QDoubleSpinBox* s : {counts_, gear_, radius_, cycle_, galil_tm_, segment_,
+                            cia_velocity_scale_, cia_rated_torque_}) {
     connect(s, &QDoubleSpinBox::valueChanged, this, &ExportDialog::pushParams);
   }
-  for (QCheckBox* c : {invert_, relative_}) {
+  for (QCheckBox* c : {invert_, relative_, galil_set_tm_, cia_velocity_ff_, cia_torque_ff_}) {
     connect(c, &QCheckBox::toggled, this, &ExportDialog::pushParams);
   }
   connect(presenter_, &ExportPresenter::previewChanged, this, &ExportDialog::showPreview);
@@ -149,14 +181,29 @@ void ExportDialog::pushParams() {
   p.invert = invert_->isChecked();
   p.cycle = cycle_->value() > 0 ? std::optional<double>(cycle_->value() * 1e-3) : std::nullopt;
   p.galil.tm_us = galil_tm_->value();
+  p.galil.set_tm = galil_set_tm_->isChecked();
   p.cia402.relative = relative_->isChecked();
+  p.cia402.exponent = cia_exponent_->value();
+  p.cia402.velocity_feedforward = cia_velocity_ff_->isChecked();
+  p.cia402.velocity_scale = cia_velocity_scale_->value();
+  p.cia402.torque_feedforward = cia_torque_ff_->isChecked();
+  p.cia402.rated_torque = cia_rated_torque_->value();
   p.pvt.segment_time = segment_->value() * 1e-3;
+  p.pvt.pmac_time_base = static_cast<ex::PmacTimeBase>(pmac_time_base_->currentData().toInt());
   const bool counts = p.unit == ex::Unit::kCounts;
   counts_->setEnabled(counts);
   gear_->setEnabled(counts);
   radius_->setEnabled(p.unit == ex::Unit::kMm);
+  const bool cia = p.format == ex::Format::kCia402;
   galil_tm_->setEnabled(p.format == ex::Format::kGalil);
-  relative_->setEnabled(p.format == ex::Format::kCia402);
+  galil_set_tm_->setEnabled(p.format == ex::Format::kGalil);
+  relative_->setEnabled(cia);
+  cia_exponent_->setEnabled(cia);
+  cia_velocity_ff_->setEnabled(cia);
+  cia_velocity_scale_->setEnabled(cia && p.cia402.velocity_feedforward);
+  cia_torque_ff_->setEnabled(cia);
+  cia_rated_torque_->setEnabled(cia && p.cia402.torque_feedforward);
+  pmac_time_base_->setEnabled(p.format == ex::Format::kPmac);
   segment_->setEnabled(p.format == ex::Format::kPvt || p.format == ex::Format::kPmac);
   presenter_->setParams(p);
 }

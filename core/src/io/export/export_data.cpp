@@ -42,6 +42,11 @@ Result<void> ExportData::validate() const {
       return fail(ErrorCode::kInvalidArgument, "signal velocity has a non-finite sample");
     }
   }
+  if (signal.torque.size() != 0 && (signal.torque.size() != n || !signal.torque.allFinite())) {
+    return fail(ErrorCode::kInvalidArgument, "signal torque must have " + std::to_string(n) +
+                                                 " finite samples like the signal, got " +
+                                                 std::to_string(signal.torque.size()));
+  }
   if (static_cast<bool>(signal.exact_position) != static_cast<bool>(signal.exact_velocity)) {
     return fail(ErrorCode::kInvalidArgument,
                 "signal exact form needs both exact_position and exact_velocity");

@@ -25,6 +25,8 @@ constexpr std::array<std::pair<Format, std::string_view>, 9> kFormats{{
 }};
 constexpr std::array<std::pair<Unit, std::string_view>, 4> kUnits{
     {{Unit::kRad, "rad"}, {Unit::kDeg, "deg"}, {Unit::kMm, "mm"}, {Unit::kCounts, "counts"}}};
+constexpr std::array<std::pair<PmacTimeBase, std::string_view>, 2> kPmacTimeBases{
+    {{PmacTimeBase::kWholeMs, "ms"}, {PmacTimeBase::kQuarterUs, "quarter-us"}}};
 constexpr std::array<std::pair<SignalKind, std::string_view>, 3> kSignals{
     {{SignalKind::kTaught, "u"}, {SignalKind::kObjective, "r"}, {SignalKind::kMotor, "motor"}}};
 
@@ -62,6 +64,53 @@ bool isCIdentifier(const std::string& s) {
   }
   return true;
 }
+Result<void> validateGalil(const GalilParams& g, bool required) {
+  if (!g.tm_us && required) {
+    return fail(ErrorCode::kInvalidArgument,
+                "galil.tm_us (the servo sample time TM the program runs at, 31.25 … 20000 µs) "
+                "is required: a controller at another TM (default 1000 µs) plays the move at "
+                "another speed");
+  }
+  if (g.tm_us) {
+    if (auto r = requireInRange("galil.tm_us", *g.tm_us, 31.25, 20000.0, "µs"); !r) return r;
+  }
+  if (g.axis < 'A' || g.axis > 'H') {
+    return fail(ErrorCode::kInvalidArgument,
+                std::string("galil.axis must be one of A … H, got \"") + g.axis + "\"");
+  }
+  if (g.max_increment < 1 || g.max_increment > kGalilMaxIncrement) {
+    return fail(ErrorCode::kInvalidArgument,
+                "galil.max_increment must be in [1, 32762] counts (CD n: |n| <= 32762), got " +
+                    std::to_string(g.max_increment));
+  }
+  if (g.block < 1 || g.block > kGalilContourBuffer / 2) {
+    return fail(ErrorCode::kInvalidArgument,
+                "galil.block must be in [1, 255] segments, got " + std::to_string(g.block));
+  }
+  return {};
+}
+
+Result<void> validateCia402(const Cia402Params& c) {
+  if (c.exponent < -12 || c.exponent > 0) {
+    return fail(
+        ErrorCode::kInvalidArgument,
+        "cia402.exponent (0x60C2:02) must be in [-12, 0], got " + std::to_string(c.exponent));
+  }
+  for (double cycle : c.allowed_cycles) {
+    if (auto r = requireInRange("cia402.allowed_cycles", cycle, 1e-7, 10.0, "s"); !r) return r;
+  }
+  if (c.velocity_feedforward) {
+    if (auto r = requireInRange("cia402.velocity_scale", c.velocity_scale, 1e-9, 1e9, ""); !r) {
+      return r;
+    }
+  }
+  if (c.torque_feedforward) {
+    if (auto r = requireInRange("cia402.rated_torque", c.rated_torque, 1e-6, 1e6, "N·m"); !r) {
+      return r;
+    }
+  }
+  return {};
+}
 }  // namespace
 
 std::string_view formatName(Format format) { return nameOf(kFormats, format); }
@@ -71,6 +120,11 @@ Result<Unit> parseUnit(std::string_view text) { return parseOf(kUnits, "unit", t
 std::string_view signalKindName(SignalKind kind) { return nameOf(kSignals, kind); }
 Result<SignalKind> parseSignalKind(std::string_view text) {
   return parseOf(kSignals, "signal", text);
+}
+
+std::string_view pmacTimeBaseName(PmacTimeBase base) { return nameOf(kPmacTimeBases, base); }
+Result<PmacTimeBase> parsePmacTimeBase(std::string_view text) {
+  return parseOf(kPmacTimeBases, "pvt.pmac_time_base", text);
 }
 
 bool ExportParams::needsCounts() const {
@@ -116,24 +170,8 @@ Result<void> ExportParams::validate() const {
                     "and gear_ratio), got " +
                     std::string(unitName(unit)));
   }
-  if (auto r = requireInRange("galil.tm_us", galil.tm_us, 31.25, 20000.0, "µs"); !r) return r;
-  if (galil.axis < 'A' || galil.axis > 'H') {
-    return fail(ErrorCode::kInvalidArgument,
-                std::string("galil.axis must be one of A … H, got \"") + galil.axis + "\"");
-  }
-  if (galil.max_increment < 1 || galil.max_increment > 2147483647) {
-    return fail(ErrorCode::kInvalidArgument,
-                "galil.max_increment must be in [1, 2147483647] counts, got " +
-                    std::to_string(galil.max_increment));
-  }
-  if (cia402.exponent && (*cia402.exponent < -12 || *cia402.exponent > 0)) {
-    return fail(
-        ErrorCode::kInvalidArgument,
-        "cia402.exponent (0x60C2:02) must be in [-12, 0], got " + std::to_string(*cia402.exponent));
-  }
-  for (double c : cia402.allowed_cycles) {
-    if (auto r = requireInRange("cia402.allowed_cycles", c, 1e-7, 10.0, "s"); !r) return r;
-  }
+  if (auto r = validateGalil(galil, format == Format::kGalil); !r) return r;
+  if (auto r = validateCia402(cia402); !r) return r;
   if (auto r = requireInRange("pvt.segment_time", pvt.segment_time, 1e-6, 4.095, "s"); !r) {
     return r;
   }

@@ -2,8 +2,11 @@
 
 #include <cerrno>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +47,39 @@ MatVar text(const std::string& s) {
       Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(s.data()), 0));
 }
 
+// A 1×1 double (libmatio copies the value: MAT_F_DONT_COPY_DATA is not set).
+MatVar scalar(double v) {
+  size_t dims[2] = {1, 1};
+  return MatVar(Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, &v, 0));
+}
+
+// A field of the struct meta: a number (double) or a text.
+struct MetaField {
+  std::string name;
+  std::string text;
+  std::optional<double> number;
+};
+
+// The common metadata with its numbers as doubles (no str2double needed in MATLAB).
+std::vector<MetaField> metaFields(const detail::KeyValues& kv, double scale,
+                                  const std::string& unit) {
+  static const std::vector<std::string> kNumeric{
+      "format_version",  "sign", "counts_per_rev", "gear_ratio",
+      "pulley_radius_m", "T_s",  "cycle_s",        "samples"};
+  std::vector<MetaField> out;
+  for (const auto& [k, v] : kv) {
+    if (k == "scale") {
+      out.push_back({"scale", "", scale});
+      out.push_back({"scale_unit", unit + "/rad", std::nullopt});
+    } else if (std::find(kNumeric.begin(), kNumeric.end(), k) != kNumeric.end()) {
+      out.push_back({k, "", std::strtod(v.c_str(), nullptr)});
+    } else {
+      out.push_back({k, v, std::nullopt});
+    }
+  }
+  return out;
+}
+
 // libmatio does not set errno itself; what the C library left there is the best cause known.
 int lastError() { return errno != 0 ? errno : EIO; }
 
@@ -67,6 +103,7 @@ class MatWriter {
     names_.push_back(name);
     return {};
   }
+  [[nodiscard]] std::size_t count() const { return names_.size(); }
   // Closes the file (its result checked), flushes it to the disk and checks what is there.
   Result<void> finish() {
     if (Mat_Close(mat_.release()) != 0) {
@@ -102,56 +139,67 @@ Result<ExportSummary> MatExporter::write(const ExportData& data, const ExportPar
   kv.emplace_back("variables", "t [s], " + name + " [" + std::string(unitName(params.unit)) +
                                    "], run_* series of the run in SI on run_t [s]");
 
+  const std::string unit(unitName(params.unit));
+  std::vector<MetaField> fields = metaFields(kv, params.scale(), unit);
+  fields.push_back({"final_value", "", p->value[p->size() - 1]});
+  if (p->counts) {
+    fields.push_back({"final_count", "", static_cast<double>(p->counts->finalCount())});
+    fields.push_back({"peak_increment", "", static_cast<double>(p->counts->peak_increment)});
+    fields.push_back({"max_remainder", "", p->counts->max_remainder});
+  }
+  std::size_t written = 0;
+
   auto produce = [&](common::TempFile& file) -> Result<void> {
     MatWriter mat(file);
+    std::vector<MetaField> meta_fields = fields;
+    // Writes a variable and records its unit as meta.unit_<name>.
+    auto put = [&](MatVar var, const std::string& v, const std::string& u) -> Result<void> {
+      if (auto r = mat.put(std::move(var), v); !r) return r;
+      meta_fields.push_back({"unit_" + v, u, std::nullopt});
+      return {};
+    };
     if (auto r = mat.create(); !r) return r;
-    if (auto r = mat.put(column("t", p->t.data(), n), "t"); !r) return r;
-    if (auto r = mat.put(column(name.c_str(), p->value.data(), n), name); !r) return r;
+    if (auto r = put(column("t", p->t.data(), n), "t", "s"); !r) return r;
+    if (auto r = put(column(name.c_str(), p->value.data(), n), name, unit); !r) return r;
     if (velocity) {
       const std::string v = name + "_vel";
-      if (auto r = mat.put(column(v.c_str(), p->velocity.data(), n), v); !r) return r;
+      if (auto r = put(column(v.c_str(), p->velocity.data(), n), v, unit + "/s"); !r) return r;
     }
     if (p->counts) {
       const std::string c = name + "_counts";
       size_t dims[2] = {n, 1};
       MatVar var(Mat_VarCreate(c.c_str(), MAT_C_INT32, MAT_T_INT32, 2, dims,
                                p->counts->positions.data(), 0));
-      if (auto r = mat.put(std::move(var), c); !r) return r;
+      if (auto r = put(std::move(var), c, "counts"); !r) return r;
     }
     const auto nrun = static_cast<std::size_t>(data.signal.values.size());
     Eigen::VectorXd t_run(static_cast<Eigen::Index>(nrun));
     for (std::size_t k = 0; k < nrun; ++k) {
       t_run[static_cast<Eigen::Index>(k)] = static_cast<double>(k) * data.signal.T;
     }
-    if (auto r = mat.put(column("run_t", t_run.data(), nrun), "run_t"); !r) return r;
+    if (auto r = put(column("run_t", t_run.data(), nrun), "run_t", "s"); !r) return r;
     for (const auto& s : data.series) {
       const std::string v = "run_" + matlabName(s.name, "s");
-      if (auto r = mat.put(column(v.c_str(), s.values.data(), nrun), v); !r) return r;
+      if (auto r = put(column(v.c_str(), s.values.data(), nrun), v, s.unit); !r) return r;
     }
-    std::vector<std::string> fields;
-    for (const auto& [k, v] : kv) fields.push_back(k);
-    for (const auto& s : data.series) fields.push_back("unit_run_" + matlabName(s.name, "s"));
     std::vector<const char*> cfields;
-    for (const auto& f : fields) cfields.push_back(f.c_str());
+    for (const auto& f : meta_fields) cfields.push_back(f.name.c_str());
     size_t dims[2] = {1, 1};
     MatVar meta(Mat_VarCreateStruct("meta", 2, dims, cfields.data(),
                                     static_cast<unsigned>(cfields.size())));
     if (!meta) return fail(ErrorCode::kIo, "cannot create the MATLAB struct meta");
-    std::size_t i = 0;
-    for (const auto& [k, v] : kv) {
-      Mat_VarSetStructFieldByName(meta.get(), fields[i++].c_str(), 0, text(v).release());
-    }
-    for (const auto& s : data.series) {
-      Mat_VarSetStructFieldByName(meta.get(), fields[i++].c_str(), 0, text(s.unit).release());
+    for (const auto& f : meta_fields) {
+      MatVar value = f.number ? scalar(*f.number) : text(f.text);
+      Mat_VarSetStructFieldByName(meta.get(), f.name.c_str(), 0, value.release());
     }
     if (auto r = mat.put(std::move(meta), "meta"); !r) return r;
+    written = mat.count();
     return mat.finish();
   };
   if (auto w = common::writeFileAtomically(path, produce); !w) return fail(w.error());
   ExportSummary s = detail::summaryOf(params, *p);
   s.file = path.string();
-  s.details = {
-      {"variables", 2 + (velocity ? 1 : 0) + (p->counts ? 1 : 0) + 1 + data.series.size()}};
+  s.details = {{"variables", written}};  // meta included
   return s;
 }
 

@@ -121,6 +121,12 @@ Result<PreparedSignal> prepareSignal(const ExportData& data, const ExportParams&
   return p;
 }
 
+Eigen::VectorXd resampleLinear(const Eigen::VectorXd& x, double T, const Eigen::VectorXd& t) {
+  Eigen::VectorXd out(t.size());
+  for (Eigen::Index k = 0; k < t.size(); ++k) out[k] = interpolate(x, T, t[k]);
+  return out;
+}
+
 Result<PvtPoints> pvtPoints(const ExportData& data, const ExportParams& params) {
   if (auto r = data.validate(); !r) return fail(r.error());
   if (auto r = params.validate(); !r) return fail(r.error());

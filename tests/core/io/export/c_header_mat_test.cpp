@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <regex>
 
 #include "export_test_util.hpp"
@@ -113,8 +114,15 @@ std::vector<double> readDoubles(mat_t* mat, const char* name) {
 
 std::string metaField(matvar_t* meta, const char* field) {
   matvar_t* f = Mat_VarGetStructFieldByName(meta, field, 0);
-  if (!f || !f->data) return {};
+  if (!f || !f->data || f->class_type != MAT_C_CHAR) return {};
   return std::string(static_cast<const char*>(f->data), f->nbytes);
+}
+
+// A numeric field: a 1×1 double (what MATLAB/Octave read as a number, no str2double).
+std::optional<double> metaNumber(matvar_t* meta, const char* field) {
+  matvar_t* f = Mat_VarGetStructFieldByName(meta, field, 0);
+  if (!f || !f->data || f->class_type != MAT_C_DOUBLE || f->nbytes != sizeof(double)) return {};
+  return *static_cast<const double*>(f->data);
 }
 
 TEST(MatExport, ReadBackWithLibmatio) {
@@ -157,8 +165,36 @@ TEST(MatExport, ReadBackWithLibmatio) {
   EXPECT_EQ(metaField(meta, "project_name"), "paper-belt");
   EXPECT_EQ(metaField(meta, "project_hash"), "0123456789abcdef");
   EXPECT_EQ(metaField(meta, "unit"), "counts");
-  EXPECT_EQ(metaField(meta, "T_s"), "0.00025");
+  EXPECT_EQ(metaNumber(meta, "T_s"), 0.00025);
+  EXPECT_EQ(metaNumber(meta, "cycle_s"), 0.00025);
+  EXPECT_EQ(metaNumber(meta, "samples"), static_cast<double>(n));
+  EXPECT_EQ(metaNumber(meta, "format_version"), 1.0);
+  EXPECT_EQ(metaNumber(meta, "counts_per_rev"), 10000.0);
+  EXPECT_EQ(metaNumber(meta, "scale"), scale);
+  EXPECT_EQ(metaField(meta, "scale_unit"), "counts/rad");
+  EXPECT_EQ(metaNumber(meta, "sign"), 1.0);
+  const double total = static_cast<double>(std::llround(6.28 * scale));
+  EXPECT_EQ(metaNumber(meta, "final_count"), total);
+  EXPECT_EQ(metaNumber(meta, "final_value"), r.back());
+  ASSERT_TRUE(metaNumber(meta, "peak_increment"));
+  EXPECT_EQ(*metaNumber(meta, "peak_increment"), static_cast<double>(*s->peak_increment));
+  EXPECT_EQ(metaField(meta, "unit_t"), "s");
+  EXPECT_EQ(metaField(meta, "unit_r"), "counts");
+  EXPECT_EQ(metaField(meta, "unit_r_vel"), "counts/s");
+  EXPECT_EQ(metaField(meta, "unit_r_counts"), "counts");
+  EXPECT_EQ(metaField(meta, "unit_run_t"), "s");
   EXPECT_EQ(metaField(meta, "unit_run_r_acc"), "rad/s^2");
+  // Every variable of the file has its unit in meta, and the summary counts them all.
+  Mat_Rewind(mat);
+  std::size_t variables = 0;
+  while (matvar_t* v = Mat_VarReadNextInfo(mat)) {
+    ++variables;
+    const std::string vn = v->name;
+    if (vn != "meta") EXPECT_FALSE(metaField(meta, ("unit_" + vn).c_str()).empty()) << vn;
+    Mat_VarFree(v);
+  }
+  EXPECT_EQ(variables, 6u + d.series.size());  // t r r_vel r_counts run_t meta + run_*
+  EXPECT_EQ(s->details["variables"], variables);
   Mat_VarFree(meta);
   Mat_Close(mat);
   EXPECT_EQ(s->final_count, std::llround(6.28 * scale));

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <regex>
 
+#include "controller_readers.hpp"
 #include "export_test_util.hpp"
 #include "flexteach/io/export/exporter.hpp"
 #include "flexteach/io/export/formats.hpp"
@@ -93,48 +94,91 @@ TEST(JsonExport, ReadBackGivesTheSeriesBitForBit) {
 TEST(Cia402Export, OneInt32TargetPerCycleWithTheCycleAsMantissaAndExponent) {
   const ExportData d = test::paperObjective();
   ExportParams p = countsParams(Format::kCia402, 131072.0);
+  // Default 0x60C2:02 = -3 (whole ms): 250 µs cannot be encoded; the nearest cycle is named.
   auto r = Cia402Exporter().render(d, p);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("(-3)"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("nearest: 0.001 s"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("--cia-exponent"), std::string::npos);
+  p.cia402.exponent = -5;  // a drive that takes 25 × 10^-5 s
+  r = Cia402Exporter().render(d, p);
   ASSERT_TRUE(r) << r.error().message;
-  EXPECT_EQ(metaValue(r->text, "object_0x60C2_01"), "25");
-  EXPECT_EQ(metaValue(r->text, "object_0x60C2_02"), "-5");
+  const auto table = test::readCiaTable(r->text);
+  EXPECT_EQ(table.mantissa, 25);
+  EXPECT_EQ(table.exponent, -5);
+  EXPECT_DOUBLE_EQ(table.cycle(), 0.00025);
   EXPECT_EQ(metaValue(r->text, "reference"), "absolute");
-  std::string header;
-  const auto rows = csvRows(r->text, &header);
-  EXPECT_EQ(header, "index,target_position");
-  ASSERT_EQ(rows.size(), static_cast<std::size_t>(d.signal.values.size()));
+  ASSERT_EQ(table.targets.size(), static_cast<std::size_t>(d.signal.values.size()));
   const double scale = 131072.0 / (2.0 * std::numbers::pi);
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    ASSERT_EQ(std::stoll(rows[k][0]), static_cast<long long>(k));
-    ASSERT_EQ(std::stoll(rows[k][1]),
+  for (std::size_t k = 0; k < table.targets.size(); ++k) {
+    ASSERT_EQ(table.targets[k],
               std::llround(scale * d.signal.values[static_cast<Eigen::Index>(k)]));
   }
-  // Relative to the start, at a 1 ms cycle (exact resampling of the closed form).
+  // Relative to the start, at a 1 ms cycle (exact resampling of the closed form), default -3.
+  p.cia402.exponent = -3;
   p.cia402.relative = true;
   p.cycle = 0.001;
   r = Cia402Exporter().render(d, p);
   ASSERT_TRUE(r);
-  EXPECT_EQ(metaValue(r->text, "object_0x60C2_01"), "1");
-  EXPECT_EQ(metaValue(r->text, "object_0x60C2_02"), "-3");
+  const auto t2 = test::readCiaTable(r->text);
+  EXPECT_EQ(t2.mantissa, 1);
+  EXPECT_EQ(t2.exponent, -3);
   EXPECT_EQ(metaValue(r->text, "resampling"), "exact");
-  const auto rows2 = csvRows(r->text);
-  EXPECT_EQ(rows2.front()[1], "0");
-  EXPECT_EQ(std::stoll(rows2[100][1]), std::llround(scale * d.signal.exact_position(0.1)));
+  EXPECT_EQ(t2.targets.front(), 0);
+  EXPECT_EQ(t2.targets[100], std::llround(scale * d.signal.exact_position(0.1)));
   p.cia402.exponent = -4;  // a drive that wants 0x60C2:02 = -4: 1 ms = 10 × 10^-4
   r = Cia402Exporter().render(d, p);
   ASSERT_TRUE(r);
-  EXPECT_EQ(metaValue(r->text, "object_0x60C2_01"), "10");
+  EXPECT_EQ(test::readCiaTable(r->text).mantissa, 10);
   p.cia402.exponent = -6;  // 1 ms would need mantissa 1000 > 255
   EXPECT_FALSE(Cia402Exporter().render(d, p));
+}
+
+TEST(Cia402Export, VelocityAndTorqueFeedForwardInDriveUnits) {
+  ExportData d = test::paperObjective();
+  // A torque series: 0.002 N·m per rad/s² of the objective's acceleration (held in series[1]).
+  d.signal.torque = 0.002 * d.series[1].values;
+  ExportParams p = countsParams(Format::kCia402, 10000.0);
+  p.cycle = 0.001;
+  p.cia402.velocity_feedforward = true;
+  p.cia402.velocity_scale = 0.1;  // a drive whose velocity unit is 10 counts/s
+  p.cia402.torque_feedforward = true;
+  p.cia402.rated_torque = 2.0;  // N·m: 0x6076 = 2000 mN·m
+  auto r = Cia402Exporter().render(d, p);
+  ASSERT_TRUE(r) << r.error().message;
+  const auto table = test::readCiaTable(r->text);
+  EXPECT_EQ(table.columns, (std::vector<std::string>{"index", "target_position", "velocity_offset",
+                                                     "torque_offset"}));
+  ASSERT_EQ(table.velocity.size(), table.targets.size());
+  const double scale = 10000.0 / (2.0 * std::numbers::pi);
+  for (std::size_t k = 0; k < table.targets.size(); k += 37) {
+    const double t = static_cast<double>(k) * 0.001;
+    ASSERT_EQ(table.velocity[k], std::llround(0.1 * scale * d.signal.exact_velocity(t))) << k;
+  }
+  // Cruise (t = 0.1 s): 24 rad/s → 0.1 × 24 × 1591.5 = 3820 drive units; acceleration 0.
+  EXPECT_EQ(table.velocity[100], 3820);
+  EXPECT_EQ(table.torque[100], 0);
+  // Start: 4314 rad/s² × 0.002 = 8.628 N·m = 4314 ‰ of 2 N·m.
+  EXPECT_EQ(table.torque[1], 4314);
+  p.cia402.rated_torque = 0.1;  // 86 times the rated torque: beyond INTEGER16
+  r = Cia402Exporter().render(d, p);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("0x60B2"), std::string::npos) << r.error().message;
+  d.signal.torque.resize(0);
+  p.cia402.rated_torque = 2.0;
+  EXPECT_FALSE(Cia402Exporter().render(d, p));  // no torque series
 }
 
 TEST(Cia402Export, RejectsWhatADriveWouldReject) {
   const ExportData d = test::paperObjective();
   ExportParams p = countsParams(Format::kCia402);
+  p.cia402.exponent = -7;
   p.cycle = 62.5e-6;
   auto r = Cia402Exporter().render(d, p);
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("mantissa"), std::string::npos) << r.error().message;
   p.cycle.reset();
+  p.cia402.exponent = -5;
   p.cia402.allowed_cycles = {0.000125, 0.0005, 0.001};
   r = Cia402Exporter().render(d, p);
   ASSERT_FALSE(r);
@@ -173,6 +217,17 @@ TEST(LinuxCncExport, OneLinePerThreadPeriod) {
   EXPECT_EQ(ls.back(), std::to_string(*r->summary.final_count));
   EXPECT_EQ(r->summary.details["pin_type"], "s32");
   EXPECT_EQ(r->summary.details["thread_period_ns"], 1000000);
+  // HAL commands, one per entry (no prose), and the same as a .hal snippet.
+  const auto hal = r->summary.details["hal_commands"].get<std::vector<std::string>>();
+  const std::string depth = std::to_string(ls.size() + 1);  // the FIFO holds depth - 1 samples
+  EXPECT_EQ(
+      hal, (std::vector<std::string>{"loadrt threads name1=flexteach-thread period1=1000000 fp1=1",
+                                     "loadrt streamer depth=" + depth + " cfg=s",
+                                     "addf streamer.0 flexteach-thread", "setp streamer.0.enable 0",
+                                     "net flexteach-cmd streamer.0.pin.0", "start",
+                                     "loadusr -w halstreamer FILE", "setp streamer.0.enable 1"}));
+  const std::string snippet = r->summary.details["hal_snippet"];
+  for (const auto& c : hal) EXPECT_NE(snippet.find("\n" + c + "\n"), std::string::npos) << c;
 }
 
 TEST(PvtExport, DecimatedWithVelocityFromTheExactTrajectory) {
@@ -212,27 +267,60 @@ TEST(PmacExport, PvtProgramWithPositionVelocityPairs) {
   p.pvt.segment_time = 0.01;
   auto r = PmacExporter().render(d, p);
   ASSERT_TRUE(r) << r.error().message;
-  const auto ls = lines(r->text);
-  const std::regex point(R"(X([-0-9.eE+]+):([-0-9.eE+]+))");
-  std::vector<std::pair<double, double>> points;
-  std::vector<std::string> pvt;
-  for (const auto& l : ls) {
-    std::smatch m;
-    if (std::regex_match(l, m, point)) points.emplace_back(std::stod(m[1]), std::stod(m[2]));
-    if (l.rfind("PVT", 0) == 0) pvt.push_back(l);
-  }
   EXPECT_NE(r->text.find("OPEN PROG 1 CLEAR\nABS\nPVT10\n"), std::string::npos);
-  EXPECT_EQ(ls.back(), "CLOSE");
-  ASSERT_EQ(pvt.size(), 2u);  // 10 ms, then the shorter last segment
-  ASSERT_EQ(points.size(), r->summary.samples - 1);
+  EXPECT_EQ(lines(r->text).back(), "CLOSE");
+  const test::PmacProgram prog = test::readPmacProgram(r->text, 'X', 1.0);  // whole ms
+  EXPECT_EQ(prog.number, 1);
+  EXPECT_TRUE(prog.absolute);
+  ASSERT_EQ(prog.moves.size(), r->summary.samples - 1);
   const double k = 180.0 / std::numbers::pi;
-  for (std::size_t j = 0; j + 1 < points.size(); ++j) {
-    const double t = static_cast<double>(j + 1) * 0.01;
-    ASSERT_NEAR(points[j].first, k * d.signal.exact_position(t), 1e-12);
-    ASSERT_NEAR(points[j].second, k * d.signal.exact_velocity(t), 1e-10);
+  double t = 0.0;
+  for (const auto& m : prog.moves) {
+    t += m.time_ms * 1e-3;
+    ASSERT_NEAR(m.position, k * d.signal.exact_position(t), 6e-11) << t;
+    ASSERT_NEAR(m.velocity, k * d.signal.exact_velocity(t), 6e-11) << t;
   }
-  EXPECT_DOUBLE_EQ(points.back().first, 6.28 * k);
-  EXPECT_EQ(points.back().second, 0.0);
+  // The span 0.5725 s ends 2.5 ms into the last segment: lengthened to 3 ms (at rest there).
+  EXPECT_EQ(prog.moves.back().time_ms, 3.0);
+  EXPECT_NEAR(t, 0.573, 1e-12);
+  EXPECT_DOUBLE_EQ(prog.moves.back().position, 6.28 * k);
+  EXPECT_EQ(prog.moves.back().velocity, 0.0);
+}
+
+TEST(PmacExport, NoExponentsAndSegmentTimesInTheControllersResolution) {
+  const ExportData d = test::paperObjective();
+  ExportParams p;
+  p.format = Format::kPmac;  // rad: the first positions are ~1e-5 rad, %.17g would write 1e-05
+  p.pvt.segment_time = 0.001;
+  auto r = PmacExporter().render(d, p);
+  ASSERT_TRUE(r) << r.error().message;
+  const std::regex exponent("[0-9.][eE][-+]?[0-9]");
+  for (const auto& l : lines(r->text)) {
+    if (l.empty() || l[0] == ';') continue;
+    ASSERT_FALSE(std::regex_search(l, exponent)) << l;
+  }
+  const auto prog = test::readPmacProgram(r->text, 'X', 1.0);  // throws on an exponent
+  EXPECT_NEAR(prog.moves[0].position, d.signal.exact_position(0.001), 6e-11);
+  EXPECT_LT(prog.moves[0].position, 1e-4);
+  EXPECT_THROW(test::readPmacProgram("OPEN PROG 1 CLEAR\nPVT1\nX8.5e-05:0\nCLOSE\n", 'X', 1.0),
+               std::runtime_error);  // the reader does reject exponents
+  // 2.5 ms: not whole ms (the default, what PMAC and Turbo PMAC with I42 = 1 play) → refused.
+  p.pvt.segment_time = 0.0025;
+  auto bad = PmacExporter().render(d, p);
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("whole number of ms"), std::string::npos);
+  EXPECT_NE(bad.error().message.find("nearest 0.002 s or 0.003 s"), std::string::npos)
+      << bad.error().message;
+  // Turbo PMAC with I42 = 0: 0.25 µs steps.
+  p.pvt.pmac_time_base = PmacTimeBase::kQuarterUs;
+  r = PmacExporter().render(d, p);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_NE(r->text.find("\nPVT2.5\n"), std::string::npos);
+  const auto fine = test::readPmacProgram(r->text, 'X', 0.00025);
+  EXPECT_EQ(fine.moves.back().time_ms, 0.5);  // 0.5725 s = 229 × 2.5 ms + 0.5 ms
+  EXPECT_THROW(test::readPmacProgram(r->text, 'X', 1.0), std::runtime_error);
+  p.pvt.segment_time = 0.0025000001;
+  EXPECT_FALSE(PmacExporter().render(d, p));
 }
 
 }  // namespace

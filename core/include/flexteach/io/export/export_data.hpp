@@ -32,6 +32,9 @@ struct ExportSignal {
   std::function<double(double)> exact_position;
   std::function<double(double)> exact_velocity;
   std::string exact_form;  // what the closed form is, e.g. "piecewise-quadratic objective"
+  // N·m, the motor torque that goes with the motion (for torque feed-forward), same length as
+  // values, or empty. Resampled linearly to a controller cycle.
+  Eigen::VectorXd torque;
 };
 
 // Another series of the run (written by the .mat exporter), on the same grid t = kT.
@@ -47,7 +50,8 @@ struct ExportData {
   std::vector<ExportSeries> series;
 
   // Errors (kInvalidArgument): T not finite and > 0, fewer than 2 samples, a non-finite sample
-  // (index and value named), a velocity series of another length, a series of another length.
+  // (index and value named), a velocity or torque series of another length, a series of another
+  // length.
   [[nodiscard]] Result<void> validate() const;
 };
 

@@ -32,26 +32,55 @@ Result<Unit> parseUnit(std::string_view text);
 std::string_view signalKindName(SignalKind kind);  // "u", "r", "motor"
 Result<SignalKind> parseSignalKind(std::string_view text);
 
-// Galil DMC contour mode (CM/DT/CD).
+// Galil DMC contour mode (CM/DT/CD; command reference limits, docs/export.md "Galil").
+inline constexpr std::int64_t kGalilMaxIncrement = 32762;  // |CD n| <= 32762 counts per segment
+inline constexpr int kGalilContourBuffer = 511;            // contour buffer depth, segments
 struct GalilParams {
-  double tm_us = 1000.0;  // µs, the controller's servo sample time TM (31.25 … 20000)
-  char axis = 'A';        // A … H
-  std::int64_t max_increment = 32767;  // counts, |CD increment| allowed per segment (1 … 2^31−1)
-  std::size_t max_lines = 4000;        // program lines before a warning (DMC-40x0: 4000)
+  // µs, the servo sample time TM the program runs at (31.25 … 20000). Required: without it the
+  // export is refused, since a controller at another TM plays the move 2^k times slower/faster.
+  std::optional<double> tm_us;
+  // true: the program sets it (`TM n` before CM); false: TM is left alone (other axes are tuned
+  // at it) and the program checks _TM and stops with a message when it differs.
+  bool set_tm = true;
+  char axis = 'A';                                  // A … H
+  std::int64_t max_increment = kGalilMaxIncrement;  // counts, |CD| per segment (1 … 32762)
+  int block = 128;               // segments sent after each wait for free buffer space (1 … 255)
+  std::size_t max_lines = 4000;  // program lines before a warning (DMC-40x0: 4000)
 };
 
 // CiA 402 position table (cyclic synchronous position 0x607A / interpolated position 0x60C1).
 struct Cia402Params {
-  bool relative = false;               // targets relative to the first sample (else absolute)
-  std::optional<int> exponent;         // force 0x60C2:02 (e.g. −3); else the largest that fits
+  // Targets relative to the first sample (else absolute). For a drive that does not start at 0:
+  // the master adds the actual position 0x6064 read before the start to every target.
+  bool relative = false;
+  int exponent = -3;  // 0x60C2:02 (−12 … 0); −3 (whole ms) is what most drives accept
   std::vector<double> allowed_cycles;  // s, the drive family's accepted cycles; empty: any
+  // Velocity feed-forward column 0x60B1 (velocity offset, INTEGER32) in drive velocity units:
+  // round(velocity_scale · v), v in counts/s (velocity_scale: drive units per count/s).
+  bool velocity_feedforward = false;
+  double velocity_scale = 1.0;
+  // Torque feed-forward column 0x60B2 (torque offset, INTEGER16) in ‰ of the rated torque
+  // 0x6076: round(1000 · τ / rated_torque), τ the signal's torque [N·m] (ExportSignal::torque).
+  bool torque_feedforward = false;
+  double rated_torque = 0.0;  // N·m (0x6076 is in mN·m); required (> 0) with torque_feedforward
 };
+
+// Delta Tau PMAC PVT segment time resolution (the PVT{data} command).
+enum class PmacTimeBase {
+  kWholeMs,   // PMAC (rounds PVT times to whole ms), Turbo PMAC with I42 = 1: 1 ms steps
+  kQuarterUs  // Turbo PMAC with I42 = 0 (default): 0.25 µs steps, up to 4095.9998 ms
+};
+std::string_view pmacTimeBaseName(PmacTimeBase base);  // "ms", "quarter-us"
+Result<PmacTimeBase> parsePmacTimeBase(std::string_view text);
 
 // PVT segments (Delta Tau PMAC and the plain table).
 struct PvtParams {
   double segment_time = 0.001;  // s, decimated segment time (>= the signal's period, <= 4.095 s)
   int pmac_program = 1;         // PMAC motion program number (1 … 32767)
   char pmac_axis = 'X';         // PMAC axis letter (A … Z)
+  // PMAC: segment_time must be a whole number of these steps (else refused); the last, shorter
+  // segment is lengthened to the next step.
+  PmacTimeBase pmac_time_base = PmacTimeBase::kWholeMs;
 };
 
 struct ExportParams {
@@ -70,7 +99,9 @@ struct ExportParams {
 
   // Errors (kInvalidArgument, naming the field, value and allowed range): missing or
   // non-positive counts_per_rev / pulley_radius for their unit, gear_ratio <= 0, cycle <= 0,
-  // cia402/galil without unit counts, Galil TM or axis out of range, bad C identifier, …
+  // cia402/galil without unit counts, Galil TM missing (format galil) or out of range, Galil
+  // axis, increment or block out of range, CiA 402 exponent, velocity scale or rated torque out
+  // of range, bad C identifier, …
   [[nodiscard]] Result<void> validate() const;
   // Output units per rad, including the sign (see the top of this file).
   [[nodiscard]] double scale() const;

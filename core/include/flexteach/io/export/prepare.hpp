@@ -39,6 +39,9 @@ struct PreparedSignal {
 Result<PreparedSignal> prepareSignal(const ExportData& data, const ExportParams& params,
                                      double cycle, bool need_velocity, bool relative_counts);
 
+// Samples x(kT) at the times t (s), by linear interpolation, held outside [0, (N−1)T].
+Eigen::VectorXd resampleLinear(const Eigen::VectorXd& x, double T, const Eigen::VectorXd& t);
+
 // Position and velocity (output unit, unit/s) at arbitrary times t_j, for PVT: exact closed form
 // when present, else linear interpolation of positions and of the velocity series (or of
 // central differences). `source` receives "exact", "series_linear" or "central_difference".

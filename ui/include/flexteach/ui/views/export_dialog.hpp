@@ -11,6 +11,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QPlainTextEdit;
 class QPushButton;
+class QSpinBox;
 
 namespace flexteach::ui {
 
@@ -46,7 +47,14 @@ class ExportDialog : public QDialog {
   QCheckBox* invert_;
   QDoubleSpinBox* cycle_;
   QDoubleSpinBox* galil_tm_;
+  QCheckBox* galil_set_tm_;
   QCheckBox* relative_;
+  QSpinBox* cia_exponent_;
+  QCheckBox* cia_velocity_ff_;
+  QDoubleSpinBox* cia_velocity_scale_;
+  QCheckBox* cia_torque_ff_;
+  QDoubleSpinBox* cia_rated_torque_;
+  QComboBox* pmac_time_base_;
   QDoubleSpinBox* segment_;
   QPlainTextEdit* preview_;
   QLabel* totals_;
