@@ -134,9 +134,9 @@ Result<Rendered> GalilExporter::render(const ExportData& data,
                                " us = " + detail::shortest(seg) + " s");
   kv.emplace_back("tm", g.set_tm ? "set by the program (TM " + tm + ")"
                                  : "checked (_TM must be " + tm + ", else MG and stop)");
-  kv.emplace_back("buffer", "DT -1 pre-load of " + std::to_string(preload) +
-                                " segments, then blocks of " + std::to_string(g.block) +
-                                " after _CM >= " + std::to_string(g.block) + " (of 511)");
+  kv.emplace_back("buffer", "511; pre-load " + std::to_string(preload) +
+                                " (DT -1), then blocks of " + std::to_string(g.block) +
+                                " when _CM >= " + std::to_string(g.block));
   kv.emplace_back("segments", std::to_string(c.increments.size()));
   kv.emplace_back("final_count", std::to_string(c.finalCount()) + " (sum of all CD increments)");
   kv.emplace_back("peak_increment", std::to_string(c.peak_increment));

@@ -52,7 +52,7 @@ TEST(AtomicWrite, RejectedExportDoesNotTouchTheFile) {
   auto r = exportToFile(d, p, file);
   ASSERT_FALSE(r);
   EXPECT_EQ(test::readFile(file.string()), "old program\n");
-  p.galil.max_increment = 32767;
+  p.galil.max_increment = 32762;
   auto ok = exportToFile(d, p, file);
   ASSERT_TRUE(ok) << ok.error().message;
   EXPECT_EQ(ok->file, file.string());

@@ -33,7 +33,10 @@ ExportParams paramsFor(Format f) {
     p.unit = Unit::kCounts;
     p.counts_per_rev = 4096.0;
   }
-  if (f == Format::kGalil) p.cycle = 0.032;
+  if (f == Format::kGalil) {
+    p.cycle = 0.032;
+    p.galil.tm_us = 1000.0;
+  }
   if (f == Format::kPvt || f == Format::kPmac) {
     p.cycle.reset();
     p.pvt.segment_time = 0.025;

@@ -9,9 +9,11 @@
 //   is 6.28 (D); the last point, 0.325 s, lies past the run's end: the closed form gives D.
 // - counts: 4096 counts/rev, so D = 6.28·4096/2π = 4093.9 → final count 4094 (CiA, C header).
 // - galil: TM = 1000 µs, cycle 32 ms = 2^5 TM → DT 5; 10 increments (peak 501 = 24 rad/s ·
-//   32 ms · 651.9 counts/rad) that add up to 4094.
+//   32 ms · 651.9 counts/rad) that add up to 4094; `TM 1000` as a command, `DT -1`, all 10
+//   pre-loaded, `DT 5`, then `JS #FEED` (wait for 128 free places) before `CD 0=0`.
 // - pvt/pmac: 25 ms segments, velocity of the exact profile: 24 rad/s in the cruise, 0 at rest;
-//   the last segment is 0.01725 s (PMAC writes PVT17.25 before the last point).
+//   the last segment is 0.01725 s in the table; PMAC (whole ms) lengthens it to PVT18, at rest,
+//   and writes the numbers in plain decimals (X0.533240612:24, no %.17g, no exponent).
 // Regenerate (then review the diff!) with FLEXTEACH_UPDATE_GOLDEN=1.
 #include <gtest/gtest.h>
 
@@ -61,6 +63,7 @@ TEST(Golden, CHeader) { checkGolden("paper_r.h", params(Format::kCHeader, true))
 TEST(Golden, Galil) {
   ExportParams p = params(Format::kGalil, true);
   p.cycle = 0.032;
+  p.galil.tm_us = 1000.0;
   checkGolden("paper_r.dmc", p);
 }
 

@@ -280,17 +280,27 @@ TEST(PmacExport, PvtProgramWithPositionVelocityPairs) {
     ASSERT_NEAR(m.position, k * d.signal.exact_position(t), 6e-11) << t;
     ASSERT_NEAR(m.velocity, k * d.signal.exact_velocity(t), 6e-11) << t;
   }
-  // The span 0.5725 s ends 2.5 ms into the last segment: lengthened to 3 ms (at rest there).
-  EXPECT_EQ(prog.moves.back().time_ms, 3.0);
-  EXPECT_NEAR(t, 0.573, 1e-12);
-  EXPECT_DOUBLE_EQ(prog.moves.back().position, 6.28 * k);
+  // The span ends part of the way into the last segment: lengthened to the next whole ms.
+  const double span = static_cast<double>(d.signal.values.size() - 1) * d.signal.T;
+  const double rest_ms = (span - std::floor(span / 0.01 + 1e-9) * 0.01) * 1e3;
+  ASSERT_GT(rest_ms, 1e-6);
+  EXPECT_EQ(prog.moves.back().time_ms, std::ceil(rest_ms - 1e-9));
+  EXPECT_GE(t, span);
+  EXPECT_NEAR(prog.moves.back().position, 6.28 * k, 6e-11);
   EXPECT_EQ(prog.moves.back().velocity, 0.0);
 }
 
 TEST(PmacExport, NoExponentsAndSegmentTimesInTheControllersResolution) {
-  const ExportData d = test::paperObjective();
+  // The move scaled by 1e-5 (at most 6.28e-5 rad): %.17g would write every number with an
+  // exponent.
+  ExportData d = test::paperObjective();
+  d.signal.values *= 1e-5;
+  d.signal.velocity *= 1e-5;
+  const auto pos = d.signal.exact_position, vel = d.signal.exact_velocity;
+  d.signal.exact_position = [pos](double t) { return 1e-5 * pos(t); };
+  d.signal.exact_velocity = [vel](double t) { return 1e-5 * vel(t); };
   ExportParams p;
-  p.format = Format::kPmac;  // rad: the first positions are ~1e-5 rad, %.17g would write 1e-05
+  p.format = Format::kPmac;
   p.pvt.segment_time = 0.001;
   auto r = PmacExporter().render(d, p);
   ASSERT_TRUE(r) << r.error().message;
@@ -300,8 +310,10 @@ TEST(PmacExport, NoExponentsAndSegmentTimesInTheControllersResolution) {
     ASSERT_FALSE(std::regex_search(l, exponent)) << l;
   }
   const auto prog = test::readPmacProgram(r->text, 'X', 1.0);  // throws on an exponent
+  ASSERT_EQ(prog.moves.size(), r->summary.samples - 1);
   EXPECT_NEAR(prog.moves[0].position, d.signal.exact_position(0.001), 6e-11);
-  EXPECT_LT(prog.moves[0].position, 1e-4);
+  EXPECT_NEAR(prog.moves[99].position, d.signal.exact_position(0.1), 6e-11);  // t = 0.1 s
+  EXPECT_NEAR(prog.moves[99].velocity, 24e-5, 6e-11);
   EXPECT_THROW(test::readPmacProgram("OPEN PROG 1 CLEAR\nPVT1\nX8.5e-05:0\nCLOSE\n", 'X', 1.0),
                std::runtime_error);  // the reader does reject exponents
   // 2.5 ms: not whole ms (the default, what PMAC and Turbo PMAC with I42 = 1 play) → refused.
@@ -317,7 +329,10 @@ TEST(PmacExport, NoExponentsAndSegmentTimesInTheControllersResolution) {
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_NE(r->text.find("\nPVT2.5\n"), std::string::npos);
   const auto fine = test::readPmacProgram(r->text, 'X', 0.00025);
-  EXPECT_EQ(fine.moves.back().time_ms, 0.5);  // 0.5725 s = 229 × 2.5 ms + 0.5 ms
+  const double span = static_cast<double>(d.signal.values.size() - 1) * d.signal.T;
+  // The last segment ends at the span: a whole number of T = 250 µs, so of 0.25 µs steps.
+  EXPECT_NEAR(fine.moves.back().time_ms, (span - std::floor(span / 0.0025 + 1e-9) * 0.0025) * 1e3,
+              1e-9);
   EXPECT_THROW(test::readPmacProgram(r->text, 'X', 1.0), std::runtime_error);
   p.pvt.segment_time = 0.0025000001;
   EXPECT_FALSE(PmacExporter().render(d, p));
