@@ -76,7 +76,7 @@ Result<void> checkIncrements(const RoundedCounts& c, double seg, std::int64_t li
 // The program: TM (or a check of it), CM, DT -1 and a pre-load of up to 511 segments, DT n
 // (the contour starts), then blocks of `block` segments, each after `JS #FEED` has waited for
 // that much free space, and the end (CD 0=0, wait until the buffer is empty).
-ProgramText program(const GalilParams& g, const GalilTiming& timing,
+ProgramText galilProgram(const GalilParams& g, const GalilTiming& timing,
                     const std::vector<std::int64_t>& d) {
   ProgramText text(std::string(static_cast<std::size_t>(g.axis - 'A'), ','));
   const std::string tm = detail::shortest(timing.tm_us);
@@ -122,7 +122,7 @@ Result<Rendered> GalilExporter::render(const ExportData& data,
   const RoundedCounts& c = *p->counts;
   const double seg = timing->segment_time;
   if (auto r = checkIncrements(c, seg, g.max_increment); !r) return fail(r.error());
-  const ProgramText prog = program(g, *timing, c.increments);
+  const ProgramText prog = galilProgram(g, *timing, c.increments);
   const std::size_t preload = std::min<std::size_t>(c.increments.size(), kGalilContourBuffer);
 
   std::string text = galilComment("FlexTeach Galil contour mode program (TM, CM, DT, CD, _CM)");

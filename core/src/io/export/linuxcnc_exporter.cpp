@@ -37,10 +37,12 @@ std::vector<std::string> halCommands(std::size_t samples, long long period_ns, b
 }
 
 std::string halSnippet(const std::vector<std::string>& commands, std::size_t samples) {
-  std::string s = "# FlexTeach: play FILE (" + std::to_string(samples) +
-                  " samples) through streamer.0; connect flexteach-cmd to the position command\n"
-                  "# (e.g. net flexteach-cmd => joint.0.motor-pos-cmd), replace FILE, run with "
-                  "halrun -f\n";
+  bool placeholder = false;
+  for (const auto& c : commands) placeholder = placeholder || c.find("FILE") != std::string::npos;
+  std::string s = "# FlexTeach: play " + std::to_string(samples) +
+                  " samples through streamer.0 (halrun -f this file). Connect flexteach-cmd to\n"
+                  "# the position command, e.g. net flexteach-cmd => joint.0.motor-pos-cmd" +
+                  (placeholder ? "; replace FILE by the exported file" : "") + "\n";
   for (const auto& c : commands) s += c + "\n";
   return s;
 }
