@@ -12,7 +12,7 @@ flexteach_add_area(simulation DEPS lti belt)
 flexteach_add_area(excitation DEPS common lti belt simulation trajectory EXTERNAL Eigen3::Eigen PkgConfig::FFTW3)
 flexteach_add_area(analysis DEPS simulation belt trajectory compensation)
 flexteach_add_area(identification DEPS belt simulation analysis EXTERNAL Eigen3::Eigen)
-flexteach_add_area(laplace DEPS common EXTERNAL Eigen3::Eigen)
+flexteach_add_area(laplace DEPS common lti EXTERNAL Eigen3::Eigen)
 flexteach_add_area(tuning DEPS common trajectory)
 flexteach_add_area(arm DEPS laplace trajectory lti)
 flexteach_add_area(io DEPS common trajectory belt compensation arm excitation EXTERNAL nlohmann_json::nlohmann_json

@@ -2,6 +2,7 @@
 
 #include "flexteach/arm/arm_project.hpp"
 #include "flexteach/common/validate.hpp"
+#include "flexteach/laplace/hosono.hpp"
 
 namespace flexteach::arm {
 
@@ -61,13 +62,16 @@ Result<void> TipMotion::validate() const {
 }
 
 Result<void> IltSettings::validate() const {
-  if (auto r = requireInRange("ilt.a", a, 1.0, 40.0, ""); !r) return r;
-  if (auto r = requireIntIn("ilt.k", k, 1, 65536); !r) return r;
-  if (auto r = requireIntIn("ilt.m", m, 0, 60); !r) return r;
+  using laplace::kHosonoMaxTerms;
+  if (auto r = requireInRange("ilt.a", a, laplace::kHosonoMinA, laplace::kHosonoMaxA, ""); !r) {
+    return r;
+  }
+  if (auto r = requireIntIn("ilt.k", k, 1, kHosonoMaxTerms); !r) return r;
+  if (auto r = requireIntIn("ilt.m", m, 0, laplace::kHosonoMaxM); !r) return r;
   if (auto r = requirePositive("ilt.tolerance", tolerance, "rad"); !r) return r;
-  if (auto r = requireIntIn("ilt.k_max", k_max, k, 65536); !r) return r;
-  if (auto r = requireIntIn("ilt.removed_poles", removed_poles, 0, 40); !r) return r;
-  if (auto r = requireIntIn("ilt.modes", modes, 1, 100); !r) return r;
+  if (auto r = requireIntIn("ilt.k_max", k_max, k, kHosonoMaxTerms); !r) return r;
+  if (auto r = requireIntIn("ilt.removed_poles", removed_poles, 0, kMaxRemovedPoles); !r) return r;
+  if (auto r = requireIntIn("ilt.modes", modes, 1, kMaxModes); !r) return r;
   return {};
 }
 

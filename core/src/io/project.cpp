@@ -1,5 +1,6 @@
 #include "flexteach/io/project.hpp"
 
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -47,14 +48,32 @@ Result<void> Project::validate() const {
   return belt.validate();
 }
 
-Result<Project> parseProject(std::string_view json_text) {
-  json root;
-  try {
-    root = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::exception& e) {
-    // parse_error, or out_of_range for numbers beyond double (1e999): never a silent inf.
-    return fail(ErrorCode::kParse, std::string("malformed JSON: ") + e.what());
+namespace {
+// "version": an integer; one above kProjectFormatVersion (any size: 4294967297 is not 1) is
+// kVersion, anything else that is not 1 is kParse.
+Result<void> readVersion(detail::ObjectReader& r) {
+  auto v = r.child("version");
+  if (!v) return fail(v.error());
+  if (!*v) return fail(ErrorCode::kParse, "version is required (1)");
+  const json& j = **v;
+  if (!j.is_number_integer()) {
+    return fail(ErrorCode::kParse, "version must be the integer 1, got " + detail::describeJson(j));
   }
+  if (j.is_number_unsigned() && j.get<std::uint64_t>() > kProjectFormatVersion) {
+    return fail(ErrorCode::kVersion, "version " + j.dump() + " is newer than this FlexTeach reads (" +
+                                         std::to_string(kProjectFormatVersion) + ")");
+  }
+  if (!(j.is_number_unsigned() && j.get<std::uint64_t>() >= 1)) {
+    return fail(ErrorCode::kParse, "version must be 1, got " + j.dump());
+  }
+  return {};
+}
+}  // namespace
+
+Result<Project> parseProject(std::string_view json_text) {
+  auto parsed = detail::parseStrictJson(json_text);
+  if (!parsed) return fail(parsed.error());
+  const json& root = *parsed;
   auto reader = detail::ObjectReader::make(root, "");
   if (!reader) return fail(reader.error());
   detail::ObjectReader& r = *reader;
@@ -65,16 +84,7 @@ Result<Project> parseProject(std::string_view json_text) {
     return fail(ErrorCode::kParse, "format must be \"flexteach-project\", got \"" + format +
                                        "\" (not a project file)");
   }
-  int version = 0;
-  if (auto x = r.integer("version", version); !x) return fail(x.error());
-  if (version > kProjectFormatVersion) {
-    return fail(ErrorCode::kVersion, "version " + std::to_string(version) +
-                                         " is newer than this FlexTeach reads (" +
-                                         std::to_string(kProjectFormatVersion) + ")");
-  }
-  if (version < 1) {
-    return fail(ErrorCode::kParse, "version must be 1, got " + std::to_string(version));
-  }
+  if (auto x = readVersion(r); !x) return fail(x.error());
   Project p;
   std::string kind = "belt";
   if (auto x = r.string("kind", kind); !x) return fail(x.error());
@@ -100,6 +110,13 @@ Result<Project> parseProject(std::string_view json_text) {
 }
 
 Result<Project> loadProject(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    return fail(ErrorCode::kIo, path.string() +
+                                    ": is not a regular file (a folder, device or FIFO); give "
+                                    "the project's .json file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(ErrorCode::kIo, path.string() + ": cannot open the file for reading");
   std::ostringstream ss;

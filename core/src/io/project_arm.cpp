@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "flexteach/laplace/hosono.hpp"
+
 namespace flexteach::io::detail {
 
 using nlohmann::json;
@@ -50,17 +52,25 @@ Result<void> parseIlt(const json& value, arm::IltSettings& s, const std::string&
   if (!r) return fail(r.error());
   if (auto x = r->number("a", s.a); !x) return x;
   if (auto x = r->number("tolerance", s.tolerance); !x) return x;
-  for (auto [key, field] : {std::pair{"k", &s.k},
-                            {"m", &s.m},
-                            {"k_max", &s.k_max},
-                            {"removed_poles", &s.removed_poles},
-                            {"modes", &s.modes}}) {
-    if (auto x = r->integer(key, *field); !x) return x;
+  // The ranges of IltSettings::validate (ilt.k_max >= ilt.k is checked there).
+  struct IntKey {
+    const char* key;
+    int* field;
+    int lo, hi;
+  };
+  for (const IntKey& f : {IntKey{"k", &s.k, 1, laplace::kHosonoMaxTerms},
+                          IntKey{"m", &s.m, 0, laplace::kHosonoMaxM},
+                          IntKey{"k_max", &s.k_max, 1, laplace::kHosonoMaxTerms},
+                          IntKey{"removed_poles", &s.removed_poles, 0, arm::kMaxRemovedPoles},
+                          IntKey{"modes", &s.modes, 1, arm::kMaxModes}}) {
+    if (auto x = r->integer(f.key, *f.field, f.lo, f.hi); !x) return x;
   }
-  if (const json* a = r->child("adaptive")) {
+  auto a_child = r->child("adaptive");
+  if (!a_child) return fail(a_child.error());
+  if (const json* a = *a_child) {
     if (!a->is_boolean()) {
       return fail(ErrorCode::kParse,
-                  r->pathOf("adaptive") + " must be true or false, got " + a->dump());
+                  r->pathOf("adaptive") + " must be true or false, got " + describeJson(*a));
     }
     s.adaptive = a->get<bool>();
   }
@@ -70,13 +80,19 @@ Result<void> parseIlt(const json& value, arm::IltSettings& s, const std::string&
 }  // namespace
 
 Result<void> parseArmSections(ObjectReader& root, arm::ArmProject& out) {
-  if (const json* a = root.child("arm")) {
+  auto a_child = root.child("arm");
+  if (!a_child) return fail(a_child.error());
+  if (const json* a = *a_child) {
     if (auto x = parseArm(*a, out.arm, root.pathOf("arm")); !x) return x;
   }
-  if (const json* t = root.child("tip_motion")) {
+  auto t_child = root.child("tip_motion");
+  if (!t_child) return fail(t_child.error());
+  if (const json* t = *t_child) {
     if (auto x = parseTipMotion(*t, out.tip_motion, root.pathOf("tip_motion")); !x) return x;
   }
-  if (const json* i = root.child("ilt")) {
+  auto i_child = root.child("ilt");
+  if (!i_child) return fail(i_child.error());
+  if (const json* i = *i_child) {
     if (auto x = parseIlt(*i, out.ilt, root.pathOf("ilt")); !x) return x;
   }
   return {};

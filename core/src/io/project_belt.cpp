@@ -46,10 +46,10 @@ Result<void> parseMotion(const json& value, trajectory::MotionParams& m, const s
   m.profile = *mode;
   if (auto x = r->number("settle_time", m.settle_time); !x) return x;
   if (auto x = r->optionalNumber("j_max", m.j_max); !x) return x;
-  if (const json* moves = r->child("moves")) {
+  if (const json* moves = r->nullableChild("moves")) {
     if (auto x = parseMoves(*moves, m.moves, r->pathOf("moves")); !x) return x;
   }
-  if (const json* lim = r->child("motor_limits")) {
+  if (const json* lim = r->nullableChild("motor_limits")) {
     auto lr = ObjectReader::make(*lim, r->pathOf("motor_limits"));
     if (!lr) return fail(lr.error());
     if (auto x = lr->optionalNumber("velocity", m.motor_limits.velocity); !x) return x;
@@ -84,7 +84,9 @@ json optionalToJson(const std::optional<double>& v) { return v ? json(*v) : json
 }  // namespace
 
 Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
-  if (const json* drive = root.child("drive")) {
+  auto drive_child = root.child("drive");
+  if (!drive_child) return fail(drive_child.error());
+  if (const json* drive = *drive_child) {
     auto r = ObjectReader::make(*drive, root.pathOf("drive"));
     if (!r) return fail(r.error());
     belt::BeltParams& d = out.drive;
@@ -98,10 +100,14 @@ Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
     }
     if (auto x = r->finish(); !x) return x;
   }
-  if (const json* motion = root.child("motion")) {
+  auto motion_child = root.child("motion");
+  if (!motion_child) return fail(motion_child.error());
+  if (const json* motion = *motion_child) {
     if (auto x = parseMotion(*motion, out.motion, root.pathOf("motion")); !x) return x;
   }
-  if (const json* comp = root.child("compensation")) {
+  auto comp_child = root.child("compensation");
+  if (!comp_child) return fail(comp_child.error());
+  if (const json* comp = *comp_child) {
     if (auto x = parseCompensation(*comp, out.compensation, root.pathOf("compensation")); !x)
       return x;
   }

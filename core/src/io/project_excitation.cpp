@@ -101,7 +101,7 @@ Result<void> parseExcitationSection(ObjectReader& root, std::optional<Excitation
   out.reset();
   if (!root.has("excitation")) return {};
   const std::string path = root.pathOf("excitation");
-  const json* value = root.child("excitation");
+  const json* value = root.nullableChild("excitation");
   if (value == nullptr) {
     return fail(ErrorCode::kParse,
                 path + " must be an object (leave it out for a project without one), got null");

@@ -128,12 +128,14 @@ namespace detail {
 namespace {
 
 Result<void> parseNumberList(const json& v, const std::string& path, std::vector<double>& out) {
-  if (!v.is_array()) return fail(ErrorCode::kParse, path + " must be a list of numbers");
+  if (!v.is_array()) {
+    return fail(ErrorCode::kParse, path + " must be a list of numbers, got " + describeJson(v));
+  }
   out.clear();
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!v[i].is_number()) {
       return fail(ErrorCode::kParse, path + "[" + std::to_string(i) + "] must be a number, got " +
-                                         std::string(v[i].type_name()));
+                                         describeJson(v[i]));
     }
     out.push_back(v[i].get<double>());
   }
@@ -144,9 +146,10 @@ Result<void> parseTable(const json& value, const std::string& path, LoadInertiaT
   auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   for (auto [key, field] : {std::pair{"position", &t.position}, {"J_L", &t.J_L}}) {
-    const json* v = r->child(key);
-    if (!v) return fail(ErrorCode::kParse, r->pathOf(key) + " is required");
-    if (auto x = parseNumberList(*v, r->pathOf(key), *field); !x) return x;
+    auto v = r->child(key);
+    if (!v) return fail(v.error());
+    if (!*v) return fail(ErrorCode::kParse, r->pathOf(key) + " is required");
+    if (auto x = parseNumberList(**v, r->pathOf(key), *field); !x) return x;
   }
   return r->finish();
 }
@@ -161,7 +164,9 @@ Result<void> parseAxis(const json& value, const std::string& path, AxisProject& 
   if (kind == "belt") {
     a.kind = AxisKind::kBelt;
     if (auto x = parseBeltSections(*r, a.belt); !x) return fail(prefixAxisField(x.error(), path));
-    if (const json* t = r->child("load_inertia_table")) {
+    auto t_child = r->child("load_inertia_table");
+    if (!t_child) return fail(t_child.error());
+    if (const json* t = *t_child) {
       LoadInertiaTable table;
       if (auto x = parseTable(*t, r->pathOf("load_inertia_table"), table); !x) return x;
       a.load_inertia_table = std::move(table);
@@ -179,7 +184,9 @@ Result<void> parseAxis(const json& value, const std::string& path, AxisProject& 
 }  // namespace
 
 Result<void> parseMultiSections(ObjectReader& root, MultiProject& out) {
-  const json* axes = root.child("axes");
+  auto axes_child = root.child("axes");
+  if (!axes_child) return fail(axes_child.error());
+  const json* axes = *axes_child;
   if (!axes) return fail(ErrorCode::kParse, "axes is required in a multi-axis project");
   if (!axes->is_array()) return fail(ErrorCode::kParse, "axes must be a list of axes");
   out.axes.clear();

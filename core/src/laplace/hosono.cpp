@@ -247,23 +247,24 @@ Result<IltPairResult> invertShared(const Transform& F, const std::vector<double>
 
 }  // namespace
 
-Result<void> HosonoOptions::validate() const {
-  if (auto r = requireInRange("ilt.a", a, 1.0, 40.0, ""); !r) return r;
-  if (k < 1)
-    return fail(ErrorCode::kInvalidArgument, "ilt.k must be >= 1, got " + std::to_string(k));
-  if (m < 0 || m > 60) {
-    return fail(ErrorCode::kInvalidArgument, "ilt.m must be in [0, 60], got " + std::to_string(m));
+namespace {
+Result<void> requireTermsIn(const char* field, int value, int lo, int hi) {
+  if (value < lo || value > hi) {
+    return fail(ErrorCode::kInvalidArgument, std::string(field) + " must be in [" +
+                                                 std::to_string(lo) + ", " + std::to_string(hi) +
+                                                 "], got " + std::to_string(value));
   }
+  return {};
+}
+}  // namespace
+
+Result<void> HosonoOptions::validate() const {
+  if (auto r = requireInRange("ilt.a", a, kHosonoMinA, kHosonoMaxA, ""); !r) return r;
+  if (auto r = requireTermsIn("ilt.k", k, 1, kHosonoMaxTerms); !r) return r;
+  if (auto r = requireTermsIn("ilt.m", m, 0, kHosonoMaxM); !r) return r;
   if (adaptive) {
     if (auto r = requirePositive("ilt.tolerance", tolerance, ""); !r) return r;
-    if (k_max < k) {
-      return fail(ErrorCode::kInvalidArgument, "ilt.k_max must be >= ilt.k (" + std::to_string(k) +
-                                                   "), got " + std::to_string(k_max));
-    }
-    if (k_max > 1 << 22) {
-      return fail(ErrorCode::kInvalidArgument,
-                  "ilt.k_max must be <= 4194304, got " + std::to_string(k_max));
-    }
+    if (auto r = requireTermsIn("ilt.k_max", k_max, k, kHosonoMaxTerms); !r) return r;
   }
   if (threads < 1 || threads > 64) {
     return fail(ErrorCode::kInvalidArgument,

@@ -1,9 +1,11 @@
 #include "flexteach/laplace/rational.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "flexteach/common/validate.hpp"
+#include "flexteach/lti/polynomial.hpp"
 
 namespace flexteach::laplace {
 
@@ -69,6 +71,47 @@ Transform rationalTransform(const RationalParams& params) {
     if (tau != 0.0) v *= std::exp(-s * tau);
     return v;
   };
+}
+
+Result<double> rightmostPoleRealPart(const RationalParams& params) {
+  auto roots = lti::Polynomial::fromDescending(params.den).roots();
+  if (!roots) return fail(roots.error().withContext("the poles of num/den"));
+  double sigma = -HUGE_VAL;
+  for (const Complex& p : *roots) sigma = std::max(sigma, p.real());
+  return sigma;
+}
+
+Result<RationalInversion> invertRational(const RationalParams& params, const std::vector<double>& t,
+                                         const Inverter& invert) {
+  if (auto r = params.validate(); !r) return fail(r.error());
+  auto sigma = rightmostPoleRealPart(params);
+  if (!sigma) return fail(sigma.error());
+  RationalInversion out;
+  out.shift = std::max(0.0, *sigma);
+  const Transform F = rationalTransform(params);
+  const double c = out.shift;
+  const Transform G = c == 0.0 ? F : Transform([F, c](Complex s) { return F(s + c); });
+  auto r = invert(G, t);
+  if (!r) return fail(r.error());
+  out.result = std::move(*r);
+  if (c == 0.0) return out;
+  out.result.max_error_estimate = 0.0;
+  for (IltPoint& p : out.result.points) {
+    const double g = std::exp(c * p.t);
+    for (double* v : {&p.f, &p.discretisation_error, &p.truncation_error, &p.roundoff_error,
+                      &p.error_estimate}) {
+      *v *= g;
+    }
+    if (!std::isfinite(p.f) || !std::isfinite(p.error_estimate)) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "f(t) at t = " + formatNumber(p.t) + " s overflows a double: F has a pole " +
+                      "with real part " + formatNumber(c) + " 1/s, so f grows like e^(" +
+                      formatNumber(c) + "·t) = e^" + formatNumber(c * p.t) +
+                      " (at most e^709 is finite); use smaller t");
+    }
+    out.result.max_error_estimate = std::max(out.result.max_error_estimate, p.error_estimate);
+  }
+  return out;
 }
 
 }  // namespace flexteach::laplace

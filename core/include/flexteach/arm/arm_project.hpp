@@ -43,10 +43,14 @@ struct TipMotion {
   [[nodiscard]] Result<void> validate() const;  // field prefix `tip_motion.`
 };
 
+// The ranges of IltSettings beyond Hosono's own (laplace::kHosonoMaxTerms etc., hosono.hpp).
+inline constexpr int kMaxRemovedPoles = 40;
+inline constexpr int kMaxModes = 100;
+
 // Options of Hosono's FT for the hub angle and of the forward check.
 struct IltSettings {
   double a = 12.0;          // contour abscissa · t, in [1, 40]
-  int k = 20;               // initial number of terms, >= 1
+  int k = 20;               // initial number of terms, in [1, 65536]
   int m = 15;               // Euler transformation order, in [0, 60]
   bool adaptive = true;     // raise k until `tolerance` or `k_max`
   double tolerance = 1e-9;  // rad (normalised hub angle), adaptive target

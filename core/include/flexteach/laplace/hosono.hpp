@@ -39,13 +39,21 @@
 
 namespace flexteach::laplace {
 
+// The ranges of the options: one truth for HosonoOptions::validate, the project file's "ilt"
+// section (arm::IltSettings) and the options of `flexteach-cli ilt`. k_max bounds the work and
+// the memory per time point (2·(k + m) evaluations of F).
+inline constexpr double kHosonoMinA = 1.0;
+inline constexpr double kHosonoMaxA = 40.0;
+inline constexpr int kHosonoMaxM = 60;
+inline constexpr int kHosonoMaxTerms = 65536;  // k and k_max
+
 struct HosonoOptions {
   double a = 12.0;           // contour abscissa times t (dimensionless), in [1, 40]
-  int k = 20;                // terms summed before the Euler tail, >= 1
+  int k = 20;                // terms summed before the Euler tail, in [1, 65536]
   int m = 15;                // order of the Euler transformation, in [0, 60]
   bool adaptive = false;     // double k from `k` until |truncation| <= tolerance or k_max
   double tolerance = 1e-10;  // adaptive target for |truncation error| (unit of f), > 0
-  int k_max = 8192;          // adaptive cap, >= k
+  int k_max = 8192;          // adaptive cap, in [k, 65536]
   bool estimate_discretisation = true;  // evaluate f(3t) (doubles the cost)
   // Return the corrected value f + e^(−2a) f(3t) (needs estimate_discretisation): the
   // discretisation error falls to ≈ e^(−4a)|f(5t)|, so a smaller a (8) with its lower round-off
