@@ -51,8 +51,7 @@ void registerArm(CLI::App& app, Action& action) {
                                           {"tip_forward", &run->tip_forward}});
         if (!w) return reportError(w.error());
       }
-      printJson(pipeline::armReport(*run));
-      return kExitOk;
+      return printReport(pipeline::armReport(*run), *project);
     };
   });
 }

@@ -80,8 +80,7 @@ void registerBelt(CLI::App& app, Action& action) {
                                           {"load_ideal", &run->load_ideal}});
         if (!w) return reportError(w.error());
       }
-      printJson(pipeline::beltReport(*run));
-      return kExitOk;
+      return printReport(pipeline::beltReport(*run), *project);
     };
   });
 }

@@ -120,8 +120,7 @@ int runMultiBelt(const io::Project& project, const MultiCliOptions& o) {
     const auto& a = run->axes[i];
     j["axes"][i]["report"] = a.belt ? pipeline::beltReport(*a.belt) : pipeline::armReport(*a.arm);
   }
-  printJson(j);
-  return kExitOk;
+  return printReport(j, project);
 }
 
 int runMultiExport(const io::Project& project, const io::exporting::ExportParams& params,

@@ -72,5 +72,12 @@ int reportError(const Error& error);
 int reportExportError(const Error& error);
 // Prints JSON to stdout with full double precision.
 void printJson(const nlohmann::json& j);
+// The path of the first non-finite number in `j` ("axes[1].report.peak_torque"), or "".
+std::string firstNonFinite(const nlohmann::json& j, const std::string& path = "");
+// Prints the report of a run of `project` with printJson and returns kExitOk; when the report
+// holds a non-finite number (NaN or inf, which JSON cannot carry: nlohmann would write null) it
+// prints nothing and reports an error naming the report's key and the project's most unusual
+// field (io::mostUnusualField), exit 2: absurd but finite inputs must not end in a silent null.
+int printReport(const nlohmann::json& j, const io::Project& project);
 
 }  // namespace flexteach::cli

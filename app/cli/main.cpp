@@ -1,4 +1,5 @@
 // flexteach-cli: the headless front end of FlexTeach (same core as the GUI), for scripts and CI.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -38,6 +39,36 @@ int reportExportError(const Error& error) {
 }
 
 void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
+
+std::string firstNonFinite(const nlohmann::json& j, const std::string& path) {
+  if (j.is_number_float()) return std::isfinite(j.get<double>()) ? "" : path;
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      auto p = firstNonFinite(*it, path.empty() ? it.key() : path + "." + it.key());
+      if (!p.empty()) return p;
+    }
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      auto p = firstNonFinite(j[i], path + "[" + std::to_string(i) + "]");
+      if (!p.empty()) return p;
+    }
+  }
+  return {};
+}
+
+int printReport(const nlohmann::json& j, const io::Project& project) {
+  const std::string bad = firstNonFinite(j);
+  if (bad.empty()) {
+    printJson(j);
+    return kExitOk;
+  }
+  const std::string field = io::mostUnusualField(project);
+  return reportError(Error{
+      ErrorCode::kInvalidArgument,
+      "the result " + bad + " is not finite (NaN or inf): the project's values are beyond what "
+      "the models handle" +
+          (field.empty() ? std::string() : "; the most unusual is " + field)});
+}
 
 }  // namespace flexteach::cli
 

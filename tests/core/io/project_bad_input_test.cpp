@@ -70,51 +70,51 @@ TEST(ProjectBadInput, ArmFieldsAreRefusedByName) { checkExample("paper-arm.json"
 TEST(ProjectBadInput, MultiFieldsAreRefusedByName) { checkExample("two-axis.json"); }
 
 Result<Project> parseText(const std::string& text) { return parseProject(text); }
-#define HDR R"({"format":"flexteach-project","version":1,"kind":)"
+#define BAD_INPUT_HDR R"({"format":"flexteach-project","version":1,"kind":)"
 
 TEST(ProjectBadInput, NullIsRefusedWithItsPath) {
-  auto p = parseText(HDR R"("belt","drive":{"K_L":null}})");
+  auto p = parseText(BAD_INPUT_HDR R"("belt","drive":{"K_L":null}})");
   ASSERT_FALSE(p);
   EXPECT_EQ(p.error().code, ErrorCode::kParse);
   EXPECT_NE(p.error().message.find("drive.K_L must not be null"), std::string::npos)
       << p.error().message;
-  auto section = parseText(HDR R"("belt","drive":null})");
+  auto section = parseText(BAD_INPUT_HDR R"("belt","drive":null})");
   ASSERT_FALSE(section);
   EXPECT_NE(section.error().message.find("drive must not be null"), std::string::npos);
-  auto axis = parseText(HDR R"("multi","axes":[{"name":"a","drive":{"Kp":null}}]})");
+  auto axis = parseText(BAD_INPUT_HDR R"("multi","axes":[{"name":"a","drive":{"Kp":null}}]})");
   ASSERT_FALSE(axis);
   EXPECT_NE(axis.error().message.find("axes[0].drive.Kp must not be null"), std::string::npos)
       << axis.error().message;
   // Null stays "none" where the format says so.
-  EXPECT_TRUE(parseText(HDR R"("belt","motion":{"j_max":null,"moves":null,"motor_limits":null}})"));
+  EXPECT_TRUE(parseText(BAD_INPUT_HDR R"("belt","motion":{"j_max":null,"moves":null,"motor_limits":null}})"));
 }
 
 TEST(ProjectBadInput, DuplicateKeysAreRefusedWithTheirPath) {
-  auto p = parseText(HDR R"("belt","drive":{"K_L":51.3,"K_L":1}})");
+  auto p = parseText(BAD_INPUT_HDR R"("belt","drive":{"K_L":51.3,"K_L":1}})");
   ASSERT_FALSE(p);
   EXPECT_EQ(p.error().code, ErrorCode::kParse);
   EXPECT_NE(p.error().message.find("duplicate key drive.K_L"), std::string::npos)
       << p.error().message;
-  auto top = parseText(HDR R"("belt","kind":"arm"})");
+  auto top = parseText(BAD_INPUT_HDR R"("belt","kind":"arm"})");
   ASSERT_FALSE(top);
   EXPECT_NE(top.error().message.find("duplicate key kind"), std::string::npos);
-  auto nested = parseText(HDR R"("multi","axes":[{"name":"a"},{"name":"b","name":"c"}]})");
+  auto nested = parseText(BAD_INPUT_HDR R"("multi","axes":[{"name":"a"},{"name":"b","name":"c"}]})");
   ASSERT_FALSE(nested);
   EXPECT_NE(nested.error().message.find("duplicate key axes[1].name"), std::string::npos)
       << nested.error().message;
   // The same key in two different objects is fine.
-  EXPECT_TRUE(parseText(HDR R"("belt","drive":{"Kp":15},"motion":{"T":0.001},)"
+  EXPECT_TRUE(parseText(BAD_INPUT_HDR R"("belt","drive":{"Kp":15},"motion":{"T":0.001},)"
                             R"("compensation":{"gamma":130}})"));
 }
 
 TEST(ProjectBadInput, OverflowNamesTheKeyLineAndColumn) {
-  auto p = parseText(HDR "\"belt\",\n\"drive\": {\"K_L\": 1e400}}");
+  auto p = parseText(BAD_INPUT_HDR "\"belt\",\n\"drive\": {\"K_L\": 1e400}}");
   ASSERT_FALSE(p);
   const std::string& m = p.error().message;
   EXPECT_NE(m.find("drive.K_L"), std::string::npos) << m;
   EXPECT_NE(m.find("line 2, column"), std::string::npos) << m;
   EXPECT_NE(m.find("1e400"), std::string::npos) << m;
-  auto inf = parseText(HDR "\"belt\",\"drive\": {\"K_L\": -Infinity}}");
+  auto inf = parseText(BAD_INPUT_HDR "\"belt\",\"drive\": {\"K_L\": -Infinity}}");
   ASSERT_FALSE(inf);
   EXPECT_NE(inf.error().message.find("drive.K_L"), std::string::npos) << inf.error().message;
   EXPECT_NE(inf.error().message.find("line 1, column"), std::string::npos);
@@ -126,26 +126,26 @@ TEST(ProjectBadInput, IntegersAreRangeCheckedNotWrapped) {
   EXPECT_EQ(version.error().code, ErrorCode::kVersion);
   EXPECT_NE(version.error().message.find("4294967297"), std::string::npos);
   // 4294967316 = 2^32 + 20 wrapped to m = 20 before.
-  auto m = parseText(HDR R"("arm","ilt":{"m":4294967316}})");
+  auto m = parseText(BAD_INPUT_HDR R"("arm","ilt":{"m":4294967316}})");
   ASSERT_FALSE(m);
   EXPECT_NE(m.error().message.find("ilt.m must be an integer in [0, 60], got 4294967316"),
             std::string::npos)
       << m.error().message;
-  auto k = parseText(HDR R"("arm","ilt":{"k":9223372036854775807}})");
+  auto k = parseText(BAD_INPUT_HDR R"("arm","ilt":{"k":9223372036854775807}})");
   ASSERT_FALSE(k);
   EXPECT_NE(k.error().message.find("ilt.k must be an integer in [1, 65536], got "
                                    "9223372036854775807"),
             std::string::npos)
       << k.error().message;
-  auto big = parseText(HDR R"("arm","ilt":{"k":18446744073709551616}})");  // a double now
+  auto big = parseText(BAD_INPUT_HDR R"("arm","ilt":{"k":18446744073709551616}})");  // a double now
   ASSERT_FALSE(big);
   EXPECT_NE(big.error().message.find("ilt.k"), std::string::npos);
-  auto fraction = parseText(HDR R"("arm","ilt":{"modes":2.5}})");
+  auto fraction = parseText(BAD_INPUT_HDR R"("arm","ilt":{"modes":2.5}})");
   ASSERT_FALSE(fraction);
   EXPECT_NE(fraction.error().message.find("ilt.modes must be an integer in [1, 100], got 2.5"),
             std::string::npos)
       << fraction.error().message;
-  auto periods = parseText(HDR R"("belt","excitation":{"periods":-4294967295}})");
+  auto periods = parseText(BAD_INPUT_HDR R"("belt","excitation":{"periods":-4294967295}})");
   ASSERT_FALSE(periods);
   EXPECT_NE(periods.error().message.find("excitation.periods"), std::string::npos);
 }
@@ -175,12 +175,14 @@ TEST(ProjectBadInput, FileLevelProblemsNameTheFile) {
   }
   EXPECT_TRUE(loadProject(bom)) << "a UTF-8 byte order mark is harmless";
   // Deep nesting is refused, not a stack overflow.
-  std::string deep = HDR R"("belt","notes":)";
+  std::string deep = BAD_INPUT_HDR R"("belt","notes":)";
   for (int i = 0; i < 100000; ++i) deep += '[';
   auto d = parseText(deep);
   ASSERT_FALSE(d);
   EXPECT_NE(d.error().message.find("notes"), std::string::npos) << d.error().message;
 }
+
+#undef BAD_INPUT_HDR
 
 }  // namespace
 }  // namespace flexteach::io

@@ -131,6 +131,12 @@ std::string serializeProject(const Project& project);
 // fsync, rename; mode kept, symlinks followed): a crash or a full disk never leaves a
 // half-written project. Errors: kIo naming the file and the cause; the old file is unchanged.
 Result<void> saveProject(const Project& project, const std::filesystem::path& path);
+// The numeric field of `project` farthest from the built-in default of its key (the paper's
+// cases), in decades or by sign, as "drive.K_L = 1e+308 (the default is 51.3)"; empty when every
+// number equals its default. For messages about a computation that failed on absurd but valid
+// values (a non-finite result): the field most likely to blame.
+std::string mostUnusualField(const Project& project);
+
 // 64-bit FNV-1a of the canonical JSON, as 16 hex digits: identifies a project's content.
 std::string projectHash(const Project& project);
 
