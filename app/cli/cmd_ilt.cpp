@@ -97,11 +97,8 @@ int run(const IltOptions& o) {
     fj.push_back(p.f);
     ej.push_back(p.error_estimate);
   }
-  nlohmann::json report{{"method", o.method},
-                        {"t", tj},
-                        {"f", fj},
-                        {"error_estimate", ej},
-                        {"shift", r->shift}};
+  nlohmann::json report{
+      {"method", o.method}, {"t", tj}, {"f", fj}, {"error_estimate", ej}, {"shift", r->shift}};
   if (o.method == "hosono") {
     report["a"] = o.a;
     report["k"] = o.k;

@@ -63,11 +63,11 @@ int printReport(const nlohmann::json& j, const io::Project& project) {
     return kExitOk;
   }
   const std::string field = io::mostUnusualField(project);
-  return reportError(Error{
-      ErrorCode::kInvalidArgument,
-      "the result " + bad + " is not finite (NaN or inf): the project's values are beyond what "
-      "the models handle" +
-          (field.empty() ? std::string() : "; the most unusual is " + field)});
+  return reportError(Error{ErrorCode::kInvalidArgument,
+                           "the result " + bad +
+                               " is not finite (NaN or inf): the project's values are beyond what "
+                               "the models handle" +
+                               (field.empty() ? std::string() : "; the most unusual is " + field)});
 }
 
 }  // namespace flexteach::cli

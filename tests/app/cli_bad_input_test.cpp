@@ -63,13 +63,12 @@ std::string nonFinite(const nlohmann::json& report,
 // The values sampled for field i: two finite ones and one that is never valid (rotating, so that
 // every value meets many fields and the sample is the same in every run).
 std::vector<BadValue> sampleFor(std::size_t i) {
-  static const std::vector<BadValue> kFinite = {BadValue::kHuge, BadValue::kNegHuge,
-                                                BadValue::kZero, BadValue::kMinusOne,
-                                                BadValue::kTiny};
+  static const std::vector<BadValue> kFinite = {
+      BadValue::kHuge, BadValue::kNegHuge, BadValue::kZero, BadValue::kMinusOne, BadValue::kTiny};
   static const std::vector<BadValue> kOther = {
-      BadValue::kNaN,   BadValue::kPosInf, BadValue::kNegInf, BadValue::kOverflow,
-      BadValue::kString, BadValue::kNull,  BadValue::kArray,  BadValue::kObject,
-      BadValue::kBool,  BadValue::kMissing, BadValue::kDuplicate};
+      BadValue::kNaN,    BadValue::kPosInf,  BadValue::kNegInf,   BadValue::kOverflow,
+      BadValue::kString, BadValue::kNull,    BadValue::kArray,    BadValue::kObject,
+      BadValue::kBool,   BadValue::kMissing, BadValue::kDuplicate};
   return {kFinite[i % kFinite.size()], kFinite[(i + 2) % kFinite.size()],
           kOther[i % kOther.size()]};
 }
@@ -91,14 +90,14 @@ void runExample(const std::string& name, const std::string& command, const std::
       if (!text) continue;
       const auto file = tmp / ("bad" + std::to_string(runs++) + ".json");
       std::ofstream(file) << *text;
-      const std::string what = name + ": " + f.path + " = " +
-                               std::string(flexteach::test::badValueName(v));
+      const std::string what =
+          name + ": " + f.path + " = " + std::string(flexteach::test::badValueName(v));
       // `timeout`: a value that makes the pipeline run for minutes is a defect too.
-      const CliResult r =
-          flexteach::test::runProgram("timeout 60 " FLEXTEACH_CLI, command + " " + file.string() +
-                                                                       options);
+      const CliResult r = flexteach::test::runProgram("timeout 60 " FLEXTEACH_CLI,
+                                                      command + " " + file.string() + options);
       ASSERT_TRUE(r.status == 0 || r.status == 1 || r.status == 2)
-          << what << ": exit status " << r.status << " (124: timeout, -1: signal)\n" << r.err;
+          << what << ": exit status " << r.status << " (124: timeout, -1: signal)\n"
+          << r.err;
       if (r.status == 0) {
         EXPECT_FALSE(flexteach::test::alwaysRefused(v)) << what << " was accepted";
         nlohmann::json report;
@@ -116,9 +115,7 @@ void runExample(const std::string& name, const std::string& command, const std::
 
 TEST(CliBadInput, BeltProjectFields) { runExample("paper-belt.json", "belt", ""); }
 TEST(CliBadInput, ArmProjectFields) { runExample("paper-arm.json", "arm", ""); }
-TEST(CliBadInput, MultiProjectFields) {
-  runExample("two-axis.json", "belt", " --no-safe-gamma");
-}
+TEST(CliBadInput, MultiProjectFields) { runExample("two-axis.json", "belt", " --no-safe-gamma"); }
 
 TEST(CliBadInput, IltOptionsHaveTheProjectFilesRanges) {
   // Aborted with std::length_error (k) or ran for minutes (1e9) before.

@@ -19,7 +19,8 @@ inline std::string checkProjectText(std::string_view bytes) {
     return {};
   }
   // An accepted project is valid, and its canonical text reads back to the same project.
-  if (auto v = p->validate(); !v) return "an accepted project fails validate(): " + v.error().message;
+  if (auto v = p->validate(); !v)
+    return "an accepted project fails validate(): " + v.error().message;
   const std::string text = io::serializeProject(*p);
   auto back = io::parseProject(text);
   if (!back) return "the canonical text of an accepted project is refused: " + back.error().message;

@@ -22,19 +22,33 @@ struct NumericField {
 };
 
 enum class BadValue {
-  kNaN, kPosInf, kNegInf, kOverflow, kHuge, kNegHuge, kZero, kMinusOne, kTiny,
-  kString, kNull, kArray, kObject, kBool, kMissing, kDuplicate,
+  kNaN,
+  kPosInf,
+  kNegInf,
+  kOverflow,
+  kHuge,
+  kNegHuge,
+  kZero,
+  kMinusOne,
+  kTiny,
+  kString,
+  kNull,
+  kArray,
+  kObject,
+  kBool,
+  kMissing,
+  kDuplicate,
 };
 inline constexpr std::array<BadValue, 16> kAllBadValues = {
-    BadValue::kNaN,    BadValue::kPosInf,   BadValue::kNegInf, BadValue::kOverflow,
-    BadValue::kHuge,   BadValue::kNegHuge,  BadValue::kZero,   BadValue::kMinusOne,
-    BadValue::kTiny,   BadValue::kString,   BadValue::kNull,   BadValue::kArray,
-    BadValue::kObject, BadValue::kBool,     BadValue::kMissing, BadValue::kDuplicate};
+    BadValue::kNaN,    BadValue::kPosInf,  BadValue::kNegInf,  BadValue::kOverflow,
+    BadValue::kHuge,   BadValue::kNegHuge, BadValue::kZero,    BadValue::kMinusOne,
+    BadValue::kTiny,   BadValue::kString,  BadValue::kNull,    BadValue::kArray,
+    BadValue::kObject, BadValue::kBool,    BadValue::kMissing, BadValue::kDuplicate};
 
 inline std::string_view badValueName(BadValue v) {
   static constexpr std::array<std::string_view, 16> kNames = {
-      "NaN",   "Infinity", "-Infinity", "1e400", "1e308",  "-1e308", "0",       "-1",
-      "1e-300", "string",  "null",      "array", "object", "bool",   "missing", "duplicate"};
+      "NaN",    "Infinity", "-Infinity", "1e400", "1e308",  "-1e308", "0",       "-1",
+      "1e-300", "string",   "null",      "array", "object", "bool",   "missing", "duplicate"};
   return kNames[static_cast<std::size_t>(v)];
 }
 
@@ -64,8 +78,8 @@ inline void collectNumbers(const nlohmann::json& j, const nlohmann::json::json_p
     out.push_back({ptr, path, key});
   } else if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) {
-      collectNumbers(*it, ptr / it.key(), path.empty() ? it.key() : path + "." + it.key(),
-                     it.key(), out);
+      collectNumbers(*it, ptr / it.key(), path.empty() ? it.key() : path + "." + it.key(), it.key(),
+                     out);
     }
   } else if (j.is_array()) {
     for (std::size_t i = 0; i < j.size(); ++i) {

@@ -24,9 +24,7 @@ class StrictSaxHandler {
   bool boolean(bool v) { return put(json(v)); }
   bool number_integer(json::number_integer_t v) { return put(json(v)); }
   bool number_unsigned(json::number_unsigned_t v) { return put(json(v)); }
-  bool number_float(json::number_float_t v, const json::string_t& /*raw*/) {
-    return put(json(v));
-  }
+  bool number_float(json::number_float_t v, const json::string_t& /*raw*/) { return put(json(v)); }
   bool string(json::string_t& v) { return put(json(std::move(v))); }
   bool binary(json::binary_t& /*v*/) {
     error_ = "binary values are not JSON text";
@@ -50,7 +48,8 @@ class StrictSaxHandler {
   bool parse_error(std::size_t position, const std::string& last_token,
                    const nlohmann::detail::exception& ex) {
     position_ = position;
-    const std::string_view t = std::string_view(last_token).substr(last_token.rfind('-', 0) == 0 ? 1 : 0);
+    const std::string_view t =
+        std::string_view(last_token).substr(last_token.rfind('-', 0) == 0 ? 1 : 0);
     non_finite_ = !t.empty() && (t[0] == 'N' || t[0] == 'I' || t[0] == 'n' || t[0] == 'i');
     const std::string what = ex.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error …"
@@ -173,10 +172,10 @@ Result<json> parseStrictJson(std::string_view text) {
   const std::string path = handler.currentPath();
   const std::string where = path.empty() ? std::string() : " in " + path;
   if (handler.message().find("number overflow") != std::string::npos) {
-    return fail(ErrorCode::kParse, (path.empty() ? std::string("a number") : path) + " at " +
-                                       lineColumn(text, handler.position()) +
-                                       " is beyond the range of a double (|x| <= 1.8e308): " +
-                                       handler.message());
+    return fail(ErrorCode::kParse,
+                (path.empty() ? std::string("a number") : path) + " at " +
+                    lineColumn(text, handler.position()) +
+                    " is beyond the range of a double (|x| <= 1.8e308): " + handler.message());
   }
   return fail(ErrorCode::kParse,
               "malformed JSON" + where + ": " + handler.message() +

@@ -60,7 +60,8 @@ Result<void> readVersion(detail::ObjectReader& r) {
     return fail(ErrorCode::kParse, "version must be the integer 1, got " + detail::describeJson(j));
   }
   if (j.is_number_unsigned() && j.get<std::uint64_t>() > kProjectFormatVersion) {
-    return fail(ErrorCode::kVersion, "version " + j.dump() + " is newer than this FlexTeach reads (" +
+    return fail(ErrorCode::kVersion, "version " + j.dump() +
+                                         " is newer than this FlexTeach reads (" +
                                          std::to_string(kProjectFormatVersion) + ")");
   }
   if (!(j.is_number_unsigned() && j.get<std::uint64_t>() >= 1)) {

@@ -58,11 +58,11 @@ Result<void> parseIlt(const json& value, arm::IltSettings& s, const std::string&
     int* field;
     int lo, hi;
   };
-  for (const IntKey& f : {IntKey{"k", &s.k, 1, laplace::kHosonoMaxTerms},
-                          IntKey{"m", &s.m, 0, laplace::kHosonoMaxM},
-                          IntKey{"k_max", &s.k_max, 1, laplace::kHosonoMaxTerms},
-                          IntKey{"removed_poles", &s.removed_poles, 0, arm::kMaxRemovedPoles},
-                          IntKey{"modes", &s.modes, 1, arm::kMaxModes}}) {
+  for (const IntKey& f :
+       {IntKey{"k", &s.k, 1, laplace::kHosonoMaxTerms}, IntKey{"m", &s.m, 0, laplace::kHosonoMaxM},
+        IntKey{"k_max", &s.k_max, 1, laplace::kHosonoMaxTerms},
+        IntKey{"removed_poles", &s.removed_poles, 0, arm::kMaxRemovedPoles},
+        IntKey{"modes", &s.modes, 1, arm::kMaxModes}}) {
     if (auto x = r->integer(f.key, *f.field, f.lo, f.hi); !x) return x;
   }
   auto a_child = r->child("adaptive");

@@ -31,10 +31,12 @@ Result<void> LoadInertiaTable::validate(std::string_view prefix) const {
     if (auto r = requireFinite(p + ".position" + idx, position[i], "rad"); !r) return r;
     if (auto r = requirePositive(p + ".J_L" + idx, J_L[i], "kg·m²"); !r) return r;
     if (i > 0 && !(position[i] > position[i - 1])) {
-      return fail(ErrorCode::kInvalidArgument, p + ".position must be strictly increasing, got " +
-                                                   formatNumber(position[i - 1]) + " then " +
-                                                   formatNumber(position[i]) + " at " + p +
-                                                   ".position" + idx);
+      // Both entries named: either may be the wrong one.
+      const std::string prev = "[" + std::to_string(i - 1) + "]";
+      return fail(ErrorCode::kInvalidArgument,
+                  p + ".position must be strictly increasing, got " +
+                      formatNumber(position[i - 1]) + " at " + p + ".position" + prev + " then " +
+                      formatNumber(position[i]) + " at " + p + ".position" + idx);
     }
   }
   return {};
@@ -134,8 +136,8 @@ Result<void> parseNumberList(const json& v, const std::string& path, std::vector
   out.clear();
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!v[i].is_number()) {
-      return fail(ErrorCode::kParse, path + "[" + std::to_string(i) + "] must be a number, got " +
-                                         describeJson(v[i]));
+      return fail(ErrorCode::kParse,
+                  path + "[" + std::to_string(i) + "] must be a number, got " + describeJson(v[i]));
     }
     out.push_back(v[i].get<double>());
   }

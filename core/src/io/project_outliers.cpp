@@ -18,7 +18,7 @@ double decadesOff(double value, double reference) {
   if (!std::isfinite(value)) return HUGE_VAL;
   if (value == reference) return 0.0;
   if (reference == 0.0) return std::abs(std::log10(std::abs(value)));  // scale 1
-  if (value == 0.0 || (value < 0) != (reference < 0)) return 1000.0;    // beyond any ratio
+  if (value == 0.0 || (value < 0) != (reference < 0)) return 1000.0;   // beyond any ratio
   return std::abs(std::log10(value / reference));
 }
 
@@ -38,9 +38,8 @@ void walk(const json& value, const json& reference, const std::string& path, Out
   }
   if (value.is_object()) {
     for (auto it = value.begin(); it != value.end(); ++it) {
-      const json& ref = reference.is_object() && reference.contains(it.key())
-                            ? reference.at(it.key())
-                            : json();
+      const json& ref =
+          reference.is_object() && reference.contains(it.key()) ? reference.at(it.key()) : json();
       walk(*it, ref, path.empty() ? it.key() : path + "." + it.key(), best);
     }
   } else if (value.is_array()) {

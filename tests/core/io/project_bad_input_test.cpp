@@ -26,8 +26,8 @@ bool nullable(const test::NumericField& f) {
   static const std::set<std::string> kNullable = {"j_max", "velocity", "acceleration", "torque"};
   const bool tip_distance =
       f.key == "distance" && f.path.find("tip_motion.distance") != std::string::npos;
-  const bool move_limit = f.path.find("moves[") != std::string::npos &&
-                          (f.key == "v_max" || f.key == "a_max");
+  const bool move_limit =
+      f.path.find("moves[") != std::string::npos && (f.key == "v_max" || f.key == "a_max");
   return kNullable.count(f.key) > 0 || tip_distance || move_limit;
 }
 
@@ -48,7 +48,8 @@ void checkExample(const std::string& name) {
         ADD_FAILURE() << what << ": threw " << e.what();
         continue;
       }
-      const bool must_refuse = test::alwaysRefused(v) || (v == test::BadValue::kNull && !nullable(f));
+      const bool must_refuse =
+          test::alwaysRefused(v) || (v == test::BadValue::kNull && !nullable(f));
       if (must_refuse) {
         EXPECT_FALSE(p) << what << " was accepted";
       }
@@ -86,7 +87,8 @@ TEST(ProjectBadInput, NullIsRefusedWithItsPath) {
   EXPECT_NE(axis.error().message.find("axes[0].drive.Kp must not be null"), std::string::npos)
       << axis.error().message;
   // Null stays "none" where the format says so.
-  EXPECT_TRUE(parseText(BAD_INPUT_HDR R"("belt","motion":{"j_max":null,"moves":null,"motor_limits":null}})"));
+  EXPECT_TRUE(parseText(BAD_INPUT_HDR
+                        R"("belt","motion":{"j_max":null,"moves":null,"motor_limits":null}})"));
 }
 
 TEST(ProjectBadInput, DuplicateKeysAreRefusedWithTheirPath) {
@@ -98,13 +100,14 @@ TEST(ProjectBadInput, DuplicateKeysAreRefusedWithTheirPath) {
   auto top = parseText(BAD_INPUT_HDR R"("belt","kind":"arm"})");
   ASSERT_FALSE(top);
   EXPECT_NE(top.error().message.find("duplicate key kind"), std::string::npos);
-  auto nested = parseText(BAD_INPUT_HDR R"("multi","axes":[{"name":"a"},{"name":"b","name":"c"}]})");
+  auto nested =
+      parseText(BAD_INPUT_HDR R"("multi","axes":[{"name":"a"},{"name":"b","name":"c"}]})");
   ASSERT_FALSE(nested);
   EXPECT_NE(nested.error().message.find("duplicate key axes[1].name"), std::string::npos)
       << nested.error().message;
   // The same key in two different objects is fine.
   EXPECT_TRUE(parseText(BAD_INPUT_HDR R"("belt","drive":{"Kp":15},"motion":{"T":0.001},)"
-                            R"("compensation":{"gamma":130}})"));
+                                      R"("compensation":{"gamma":130}})"));
 }
 
 TEST(ProjectBadInput, OverflowNamesTheKeyLineAndColumn) {
