@@ -48,8 +48,12 @@ class StrictSaxHandler {
   bool parse_error(std::size_t position, const std::string& last_token,
                    const nlohmann::detail::exception& ex) {
     position_ = position;
-    const std::string_view t =
-        std::string_view(last_token).substr(last_token.rfind('-', 0) == 0 ? 1 : 0);
+    // The token as read ("\"K_L\":-Inf"): its last value part, without a sign.
+    std::string_view t(last_token);
+    if (const auto cut = t.find_last_of(":,[ \t\r\n"); cut != std::string_view::npos) {
+      t.remove_prefix(cut + 1);
+    }
+    if (!t.empty() && t.front() == '-') t.remove_prefix(1);
     non_finite_ = !t.empty() && (t[0] == 'N' || t[0] == 'I' || t[0] == 'n' || t[0] == 'i');
     const std::string what = ex.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error …"

@@ -62,7 +62,16 @@ Result<excitation::DesignParams> ExcitationSection::designParams(const belt::Bel
   s.period_samples = period_samples;
   s.periods = periods;
   d.margin = margin;
-  if (auto r = d.validate(); !r) return fail(r.error());
+  if (auto r = d.validate(); !r) {
+    // The period, the Nyquist limit and the sample counts follow from the servo period.
+    const std::string& m = r.error().message;
+    const bool timing = m.find("period") != std::string::npos ||
+                        m.find("Nyquist") != std::string::npos ||
+                        m.find("samples") != std::string::npos;
+    if (!timing) return fail(r.error());
+    return fail(
+        Error{r.error().code, m + " (at the servo period motion.T = " + formatNumber(T) + " s)"});
+  }
   if (periodic(kind) && (discard_periods < 0 || discard_periods >= periods)) {
     return fail(ErrorCode::kInvalidArgument,
                 "excitation.discard_periods must be in [0, periods − 1 = " +

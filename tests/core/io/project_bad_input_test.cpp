@@ -121,6 +121,13 @@ TEST(ProjectBadInput, OverflowNamesTheKeyLineAndColumn) {
   ASSERT_FALSE(inf);
   EXPECT_NE(inf.error().message.find("drive.K_L"), std::string::npos) << inf.error().message;
   EXPECT_NE(inf.error().message.find("line 1, column"), std::string::npos);
+  EXPECT_NE(inf.error().message.find("NaN and Infinity are not JSON numbers"), std::string::npos)
+      << inf.error().message;
+  auto nan = parseText(BAD_INPUT_HDR "\"belt\",\"drive\": {\"Kp\": NaN}}");
+  ASSERT_FALSE(nan);
+  EXPECT_NE(nan.error().message.find("drive.Kp"), std::string::npos) << nan.error().message;
+  EXPECT_NE(nan.error().message.find("NaN and Infinity are not JSON numbers"), std::string::npos)
+      << nan.error().message;
 }
 
 TEST(ProjectBadInput, IntegersAreRangeCheckedNotWrapped) {
