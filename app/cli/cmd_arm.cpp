@@ -40,7 +40,7 @@ void registerArm(CLI::App& app, Action& action) {
                                  "`flexteach-cli belt`"});
       }
       auto run = pipeline::runArm(*project);
-      if (!run) return reportError(run.error());
+      if (!run) return reportRunError(run.error(), *project);
       if (!opts->csv.empty()) {
         auto w = io::writeCsv(opts->csv, {{"t", &run->t},
                                           {"tip_target", &run->tip_target},

@@ -62,7 +62,7 @@ void registerBelt(CLI::App& app, Action& action) {
       pipeline::BeltRunOptions ro;
       if (!opts->method.empty()) ro.method = *compensation::parseMethod(opts->method);
       auto run = pipeline::runBelt(*project, ro);
-      if (!run) return reportError(run.error());
+      if (!run) return reportRunError(run.error(), *project);
       if (!opts->csv.empty()) {
         const trajectory::Trajectory& r = run->objective;
         const pipeline::BeltSeries& s = run->compensated;

@@ -101,7 +101,7 @@ int runMultiBelt(const io::Project& project, const MultiCliOptions& o) {
   ro.safe_gamma = !o.no_safe_gamma;
   ro.threshold_ratio = o.threshold_ratio;
   auto run = pipeline::runMulti(project, ro);
-  if (!run) return reportError(run.error());
+  if (!run) return reportRunError(run.error(), project);
   if (!o.csv.empty()) {
     auto table = pipeline::multiTable(*run, io::exporting::SignalKind::kTaught);
     if (!table) return reportError(table.error());

@@ -79,5 +79,9 @@ std::string firstNonFinite(const nlohmann::json& j, const std::string& path = ""
 // prints nothing and reports an error naming the report's key and the project's most unusual
 // field (io::mostUnusualField), exit 2: absurd but finite inputs must not end in a silent null.
 int printReport(const nlohmann::json& j, const io::Project& project);
+// reportError for a failed run of `project`: when the message does not name the project's most
+// unusual field (io::mostUnusualField; e.g. "belt model poles: coefficient of s^0 … inf" for
+// drive.Kp = 1e308) it is appended, so that the message points at the likely culprit.
+int reportRunError(const Error& error, const io::Project& project);
 
 }  // namespace flexteach::cli

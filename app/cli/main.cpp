@@ -56,6 +56,14 @@ std::string firstNonFinite(const nlohmann::json& j, const std::string& path) {
   return {};
 }
 
+int reportRunError(const Error& error, const io::Project& project) {
+  const std::string field = io::mostUnusualField(project);
+  const std::string path = field.substr(0, field.find(' '));
+  if (field.empty() || error.message.find(path) != std::string::npos) return reportError(error);
+  return reportError(
+      Error{error.code, error.message + " (the project's most unusual value: " + field + ")"});
+}
+
 int printReport(const nlohmann::json& j, const io::Project& project) {
   const std::string bad = firstNonFinite(j);
   if (bad.empty()) {
