@@ -40,7 +40,7 @@ void registerArm(CLI::App& app, Action& action) {
                                  "`flexteach-cli belt`"});
       }
       auto run = pipeline::runArm(*project);
-      if (!run) return reportError(run.error());
+      if (!run) return reportRunError(run.error(), *project);
       if (!opts->csv.empty()) {
         auto w = io::writeCsv(opts->csv, {{"t", &run->t},
                                           {"tip_target", &run->tip_target},
@@ -51,8 +51,7 @@ void registerArm(CLI::App& app, Action& action) {
                                           {"tip_forward", &run->tip_forward}});
         if (!w) return reportError(w.error());
       }
-      printJson(pipeline::armReport(*run));
-      return kExitOk;
+      return printReport(pipeline::armReport(*run), *project);
     };
   });
 }

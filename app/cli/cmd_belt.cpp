@@ -62,7 +62,7 @@ void registerBelt(CLI::App& app, Action& action) {
       pipeline::BeltRunOptions ro;
       if (!opts->method.empty()) ro.method = *compensation::parseMethod(opts->method);
       auto run = pipeline::runBelt(*project, ro);
-      if (!run) return reportError(run.error());
+      if (!run) return reportRunError(run.error(), *project);
       if (!opts->csv.empty()) {
         const trajectory::Trajectory& r = run->objective;
         const pipeline::BeltSeries& s = run->compensated;
@@ -80,8 +80,7 @@ void registerBelt(CLI::App& app, Action& action) {
                                           {"load_ideal", &run->load_ideal}});
         if (!w) return reportError(w.error());
       }
-      printJson(pipeline::beltReport(*run));
-      return kExitOk;
+      return printReport(pipeline::beltReport(*run), *project);
     };
   });
 }

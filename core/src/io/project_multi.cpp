@@ -31,10 +31,12 @@ Result<void> LoadInertiaTable::validate(std::string_view prefix) const {
     if (auto r = requireFinite(p + ".position" + idx, position[i], "rad"); !r) return r;
     if (auto r = requirePositive(p + ".J_L" + idx, J_L[i], "kg·m²"); !r) return r;
     if (i > 0 && !(position[i] > position[i - 1])) {
-      return fail(ErrorCode::kInvalidArgument, p + ".position must be strictly increasing, got " +
-                                                   formatNumber(position[i - 1]) + " then " +
-                                                   formatNumber(position[i]) + " at " + p +
-                                                   ".position" + idx);
+      // Both entries named: either may be the wrong one.
+      const std::string prev = "[" + std::to_string(i - 1) + "]";
+      return fail(ErrorCode::kInvalidArgument,
+                  p + ".position must be strictly increasing, got " +
+                      formatNumber(position[i - 1]) + " at " + p + ".position" + prev + " then " +
+                      formatNumber(position[i]) + " at " + p + ".position" + idx);
     }
   }
   return {};
@@ -128,12 +130,14 @@ namespace detail {
 namespace {
 
 Result<void> parseNumberList(const json& v, const std::string& path, std::vector<double>& out) {
-  if (!v.is_array()) return fail(ErrorCode::kParse, path + " must be a list of numbers");
+  if (!v.is_array()) {
+    return fail(ErrorCode::kParse, path + " must be a list of numbers, got " + describeJson(v));
+  }
   out.clear();
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!v[i].is_number()) {
-      return fail(ErrorCode::kParse, path + "[" + std::to_string(i) + "] must be a number, got " +
-                                         std::string(v[i].type_name()));
+      return fail(ErrorCode::kParse,
+                  path + "[" + std::to_string(i) + "] must be a number, got " + describeJson(v[i]));
     }
     out.push_back(v[i].get<double>());
   }
@@ -144,9 +148,10 @@ Result<void> parseTable(const json& value, const std::string& path, LoadInertiaT
   auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   for (auto [key, field] : {std::pair{"position", &t.position}, {"J_L", &t.J_L}}) {
-    const json* v = r->child(key);
-    if (!v) return fail(ErrorCode::kParse, r->pathOf(key) + " is required");
-    if (auto x = parseNumberList(*v, r->pathOf(key), *field); !x) return x;
+    auto v = r->child(key);
+    if (!v) return fail(v.error());
+    if (!*v) return fail(ErrorCode::kParse, r->pathOf(key) + " is required");
+    if (auto x = parseNumberList(**v, r->pathOf(key), *field); !x) return x;
   }
   return r->finish();
 }
@@ -161,7 +166,9 @@ Result<void> parseAxis(const json& value, const std::string& path, AxisProject& 
   if (kind == "belt") {
     a.kind = AxisKind::kBelt;
     if (auto x = parseBeltSections(*r, a.belt); !x) return fail(prefixAxisField(x.error(), path));
-    if (const json* t = r->child("load_inertia_table")) {
+    auto t_child = r->child("load_inertia_table");
+    if (!t_child) return fail(t_child.error());
+    if (const json* t = *t_child) {
       LoadInertiaTable table;
       if (auto x = parseTable(*t, r->pathOf("load_inertia_table"), table); !x) return x;
       a.load_inertia_table = std::move(table);
@@ -179,7 +186,9 @@ Result<void> parseAxis(const json& value, const std::string& path, AxisProject& 
 }  // namespace
 
 Result<void> parseMultiSections(ObjectReader& root, MultiProject& out) {
-  const json* axes = root.child("axes");
+  auto axes_child = root.child("axes");
+  if (!axes_child) return fail(axes_child.error());
+  const json* axes = *axes_child;
   if (!axes) return fail(ErrorCode::kParse, "axes is required in a multi-axis project");
   if (!axes->is_array()) return fail(ErrorCode::kParse, "axes must be a list of axes");
   out.axes.clear();
