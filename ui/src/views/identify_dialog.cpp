@@ -126,6 +126,8 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   layout->addLayout(buttons);
   resize(1250, 760);
 
+  // Enter in the path field loads the log; it must not also press a default button (Fit).
+  for (QPushButton* b : findChildren<QPushButton*>()) b->setAutoDefault(false);
   connect(browse, &QPushButton::clicked, this, &IdentifyDialog::browse);
   connect(path_, &QLineEdit::returnPressed, this, [this] {
     const QString typed = path_->text().trimmed();
