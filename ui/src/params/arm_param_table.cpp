@@ -1,6 +1,8 @@
 // The arm project's parameter table (docs/design.md §2, §9): the fields of arm::ArmProject.
 #include "param_builders.hpp"
 
+#include "flexteach/laplace/hosono.hpp"
+
 namespace flexteach::ui::detail {
 
 ParamTable makeArmTable() {
@@ -114,20 +116,21 @@ ParamTable makeArmTable() {
       [](const io::Project& p) { return p.arm.tip_motion.settle_time; },
       [](io::Project& p, double v) { p.arm.tip_motion.settle_time = v; }));
   t.push_back(makeNumber(
-      "ilt.a", ilt, "Contour abscissa", "a", "1", 1, 40, il.a,
+      "ilt.a", ilt, "Contour abscissa", "a", "1", laplace::kHosonoMinA, laplace::kHosonoMaxA, il.a,
       "Hosono's a: the contour is Re s = a/t. Below a ≈ 12 the error is e^(−2a)·max|f(3t)|, "
       "above it round-off ≈ ε·e^a dominates.",
       [](const io::Project& p) { return p.arm.ilt.a; },
       [](io::Project& p, double v) { p.arm.ilt.a = v; }));
   ParamMeta k = makeNumber(
-      "ilt.k", ilt, "Terms", "k", "1", 1, 4096, il.k,
+      "ilt.k", ilt, "Terms", "k", "1", 1, laplace::kHosonoMaxTerms, il.k,
       "Initial number of terms of the series (raised when adaptive).",
       [](const io::Project& p) { return double(p.arm.ilt.k); },
       [](io::Project& p, double v) { p.arm.ilt.k = int(std::lround(v)); });
   k.step = 1;
   t.push_back(k);
   ParamMeta m = makeNumber(
-      "ilt.m", ilt, "Euler order", "m", "1", 0, 60, il.m, "Order of the Euler transformation.",
+      "ilt.m", ilt, "Euler order", "m", "1", 0, laplace::kHosonoMaxM, il.m,
+      "Order of the Euler transformation.",
       [](const io::Project& p) { return double(p.arm.ilt.m); },
       [](io::Project& p, double v) { p.arm.ilt.m = int(std::lround(v)); });
   m.step = 1;
