@@ -125,7 +125,7 @@ TEST(CliExport, RejectedExportsExitTwoAndWriteNothing) {
            {"--format csv --unit inch", "unit must be one of rad, deg, mm, counts"},
            {"--format xml", "format must be one of"},
            {"--format csv --signal motor", "signal motor is the arm's motor angle"},
-           {"--format galil --unit counts --counts-per-rev 10000 --cycle 0.003",
+           {"--format galil --unit counts --counts-per-rev 10000 --galil-tm 125 --cycle 0.003",
             "not a Galil contour segment"}}) {
     CliResult r = runCli(base + c.args);
     EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;

@@ -71,7 +71,6 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   }
   form->addRow(tr("Fit"), free_grid);
   fit_ = new QPushButton(tr("Fit"), this);
-  fit_->setDefault(true);
   fit_->setEnabled(false);
   cancel_ = new QPushButton(tr("Cancel"), this);
   cancel_->setEnabled(false);

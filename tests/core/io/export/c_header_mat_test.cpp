@@ -190,7 +190,9 @@ TEST(MatExport, ReadBackWithLibmatio) {
   while (matvar_t* v = Mat_VarReadNextInfo(mat)) {
     ++variables;
     const std::string vn = v->name;
-    if (vn != "meta") EXPECT_FALSE(metaField(meta, ("unit_" + vn).c_str()).empty()) << vn;
+    if (vn != "meta") {
+      EXPECT_FALSE(metaField(meta, ("unit_" + vn).c_str()).empty()) << vn;
+    }
     Mat_VarFree(v);
   }
   EXPECT_EQ(variables, 6u + d.series.size());  // t r r_vel r_counts run_t meta + run_*
