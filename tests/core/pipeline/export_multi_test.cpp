@@ -101,7 +101,7 @@ TEST(ExportMulti, Cia402WritesOneFilePerAxisEqualToTheSingleAxisExport) {
   params.format = ex::Format::kCia402;
   params.unit = ex::Unit::kCounts;
   params.counts_per_rev = 131072;
-  params.cia402.exponent = -4;  // 250 µs = 25 × 10⁻⁴ s (the default −3 encodes whole ms only)
+  params.cia402.exponent = -5;  // 250 µs = 25 × 10⁻⁵ s (the default −3 encodes whole ms only)
   auto r = exportMulti(p, run, params, dir / "robot.csv");
   ASSERT_TRUE(r) << r.error().message;
   ASSERT_EQ(r->files.size(), 2u);
