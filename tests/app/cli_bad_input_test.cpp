@@ -71,8 +71,14 @@ std::vector<BadValue> sampleFor(std::size_t i) {
       BadValue::kNaN,    BadValue::kPosInf,  BadValue::kNegInf,   BadValue::kOverflow,
       BadValue::kString, BadValue::kNull,    BadValue::kArray,    BadValue::kObject,
       BadValue::kBool,   BadValue::kMissing, BadValue::kDuplicate};
+#ifdef FLEXTEACH_SANITIZED
+  // Each sanitized CLI start costs ~0.3 s: one value per field, alternating between the classes
+  // (the in-process reader suite, tests/core/io/project_bad_input_test.cpp, stays exhaustive).
+  return {i % 2 == 0 ? kOther[(i / 2) % kOther.size()] : kFinite[(i / 2) % kFinite.size()]};
+#else
   return {kFinite[i % kFinite.size()], kFinite[(i + 2) % kFinite.size()],
           kOther[i % kOther.size()]};
+#endif
 }
 
 void runExample(const std::string& name, const std::string& command, const std::string& options) {

@@ -6,17 +6,6 @@
 
 namespace flexteach::arm {
 
-namespace {
-Result<void> requireIntIn(const char* field, int value, int lo, int hi) {
-  if (value < lo || value > hi) {
-    return fail(ErrorCode::kInvalidArgument, std::string(field) + " must be in [" +
-                                                 std::to_string(lo) + ", " + std::to_string(hi) +
-                                                 "], got " + std::to_string(value));
-  }
-  return {};
-}
-}  // namespace
-
 Result<void> ArmParams::validate() const {
   if (auto r = requirePositive("arm.E", E, "Pa"); !r) return r;
   if (auto r = requirePositive("arm.rho", rho, "kg/m³"); !r) return r;
@@ -66,12 +55,13 @@ Result<void> IltSettings::validate() const {
   if (auto r = requireInRange("ilt.a", a, laplace::kHosonoMinA, laplace::kHosonoMaxA, ""); !r) {
     return r;
   }
-  if (auto r = requireIntIn("ilt.k", k, 1, kHosonoMaxTerms); !r) return r;
-  if (auto r = requireIntIn("ilt.m", m, 0, laplace::kHosonoMaxM); !r) return r;
+  if (auto r = requireIntInRange("ilt.k", k, 1, kHosonoMaxTerms); !r) return r;
+  if (auto r = requireIntInRange("ilt.m", m, 0, laplace::kHosonoMaxM); !r) return r;
   if (auto r = requirePositive("ilt.tolerance", tolerance, "rad"); !r) return r;
-  if (auto r = requireIntIn("ilt.k_max", k_max, k, kHosonoMaxTerms); !r) return r;
-  if (auto r = requireIntIn("ilt.removed_poles", removed_poles, 0, kMaxRemovedPoles); !r) return r;
-  if (auto r = requireIntIn("ilt.modes", modes, 1, kMaxModes); !r) return r;
+  if (auto r = requireIntInRange("ilt.k_max", k_max, k, kHosonoMaxTerms); !r) return r;
+  if (auto r = requireIntInRange("ilt.removed_poles", removed_poles, 0, kMaxRemovedPoles); !r)
+    return r;
+  if (auto r = requireIntInRange("ilt.modes", modes, 1, kMaxModes); !r) return r;
   return {};
 }
 

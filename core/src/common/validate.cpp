@@ -81,6 +81,16 @@ void appendRoundTrip(std::string& out, double value) {
   out.append(buf, r.ptr);
 }
 
+Result<void> requireIntInRange(std::string_view field, long long value, long long lo,
+                               long long hi) {
+  if (value < lo || value > hi) {
+    return fail(ErrorCode::kInvalidArgument, std::string(field) + " must be in [" +
+                                                 std::to_string(lo) + ", " + std::to_string(hi) +
+                                                 "], got " + std::to_string(value));
+  }
+  return {};
+}
+
 namespace {
 std::string withUnit(std::string_view unit) {
   return unit.empty() ? std::string() : " " + std::string(unit);

@@ -247,24 +247,13 @@ Result<IltPairResult> invertShared(const Transform& F, const std::vector<double>
 
 }  // namespace
 
-namespace {
-Result<void> requireTermsIn(const char* field, int value, int lo, int hi) {
-  if (value < lo || value > hi) {
-    return fail(ErrorCode::kInvalidArgument, std::string(field) + " must be in [" +
-                                                 std::to_string(lo) + ", " + std::to_string(hi) +
-                                                 "], got " + std::to_string(value));
-  }
-  return {};
-}
-}  // namespace
-
 Result<void> HosonoOptions::validate() const {
   if (auto r = requireInRange("ilt.a", a, kHosonoMinA, kHosonoMaxA, ""); !r) return r;
-  if (auto r = requireTermsIn("ilt.k", k, 1, kHosonoMaxTerms); !r) return r;
-  if (auto r = requireTermsIn("ilt.m", m, 0, kHosonoMaxM); !r) return r;
+  if (auto r = requireIntInRange("ilt.k", k, 1, kHosonoMaxTerms); !r) return r;
+  if (auto r = requireIntInRange("ilt.m", m, 0, kHosonoMaxM); !r) return r;
   if (adaptive) {
     if (auto r = requirePositive("ilt.tolerance", tolerance, ""); !r) return r;
-    if (auto r = requireTermsIn("ilt.k_max", k_max, k, kHosonoMaxTerms); !r) return r;
+    if (auto r = requireIntInRange("ilt.k_max", k_max, k, kHosonoMaxTerms); !r) return r;
   }
   if (threads < 1 || threads > 64) {
     return fail(ErrorCode::kInvalidArgument,

@@ -35,6 +35,8 @@ Result<void> requirePositive(std::string_view field, double value, std::string_v
 Result<void> requireNonNegative(std::string_view field, double value, std::string_view unit);
 // value must be finite.
 Result<void> requireFinite(std::string_view field, double value, std::string_view unit);
+// An integer in [lo, hi]: "ilt.k must be in [1, 65536], got 0".
+Result<void> requireIntInRange(std::string_view field, long long value, long long lo, long long hi);
 // value must be finite and in [lo, hi].
 Result<void> requireInRange(std::string_view field, double value, double lo, double hi,
                             std::string_view unit);
