@@ -118,7 +118,11 @@ void runExample(const std::string& name, const std::string& command, const std::
       }
     }
   }
+#ifdef FLEXTEACH_SANITIZED
+  EXPECT_GT(runs, 10);  // one value per field (sampleFor)
+#else
   EXPECT_GT(runs, 30);
+#endif
 }
 
 TEST(CliBadInput, BeltProjectFields) { runExample("paper-belt.json", "belt", ""); }
