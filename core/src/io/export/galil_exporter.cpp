@@ -77,7 +77,7 @@ Result<void> checkIncrements(const RoundedCounts& c, double seg, std::int64_t li
 // (the contour starts), then blocks of `block` segments, each after `JS #FEED` has waited for
 // that much free space, and the end (CD 0=0, wait until the buffer is empty).
 ProgramText galilProgram(const GalilParams& g, const GalilTiming& timing,
-                    const std::vector<std::int64_t>& d) {
+                         const std::vector<std::int64_t>& d) {
   ProgramText text(std::string(static_cast<std::size_t>(g.axis - 'A'), ','));
   const std::string tm = detail::shortest(timing.tm_us);
   text.line("#CONTOUR");
