@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QTemporaryDir>
 
@@ -34,13 +35,32 @@ using test::paperRun;
 TEST(ExportDialog, PreviewAndTotalsAreTheExportersAndABadSettingIsStopped) {
   ExportPresenter presenter(paperRun());
   ExportDialog dialog(&presenter);
+  QComboBox* unit = dialog.unitBox();
+  unit->setCurrentIndex(unit->findData(static_cast<int>(ex::Unit::kRad)));
   QComboBox* format = dialog.formatBox();
   format->setCurrentIndex(format->findData(static_cast<int>(ex::Format::kGalil)));
-  QComboBox* unit = dialog.unitBox();
-  unit->setCurrentIndex(unit->findData(static_cast<int>(ex::Unit::kCounts)));
-  dialog.countsPerRevField()->setValue(0);  // counts need counts per revolution
+  // Galil writes encoder counts: the unit follows the format instead of an error in key names.
+  EXPECT_EQ(unit->currentData().toInt(), static_cast<int>(ex::Unit::kCounts));
+  EXPECT_FALSE(unit->isEnabled());
+  // The field cannot hold what the core refuses (counts per revolution >= 1).
+  dialog.countsPerRevField()->setValue(0);
+  EXPECT_EQ(dialog.countsPerRevField()->value(), 1.0);
+  // A cycle Galil cannot play (not 2^n × TM) is stopped, in the dialog's words, with an icon.
+  dialog.cycleField()->setValue(0.3);  // ms
   EXPECT_FALSE(dialog.exportButton()->isEnabled());
-  EXPECT_TRUE(dialog.totalsText().contains(QStringLiteral("counts_per_rev")))
+  const QString message = dialog.totalsText();
+  EXPECT_TRUE(message.startsWith(QStringLiteral("Cannot export: "))) << message.toStdString();
+  EXPECT_TRUE(message.contains(QStringLiteral("Galil contour segment"))) << message.toStdString();
+  EXPECT_FALSE(message.contains(QLatin1Char('_'))) << message.toStdString();
+  EXPECT_FALSE(message.contains(QStringLiteral("--"))) << message.toStdString();
+  auto* icon = dialog.findChild<QLabel*>(QStringLiteral("exportStatusIcon"));
+  ASSERT_NE(icon, nullptr);
+  EXPECT_FALSE(icon->isHidden());
+  EXPECT_FALSE(icon->pixmap().isNull());
+  dialog.cycleField()->setValue(0.0);
+  EXPECT_FALSE(dialog.totalsText().contains(QStringLiteral("Cannot export")));
+  // The icon stays only for the exporter's warnings, which the totals then spell out.
+  EXPECT_EQ(!icon->isHidden(), dialog.totalsText().contains(QStringLiteral("\nWarning: ")))
       << dialog.totalsText().toStdString();
 
   dialog.countsPerRevField()->setValue(131072);
@@ -58,6 +78,21 @@ TEST(ExportDialog, PreviewAndTotalsAreTheExportersAndABadSettingIsStopped) {
   EXPECT_TRUE(dialog.totalsText().contains(
       QStringLiteral("final count %1").arg(*rendered->summary.final_count)))
       << dialog.totalsText().toStdString();
+}
+
+TEST(ExportPresenter, CoreMessagesAreShownInTheDialogsWords) {
+  EXPECT_EQ(ExportPresenter::dialogMessage("counts_per_rev must be in [1, 1e+12] counts, got 0"),
+            QStringLiteral("Counts per revolution must be in [1, 1e+12] counts, got 0"));
+  EXPECT_EQ(ExportPresenter::dialogMessage(
+                "cycle 0.00025 s cannot be written (cia402.exponent / --cia-exponent changes "
+                "0x60C2:02)"),
+            QStringLiteral("Controller cycle 0.00025 s cannot be written (CiA 402 0x60C2:02 "
+                           "changes 0x60C2:02)"));
+  EXPECT_EQ(ExportPresenter::dialogMessage("cia402.torque_feedforward: no torque"),
+            QStringLiteral("CiA 402 torque feed-forward 0x60B2: no torque"));
+  // Words that are only English stay.
+  EXPECT_EQ(ExportPresenter::dialogMessage("give a cycle among 0.001 s"),
+            QStringLiteral("give a cycle among 0.001 s"));
 }
 
 TEST(ExportDialog, AnExportIsWrittenAndRecordedInTheLog) {

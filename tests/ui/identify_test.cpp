@@ -8,6 +8,7 @@
 #include <QCoreApplication>
 #include <QLineEdit>
 #include <QPixmap>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -127,7 +128,13 @@ TEST(IdentifyDialog, FitsShowsTheTableAndAppliesAsOneUndoStep) {
   QSignalSpy done(presenter, &IdentifyPresenter::finished);
   dialog->fitButton()->click();
   EXPECT_TRUE(presenter->isBusy());
+  auto* progress = dialog->findChild<QProgressBar*>();
+  ASSERT_NE(progress, nullptr);
+  EXPECT_EQ(progress->maximum(), 0);  // a busy indicator, never a full bar, while fitting
+  EXPECT_EQ(dialog->summaryText(), QStringLiteral("Fitting…"));
   ASSERT_TRUE(waitFor([&] { return done.count() == 1; })) << dialog->summaryText().toStdString();
+  EXPECT_EQ(progress->value(), progress->maximum());
+  EXPECT_EQ(progress->text(), QStringLiteral("Fitted"));
   ASSERT_TRUE(presenter->result().has_value());
   // Table: four parameters and the offset; K_L (row 2) near the truth, with its unit.
   QTableWidget* table = dialog->table();
@@ -135,7 +142,12 @@ TEST(IdentifyDialog, FitsShowsTheTableAndAppliesAsOneUndoStep) {
   EXPECT_EQ(table->item(2, 0)->text(), QStringLiteral("K_L"));
   EXPECT_NEAR(table->item(2, 2)->text().toDouble(), truth().K_L, 0.02 * truth().K_L);
   EXPECT_EQ(table->item(2, 4)->text(), QStringLiteral("N·m/rad"));
-  EXPECT_EQ(table->horizontalHeaderItem(3)->text(), QStringLiteral("±95 %"));
+  // Absolute half-width in the unit, and the relative one in its own column.
+  EXPECT_EQ(table->horizontalHeaderItem(3)->text(), QStringLiteral("± 95 % interval"));
+  EXPECT_EQ(table->horizontalHeaderItem(5)->text(), QStringLiteral("± relative [%]"));
+  EXPECT_NEAR(table->item(2, 5)->text().toDouble(),
+              100.0 * table->item(2, 3)->text().toDouble() / table->item(2, 2)->text().toDouble(),
+              0.02 * table->item(2, 5)->text().toDouble());
   EXPECT_TRUE(dialog->plot()->graphData(QStringLiteral("motor"), QStringLiteral("motor_measured")));
   EXPECT_TRUE(
       dialog->plot()->graphData(QStringLiteral("residual"), QStringLiteral("load_residual")));

@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <qcustomplot.h>
+#include <QCoreApplication>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QImage>
 #include <QPointer>
 #include <QTemporaryDir>
@@ -26,6 +30,43 @@ PlotSpec twoPanels() {
   p2.series = {{"a_vel", "a", "ȧ", t, {10.0, 10.0, 10.0, 10.0}, {Qt::blue}}};
   spec.panels = {p1, p2};
   return spec;
+}
+
+// Issue 20.5: the tick labels of a short panel (the S-curve dialog, the arm's tip error) must not
+// run into each other: consecutive y tick labels at least a text line apart.
+TEST(PlotPanel, TickLabelsOfShortPanelsDoNotOverlap) {
+  PlotSpec spec;
+  spec.x_label = "time t [s]";
+  const QVector<double> t{0.0, 0.1, 0.2, 0.3};
+  for (int i = 0; i < 6; ++i) {
+    PlotPanelSpec ps{QStringLiteral("p%1").arg(i), "torque [N·m]", "N·m", {}, {}, true, {}};
+    ps.series = {{"s", "s", "s", t, {-0.02, 0.03, 0.01, -0.015}, {Qt::blue}}};
+    spec.panels.push_back(ps);
+  }
+  PlotPanel panel;
+  panel.resize(600, 6 * PlotPanel::kMinPanelHeight);
+  panel.setSpec(spec);
+  panel.show();
+  for (int i = 0; i < 3; ++i) {
+    panel.grab();
+    QCoreApplication::processEvents();
+  }
+  QCustomPlot* plot = panel.plot();
+  ASSERT_EQ(plot->axisRectCount(), 6);
+  for (int r = 0; r < plot->axisRectCount(); ++r) {
+    QCPAxis* y = plot->axisRect(r)->axis(QCPAxis::atLeft);
+    const int line = QFontMetrics(y->tickLabelFont()).height();
+    QVector<double> ticks;
+    for (double v : y->tickVector()) {
+      if (y->range().contains(v)) ticks.push_back(y->coordToPixel(v));
+    }
+    ASSERT_GE(ticks.size(), 2) << "panel " << r;
+    for (qsizetype k = 1; k < ticks.size(); ++k) {
+      EXPECT_GE(std::abs(ticks[k] - ticks[k - 1]), line)
+          << "panel " << r << ": " << ticks.size() << " ticks in " << plot->axisRect(r)->height()
+          << " px";
+    }
+  }
 }
 
 TEST(PlotPanel, DrawsTheSeriesItIsGiven) {

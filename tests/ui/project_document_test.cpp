@@ -47,6 +47,33 @@ TEST(ProjectDocument, ADragOfOneFieldMergesIntoOneStep) {
   EXPECT_FALSE(doc.isModified());
 }
 
+// Issue 20.3: undo must never bring back a value the run refuses (a field in red).
+TEST(ProjectDocument, UndoStepsFromValidStateToValidStateOverAnInvalidValue) {
+  ProjectDocument doc;
+  doc.setParameter("drive.J_L", 3e-5, 1);
+  doc.setParameter("drive.J_L", -1.0, 2);  // typed by mistake: refused by validate()
+  ASSERT_FALSE(doc.project().validate());
+  doc.setParameter("drive.Kp", 16.0, 3);   // still invalid: merges too
+  doc.setParameter("drive.J_L", 4e-5, 4);  // corrected
+  ASSERT_TRUE(doc.project().validate());
+  EXPECT_EQ(doc.undoStack()->count(), 2);
+  doc.undoStack()->undo();
+  EXPECT_TRUE(doc.project().validate());
+  EXPECT_EQ(doc.project().belt.drive.J_L, 3e-5);
+  EXPECT_NE(doc.project().belt.drive.Kp, 16.0);
+  doc.undoStack()->redo();
+  EXPECT_EQ(doc.project().belt.drive.J_L, 4e-5);
+  EXPECT_EQ(doc.project().belt.drive.Kp, 16.0);
+  // A valid project: edits of different fields stay separate steps.
+  doc.setParameter("drive.J_L", 5e-5, 5);
+  EXPECT_EQ(doc.undoStack()->count(), 3);
+  // An invalid value corrected back to where it started leaves no step behind.
+  doc.setParameter("drive.J_L", -2.0, 6);
+  doc.setParameter("drive.J_L", 5e-5, 7);
+  EXPECT_EQ(doc.undoStack()->count(), 3);
+  EXPECT_EQ(doc.project().belt.drive.J_L, 5e-5);
+}
+
 TEST(ProjectDocument, SaveAsThenOpenGivesTheSameProject) {
   QTemporaryDir dir;
   const QString path = dir.filePath("belt.json");

@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 #include <algorithm>
 
+#include "flexteach/common/validate.hpp"
 #include "flexteach/ui/app/experiments_controller.hpp"
 #include "flexteach/ui/app/study_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
@@ -62,6 +63,51 @@ TEST(StudyViewModel, TheTradeOffPlotsCarryTheLimitAndTheChosenPoint) {
   EXPECT_DOUBLE_EQ(torque->markers[1].x, r.recommended->gamma);
   EXPECT_DOUBLE_EQ(torque->markers[1].y, r.recommended->peak_torque);
   EXPECT_TRUE(tuneSummary(r).contains(QStringLiteral("Recommended")));
+}
+
+// Issue 20.7: every legend entry has its own look, and every series belongs to one of them.
+TEST(StudyViewModel, TheTuneLegendHasOneEntryPerStyleCoveringEverySeries) {
+  const PlotSpec spec = tunePlotSpec(tuneUnderTorque(0.02));
+  for (std::size_t i = 0; i < spec.legend.size(); ++i) {
+    for (std::size_t j = i + 1; j < spec.legend.size(); ++j) {
+      const auto& a = spec.legend[i].style;
+      const auto& b = spec.legend[j].style;
+      EXPECT_FALSE(a.color == b.color && a.pen == b.pen)
+          << spec.legend[i].label.toStdString() << " / " << spec.legend[j].label.toStdString();
+    }
+  }
+  for (const auto& panel : spec.panels) {
+    for (const auto& series : panel.series) {
+      const auto entry =
+          std::find_if(spec.legend.begin(), spec.legend.end(),
+                       [&](const LegendEntry& e) { return e.group == series.group; });
+      ASSERT_NE(entry, spec.legend.end()) << series.id.toStdString();
+      EXPECT_EQ(entry->style.color, series.style.color) << series.id.toStdString();
+    }
+  }
+}
+
+// Issue 20.7: after "Use γ", the markers no longer call the old γ the project's.
+TEST(StudyViewModel, TheMarkersFollowTheProjectsGammaAfterApplying) {
+  const auto r = tuneUnderTorque(0.02);
+  ASSERT_TRUE(r.project_point);
+  auto labels = [](const PlotSpec& spec) {
+    QStringList out;
+    for (const auto& m : spec.panels.front().markers) out << m.label;
+    return out.join(QLatin1Char('|'));
+  };
+  const QString before = labels(tunePlotSpec(r, r.project_point->gamma));
+  EXPECT_TRUE(before.contains(QStringLiteral("project γ = 130"))) << before.toStdString();
+  const double applied =
+      roundSignificant(r.recommended->gamma, kShownGammaDigits, Rounding::kTowardZero);
+  const QString after = labels(tunePlotSpec(r, applied));
+  EXPECT_FALSE(after.contains(QStringLiteral("project γ = 130"))) << after.toStdString();
+  EXPECT_TRUE(after.contains(QStringLiteral("study start γ = 130"))) << after.toStdString();
+  EXPECT_TRUE(after.contains(QStringLiteral("applied = recommended γ"))) << after.toStdString();
+  // Edited to something else: the recommendation is only recommended.
+  const QString edited = labels(tunePlotSpec(r, 150.0));
+  EXPECT_TRUE(edited.contains(QStringLiteral("study start γ"))) << edited.toStdString();
+  EXPECT_FALSE(edited.contains(QStringLiteral("applied"))) << edited.toStdString();
 }
 
 TEST(StudyViewModel, TheRobustnessPlotIsTheCoresGrid) {

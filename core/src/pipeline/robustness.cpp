@@ -184,6 +184,8 @@ Result<RobustnessResult> robustness(const io::Project& project, const Robustness
   if (!run) return fail(run.error());
   RobustnessResult out;
   out.params = params;
+  out.end_time = run->t()[run->t().size() - 1];
+  out.settle_time = project.belt.motion.settle_time;
   auto nominal = sample(*run, {}, {});
   if (!nominal) return fail(nominal.error());
   out.nominal = std::move(*nominal);
@@ -274,7 +276,8 @@ nlohmann::json toJson(const RobustnessResult& r) {
   nlohmann::json out = {
       {"grid_params", names(r.params.grid)}, {"range", {r.params.range_low, r.params.range_high}},
       {"points", r.params.points},           {"threshold_ratio", r.params.threshold_ratio},
-      {"nominal", sampleJson(r.nominal)},    {"grid", grid}};
+      {"nominal", sampleJson(r.nominal)},    {"grid", grid},
+      {"final_error_at_s", r.end_time},      {"settle_time_s", r.settle_time}};
   if (r.band) {
     auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nullptr; };
     out["band"] = {{"low", opt(r.band->low)},

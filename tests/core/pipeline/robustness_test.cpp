@@ -46,6 +46,32 @@ TEST(Robustness, ZeroErrorGivesTheNominalMetricsExactly) {
   EXPECT_EQ(r->grid[2].residual_vibration, r->nominal.residual_vibration);
 }
 
+// Issue 20.7: with J_L wrong the final error (at the run's end) is the load still creeping
+// towards D, not vibration: it falls by orders of magnitude with a longer settle time while the
+// belt mode's residual stays where it was.
+TEST(Robustness, TheFinalErrorOfAWrongLoadInertiaIsTheHorizonNotVibration) {
+  RobustnessParams rp;
+  rp.grid = {PlantParam::kJL};
+  rp.points = 3;  // −20 %, 0, +20 %
+  auto at = [&](double settle) {
+    io::Project p = io::defaultProject();
+    p.belt.motion.settle_time = settle;
+    auto r = robustness(p, rp);
+    EXPECT_TRUE(r) << r.error().message;
+    return *r;
+  };
+  const RobustnessResult short_run = at(0.3), long_run = at(1.0);
+  EXPECT_NEAR(short_run.end_time - long_run.end_time, -0.7, 1e-9);
+  EXPECT_DOUBLE_EQ(short_run.settle_time, 0.3);
+  const auto& s = short_run.grid[2];  // J_L +20 %
+  const auto& l = long_run.grid[2];
+  EXPECT_GT(std::abs(s.final_error), 1e-5);
+  EXPECT_LT(std::abs(l.final_error), 1e-3 * std::abs(s.final_error));
+  // No oscillation in either: the belt mode's envelope is at the rounding floor and unchanged.
+  EXPECT_LT(s.residual_vibration, 1e-9);
+  EXPECT_NEAR(l.residual_vibration, s.residual_vibration, 1e-11);
+}
+
 // To first order the residual vibration is proportional to the model error (the compensator
 // cancels the nominal mode exactly), so on each side of 0 it grows with |e|, and halving a small
 // error halves it.

@@ -112,7 +112,26 @@ QString PlotPanel::readoutText() const {
 
 // Labels sit above a marker in the lower half of the panel and below one in the upper half;
 // labels on the same side that would overlap are stacked further away.
+void PlotPanel::fitTickCounts() {
+  // QCustomPlot's ticker aims at a fixed count whatever the panel's height, so a short panel's
+  // tick labels run into each other. Aim at one label per kTickSpacingLines text lines; the
+  // ticks of this frame are already made, so a change shows in a queued replot.
+  bool changed = false;
+  for (auto* p : panels_) {
+    QCPAxis* y = p->rect->axis(QCPAxis::atLeft);
+    const int line = QFontMetrics(y->tickLabelFont()).height();
+    const int count =
+        std::clamp(static_cast<int>(p->rect->rect().height() / (kTickSpacingLines * line)), 2, 4);
+    if (y->ticker()->tickCount() != count) {
+      y->ticker()->setTickCount(count);
+      changed = true;
+    }
+  }
+  if (changed) plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
 void PlotPanel::layoutMarkerLabels() {
+  fitTickCounts();
   // The rotated y label runs along the panel: a short panel gets the short label (elided if
   // even that does not fit) instead of text that runs into its neighbours.
   for (auto* p : panels_) {

@@ -1,5 +1,6 @@
 #include "flexteach/ui/presenters/export_presenter.hpp"
 
+#include <QCoreApplication>
 #include <QRegularExpression>
 #include <QSettings>
 
@@ -12,6 +13,32 @@ namespace ex = io::exporting;
 namespace {
 
 constexpr int kPreviewLines = 40;
+
+struct OptionLabel {
+  std::string_view key;  // ExportParams member path, as the core's messages name it
+  const char* label;     // the dialog's form label
+};
+
+// Longest keys first, so "cia402.torque_feedforward" is not read as "cia402.torque…".
+constexpr OptionLabel kOptionLabels[] = {
+    {"cia402.velocity_feedforward",
+     QT_TRANSLATE_NOOP("ExportPresenter", "CiA 402 velocity feed-forward 0x60B1")},
+    {"cia402.torque_feedforward",
+     QT_TRANSLATE_NOOP("ExportPresenter", "CiA 402 torque feed-forward 0x60B2")},
+    {"cia402.velocity_scale", QT_TRANSLATE_NOOP("ExportPresenter", "Velocity scale")},
+    {"cia402.rated_torque", QT_TRANSLATE_NOOP("ExportPresenter", "Rated torque")},
+    {"cia402.exponent", QT_TRANSLATE_NOOP("ExportPresenter", "CiA 402 0x60C2:02")},
+    {"pvt.pmac_time_base", QT_TRANSLATE_NOOP("ExportPresenter", "PMAC PVT time steps")},
+    {"pvt.segment_time", QT_TRANSLATE_NOOP("ExportPresenter", "PVT segment time")},
+    {"counts_per_rev", QT_TRANSLATE_NOOP("ExportPresenter", "Counts per revolution")},
+    {"pulley_radius", QT_TRANSLATE_NOOP("ExportPresenter", "Pulley radius")},
+    {"galil.tm_us", QT_TRANSLATE_NOOP("ExportPresenter", "Galil TM")},
+    {"gear_ratio", QT_TRANSLATE_NOOP("ExportPresenter", "Gear ratio")},
+    {"format", QT_TRANSLATE_NOOP("ExportPresenter", "Format")},
+    {"signal", QT_TRANSLATE_NOOP("ExportPresenter", "Signal")},
+    {"cycle", QT_TRANSLATE_NOOP("ExportPresenter", "Controller cycle")},
+    {"unit", QT_TRANSLATE_NOOP("ExportPresenter", "Unit")},
+};
 
 QString firstLines(const std::string& text, int lines) {
   std::size_t end = 0;
@@ -41,12 +68,44 @@ QString totalsText(const ex::ExportSummary& s) {
   if (s.max_remainder)
     parts << QObject::tr("max remainder %1 count").arg(*s.max_remainder, 0, 'g', 3);
   QString text = parts.join(QStringLiteral(" · "));
-  for (const Warning& w : s.warnings)
-    text += QStringLiteral("\n⚠ ") + QString::fromStdString(w.message);
+  for (const Warning& w : s.warnings) {
+    text += QLatin1Char('\n') +
+            QObject::tr("Warning: %1").arg(ExportPresenter::dialogMessage(w.message));
+  }
   return text;
 }
 
 }  // namespace
+
+QString ExportPresenter::optionLabel(std::string_view key) {
+  for (const OptionLabel& o : kOptionLabels) {
+    if (o.key == key) return QCoreApplication::translate("ExportPresenter", o.label);
+  }
+  Q_ASSERT_X(false, "ExportPresenter::optionLabel", "unknown export option key");
+  return QString::fromUtf8(key.data(), static_cast<qsizetype>(key.size()));
+}
+
+QString ExportPresenter::dialogMessage(const std::string& core_message) {
+  QString text = QString::fromStdString(core_message);
+  // "(cia402.exponent / --cia-exponent changes 0x60C2:02)": the flag is the CLI's name.
+  static const QRegularExpression flags(QStringLiteral(" / --[a-z0-9-]+"));
+  text.remove(flags);
+  // Dotted or snake_case keys are unambiguous; the plain words ("unit", "cycle", "signal",
+  // "format") only where a message starts with them as the subject.
+  for (const OptionLabel& o : kOptionLabels) {
+    const QString key = QString::fromLatin1(o.key.data(), static_cast<qsizetype>(o.key.size()));
+    const QString label = QCoreApplication::translate("ExportPresenter", o.label);
+    if (key.contains(QLatin1Char('.')) || key.contains(QLatin1Char('_'))) {
+      text.replace(
+          QRegularExpression(QStringLiteral("(?<![A-Za-z0-9_.])") +
+                             QRegularExpression::escape(key) + QStringLiteral("(?![A-Za-z0-9_])")),
+          label);
+    } else if (text.startsWith(key + QLatin1Char(' '))) {
+      text.replace(0, key.size(), label);
+    }
+  }
+  return text;
+}
 
 ExportPresenter::ExportPresenter(RunOutcome run, QObject* parent)
     : QObject(parent), run_(std::move(run)), params_(rememberedParams()) {
@@ -87,18 +146,19 @@ void ExportPresenter::render() {
   preview_ = {};
   auto d = data();
   if (!d) {
-    preview_.error = QString::fromStdString(d.error().message);
+    preview_.error = dialogMessage(d.error().message);
   } else if (auto ok = params_.validate(); !ok) {
-    preview_.error = QString::fromStdString(ok.error().message);
+    preview_.error = dialogMessage(ok.error().message);
   } else {
     auto rendered = ex::makeExporter(params_.format)->render(*d, params_);
     if (rendered) {
       preview_.text = firstLines(rendered->text, kPreviewLines);
       preview_.totals = totalsText(rendered->summary);
+      preview_.warned = !rendered->summary.warnings.empty();
     } else if (rendered.error().code == ErrorCode::kUnsupported) {
       preview_.text = tr("(binary file: no text preview)");
     } else {
-      preview_.error = QString::fromStdString(rendered.error().message);
+      preview_.error = dialogMessage(rendered.error().message);
     }
   }
   emit previewChanged();

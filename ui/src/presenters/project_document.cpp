@@ -1,39 +1,75 @@
 #include "flexteach/ui/presenters/project_document.hpp"
 
 #include <QFileInfo>
+#include <QStringList>
 #include <QUndoCommand>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "flexteach/ui/params/param_table.hpp"
 
 namespace flexteach::ui {
 
-// One field edit. Merges with the next edit of the same field in the same session.
+// One field edit, or several: an edit made while the project is invalid (a field in red) merges
+// into the edit that made it invalid, so undo and redo step from valid state to valid state and
+// never bring back a value the run refuses. Consecutive edits of one field in one session merge
+// too (a drag, the wheel).
 class SetParameterCommand : public QUndoCommand {
  public:
+  struct Edit {
+    std::string key;
+    double before, after;
+  };
   SetParameterCommand(ProjectDocument* doc, std::string key, double before, double after,
-                      int session)
-      : doc_(doc), key_(std::move(key)), before_(before), after_(after), session_(session) {
-    const ParamMeta* meta = findProjectParam(doc->project(), key_);
-    setText(QStringLiteral("Change %1").arg(meta ? meta->name : QString::fromStdString(key_)));
+                      int session, bool follows_invalid)
+      : doc_(doc), session_(session), follows_invalid_(follows_invalid) {
+    edits_.push_back({std::move(key), before, after});
+    updateText();
   }
-  void undo() override { doc_->apply(key_, before_); }
-  void redo() override { doc_->apply(key_, after_); }
+  void undo() override {
+    for (auto it = edits_.rbegin(); it != edits_.rend(); ++it) doc_->apply(it->key, it->before);
+  }
+  void redo() override {
+    for (const Edit& e : edits_) doc_->apply(e.key, e.after);
+  }
   [[nodiscard]] int id() const override { return 0x464c5854; }
   bool mergeWith(const QUndoCommand* other) override {
     const auto* o = dynamic_cast<const SetParameterCommand*>(other);
-    if (!o || o->key_ != key_ || o->session_ != session_ || session_ < 0) return false;
-    after_ = o->after_;
-    setObsolete(same(after_, before_));
+    if (!o || o->edits_.size() != 1) return false;
+    const Edit& next = o->edits_.front();
+    const bool same_gesture = edits_.size() == 1 && next.key == edits_.back().key &&
+                              o->session_ == session_ && session_ >= 0;
+    if (!same_gesture && !o->follows_invalid_) return false;
+    auto it = std::find_if(edits_.begin(), edits_.end(),
+                           [&](const Edit& e) { return e.key == next.key; });
+    if (it == edits_.end()) {
+      edits_.push_back(next);
+    } else {
+      it->after = next.after;
+    }
+    std::erase_if(edits_, [](const Edit& e) { return same(e.after, e.before); });
+    session_ = o->session_;
+    setObsolete(edits_.empty());
+    updateText();
     return true;
   }
   static bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
  private:
+  void updateText() {
+    QStringList names;
+    for (const Edit& e : edits_) {
+      const ParamMeta* meta = findProjectParam(doc_->project(), e.key);
+      names << (meta ? meta->name : QString::fromStdString(e.key));
+    }
+    setText(QStringLiteral("Change %1").arg(names.join(QStringLiteral(", "))));
+  }
+
   ProjectDocument* doc_;
-  std::string key_;
-  double before_, after_;
+  std::vector<Edit> edits_;
   int session_;
+  bool follows_invalid_;
 };
 
 ProjectDocument::ProjectDocument(QObject* parent)
@@ -52,7 +88,11 @@ void ProjectDocument::setParameter(const std::string& key, double value, int ses
   if (!findProjectParam(project_, key)) return;
   const double before = paramValue(project_, key);
   if (SetParameterCommand::same(before, value)) return;
-  undo_.push(new SetParameterCommand(this, key, before, value, session));
+  // Only the command that made the project invalid can be merged into (QUndoStack merges with
+  // the command at the top, whose after-state is the current state).
+  const bool follows_invalid =
+      undo_.index() == undo_.count() && undo_.count() > 0 && !project_.validate().has_value();
+  undo_.push(new SetParameterCommand(this, key, before, value, session, follows_invalid));
 }
 
 void ProjectDocument::setParameters(const std::vector<std::pair<std::string, double>>& edits,

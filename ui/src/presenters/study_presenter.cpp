@@ -13,7 +13,17 @@ StudyPresenter::StudyPresenter(ProjectDocument* document, QObject* parent)
     : QObject(parent),
       document_(document),
       job_({[this](bool busy) { emit busyChanged(busy); }, [this] { emit cancelled(); },
-            [this](const QString& message) { emit failed(message); }}) {}
+            [this](const QString& message) { emit failed(message); }}) {
+  connect(document_, &ProjectDocument::parameterChanged, this, [this](const QString& key) {
+    if (key == QStringLiteral("compensation.gamma")) emit projectGammaChanged();
+  });
+  connect(document_, &ProjectDocument::projectReset, this, &StudyPresenter::projectGammaChanged);
+}
+
+std::optional<double> StudyPresenter::projectGamma() const {
+  if (document_->kind() != io::ProjectKind::kBelt) return std::nullopt;
+  return document_->project().belt.compensation.gamma;
+}
 
 template <typename T, typename Work, typename Done>
 void StudyPresenter::start(Work work, Done done) {

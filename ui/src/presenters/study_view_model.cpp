@@ -47,7 +47,7 @@ std::vector<pipeline::TunePoint> byGamma(const pipeline::TuneResult& r) {
 
 }  // namespace
 
-PlotSpec tunePlotSpec(const pipeline::TuneResult& r) {
+PlotSpec tunePlotSpec(const pipeline::TuneResult& r, std::optional<double> project_gamma) {
   PlotSpec spec;
   spec.x_label = QObject::tr("filter pole γ [rad/s]");
   spec.x_log = true;
@@ -74,8 +74,10 @@ PlotSpec tunePlotSpec(const pipeline::TuneResult& r) {
     for (const auto& c : curves) {
       QVector<double> y;
       for (const auto& p : pts) y.push_back(y_log ? positive(c.get(p)) : c.get(p));
-      ps.series.push_back(line(QString::fromLatin1(c.id), QString::fromLatin1(c.id), c.name, g,
-                               std::move(y), c.style));
+      // Grouped by style, so the legend has one entry per colour (toggling it hides them all).
+      const QString group =
+          c.style.color == kMotorCurve.color ? QStringLiteral("motor") : QStringLiteral("study");
+      ps.series.push_back(line(QString::fromLatin1(c.id), group, c.name, g, std::move(y), c.style));
     }
     if (limit) ps.series.push_back(limitLine(g0, g1, *limit));
     auto mark = [&](const pipeline::TunePoint& p, const QString& what, const QColor& color) {
@@ -83,8 +85,20 @@ PlotSpec tunePlotSpec(const pipeline::TuneResult& r) {
       ps.markers.push_back({p.gamma, y_log ? positive(y) : y,
                             what + QStringLiteral(" γ = ") + fmt(p.gamma, 4), color});
     };
-    if (r.project_point) mark(*r.project_point, QObject::tr("project"), kProject);
-    if (r.recommended) mark(*r.recommended, QObject::tr("recommended"), kChosen);
+    // Equal to the shown digits: the applied recommendation is rounded (kShownGammaDigits).
+    auto is_now = [&](double gamma) {
+      return project_gamma && std::abs(*project_gamma - gamma) <= 1e-3 * std::abs(gamma);
+    };
+    const bool moved = project_gamma && r.project_point && !is_now(r.project_point->gamma);
+    if (r.project_point) {
+      mark(*r.project_point, moved ? QObject::tr("study start") : QObject::tr("project"), kProject);
+    }
+    if (r.recommended) {
+      mark(*r.recommended,
+           moved && is_now(r.recommended->gamma) ? QObject::tr("applied = recommended")
+                                                 : QObject::tr("recommended"),
+           kChosen);
+    }
     spec.panels.push_back(std::move(ps));
   };
   // Settling: a point that never settles is left out of the curve (NaN breaks the line).
@@ -127,10 +141,8 @@ PlotSpec tunePlotSpec(const pipeline::TuneResult& r) {
         {{"spike", QObject::tr("spike height"),
           [](const pipeline::TunePoint& p) { return p.spike_height; }, kCurve}},
         r.limits.spike, true);
-  spec.legend = {{QStringLiteral("settling"), QObject::tr("settling / peak"), kCurve, true},
-                 {QStringLiteral("torque"), QObject::tr("torque"), kCurve, true},
-                 {QStringLiteral("taught_vel"), QObject::tr("taught data"), kCurve, true},
-                 {QStringLiteral("motor_vel"), QObject::tr("motor (simulated)"), kMotorCurve, true},
+  spec.legend = {{QStringLiteral("study"), QObject::tr("each panel's quantity"), kCurve, true},
+                 {QStringLiteral("motor"), QObject::tr("motor (simulated)"), kMotorCurve, true},
                  {QStringLiteral("limits"), QObject::tr("limits"), kLimit, true}};
   return spec;
 }
@@ -202,7 +214,7 @@ PlotSpec robustnessPlotSpec(const pipeline::RobustnessResult& r) {
   res.unit = QStringLiteral("rad");
   res.y_log = true;
   fin.id = QStringLiteral("final_error");
-  fin.y_label = QObject::tr("final error θ_L − D [rad]");
+  fin.y_label = QObject::tr("error at the run's end θ_L − D [rad]");
   fin.y_short = QStringLiteral("e [rad]");
   fin.unit = QStringLiteral("rad");
   spk.id = QStringLiteral("spike");
@@ -299,6 +311,14 @@ QString robustnessSummary(const pipeline::RobustnessResult& r) {
           "error %3 rad, spike %4 rad/s.")
           .arg(fmt(r.nominal.residual_vibration), fmt(r.nominal.residual_vibration_uncompensated),
                fmt(r.nominal.final_error), fmt(r.nominal.spike_height));
+  s += QStringLiteral("\n") +
+       QObject::tr(
+           "The final error is the load's error at the run's end, t = %1 s (settle time "
+           "%2 s after the move). On a plant unlike the model the load is then still "
+           "creeping towards D without oscillating (the servo loop's aperiodic response "
+           "is no longer cancelled), so it shrinks with a longer settle time; the "
+           "residual vibration is the belt mode's amplitude only.")
+           .arg(fmt(r.end_time, 4), fmt(r.settle_time, 4));
   if (r.band) {
     const QString p0 = QString::fromLatin1(pipeline::plantParamName(r.params.grid[0]).data());
     if (r.band->low && r.band->high) {

@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "../presenters/text.hpp"
 #include "flexteach/common/validate.hpp"
@@ -83,10 +84,12 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   run_row->addWidget(progress_, 1);
   form->addRow(run_row);
 
-  table_ = new QTableWidget(0, 5, this);
+  // The interval's half-width in the parameter's unit, and apart from it the same relative to
+  // the value: one column for one kind of number.
+  table_ = new QTableWidget(0, 6, this);
   table_->setObjectName(QStringLiteral("identifyTable"));
-  table_->setHorizontalHeaderLabels(
-      {tr("Parameter"), tr("Project"), tr("Identified"), tr("±95 %"), tr("Unit")});
+  table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Project"), tr("Identified"),
+                                     tr("± 95 % interval"), tr("Unit"), tr("± relative [%]")});
   table_->verticalHeader()->setVisible(false);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -132,10 +135,7 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
     const QString typed = path_->text().trimmed();
     if (!typed.isEmpty() && typed != presenter_->logPath()) setLogPath(typed);
   });
-  connect(fit_, &QPushButton::clicked, this, [this] {
-    summary_->setText(tr("Fitting…"));
-    presenter_->run(columns(), freeParams());
-  });
+  connect(fit_, &QPushButton::clicked, this, [this] { presenter_->run(columns(), freeParams()); });
   connect(cancel_, &QPushButton::clicked, presenter_, &IdentifyPresenter::cancel);
   connect(apply_, &QPushButton::clicked, presenter_, &IdentifyPresenter::applyIdentified);
   connect(close, &QPushButton::clicked, this, &QDialog::close);
@@ -204,12 +204,12 @@ std::vector<BeltParam> IdentifyDialog::freeParams() const {
 void IdentifyDialog::setBusy(bool busy) {
   fit_->setEnabled(!busy && presenter_->hasLog());
   cancel_->setEnabled(busy);
-  if (busy) {
-    progress_->setRange(0, 0);  // busy indicator: the fit has no fixed number of steps
-  } else {
-    progress_->setRange(0, 1);
-    progress_->setValue(1);
-  }
+  // While fitting: a busy indicator (the fit has no fixed number of steps). Idle: empty, so a
+  // finished earlier fit never reads "100 %" next to a new "Fitting…"; showResult fills it.
+  progress_->setRange(0, busy ? 0 : 1);
+  progress_->setValue(0);
+  progress_->setTextVisible(false);
+  if (busy) summary_->setText(tr("Fitting…"));
 }
 
 void IdentifyDialog::showResult() {
@@ -218,7 +218,7 @@ void IdentifyDialog::showResult() {
   table_->setRowCount(static_cast<int>(f.identified.size()) + 1);
   auto set = [this](int row, int col, const QString& text) {
     auto* item = new QTableWidgetItem(text);
-    if (col >= 1 && col <= 3) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    if (col != 0 && col != 4) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     table_->setItem(row, col, item);
   };
   int row = 0;
@@ -228,8 +228,12 @@ void IdentifyDialog::showResult() {
             (p.at_bound ? tr(" (at bound)") : QString()));
     set(row, 1, numberText(p.initial));
     set(row, 2, numberText(p.value));
-    set(row, 3, QString::number(f.t_quantile * p.std_error, 'g', 3));
+    const double half = f.t_quantile * p.std_error;
+    set(row, 3, QString::number(half, 'g', 3));
     set(row, 4, QString::fromUtf8(identification::beltParamUnit(p.param).data()));
+    set(row, 5,
+        p.value != 0.0 ? QString::number(100.0 * half / std::abs(p.value), 'g', 3)
+                       : QStringLiteral("—"));
     ++row;
   }
   set(row, 0, tr("log offset"));
@@ -237,8 +241,12 @@ void IdentifyDialog::showResult() {
   set(row, 2, numberText(f.offset_s));
   set(row, 3, QString::number(f.t_quantile * f.offset_std_error, 'g', 3));
   set(row, 4, tr("s"));
+  set(row, 5, QStringLiteral("—"));  // an offset near 0 s has no meaningful relative error
   plot_->setSpec(identifyPlotSpec(r));
   summary_->setText(identifySummary(r));
+  progress_->setValue(1);
+  progress_->setFormat(tr("Fitted"));
+  progress_->setTextVisible(true);
   apply_->setEnabled(true);
 }
 

@@ -122,6 +122,13 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
   });
   connect(presenter_, tune ? &StudyPresenter::tuneFinished : &StudyPresenter::robustnessFinished,
           this, &StudyDialog::showResult);
+  if (tune) {
+    // Applying the recommendation (or undoing it) relabels the markers.
+    connect(presenter_, &StudyPresenter::projectGammaChanged, this, [this] {
+      if (presenter_->tuneResult())
+        plot_->setSpec(tunePlotSpec(*presenter_->tuneResult(), presenter_->projectGamma()));
+    });
+  }
   connect(presenter_, &StudyPresenter::failed, this,
           [this](const QString& m) { summary_->setText(tr("The study failed: %1").arg(m)); });
   connect(presenter_, &StudyPresenter::cancelled, this,
@@ -249,7 +256,7 @@ void StudyDialog::setBusy(bool busy) {
 void StudyDialog::showResult() {
   if (mode_ == Mode::kTune) {
     const auto& r = *presenter_->tuneResult();
-    plot_->setSpec(tunePlotSpec(r));
+    plot_->setSpec(tunePlotSpec(r, presenter_->projectGamma()));
     const auto& max = presenter_->maxLimits();
     summary_->setText(tuneSummary(r, max ? &*max : nullptr));
     apply_->setEnabled(r.recommended.has_value());

@@ -68,6 +68,13 @@ struct Percentiles {
 
 struct RobustnessResult {
   RobustnessParams params;
+  // final_error is the load's error θ_L − D at the run's last sample, end_time [s]: the move
+  // plus motion.settle_time [s]. On a plant other than the model the feed-forward no longer
+  // cancels the servo loop's aperiodic (real-pole) response, so the load is still creeping
+  // towards D there while the belt mode (residual_vibration) is at rest: the final error falls
+  // with a longer settle_time (paper belt, J_L +20 %: 8.8e-4 rad at 0.3 s, 1.6e-8 at 1 s).
+  double end_time = 0.0;
+  double settle_time = 0.0;
   RobustnessSample nominal;            // zero error
   std::vector<RobustnessSample> grid;  // 1-D: increasing error; 2-D: row-major (first, second)
   std::optional<Band> band;            // one-parameter grid only

@@ -85,7 +85,8 @@ class PlotPanel : public QWidget {
   [[nodiscard]] std::vector<QToolButton*> legendButtons() const;
   // Height in pixels of each visible panel's axis rect, top to bottom.
   [[nodiscard]] std::vector<int> panelHeights() const;
-  static constexpr int kMinPanelHeight = 110;  // px per panel, axis labels included
+  static constexpr int kMinPanelHeight = 110;       // px per panel, axis labels included
+  static constexpr double kTickSpacingLines = 2.2;  // y tick labels at least this many lines apart
 
  signals:
   void cursorMoved(double t);
@@ -111,6 +112,7 @@ class PlotPanel : public QWidget {
   void rebuildLegend();
   void applyTheme();
   void layoutMarkerLabels();
+  void fitTickCounts();  // y tick count from each panel's height
   void linkTimeAxes(QCPAxisRect* source);
   void onMouseMove(QMouseEvent* event);
   [[nodiscard]] QString panelReadout(const PanelItems& panel, double t) const;

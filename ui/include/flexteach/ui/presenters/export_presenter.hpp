@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <string_view>
 
 #include <QObject>
 #include <QString>
@@ -16,9 +17,10 @@
 namespace flexteach::ui {
 
 struct ExportPreview {
-  QString text;    // the first lines of the file ("" for binary formats)
-  QString totals;  // samples, cycle, final value/count, peak increment, warnings
-  QString error;   // why this export would be rejected; "" when it would be written
+  QString text;         // the first lines of the file ("" for binary formats)
+  QString totals;       // samples, cycle, final value/count, peak increment, warnings
+  QString error;        // why this export would be rejected; "" when it would be written
+  bool warned = false;  // the totals carry warnings
 };
 
 class ExportPresenter : public QObject {
@@ -39,6 +41,12 @@ class ExportPresenter : public QObject {
 
   // Writes the file (atomic). On success remembers the settings and returns the summary.
   Result<io::exporting::ExportSummary> exportTo(const QString& path);
+
+  // The dialog's label of an export option named by its ExportParams key ("counts_per_rev" →
+  // "Counts per revolution"); the one table the dialog's form and the preview's messages use.
+  [[nodiscard]] static QString optionLabel(std::string_view key);
+  // A core message in the dialog's words: option keys become their labels, CLI flags go.
+  [[nodiscard]] static QString dialogMessage(const std::string& core_message);
 
   // The settings last used (QSettings "export/…"), or the defaults.
   [[nodiscard]] static io::exporting::ExportParams rememberedParams();

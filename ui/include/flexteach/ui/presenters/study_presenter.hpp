@@ -50,6 +50,9 @@ class StudyPresenter : public QObject {
   // Sets compensation.gamma to the recommendation (one undo step); false when there is none or
   // the project has changed kind since.
   bool applyRecommendedGamma();
+  // The project's γ now [rad/s] (belt projects; nullopt otherwise): the Tune plot's markers
+  // compare it with the γ the study started from.
+  [[nodiscard]] std::optional<double> projectGamma() const;
   // The latest result of each kind as an experiment-log record (kind "tune" / "robustness").
   [[nodiscard]] std::optional<storage::RunRecord> tuneRecord() const;
   [[nodiscard]] std::optional<storage::RunRecord> robustnessRecord() const;
@@ -57,8 +60,9 @@ class StudyPresenter : public QObject {
  signals:
   void busyChanged(bool busy);
   void progress(int done, int total);
-  void tuneFinished();        // tuneResult() holds the new result
-  void robustnessFinished();  // robustnessResult() holds the new result
+  void tuneFinished();         // tuneResult() holds the new result
+  void projectGammaChanged();  // compensation.gamma was edited, applied, undone or redone
+  void robustnessFinished();   // robustnessResult() holds the new result
   void failed(const QString& message);
   void cancelled();
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 // What the Tune γ and Robustness dialogs show, built from the core's study results: the plots
 // (as PlotSpecs for the one plot component) and the summaries. Pure functions, no widgets.
 //
@@ -18,7 +19,11 @@
 
 namespace flexteach::ui {
 
-PlotSpec tunePlotSpec(const pipeline::TuneResult& result);
+// `project_gamma`: the project's γ now [rad/s]. When it is no longer the γ the study started
+// from (the recommendation was applied, or γ was edited), the markers say so instead of
+// calling the old value the project's.
+PlotSpec tunePlotSpec(const pipeline::TuneResult& result,
+                      std::optional<double> project_gamma = std::nullopt);
 // With `max`: the largest a_max and v_max that still fit at the recommended γ.
 QString tuneSummary(const pipeline::TuneResult& result,
                     const pipeline::MaxLimitsResult* max = nullptr);

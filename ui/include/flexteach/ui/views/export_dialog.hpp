@@ -4,10 +4,14 @@
 // go to the ExportPresenter, which renders the preview and writes the file.
 
 #include <QDialog>
+#include <string_view>
+
+#include "flexteach/io/export/export_params.hpp"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QPlainTextEdit;
 class QPushButton;
@@ -26,6 +30,7 @@ class ExportDialog : public QDialog {
   [[nodiscard]] QComboBox* formatBox() const { return format_; }
   [[nodiscard]] QComboBox* unitBox() const { return unit_; }
   [[nodiscard]] QDoubleSpinBox* countsPerRevField() const { return counts_; }
+  [[nodiscard]] QDoubleSpinBox* cycleField() const { return cycle_; }  // ms, 0 = T
   [[nodiscard]] QPushButton* exportButton() const { return export_; }
   [[nodiscard]] QString previewText() const;
   [[nodiscard]] QString totalsText() const;
@@ -34,6 +39,11 @@ class ExportDialog : public QDialog {
   void exportRequested();  // the controller asks for the file and calls the presenter
 
  private:
+  void createFields();
+  QFormLayout* buildForm();  // labels from ExportPresenter::optionLabel
+  void loadParams(const io::exporting::ExportParams& p);
+  void connectFields();
+  static QString optionLabel(std::string_view key);
   void pushParams();  // controls → presenter
   void showPreview();
 
@@ -57,6 +67,7 @@ class ExportDialog : public QDialog {
   QComboBox* pmac_time_base_;
   QDoubleSpinBox* segment_;
   QPlainTextEdit* preview_;
+  QLabel* status_icon_;
   QLabel* totals_;
   QPushButton* export_;
 };

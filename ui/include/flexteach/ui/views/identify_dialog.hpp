@@ -1,7 +1,7 @@
 #pragma once
 // Run → Identify Model…: choose a measured log, map its columns (prefilled by the guess), pick
 // the free parameters, Fit (progress, Cancel), then the table parameter / project / identified /
-// ±95 % / unit, the fit plot (measured vs model and the residual) and "Use Identified Model".
+// ±95 % interval / unit / relative, the fit plot (measured vs model and the residual) and "Use Identified Model".
 // Passive: the IdentifyPresenter reads the log, fits and applies; the dialog shows what it holds.
 
 #include <vector>
