@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include <qcustomplot.h>
 #include <QCoreApplication>
@@ -12,6 +15,7 @@
 #include <QTest>
 #include <QToolButton>
 
+#include "../../ui/src/plot/plot_decimation.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 
 namespace flexteach::ui {
@@ -67,6 +71,87 @@ TEST(PlotPanel, TickLabelsOfShortPanelsDoNotOverlap) {
           << " px";
     }
   }
+}
+
+// A random walk: every column of the reduction keeps its sample's extremes and ends, in order.
+TEST(PlotDecimation, EveryColumnKeepsItsMinMaxFirstAndLast) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> step;
+  const qsizetype n = 1'000'003;
+  QVector<double> x(n), y(n);
+  double v = 0.0;
+  for (qsizetype i = 0; i < n; ++i) {
+    x[i] = 1e-4 * static_cast<double>(i);
+    y[i] = v += step(rng);
+  }
+  const int columns = 97;
+  const double lo = x[1000], hi = x[900'000];
+  const auto r = plot_detail::decimateMinMax(x, y, lo, hi, columns);
+  EXPECT_LE(r.x.size(), 4 * columns + 2 * 4);
+  EXPECT_TRUE(std::is_sorted(r.x.begin(), r.x.end()));
+  // Reference: one pass over the samples inside [lo, hi], each into its column.
+  const double w = (hi - lo) / columns;
+  auto column = [&](double xi) { return static_cast<int>(std::floor((xi - lo) / w)); };
+  std::vector<double> mn(columns + 1, INFINITY), mx(columns + 1, -INFINITY);
+  std::vector<double> rmn = mn, rmx = mx;
+  for (qsizetype i = 0; i < n; ++i) {
+    if (x[i] < lo || x[i] > hi) continue;
+    mn[column(x[i])] = std::min(mn[column(x[i])], y[i]);
+    mx[column(x[i])] = std::max(mx[column(x[i])], y[i]);
+  }
+  for (qsizetype k = 0; k < r.x.size(); ++k) {
+    if (r.x[k] < lo || r.x[k] > hi) continue;
+    rmn[column(r.x[k])] = std::min(rmn[column(r.x[k])], r.y[k]);
+    rmx[column(r.x[k])] = std::max(rmx[column(r.x[k])], r.y[k]);
+  }
+  EXPECT_EQ(rmn, mn);
+  EXPECT_EQ(rmx, mx);
+  // The samples just outside the range are there, so the line reaches the axis ends.
+  EXPECT_EQ(r.x.front(), x[999]);
+  EXPECT_EQ(r.x.back(), x[900'001]);
+  // Every point is a sample of the series.
+  for (qsizetype k = 0; k < r.x.size(); ++k) {
+    const auto i = static_cast<qsizetype>(std::llround(r.x[k] / 1e-4));
+    EXPECT_EQ(r.y[k], y[i]);
+  }
+}
+
+// Issue 18/22: a long run is handed to QCustomPlot reduced to what the pixels show, the full
+// data again once zoomed in far enough, and the cursor still reads the full series.
+TEST(PlotPanel, ALongSeriesIsReducedToThePixelsAndRefinedOnZoom) {
+  const qsizetype n = 2'000'000;
+  QVector<double> t(n), y(n);
+  for (qsizetype i = 0; i < n; ++i) {
+    t[i] = 1e-5 * static_cast<double>(i);
+    y[i] = std::sin(0.37 * static_cast<double>(i)) * (1.0 + t[i]);  // a fast oscillation
+  }
+  PlotSpec spec;
+  spec.x_label = "time t [s]";
+  PlotPanelSpec ps{"p", "value [1]", "1", {}, {}, true, {}};
+  ps.series = {{"s", "s", "s", t, y, {Qt::blue}}};
+  spec.panels = {ps};
+  PlotPanel panel;
+  panel.resize(800, 400);
+  panel.setSpec(spec);
+  auto data = panel.graphData("p", "s");
+  ASSERT_TRUE(data);
+  EXPECT_LE(data->first.size(), 4 * plot_detail::kDecimationColumns + 8);
+  // The extremes survive, so the fitted y range is the full data's.
+  const auto [mn, mx] = std::minmax_element(y.begin(), y.end());
+  EXPECT_EQ(*std::min_element(data->second.begin(), data->second.end()), *mn);
+  EXPECT_EQ(*std::max_element(data->second.begin(), data->second.end()), *mx);
+  // Zoomed to 1000 samples: every one of them is drawn.
+  panel.plot()->axisRect(0)->axis(QCPAxis::atBottom)->setRange(5.0, 5.0 + 999e-5);
+  QTest::qWait(100);
+  data = panel.graphData("p", "s");
+  ASSERT_TRUE(data);
+  qsizetype inside = 0;
+  for (double x : data->first) inside += (x >= 5.0 && x <= 5.0 + 999e-5) ? 1 : 0;
+  EXPECT_GE(inside, 999);
+  // The cursor reads the series itself, not the reduction.
+  panel.setCursorTime(5.00001);
+  EXPECT_TRUE(panel.readoutText().contains(QString::number(y[500'001], 'g', 6)))
+      << panel.readoutText().toStdString();
 }
 
 TEST(PlotPanel, DrawsTheSeriesItIsGiven) {

@@ -86,6 +86,10 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot) 
     applyTheme();
     plot_->replot();
   });
+  decimate_timer_ = new QTimer(this);
+  decimate_timer_->setSingleShot(true);
+  decimate_timer_->setInterval(30);
+  connect(decimate_timer_, &QTimer::timeout, this, &PlotPanel::redecimate);
   rebuildLegend();
   applyTheme();
 }
@@ -198,7 +202,7 @@ void PlotPanel::rebuild() {
     for (const PlotSeries& s : ps.series) {
       QCPGraph* g = plot_->addGraph(xa, ya);
       g->setName(s.name);
-      g->setData(s.x, s.y, true);
+      setGraphData(g, s);
       g->setAdaptiveSampling(true);
       items->graphs.emplace_back(&s, g);
     }
@@ -219,7 +223,10 @@ void PlotPanel::rebuild() {
     items->readout->setPadding(QMargins(4, 2, 4, 2));
     items->readout->setVisible(false);
     connect(xa, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
-            [this, rect = items->rect] { linkTimeAxes(rect); });
+            [this, rect = items->rect] {
+              linkTimeAxes(rect);
+              decimate_timer_->start();
+            });
     panels_.push_back(items);
   }
   for (std::size_t i = 0; i < panels_.size(); ++i) {
@@ -288,7 +295,7 @@ void PlotPanel::refreshData() {
     items->spec = &ps;
     for (std::size_t j = 0; j < ps.series.size(); ++j) {
       items->graphs[j].first = &ps.series[j];
-      items->graphs[j].second->setData(ps.series[j].x, ps.series[j].y, true);
+      setGraphData(items->graphs[j].second, ps.series[j]);
     }
     if (items->markers.size() == ps.markers.size()) {
       for (std::size_t j = 0; j < ps.markers.size(); ++j) {

@@ -101,6 +101,10 @@ class PlotPanel : public QWidget {
   // The same layout again (an edit's re-run): the graphs' data and the markers are replaced in
   // place, so axis rects, graphs and labels are not recreated.
   void refreshData();
+  // The graph's data: the series itself, or its min/max reduction over the visible x range when
+  // it is long (plot_decimation.hpp). redecimate() redoes the reduction after a zoom or pan.
+  void setGraphData(QCPGraph* graph, const PlotSeries& series);
+  void redecimate();
   void addMarkers(PanelItems* items);
   void removeMarkers(PanelItems* items);
   void addVLines(PanelItems* items, bool with_labels);  // plot_panel_vlines.cpp
@@ -135,6 +139,7 @@ class PlotPanel : public QWidget {
   bool syncing_ = false;
   bool draft_ = false;
   QTimer* quality_timer_ = nullptr;
+  QTimer* decimate_timer_ = nullptr;  // a zoom or pan of a reduced series, coalesced
 };
 
 }  // namespace flexteach::ui
