@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/robustness.hpp"
+#include "flexteach/pipeline/run_multi.hpp"
 #include "flexteach/pipeline/study_records.hpp"
 #include "flexteach/pipeline/tune_gamma.hpp"
 #include "flexteach/storage/experiment_log.hpp"
@@ -18,6 +19,43 @@ namespace flexteach::cli {
 namespace {
 
 std::string orDash(const std::optional<double>& x) { return x ? formatNumber(*x) : "—"; }
+
+// What a study runs on: a belt project, or the belt axis `axis` of a multi-axis project as the
+// multi run runs it (synchronised). Prints the error and returns nullopt otherwise.
+std::optional<io::Project> studyProject(const io::Project& p, const std::string& axis,
+                                        std::string_view command) {
+  if (p.kind != io::ProjectKind::kMulti) {
+    if (axis.empty()) return p;
+    reportError(Error{ErrorCode::kInvalidArgument,
+                      "--axis applies to multi-axis projects; this one is of kind \"" +
+                          std::string(io::projectKindName(p.kind)) + "\""});
+    return std::nullopt;
+  }
+  std::string names;
+  for (std::size_t i = 0; i < p.multi.axes.size(); ++i) {
+    const io::AxisProject& a = p.multi.axes[i];
+    if (a.kind == io::AxisKind::kBelt) names += (names.empty() ? "" : ", ") + a.name;
+    if (a.name != axis) continue;
+    if (a.kind != io::AxisKind::kBelt) {
+      reportError(
+          Error{ErrorCode::kInvalidArgument, "--axis " + axis + ": " + std::string(command) +
+                                                 " studies belt axes; this one is a flexible arm"});
+      return std::nullopt;
+    }
+    auto synced = pipeline::synchronisedAxisProject(p, i);
+    if (!synced) {
+      reportError(synced.error());
+      return std::nullopt;
+    }
+    return *synced;
+  }
+  reportError(Error{ErrorCode::kInvalidArgument,
+                    std::string(command) + " on a multi-axis project studies one belt axis: " +
+                        (axis.empty() ? std::string("give --axis NAME")
+                                      : "there is no belt axis \"" + axis + "\"") +
+                        " (belt axes: " + names + ")"});
+  return std::nullopt;
+}
 
 void printTuneText(const pipeline::TuneResult& r) {
   std::printf("γ scan %s … %s rad/s, %zu + %zu runs, settling tolerance %s rad\n",
@@ -112,6 +150,7 @@ void registerTune(CLI::App& app, Action& action) {
     std::string project;
     pipeline::TuneParams params;
     std::optional<double> v, a, torque, rate, spike;
+    std::string axis;
     bool json = false, max_limits = false, progress = false;
     StudyStore store;
   };
@@ -122,7 +161,10 @@ void registerTune(CLI::App& app, Action& action) {
       "while the taught data and the simulated motor stay within every limit (the project's "
       "motion.motor_limits unless given here). Every figure comes from a full simulated run. "
       "Prints a summary, or the whole study with --json (SI units).");
-  cmd->add_option("project", o->project, "belt project file (JSON)")->required();
+  cmd->add_option("project", o->project, "belt or multi-axis project file (JSON)")->required();
+  cmd->add_option("--axis", o->axis,
+                  "multi-axis project: the belt axis to tune, synchronised as the multi run "
+                  "runs it (set its compensation.gamma)");
   cmd->add_option("--tolerance", o->params.tolerance, "load settling tolerance [rad] (1e-4)");
   cmd->add_option("--gamma-min", o->params.gamma_min, "scan start [rad/s] (2 / move time)");
   cmd->add_option("--gamma-max", o->params.gamma_max, "scan end [rad/s] (min(0.2π/T, 10 ω_belt))");
@@ -141,9 +183,10 @@ void registerTune(CLI::App& app, Action& action) {
   o->store.addOptions(cmd);
   cmd->callback([o, &action] {
     action = [o]() -> int {
-      auto p = loadProjectOrReport(o->project);
+      auto file = loadProjectOrReport(o->project);
+      if (!file) return kExitBadInput;
+      auto p = studyProject(*file, o->axis, "tune");
       if (!p) return kExitBadInput;
-      if (p->kind == io::ProjectKind::kMulti) return multiUnsupported("tune");
       if (o->v || o->a || o->torque || o->rate || o->spike) {
         pipeline::TuneLimits l;
         const auto& m = p->belt.motion.motor_limits;
@@ -194,6 +237,7 @@ void registerRobustness(CLI::App& app, Action& action) {
     std::vector<std::string> params = {"K_L"}, mc_params;
     pipeline::RobustnessParams rp;
     double spread_percent = 10.0;
+    std::string axis;
     bool progress = false;
     StudyStore store;
   };
@@ -205,7 +249,10 @@ void registerRobustness(CLI::App& app, Action& action) {
       "grid of one or two parameters, the error band that keeps the residual vibration below "
       "a fraction of the uncompensated one, and optionally Monte Carlo over several parameters. "
       "Prints JSON (SI units; errors relative).");
-  cmd->add_option("project", o->project, "belt project file (JSON)")->required();
+  cmd->add_option("project", o->project, "belt or multi-axis project file (JSON)")->required();
+  cmd->add_option("--axis", o->axis,
+                  "multi-axis project: the belt axis to study, synchronised as the multi run "
+                  "runs it");
   cmd->add_option("--param", o->params, "K_L, J_L, D_L, J_M, Kp or Kv; once or twice (K_L)");
   cmd->add_option("--range", o->range, "error range LOW:HIGH in percent (-20:20)");
   cmd->add_option("--points", o->rp.points, "grid points per parameter (41)");
@@ -235,9 +282,10 @@ void registerRobustness(CLI::App& app, Action& action) {
         if (!mc) return reportError(mc.error());
         o->rp.monte_carlo_params = std::move(*mc);
       }
-      auto project = loadProjectOrReport(o->project);
+      auto file = loadProjectOrReport(o->project);
+      if (!file) return kExitBadInput;
+      auto project = studyProject(*file, o->axis, "robustness");
       if (!project) return kExitBadInput;
-      if (project->kind == io::ProjectKind::kMulti) return multiUnsupported("robustness");
       auto r = pipeline::robustness(*project, o->rp,
                                     o->progress ? progressReporter("robustness") : nullptr);
       if (!r) return reportError(r.error());

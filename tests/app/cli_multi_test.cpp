@@ -1,6 +1,7 @@
 // flexteach-cli with a multi-axis project (kind "multi"), run as a user would: `belt` reports
 // every axis, the common move time, the stretch factors and the J_L worst case; `export` writes
-// all axes; every other command says that it does not support multi-axis projects.
+// all axes; tune and robustness study one belt axis (--axis); every other command says that it
+// does not support multi-axis projects.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/pipeline/run_multi.hpp"
 #include "support/cli_runner.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -106,12 +108,44 @@ TEST(CliMulti, LogAddStoresOneRunWithEveryAxis) {
   }
 }
 
+// Issue 20.8: the study of one axis is the study of that axis as the multi run runs it.
+TEST(CliMulti, TuneAndRobustnessStudyTheSynchronisedAxis) {
+  auto project = flexteach::io::loadProject(example("two-axis.json"));
+  ASSERT_TRUE(project);
+  auto wrist = flexteach::pipeline::synchronisedAxisProject(*project, 1);
+  ASSERT_TRUE(wrist);
+  flexteach::test::TempDir dir;
+  const std::string single = (dir.path() / "wrist.json").string();
+  ASSERT_TRUE(flexteach::io::saveProject(*wrist, single));
+  for (const std::string cmd : {"tune --points 9 --json", "robustness --points 5"}) {
+    const CliResult by_axis = runCli(cmd + " " + example("two-axis.json") + " --axis wrist");
+    ASSERT_EQ(by_axis.status, 0) << cmd << ": " << by_axis.err;
+    const CliResult direct = runCli(cmd + " '" + single + "'");
+    ASSERT_EQ(direct.status, 0) << cmd << ": " << direct.err;
+    auto a = nlohmann::json::parse(by_axis.out), b = nlohmann::json::parse(direct.out);
+    a.erase("compute_seconds");
+    b.erase("compute_seconds");
+    EXPECT_EQ(a.dump(), b.dump()) << cmd;
+  }
+}
+
 TEST(CliMulti, OtherCommandsSayTheyDoNotSupportMultiAxisProjects) {
-  for (const char* cmd : {"plan", "arm", "tune", "robustness", "compare-shapers"}) {
+  for (const char* cmd : {"plan", "arm", "compare-shapers"}) {
     const CliResult r = runCli(std::string(cmd) + " " + example("two-axis.json"));
     EXPECT_EQ(r.status, 2) << cmd;
     EXPECT_NE(r.err.find("does not support multi-axis projects"), std::string::npos)
         << cmd << ": " << r.err;
+  }
+  // tune and robustness study one belt axis: without --axis they say how to choose it.
+  for (const char* cmd : {"tune", "robustness"}) {
+    const CliResult r = runCli(std::string(cmd) + " " + example("two-axis.json"));
+    EXPECT_EQ(r.status, 2) << cmd;
+    EXPECT_NE(r.err.find("give --axis NAME (belt axes: base, wrist)"), std::string::npos)
+        << cmd << ": " << r.err;
+    const CliResult bad =
+        runCli(std::string(cmd) + " " + example("two-axis.json") + " --axis elbow");
+    EXPECT_EQ(bad.status, 2) << cmd;
+    EXPECT_NE(bad.err.find("there is no belt axis \"elbow\""), std::string::npos) << bad.err;
   }
   const CliResult j = runCli("belt " + example("two-axis.json") + " --j-max 1e6");
   EXPECT_EQ(j.status, 2);

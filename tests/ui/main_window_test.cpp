@@ -277,7 +277,7 @@ TEST_F(MainWindowTest, ACorruptFileShowsAnErrorAndKeepsTheProject) {
 }
 
 // The belt-only studies are disabled, with the reason, for arm and multi-axis projects — not
-// offered and then failing after Run.
+// offered and then failing after Run; Tune and Robustness work on a multi's belt axis.
 TEST_F(MainWindowTest, BeltOnlyStudiesAreDisabledForOtherProjects) {
   const QStringList belt_only = {QStringLiteral("&Tune γ…"),
                                  QStringLiteral("&Robustness…"),
@@ -301,7 +301,13 @@ TEST_F(MainWindowTest, BeltOnlyStudiesAreDisabledForOtherProjects) {
   }
   ASSERT_TRUE(waitIdle());
   ASSERT_TRUE(window_->files()->openExample("two-axis.json"));
+  // Tune and Robustness study the selected belt axis of a multi project (issue 20.8).
+  const QStringList per_axis = {QStringLiteral("&Tune γ…"), QStringLiteral("&Robustness…")};
   for (QAction* a : actions()) {
+    if (per_axis.contains(a->text())) {
+      EXPECT_TRUE(a->isEnabled()) << a->text().toStdString();
+      continue;
+    }
     EXPECT_FALSE(a->isEnabled()) << a->text().toStdString();
     EXPECT_TRUE(a->toolTip().contains("multi-axis")) << a->toolTip().toStdString();
   }

@@ -5,9 +5,11 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <cmath>
 
+#include "flexteach/pipeline/run_multi.hpp"
 #include "flexteach/ui/app/export_controller.hpp"
 #include "flexteach/ui/app/report_controller.hpp"
 #include "flexteach/ui/main_window.hpp"
@@ -16,6 +18,7 @@
 #include "flexteach/ui/presenters/export_presenter.hpp"
 #include "flexteach/ui/presenters/multi_view_model.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
+#include "flexteach/ui/presenters/study_presenter.hpp"
 #include "flexteach/ui/views/export_dialog.hpp"
 #include "flexteach/ui/views/metrics_view.hpp"
 #include "flexteach/ui/views/number_spin_box.hpp"
@@ -189,6 +192,39 @@ TEST(MultiAxisWindow, RunsPlotsEveryAxisAndEditsTheChosenOne) {
     window.grab().save(dir + QStringLiteral("/multi-axis.png"));
   }
   window.document()->undoStack()->setClean();
+}
+
+// Issue 20.8: Tune γ studies the selected belt axis as the multi run runs it, and Use γ sets that
+// axis' γ only, even after another axis is selected.
+TEST(MultiAxisStudies, TuneRunsOnTheSelectedAxisAndAppliesItsGamma) {
+  ProjectDocument doc;
+  doc.reset(twoAxis(), QString());
+  doc.setActiveAxis(1);  // the wrist
+  StudyPresenter presenter(&doc);
+  auto study = presenter.studyProject();
+  ASSERT_TRUE(study) << study.error().message;
+  auto expected = pipeline::synchronisedAxisProject(doc.project(), 1);
+  ASSERT_TRUE(expected);
+  EXPECT_EQ(io::serializeProject(*study), io::serializeProject(*expected));
+  EXPECT_EQ(study->kind, io::ProjectKind::kBelt);
+
+  QSignalSpy done(&presenter, &StudyPresenter::tuneFinished);
+  pipeline::TuneParams tp;
+  tp.scan_points = 7;
+  presenter.runTune(tp);
+  ASSERT_TRUE(waitFor([&] { return done.count() == 1; }, 60000));
+  ASSERT_TRUE(presenter.tuneResult());
+  // The study's figures are those of the synchronised wrist: its project γ is the wrist's.
+  ASSERT_TRUE(presenter.tuneResult()->project_point);
+  EXPECT_EQ(presenter.tuneResult()->project_point->gamma,
+            doc.project().multi.axes[1].belt.compensation.gamma);
+  ASSERT_TRUE(presenter.tuneResult()->recommended);
+  const double base_gamma = doc.project().multi.axes[0].belt.compensation.gamma;
+  doc.setActiveAxis(0);
+  ASSERT_TRUE(presenter.applyRecommendedGamma());
+  EXPECT_EQ(doc.project().multi.axes[1].belt.compensation.gamma, *presenter.gammaToApply());
+  EXPECT_EQ(doc.project().multi.axes[0].belt.compensation.gamma, base_gamma);
+  EXPECT_EQ(presenter.projectGamma(), presenter.gammaToApply());
 }
 
 TEST(MultiAxisViewModel, AxisLabelsAndPlotGroups) {

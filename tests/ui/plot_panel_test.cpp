@@ -133,8 +133,9 @@ TEST(PlotPanel, ALongSeriesIsReducedToThePixelsAndRefinedOnZoom) {
   PlotPanel panel;
   panel.resize(800, 400);
   panel.setSpec(spec);
-  auto data = panel.graphData("p", "s");
+  auto data = panel.drawnData("p", "s");
   ASSERT_TRUE(data);
+  EXPECT_EQ(panel.graphData("p", "s")->second, y);  // the series itself is kept
   EXPECT_LE(data->first.size(), 4 * plot_detail::kDecimationColumns + 8);
   // The extremes survive, so the fitted y range is the full data's.
   const auto [mn, mx] = std::minmax_element(y.begin(), y.end());
@@ -143,7 +144,7 @@ TEST(PlotPanel, ALongSeriesIsReducedToThePixelsAndRefinedOnZoom) {
   // Zoomed to 1000 samples: every one of them is drawn.
   panel.plot()->axisRect(0)->axis(QCPAxis::atBottom)->setRange(5.0, 5.0 + 999e-5);
   QTest::qWait(100);
-  data = panel.graphData("p", "s");
+  data = panel.drawnData("p", "s");
   ASSERT_TRUE(data);
   qsizetype inside = 0;
   for (double x : data->first) inside += (x >= 5.0 && x <= 5.0 + 999e-5) ? 1 : 0;
@@ -163,6 +164,8 @@ TEST(PlotPanel, DrawsTheSeriesItIsGiven) {
   EXPECT_EQ(data->first, (QVector<double>{0.0, 0.1, 0.2, 0.3}));
   EXPECT_EQ(data->second, (QVector<double>{0.0, 0.5, 1.0, 1.5}));
   EXPECT_FALSE(panel.graphData("pos", "nope"));
+  // A short series is drawn as it is.
+  EXPECT_EQ(panel.drawnData("pos", "b_pos"), data);
   EXPECT_EQ(panel.plot()->axisRectCount(), 2);
   EXPECT_EQ(panel.plot()->graphCount(), 3);
   const auto markers = panel.markerPositions("pos");

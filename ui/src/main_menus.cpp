@@ -125,9 +125,9 @@ void MainWindow::createMenus() {
                  [this] { runner_->runNow(document_->project()); });
   run->addAction(tr("&Cancel Run"), QKeySequence(Qt::Key_Escape), runner_, &RunPresenter::cancel);
   run->addSeparator();
+  per_belt_axis_ = {run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune),
+                    run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness)};
   belt_only_ = {
-      run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune),
-      run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness),
       run->addAction(tr("&Identify Model…"), identify_, &IdentifyController::showDialog),
       run->addAction(tr("&Excitation…"), excitation_, &ExcitationController::showDialog),
       run->addAction(tr("Compare Input &Shapers…"), shapers_, &ShapersController::showDialog),
@@ -135,6 +135,7 @@ void MainWindow::createMenus() {
                      &ProfileCompareController::showDialog)};
   run->setToolTipsVisible(true);
   connect(document_, &ProjectDocument::projectReset, this, &MainWindow::updateKindActions);
+  connect(document_, &ProjectDocument::activeAxisChanged, this, &MainWindow::updateKindActions);
   updateKindActions();
 
   experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));
@@ -163,6 +164,18 @@ void MainWindow::updateKindActions() {
     a->setEnabled(belt);
     a->setToolTip(belt ? QString() : why);
     a->setStatusTip(belt ? QString() : why);
+  }
+  // Tune and Robustness also study the selected belt axis of a multi-axis project, as the
+  // multi run runs it (pipeline::synchronisedAxisProject).
+  const bool belt_axis = document_->editKind() == io::ProjectKind::kBelt;
+  const QString axis_why =
+      kind == io::ProjectKind::kMulti
+          ? tr("The selected axis is a flexible arm: select a belt axis in the Parameters dock")
+          : why;
+  for (QAction* a : per_belt_axis_) {
+    a->setEnabled(belt_axis);
+    a->setToolTip(belt_axis ? QString() : axis_why);
+    a->setStatusTip(belt_axis ? QString() : axis_why);
   }
 }
 

@@ -125,38 +125,90 @@ Result<void> MultiRunOptions::validate() const {
   return {};
 }
 
+namespace {
+
+struct Synchronised {
+  trajectory::SyncResult sync;
+  double motion_start = 0.0;  // s, the arm tips' common delay (0 without arm axes)
+};
+
+Result<void> requireMulti(const io::Project& project) {
+  if (project.kind == io::ProjectKind::kMulti) return {};
+  return fail(ErrorCode::kInvalidArgument, "runMulti needs a multi-axis project, got kind \"" +
+                                               std::string(io::projectKindName(project.kind)) +
+                                               "\"");
+}
+
+Result<Synchronised> synchroniseAxes(const io::Project& project) {
+  if (auto v = requireMulti(project); !v) return fail(v.error());
+  if (auto v = project.multi.validate(); !v) return fail(v.error());
+  trajectory::SyncParams sp;
+  for (const auto& a : project.multi.axes) sp.axes.push_back(syncAxis(a));
+  auto sync = trajectory::synchronise(sp);
+  if (!sync) return fail(sync.error());
+  Synchronised out{std::move(*sync), 0.0};
+  for (const auto& a : project.multi.axes) {
+    if (a.kind == io::AxisKind::kArm) {
+      out.motion_start = std::max(out.motion_start, a.arm.tip_motion.delay);
+    }
+  }
+  return out;
+}
+
+// Axis i as it runs: the stretched cruise velocity (or the arm's duration) and the common delay.
+Result<io::Project> applySync(const io::Project& project, std::size_t i, const Synchronised& s) {
+  auto p = io::axisProject(project, i);
+  if (!p) return fail(p.error());
+  const trajectory::SyncAxisResult& a = s.sync.axes[i];
+  if (project.multi.axes[i].kind == io::AxisKind::kBelt) {
+    p->belt.motion.v_max = a.v_max;
+  } else {
+    arm::TipMotion& t = p->arm.tip_motion;
+    if (t.profile == arm::TipProfile::kBangBang) {
+      t.duration = s.sync.move_time;
+    } else {
+      t.v_max = a.v_max;
+    }
+    t.delay = s.motion_start;  // every arm tip starts together
+  }
+  return p;
+}
+
+}  // namespace
+
+Result<io::Project> synchronisedAxisProject(const io::Project& project, std::size_t index) {
+  auto s = synchroniseAxes(project);
+  if (!s) return fail(s.error());
+  if (index >= project.multi.axes.size()) {
+    return fail(ErrorCode::kInvalidArgument,
+                "axis index " + std::to_string(index) + " is out of range: the project has " +
+                    std::to_string(project.multi.axes.size()) + " axes");
+  }
+  return applySync(project, index, *s);
+}
+
 Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  if (project.kind != io::ProjectKind::kMulti) {
-    return fail(ErrorCode::kInvalidArgument, "runMulti needs a multi-axis project, got kind \"" +
-                                                 std::string(io::projectKindName(project.kind)) +
-                                                 "\"");
-  }
+  if (auto v = requireMulti(project); !v) return fail(v.error());
   if (auto v = options.validate(); !v) return fail(v.error());
-  if (auto v = project.multi.validate(); !v) return fail(v.error());
   const auto& axes = project.multi.axes;
 
   // 1. Synchronisation.
-  trajectory::SyncParams sp;
-  for (const auto& a : axes) sp.axes.push_back(syncAxis(a));
-  auto sync = trajectory::synchronise(sp);
-  if (!sync) return fail(sync.error());
+  auto synced = synchroniseAxes(project);
+  if (!synced) return fail(synced.error());
+  const trajectory::SyncResult* sync = &synced->sync;
   MultiRun run;
   run.name = project.name;
   run.move_time = sync->move_time;
   run.slowest_axis = sync->slowest_axis;
-  for (const auto& a : axes) {
-    if (a.kind == io::AxisKind::kArm) {
-      run.motion_start = std::max(run.motion_start, a.arm.tip_motion.delay);
-    }
-  }
+  run.motion_start = synced->motion_start;
 
   // 2. The synchronised single-axis projects, run by the single-axis pipelines.
   for (std::size_t i = 0; i < axes.size(); ++i) {
     if (cancelled(options)) return multiCancelled();
     const io::AxisProject& a = axes[i];
     const std::string label = axisLabel(i, a.name);
-    auto p = io::axisProject(project, i);
+    auto p = applySync(project, i, *synced);
     if (!p) return fail(p.error());
     AxisRun ar;
     ar.name = a.name;
@@ -164,7 +216,6 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
     ar.sync = sync->axes[i];
     const trajectory::SyncAxisResult& s = ar.sync;
     if (a.kind == io::AxisKind::kBelt) {
-      p->belt.motion.v_max = s.v_max;
       ar.time_offset = run.motion_start;
       if (a.belt.motion.profile == trajectory::ProfileMode::kGrid && s.duration > 0 &&
           s.duration < run.move_time - 1e-9 * run.move_time) {
@@ -196,13 +247,6 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
         run.warnings.push_back({x.code, a.name + ": " + x.message});
       ar.belt = std::move(*br);
     } else {
-      arm::TipMotion& t = p->arm.tip_motion;
-      if (t.profile == arm::TipProfile::kBangBang) {
-        t.duration = run.move_time;
-      } else {
-        t.v_max = s.v_max;
-      }
-      t.delay = run.motion_start;  // every arm tip starts together
       ArmRunOptions ao;
       ao.cancel = options.cancel;
       auto rr = runArm(*p, ao);

@@ -87,6 +87,20 @@ TEST(RunMulti, EachAxisIsExactlyTheSingleAxisRunOfItsSynchronisedProject) {
   EXPECT_EQ(s.inertia_worst_axis, "wrist");
 }
 
+// The per-axis studies work on the axis as the multi run runs it (issue 20.8).
+TEST(RunMulti, TheSynchronisedAxisProjectIsTheOneTheRunRan) {
+  const io::Project p = twoAxisRun();
+  auto run = runMulti(p, quick());
+  ASSERT_TRUE(run) << run.error().message;
+  for (std::size_t i = 0; i < run->axes.size(); ++i) {
+    auto axis = synchronisedAxisProject(p, i);
+    ASSERT_TRUE(axis) << axis.error().message;
+    EXPECT_EQ(io::serializeProject(*axis), io::serializeProject(run->axes[i].project));
+  }
+  EXPECT_FALSE(synchronisedAxisProject(p, 2));
+  EXPECT_FALSE(synchronisedAxisProject(io::defaultProject(), 0));
+}
+
 TEST(RunMulti, TheInertiaStudyCoversTheTableAndItsWorstCaseIsIndependentlyReproduced) {
   const io::Project p = twoAxisRun();
   auto run = runMulti(p, quick());

@@ -31,7 +31,10 @@ StudyDialog* StudyController::show(QPointer<StudyDialog>& slot, bool tune) {
     slot = new StudyDialog(tune ? StudyDialog::Mode::kTune : StudyDialog::Mode::kRobustness,
                            presenter_, window_);
     slot->setAttribute(Qt::WA_DeleteOnClose);
-    if (tune) slot->setLimits(document_->project().belt.motion.motor_limits);
+    // The limits of what the study runs on: the belt project, or the multi's selected belt axis.
+    if (auto study = presenter_->studyProject(); tune && study) {
+      slot->setLimits(study->belt.motion.motor_limits);
+    }
     connect(slot, &StudyDialog::saveRequested, this, [this, tune] {
       auto record = tune ? presenter_->tuneRecord() : presenter_->robustnessRecord();
       if (record) experiments_->saveRecord(std::move(*record));

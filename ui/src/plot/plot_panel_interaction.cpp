@@ -193,6 +193,17 @@ std::optional<std::pair<QVector<double>, QVector<double>>> PlotPanel::graphData(
   for (auto* p : panels_) {
     if (p->spec->id != panel) continue;
     for (const auto& [s, g] : p->graphs) {
+      if (s->id == series) return std::make_pair(s->x, s->y);
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::pair<QVector<double>, QVector<double>>> PlotPanel::drawnData(
+    const QString& panel, const QString& series) const {
+  for (auto* p : panels_) {
+    if (p->spec->id != panel) continue;
+    for (const auto& [s, g] : p->graphs) {
       if (s->id != series) continue;
       QVector<double> x, y;
       for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {

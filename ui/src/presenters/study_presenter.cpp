@@ -4,7 +4,9 @@
 #include <QPointer>
 
 #include "flexteach/common/validate.hpp"
+#include "flexteach/pipeline/run_multi.hpp"
 #include "flexteach/pipeline/study_records.hpp"
+#include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 
 namespace flexteach::ui {
@@ -15,28 +17,48 @@ StudyPresenter::StudyPresenter(ProjectDocument* document, QObject* parent)
       job_({[this](bool busy) { emit busyChanged(busy); }, [this] { emit cancelled(); },
             [this](const QString& message) { emit failed(message); }}) {
   connect(document_, &ProjectDocument::parameterChanged, this, [this](const QString& key) {
-    if (key == QStringLiteral("compensation.gamma")) emit projectGammaChanged();
+    if (key.toStdString() == study_gamma_key_) emit projectGammaChanged();
   });
   connect(document_, &ProjectDocument::projectReset, this, &StudyPresenter::projectGammaChanged);
 }
 
+bool StudyPresenter::hasField(const std::string& key) const {
+  return !key.empty() && findProjectParam(document_->project(), key) != nullptr;
+}
+
 std::optional<double> StudyPresenter::projectGamma() const {
-  if (document_->kind() != io::ProjectKind::kBelt) return std::nullopt;
-  return document_->project().belt.compensation.gamma;
+  if (!hasField(study_gamma_key_)) return std::nullopt;
+  return document_->value(study_gamma_key_);
+}
+
+Result<io::Project> StudyPresenter::studyProject() const {
+  const io::Project& p = document_->project();
+  if (p.kind == io::ProjectKind::kBelt) return p;
+  if (p.kind == io::ProjectKind::kMulti && document_->editKind() == io::ProjectKind::kBelt) {
+    return pipeline::synchronisedAxisProject(p, document_->activeAxis());
+  }
+  return fail(ErrorCode::kInvalidArgument,
+              tr("The tuning and robustness studies work on belt projects and on the belt axes "
+                 "of multi-axis projects.")
+                  .toStdString());
 }
 
 template <typename T, typename Work, typename Done>
 void StudyPresenter::start(Work work, Done done) {
-  if (document_->kind() != io::ProjectKind::kBelt) {
-    emit failed(tr("The tuning and robustness studies work on belt projects."));
+  auto study = studyProject();
+  if (!study) {
+    emit failed(QString::fromStdString(study.error().message));
     return;
   }
+  // The γ field this study belongs to: "compensation.gamma", or "axes[i].compensation.gamma".
+  // A newer start cancels this one, so the pending key is always the running job's.
+  pending_gamma_key_ = document_->keyPrefix() + "compensation.gamma";
   // Progress arrives on a worker thread: forwarded through the event loop, dropped when stale.
   QPointer<StudyPresenter> self(this);
   job_.start<T>(
       this,
-      [work = std::move(work), project = document_->project(), self](
-          const std::atomic<bool>* cancel, quint64 generation) {
+      [work = std::move(work), project = *study, self](const std::atomic<bool>* cancel,
+                                                       quint64 generation) {
         pipeline::StudyProgress report = [self, generation](int d, int total) {
           QMetaObject::invokeMethod(
               self.data(),
@@ -47,7 +69,7 @@ void StudyPresenter::start(Work work, Done done) {
         };
         return work(project, report, cancel);
       },
-      [project = document_->project(), done = std::move(done)](auto result) mutable {
+      [project = *study, done = std::move(done)](auto result) mutable {
         done(std::move(project), std::move(result));
       });
 }
@@ -72,6 +94,7 @@ void StudyPresenter::runTune(const pipeline::TuneParams& params) {
       },
       [this](io::Project project, Outcome result) {
         tune_project_ = std::move(project);
+        study_gamma_key_ = pending_gamma_key_;
         tune_ = std::move(result.tune);
         max_limits_ = result.max;
         emit tuneFinished();
@@ -94,9 +117,11 @@ void StudyPresenter::runRobustness(const pipeline::RobustnessParams& params) {
 void StudyPresenter::cancel() { job_.cancel(); }
 
 bool StudyPresenter::applyRecommendedGamma() {
-  if (!tune_ || !tune_->recommended || document_->kind() != io::ProjectKind::kBelt) return false;
+  // The axis the study ran on, even if another axis is selected now; false when the project
+  // has changed so that the field is gone.
+  if (!tune_ || !tune_->recommended || !hasField(study_gamma_key_)) return false;
   // Session −1: its own undo step, never merged with a typed edit.
-  document_->setParameter("compensation.gamma", *gammaToApply(), -1);
+  document_->setParameter(study_gamma_key_, *gammaToApply(), -1);
   return true;
 }
 

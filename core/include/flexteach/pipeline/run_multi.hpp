@@ -145,6 +145,13 @@ struct MultiRunOptions {
 // project's γ, "grid_sync_early" when a grid-mode axis finishes before T_move.
 Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& options = {});
 
+// Axis `index` of a multi project as runMulti runs it: its single-axis project (io::axisProject)
+// synchronised — belt: motion.v_max stretched; arm: tip_motion.duration (bang-bang) or v_max,
+// and the common tip delay. What the per-axis studies (tune, robustness) work on, so their
+// figures are the multi run's. Errors: a project that is not multi or invalid, synchronise's,
+// an index out of range (kInvalidArgument).
+Result<io::Project> synchronisedAxisProject(const io::Project& project, std::size_t index);
+
 // The report of a multi run: {"name", "move_time_s", "motion_start_s", "slowest_axis",
 // "axes": [{"name", "kind", "stretch_factor", "min_move_time_s", "v_max", "move_time_s",
 // "residual_vibration", "peak_torque_Nm", "final_error", "settling_time_s", "inertia"?}],

@@ -106,7 +106,8 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_;
   QToolButton* cancel_;
   QMenu* recent_menu_ = nullptr;
-  QList<QAction*> belt_only_;  // Run menu: the studies that need a belt project
+  QList<QAction*> belt_only_;      // Run menu: the studies that need a belt project
+  QList<QAction*> per_belt_axis_;  // Tune, Robustness: a belt project or a multi's belt axis
   QTimer* progress_timer_ = nullptr;
   bool fit_next_ = true;
 };

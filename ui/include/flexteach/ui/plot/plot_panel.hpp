@@ -70,8 +70,11 @@ class PlotPanel : public QWidget {
   bool exportPng(const QString& path, int width, int height);
   bool exportPdf(const QString& path, int width, int height);
 
-  // For tests: what a graph holds, and the markers of a panel (x, y).
+  // For tests: the series a graph plots (x, y), the points QCustomPlot holds for it (the same
+  // for a short series, its min/max reduction for a long one), and the markers of a panel.
   [[nodiscard]] std::optional<std::pair<QVector<double>, QVector<double>>> graphData(
+      const QString& panel, const QString& series) const;
+  [[nodiscard]] std::optional<std::pair<QVector<double>, QVector<double>>> drawnData(
       const QString& panel, const QString& series) const;
   [[nodiscard]] std::vector<std::pair<double, double>> markerPositions(const QString& panel) const;
   // The vertical lines drawn in a panel (x) and the labels shown (top panel only).

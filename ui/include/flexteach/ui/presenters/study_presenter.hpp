@@ -6,6 +6,7 @@
 // undoable edit) and stores a study in the experiment log.
 
 #include <optional>
+#include <string>
 
 #include <QObject>
 #include <QString>
@@ -28,7 +29,8 @@ class StudyPresenter : public QObject {
  public:
   explicit StudyPresenter(ProjectDocument* document, QObject* parent = nullptr);
 
-  // Starts a study on the project as it is now (cancelling one that runs). Belt projects only:
+  // Starts a study on the project as it is now (cancelling one that runs). Belt projects, and
+  // the selected belt axis of a multi-axis project (synchronised, as the multi run runs it):
   // failed() otherwise.
   void runTune(const pipeline::TuneParams& params);
   void runRobustness(const pipeline::RobustnessParams& params);
@@ -50,6 +52,9 @@ class StudyPresenter : public QObject {
   // Sets compensation.gamma to the recommendation (one undo step); false when there is none or
   // the project has changed kind since.
   bool applyRecommendedGamma();
+  // The project a study runs on: the belt project, or the selected belt axis of a multi-axis
+  // project synchronised as the multi run runs it; an error message otherwise.
+  [[nodiscard]] Result<io::Project> studyProject() const;
   // The project's γ now [rad/s] (belt projects; nullopt otherwise): the Tune plot's markers
   // compare it with the γ the study started from.
   [[nodiscard]] std::optional<double> projectGamma() const;
@@ -67,12 +72,15 @@ class StudyPresenter : public QObject {
   void cancelled();
 
  private:
+  [[nodiscard]] bool hasField(const std::string& key) const;
   template <typename T, typename Work, typename Done>
   void start(Work work, Done done);
 
   ProjectDocument* document_;
   BackgroundJob job_;
   io::Project tune_project_, robustness_project_;  // what each result was computed on
+  std::string pending_gamma_key_;                  // the γ field of the running study
+  std::string study_gamma_key_;  // the γ field of the tune result (an axis' of a multi)
   std::optional<pipeline::TuneResult> tune_;
   std::optional<pipeline::MaxLimitsResult> max_limits_;
   std::optional<pipeline::RobustnessResult> robustness_;
