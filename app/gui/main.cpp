@@ -128,6 +128,8 @@ int main(int argc, char** argv) {
   int status = 1;
   const QString path = to_report ? parser.value(report) : parser.value(screenshot);
   auto* runner = window.runPresenter();
+  // The report carries what an edit's re-run leaves out (a multi project's safe γ).
+  if (to_report) runner->runNow(window.document()->project(), true);
   // Saved once the run has settled and the experiment log's table has arrived.
   bool settled = false;
   QObject::connect(runner, &flexteach::ui::RunPresenter::settled, &app, [&] { settled = true; });

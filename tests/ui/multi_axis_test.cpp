@@ -2,6 +2,7 @@
 // with one legend group per axis, metrics per axis and for the load-inertia study.
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
@@ -118,6 +119,25 @@ TEST(MultiAxisWindow, RunsPlotsEveryAxisAndEditsTheChosenOne) {
   EXPECT_TRUE(text.contains(QStringLiteral("Common move time"))) << text.toStdString();
   EXPECT_TRUE(text.contains(QStringLiteral("Load inertia wrist")));
   EXPECT_TRUE(text.contains(QStringLiteral("Safe γ")));
+  // Issue 22: an edit's re-run leaves the costly safe-γ search out; Run → Search Safe γ does it.
+  EXPECT_TRUE(text.contains(QStringLiteral("not searched"))) << text.toStdString();
+  ASSERT_TRUE(run->axes[1].inertia);
+  EXPECT_FALSE(run->axes[1].inertia->safe_gamma_searched);
+  QAction* search = nullptr;
+  for (QAction* a : window.findChildren<QAction*>()) {
+    if (a->text().startsWith(QStringLiteral("Search &Safe γ"))) search = a;
+  }
+  ASSERT_NE(search, nullptr);
+  ASSERT_TRUE(search->isEnabled());
+  search->trigger();
+  ASSERT_TRUE(waitFor(
+      [&] {
+        const auto m = window.runPresenter()->lastResult().multi;
+        return idle() && m && m->axes[1].inertia && m->axes[1].inertia->safe_gamma_searched;
+      },
+      60000));
+  const QString searched = metricsText(window.metricsView()->report());
+  EXPECT_FALSE(searched.contains(QStringLiteral("not searched"))) << searched.toStdString();
 
   // The axis chooser: choose the wrist, its K_L shows, an edit changes the wrist only.
   QComboBox* box = window.parameterPanel()->axisBox();

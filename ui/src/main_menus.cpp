@@ -124,6 +124,11 @@ void MainWindow::createMenus() {
   run->addAction(tr("Run &Now"), QKeySequence(Qt::Key_F5), this,
                  [this] { runner_->runNow(document_->project()); });
   run->addAction(tr("&Cancel Run"), QKeySequence(Qt::Key_Escape), runner_, &RunPresenter::cancel);
+  multi_only_ = {run->addAction(tr("Search &Safe γ (Load-Inertia Axes)"), QKeySequence(Qt::Key_F6),
+                                this, [this] { runner_->runNow(document_->project(), true); })};
+  multi_only_.front()->setToolTip(
+      tr("Multi-axis projects: the largest γ that keeps every J_L of a load_inertia_table axis "
+         "within the threshold (a scan of full runs, left out of an edit's re-run)"));
   run->addSeparator();
   per_belt_axis_ = {run->addAction(tr("&Tune γ…"), studies_, &StudyController::showTune),
                     run->addAction(tr("&Robustness…"), studies_, &StudyController::showRobustness)};
@@ -165,6 +170,7 @@ void MainWindow::updateKindActions() {
     a->setToolTip(belt ? QString() : why);
     a->setStatusTip(belt ? QString() : why);
   }
+  for (QAction* a : multi_only_) a->setEnabled(kind == io::ProjectKind::kMulti);
   // Tune and Robustness also study the selected belt axis of a multi-axis project, as the
   // multi run runs it (pipeline::synchronisedAxisProject).
   const bool belt_axis = document_->editKind() == io::ProjectKind::kBelt;

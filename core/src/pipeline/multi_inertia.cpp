@@ -132,6 +132,7 @@ Result<InertiaStudy> inertiaStudy(const io::Project& project, const BeltRun& run
     s.safe_gamma_reason = "not searched";
     return s;
   }
+  s.safe_gamma_searched = true;
 
   // Safe γ: log scan from the gentlest γ up; the first failure bounds the answer.
   const belt::BeltParams& d = project.belt.drive;

@@ -126,6 +126,10 @@ MetricsReport multiMetricsReport(const pipeline::MultiRun& run) {
       b.num(QObject::tr("Safe γ for the whole range"), *in.safe_gamma, QStringLiteral("rad/s"),
             QString::fromStdString(in.safe_gamma_reason),
             *in.safe_gamma >= in.gamma ? Severity::kGood : Severity::kWarning);
+    } else if (!in.safe_gamma_searched) {
+      b.add(QObject::tr("Safe γ for the whole range"), QObject::tr("not searched"), QString(),
+            QObject::tr("A scan of full runs, left out of an edit's re-run: Run → Search Safe γ "
+                        "(F6)"));
     } else {
       b.add(QObject::tr("Safe γ for the whole range"), QObject::tr("none"), QString(),
             QString::fromStdString(in.safe_gamma_reason), Severity::kWarning);

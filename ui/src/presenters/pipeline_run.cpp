@@ -14,6 +14,7 @@ RunFunction pipelineRunFunction() {
       pipeline::MultiRunOptions options;
       options.cancel = &control.cancel;
       options.threads = std::clamp(QThread::idealThreadCount(), 1, 8);
+      options.safe_gamma = control.full;  // on demand: Run → Search Safe γ, the report
       auto run = pipeline::runMulti(project, options);
       if (run) {
         outcome.multi = std::make_shared<const pipeline::MultiRun>(std::move(*run));

@@ -32,6 +32,7 @@ RunPresenter::~RunPresenter() {
 
 void RunPresenter::request(const io::Project& project) {
   pending_ = project;
+  pending_full_ = false;
   ++generation_;  // any result still running is stale from now on
   // Leading edge: an edit after a quiet spell runs at once, so the frame follows the edit
   // (issue 8: edit-to-frame). Edits within the interval are coalesced into one run when it ends;
@@ -44,8 +45,9 @@ void RunPresenter::request(const io::Project& project) {
   updateBusy();
 }
 
-void RunPresenter::runNow(const io::Project& project) {
+void RunPresenter::runNow(const io::Project& project, bool full) {
   pending_ = project;
+  pending_full_ = full;
   ++generation_;
   debounce_.stop();
   startPending();
@@ -80,6 +82,8 @@ void RunPresenter::startPending() {
   setErrors({});
 
   auto control = std::make_shared<RunControl>();
+  control->full = pending_full_;
+  pending_full_ = false;
   control_ = control;
   running_generation_ = generation;
   auto* watcher = new QFutureWatcher<RunOutcome>(this);

@@ -75,6 +75,8 @@ struct InertiaStudy {
   std::optional<double> safe_gamma;          // rad/s
   std::optional<double> safe_gamma_fails;    // rad/s, smallest γ found to fail
   bool safe_gamma_at_scan_edge = false;
+  bool safe_gamma_searched =
+      false;  // MultiRunOptions::safe_gamma (else the fields above are empty)
   double gamma_min = 0.0, gamma_max = 0.0;  // rad/s, the scan range used
   std::string safe_gamma_reason;            // why (or why none), for people
   [[nodiscard]] const InertiaSample& worstSample() const { return samples.at(worst); }

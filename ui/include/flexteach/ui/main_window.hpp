@@ -108,6 +108,7 @@ class MainWindow : public QMainWindow {
   QMenu* recent_menu_ = nullptr;
   QList<QAction*> belt_only_;      // Run menu: the studies that need a belt project
   QList<QAction*> per_belt_axis_;  // Tune, Robustness: a belt project or a multi's belt axis
+  QList<QAction*> multi_only_;     // Search Safe γ
   QTimer* progress_timer_ = nullptr;
   bool fit_next_ = true;
 };

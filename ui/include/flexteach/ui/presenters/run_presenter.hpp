@@ -41,6 +41,9 @@ struct RunOutcome {
 struct RunControl {
   std::atomic<bool> cancel{false};
   std::atomic<double> progress{-1.0};
+  // Also the costly searches an edit's re-run leaves out (multi: the safe γ of the load-inertia
+  // axes, ~0.2 s a run, issue 22): Run → Search Safe γ and the report ask for them.
+  bool full = false;
 };
 
 using RunFunction = std::function<RunOutcome(const io::Project&, RunControl& control)>;
@@ -73,8 +76,8 @@ class RunPresenter : public QObject {
   // Invalid parameters are reported through fieldErrorsChanged and nothing runs (the last valid
   // result stays on screen).
   void request(const io::Project& project);
-  // The same without the debounce delay.
-  void runNow(const io::Project& project);
+  // The same without the debounce delay; `full`: with the costly searches (RunControl::full).
+  void runNow(const io::Project& project, bool full = false);
   // Stops the run in flight (its result is dropped).
   void cancel();
 
@@ -114,6 +117,7 @@ class RunPresenter : public QObject {
   QTimer debounce_;
   bool adaptive_debounce_ = true;
   std::optional<io::Project> pending_;
+  bool pending_full_ = false;
   std::shared_ptr<RunControl> control_;
   quint64 generation_ = 0;
   quint64 running_generation_ = 0;
