@@ -1,5 +1,8 @@
-// GUI edit-to-frame benchmark (issue 8): the real MainWindow on the paper's project, offscreen.
-// 100 times: edit compensation.gamma (alternating between two values) through the signal the
+// GUI edit-to-frame benchmark (issues 8, 23): the real MainWindow offscreen, on the paper's belt
+// (compensation.gamma 140 ↔ 130 rad/s) and on P2's arm with its payload (arm.M_p 0.12 ↔ 0.1 kg).
+// `bench_gui [belt|arm]` runs one case (default both); FLEXTEACH_BENCH_EDITS sets the number of
+// edits (default 100).
+// 100 times: edit the case's field (alternating between two values) through the signal the
 // parameter table emits (ParameterPanel::editRequested, i.e. the same path as typing into the
 // field), then run the event loop until the plot has been replotted with the new run
 // (RunPresenter::beltRunReady for this edit's generation, then QCustomPlot::afterReplot), and
@@ -29,6 +32,7 @@
 #include "flexteach/common/process_tuning.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/ui/main_window.hpp"
+#include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/presenters/run_presenter.hpp"
@@ -39,10 +43,36 @@ namespace {
 
 using namespace flexteach;
 
-constexpr int kEdits = 100;
+constexpr int kDefaultEdits = 100;
 constexpr int kTimeoutMs = 30000;  // per edit: a hung run fails the benchmark instead of hanging
-const char* const kKey = "compensation.gamma";
-constexpr double kGammaA = 140.0, kGammaB = 130.0;  // rad/s; the paper's is 130
+
+struct Case {
+  const char* name;     // the benchmark's name in the JSON line
+  const char* example;  // embedded example file, "" for io::defaultProject()
+  const char* key;      // the field edited
+  double a, b;          // the two values it alternates between (b: the example's own)
+};
+constexpr Case kCases[] = {
+    {"gui_edit_to_frame", "", "compensation.gamma", 140.0, 130.0},
+    {"gui_arm_edit_to_frame", "paper-arm-payload.json", "arm.M_p", 0.12, 0.1},
+};
+
+int edits() {
+  const char* e = std::getenv("FLEXTEACH_BENCH_EDITS");
+  const int n = e ? std::atoi(e) : kDefaultEdits;
+  return n > 0 ? n : kDefaultEdits;
+}
+
+io::Project projectOf(const Case& c) {
+  if (c.example[0] == '\0') return io::defaultProject();
+  for (const auto& e : io::embeddedExamples()) {
+    if (e.file_name == c.example) {
+      if (auto p = io::parseProject(e.json)) return *p;
+    }
+  }
+  std::fprintf(stderr, "bench_gui: example %s is not embedded\n", c.example);
+  std::exit(1);
+}
 
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
@@ -90,21 +120,22 @@ struct Pass {
 };
 
 // debounce_ms < 0: the presenter's own (adaptive) interval, as shipped.
-bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
+bool measure(ui::MainWindow& window, const Case& c, int debounce_ms, Pass& out) {
   auto* runner = window.runPresenter();
   if (debounce_ms >= 0) runner->setDebounce(debounce_ms);
   int session = 1000;
-  for (int i = 0; i < kEdits; ++i) {
-    const double value = i % 2 == 0 ? kGammaA : kGammaB;
+  const int n = edits();
+  for (int i = 0; i < n; ++i) {
+    const double value = i % 2 == 0 ? c.a : c.b;
     // Set by the first replot after the presenter accepted this edit's result. The window
     // replots synchronously inside its beltRunReady slot, after the presenter stored the result.
     const quint64 before = runner->acceptedGeneration();
     bool replotted = false;
     const auto c_replot =
         QObject::connect(window.plotPanel()->plot(), &QCustomPlot::afterReplot, &window, [&] {
-          const auto& last = runner->lastResult().belt;
-          if (runner->acceptedGeneration() > before && last &&
-              last->project.compensation.gamma == value) {
+          const auto& last = runner->lastResult();
+          if (runner->acceptedGeneration() > before && last.project &&
+              ui::paramValue(*last.project, c.key) == value) {
             replotted = true;
           }
         });
@@ -113,14 +144,14 @@ bool measure(ui::MainWindow& window, int debounce_ms, Pass& out) {
     timer.start();
     // The parameter table's signal: MainWindow forwards it to ProjectDocument::setParameter,
     // whose valuesChanged makes the presenter request a run.
-    emit window.parameterPanel()->editRequested(QString::fromLatin1(kKey), value, ++session);
+    emit window.parameterPanel()->editRequested(QString::fromLatin1(c.key), value, ++session);
     const bool ok = waitUntil(window, [&] { return replotted; });
     const double ms = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
     const double cpu_ms = processCpuMs() - cpu0;
     QObject::disconnect(c_replot);
     if (!ok) {
-      std::fprintf(stderr, "bench_gui: edit %d (gamma = %g) was not replotted within %d ms\n", i,
-                   value, kTimeoutMs);
+      std::fprintf(stderr, "bench_gui: edit %d (%s = %g) was not replotted within %d ms\n", i,
+                   c.key, value, kTimeoutMs);
       return false;
     }
     out.ms.push_back(ms);
@@ -145,6 +176,36 @@ void print(const char* name, bool shipped, int debounce_ms, bool default_heap, c
   std::fflush(stdout);
 }
 
+int runCase(const Case& c, QTemporaryDir& dir, bool default_heap) {
+  ui::MainWindow window(projectOf(c), nullptr, ui::pipelineRunFunction(),
+                        dir.filePath(QStringLiteral("experiments-%1.sqlite").arg(c.name)));
+  window.setAttribute(Qt::WA_DontShowOnScreen);
+  window.resize(1400, 900);
+  window.show();
+  // The first run (the window starts one for its project) and its replot.
+  if (!waitUntil(window, [&] {
+        auto* r = window.runPresenter();
+        return !r->isBusy() && r->runsInFlight() == 0 && r->lastResult().project != nullptr;
+      })) {
+    std::fprintf(stderr, "bench_gui: the first run of %s did not finish\n", c.name);
+    return 1;
+  }
+  QApplication::processEvents();
+  int status = 0;
+  for (const int debounce : {-1, 0}) {
+    Pass p;
+    if (!measure(window, c, debounce, p)) {
+      status = 1;
+      break;
+    }
+    // As shipped, the interval the presenter adapted to (the runs' wall time, 16 … 120 ms).
+    print(c.name, debounce < 0, debounce < 0 ? window.runPresenter()->debounce() : debounce,
+          default_heap, p);
+  }
+  window.document()->undoStack()->setClean();  // no "save changes?" on the way out
+  return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,32 +222,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_gui: no temporary directory\n");
     return 1;
   }
-  ui::MainWindow window(io::defaultProject(), nullptr, ui::pipelineRunFunction(),
-                        dir.filePath(QStringLiteral("experiments.sqlite")));
-  window.setAttribute(Qt::WA_DontShowOnScreen);
-  window.resize(1400, 900);
-  window.show();
-  // The first run (the window starts one for its project) and its replot.
-  if (!waitUntil(window, [&] {
-        auto* r = window.runPresenter();
-        return !r->isBusy() && r->runsInFlight() == 0 && r->lastResult().belt != nullptr;
-      })) {
-    std::fprintf(stderr, "bench_gui: the first run did not finish\n");
-    return 1;
-  }
-  QApplication::processEvents();
-
+  const std::string only = argc > 1 ? argv[1] : "";
   int status = 0;
-  for (const int debounce : {-1, 0}) {
-    Pass p;
-    if (!measure(window, debounce, p)) {
-      status = 1;
-      break;
-    }
-    // As shipped, the interval the presenter adapted to (the runs' wall time, 16 … 120 ms).
-    print("gui_edit_to_frame", debounce < 0,
-          debounce < 0 ? window.runPresenter()->debounce() : debounce, default_heap, p);
+  for (const Case& c : kCases) {
+    const bool arm = std::string(c.key).rfind("arm.", 0) == 0;
+    if (!only.empty() && only != (arm ? "arm" : "belt")) continue;
+    if (runCase(c, dir, default_heap) != 0) status = 1;
   }
-  window.document()->undoStack()->setClean();  // no "save changes?" on the way out
   return status;
 }

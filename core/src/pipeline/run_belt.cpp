@@ -1,5 +1,7 @@
 #include "flexteach/pipeline/run_belt.hpp"
 
+#include "flexteach/pipeline/belt_run_check.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -413,6 +415,8 @@ Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& option
                        " Hz: the load will vibrate"});
     }
   }
+  // Never a normal-looking report of rounding (belt_run_check.hpp).
+  if (auto check = checkBeltRun(run, options); !check) return fail(check.error());
   run.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
