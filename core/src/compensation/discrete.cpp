@@ -1,3 +1,4 @@
+#include "flexteach/common/demand.hpp"
 #include "flexteach/compensation/compensator.hpp"
 
 namespace flexteach::compensation {
@@ -25,7 +26,7 @@ Result<lti::StateSpace> compensatorStateSpace(const Compensator& f) {
   }
   ss.D = Eigen::VectorXd::Constant(1, p4 * g4);
   if (f.P.degree() > 4) {
-    return fail(ErrorCode::kInternal, "compensator numerator of degree > 4 with R = 1");
+    return FLEXTEACH_BUG("compensator numerator of degree > 4 with R = 1");
   }
   return ss;
 }

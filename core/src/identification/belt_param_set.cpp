@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fit_common.hpp"
+#include "flexteach/common/demand.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/identification/identify_belt.hpp"
 
@@ -118,6 +119,7 @@ double getParam(const belt::BeltParams& b, BeltParam p) {
     case BeltParam::kKv:
       return b.Kv;
   }
+  FLEXTEACH_DEMAND(false, "getParam: a BeltParam outside the enumeration");
   return 0.0;
 }
 
@@ -142,6 +144,7 @@ void setParam(belt::BeltParams& b, BeltParam p, double value) {
       b.Kv = value;
       return;
   }
+  FLEXTEACH_DEMAND(false, "setParam: a BeltParam outside the enumeration");
 }
 
 std::vector<BeltParam> defaultFreeParams() {

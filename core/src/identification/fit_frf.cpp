@@ -1,6 +1,7 @@
 // fitFrf: the minimisation and the fitted channels (the statistics: fit_frf_statistics.cpp).
 
 #include "flexteach/identification/fit_frf.hpp"
+#include "flexteach/common/demand.hpp"
 
 #include <cmath>
 #include <limits>
@@ -54,7 +55,7 @@ Result<Minimum> minimise(FrfProblem& problem, const std::vector<Eigen::VectorXd>
   }
   if (best.status == ImproperInputParameters || best.status == UserAsked ||
       best.status == NotStarted) {
-    return fail(ErrorCode::kInternal, "Levenberg–Marquardt refused its input");
+    return FLEXTEACH_BUG("Levenberg–Marquardt refused its input");
   }
   return best;
 }

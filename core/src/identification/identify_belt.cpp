@@ -1,4 +1,5 @@
 #include "flexteach/identification/identify_belt.hpp"
+#include "flexteach/common/demand.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -114,7 +115,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
                     " evaluations; check the channel mapping, the units and the starting project");
   }
   if (status == ImproperInputParameters || status == UserAsked || status == NotStarted) {
-    return fail(ErrorCode::kInternal, "Levenberg–Marquardt refused its input");
+    return FLEXTEACH_BUG("Levenberg–Marquardt refused its input");
   }
 
   IdentifyResult out;
