@@ -41,6 +41,15 @@ QString exampleTitle(const io::ExampleProject& e) {
 }  // namespace
 
 void MainWindow::createMenus() {
+  createFileMenu();
+  createEditMenu();
+  createViewMenu();
+  createRunMenu();
+  experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));
+  createHelpMenu();
+}
+
+void MainWindow::createFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("New &Belt Project"), QKeySequence::New, this,
                   [this] { files_->newProject(io::ProjectKind::kBelt); });
@@ -73,7 +82,9 @@ void MainWindow::createMenus() {
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
   connect(files_, &FileController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
   rebuildRecentMenu();
+}
 
+void MainWindow::createEditMenu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -84,7 +95,9 @@ void MainWindow::createMenus() {
   edit->addSeparator();
   edit->addAction(tr("&Copy Metrics"), QKeySequence(tr("Ctrl+Shift+C")), this,
                   &MainWindow::copyMetrics);
+}
 
+void MainWindow::createViewMenu() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QMenu* panels = view->addMenu(tr("&Plot Panels"));
   // Built from the panels on screen, so belt and arm projects each list their own.
@@ -119,7 +132,9 @@ void MainWindow::createMenus() {
       saveTheme(t);
     });
   }
+}
 
+void MainWindow::createRunMenu() {
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run->addAction(tr("Run &Now"), QKeySequence(Qt::Key_F5), this,
                  [this] { runner_->runNow(document_->project()); });
@@ -142,9 +157,9 @@ void MainWindow::createMenus() {
   connect(document_, &ProjectDocument::projectReset, this, &MainWindow::updateKindActions);
   connect(document_, &ProjectDocument::activeAxisChanged, this, &MainWindow::updateKindActions);
   updateKindActions();
+}
 
-  experiments_->addMenu(menuBar()->addMenu(tr("E&xperiments")));
-
+void MainWindow::createHelpMenu() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About FlexTeach"), this, [this] {
     QMessageBox::about(

@@ -47,6 +47,22 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
       metrics_(new MetricsView(this)) {
   setObjectName(QStringLiteral("mainWindow"));
   setCentralWidget(plot_);
+  createDocksAndControllers(database);
+  createStatusBar();
+  connectDocument();
+  connectRunner();
+  connectMessages();
+  createMenus();
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
+  dock_layout_->sync();
+  document_->reset(std::move(project), QString());
+}
+
+// The docks around the plot, and the controllers of the menus' dialogs.
+void MainWindow::createDocksAndControllers(const QString& database) {
   auto dock = [this](QWidget* w, const QString& title, const QString& name, Qt::DockWidgetArea a) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
@@ -72,7 +88,14 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   frf_ = new FrfController(this, document_, experiments_->presenter());
   reporter_ = new ReportController(this, document_, runner_, experiments_->presenter(), exporter_);
   reporter_->setFrequencyResponse(frf_->presenter());
+  connect(experiments_->presenter(), &ExperimentsPresenter::measurementLoaded, identify_,
+          &IdentifyController::showMeasurement);
+  connect(experiments_, &ExperimentsController::frequencyResponseRequested, frf_,
+          &FrfController::showRun);
+}
 
+// Status text, the run's progress and its Cancel button.
+void MainWindow::createStatusBar() {
   status_ = new QLabel(this);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 0);
@@ -92,7 +115,10 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
+}
 
+// Parameter edits go to the document; its changes to the fields and to the runner.
+void MainWindow::connectDocument() {
   connect(params_, &ParameterPanel::editRequested, document_,
           [this](const QString& key, double v, int session) {
             document_->setParameter(document_->keyPrefix() + key.toStdString(), v, session);
@@ -120,6 +146,9 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
     runner_->request(document_->project());
   });
   connect(document_, &ProjectDocument::stateChanged, this, &MainWindow::updateTitle);
+}
+
+void MainWindow::connectRunner() {
   connect(runner_, &RunPresenter::beltRunReady, this, &MainWindow::showBeltRun);
   connect(runner_, &RunPresenter::armRunReady, this, &MainWindow::showArmRun);
   connect(runner_, &RunPresenter::multiRunReady, this, &MainWindow::showMultiRun);
@@ -130,36 +159,22 @@ MainWindow::MainWindow(io::Project project, QWidget* parent, RunFunction run,
   connect(metrics_, &MetricsView::copyRequested, this, &MainWindow::copyMetrics);
   connect(experiments_->presenter(), &ExperimentsPresenter::overlaysChanged, this,
           &MainWindow::redrawLastRun);
-  connect(experiments_, &ExperimentsController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
-  connect(shapers_, &ShapersController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
-  connect(studies_, &StudyController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
-  connect(profiles_, &ProfileCompareController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
-  connect(experiments_->presenter(), &ExperimentsPresenter::measurementLoaded, identify_,
-          &IdentifyController::showMeasurement);
-  connect(experiments_, &ExperimentsController::frequencyResponseRequested, frf_,
-          &FrfController::showRun);
-  connect(frf_, &FrfController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
-  connect(excitation_, &ExcitationController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
-  connect(identify_, &IdentifyController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 6000); });
-  connect(exporter_, &ExportController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 8000); });
-  connect(reporter_, &ReportController::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 8000); });
+}
 
-  createMenus();
-  QSettings settings;
-  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
-  dock_layout_->sync();
-  document_->reset(std::move(project), QString());
+// Every controller's one-line messages go to the status bar for a few seconds.
+void MainWindow::connectMessages() {
+  auto show = [this](int ms) {
+    return [this, ms](const QString& text) { statusBar()->showMessage(text, ms); };
+  };
+  connect(experiments_, &ExperimentsController::message, this, show(6000));
+  connect(shapers_, &ShapersController::message, this, show(6000));
+  connect(studies_, &StudyController::message, this, show(6000));
+  connect(profiles_, &ProfileCompareController::message, this, show(6000));
+  connect(frf_, &FrfController::message, this, show(6000));
+  connect(excitation_, &ExcitationController::message, this, show(6000));
+  connect(identify_, &IdentifyController::message, this, show(6000));
+  connect(exporter_, &ExportController::message, this, show(8000));
+  connect(reporter_, &ReportController::message, this, show(8000));
 }
 
 MainWindow::~MainWindow() = default;

@@ -71,7 +71,17 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
-  void createMenus();
+  void createDocksAndControllers(const QString& database);
+  void createStatusBar();
+  void connectDocument();
+  void connectRunner();
+  void connectMessages();
+  void createMenus();  // File, Edit, View, Run, Experiments, Help
+  void createFileMenu();
+  void createEditMenu();
+  void createViewMenu();
+  void createRunMenu();
+  void createHelpMenu();
   void rebuildRecentMenu();
   // Enables the belt-only studies for belt projects only (they explain why otherwise).
   void updateKindActions();
