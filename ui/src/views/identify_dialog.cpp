@@ -44,15 +44,26 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
     : QDialog(parent), presenter_(presenter) {
   setObjectName(QStringLiteral("identifyDialog"));
   setWindowTitle(tr("Identify the Belt Model from a Measured Log"));
+  // In tab order: the form, the results, the buttons.
+  QFormLayout* form = buildForm();
+  createResultWidgets();
+  buildLayout(form);
+  connectControls();
+  if (presenter_->hasLog()) fillColumns();
+  if (presenter_->result()) showResult();
+}
+
+// The log, its column mapping, the free parameters and the Fit row.
+QFormLayout* IdentifyDialog::buildForm() {
   auto* form = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
   path_ = new QLineEdit(this);
   path_->setPlaceholderText(
       tr("CSV or TwinCAT Scope log: type a path and press Enter, or Browse…"));
-  auto* browse = new QPushButton(tr("Browse…"), this);
+  browse_ = new QPushButton(tr("Browse…"), this);
   auto* file_row = new QHBoxLayout;
   file_row->addWidget(path_, 1);
-  file_row->addWidget(browse);
+  file_row->addWidget(browse_);
   form->addRow(tr("Measured log"), file_row);
   for (int i = 0; i < 4; ++i) {
     boxes_[i] = new QComboBox(this);
@@ -83,7 +94,11 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   run_row->addWidget(cancel_);
   run_row->addWidget(progress_, 1);
   form->addRow(run_row);
+  return form;
+}
 
+// The identified table, the fit plot and the summary.
+void IdentifyDialog::createResultWidgets() {
   // The interval's half-width in the parameter's unit, and apart from it the same relative to
   // the value: one column for one kind of number.
   table_ = new QTableWidget(0, 6, this);
@@ -106,15 +121,17 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   summary_->setText(
       tr("Fits the belt model to the measured motor and/or load position by "
          "least squares; the intervals are 95 % (from the Jacobian)."));
+}
 
+void IdentifyDialog::buildLayout(QFormLayout* form) {
   apply_ = new QPushButton(tr("Use Identified Model"), this);
   apply_->setEnabled(false);
   apply_->setToolTip(tr("Sets the identified values on the open project (one undo step)."));
-  auto* close = new QPushButton(tr("Close"), this);
+  close_ = new QPushButton(tr("Close"), this);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(apply_);
   buttons->addStretch(1);
-  buttons->addWidget(close);
+  buttons->addWidget(close_);
 
   auto* left = new QVBoxLayout;
   left->addLayout(form);
@@ -127,10 +144,12 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   layout->addWidget(summary_);
   layout->addLayout(buttons);
   resize(1250, 760);
+}
 
+void IdentifyDialog::connectControls() {
   // Enter in the path field loads the log; it must not also press a default button (Fit).
   for (QPushButton* b : findChildren<QPushButton*>()) b->setAutoDefault(false);
-  connect(browse, &QPushButton::clicked, this, &IdentifyDialog::browse);
+  connect(browse_, &QPushButton::clicked, this, &IdentifyDialog::browse);
   connect(path_, &QLineEdit::returnPressed, this, [this] {
     const QString typed = path_->text().trimmed();
     if (!typed.isEmpty() && typed != presenter_->logPath()) setLogPath(typed);
@@ -138,7 +157,7 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
   connect(fit_, &QPushButton::clicked, this, [this] { presenter_->run(columns(), freeParams()); });
   connect(cancel_, &QPushButton::clicked, presenter_, &IdentifyPresenter::cancel);
   connect(apply_, &QPushButton::clicked, presenter_, &IdentifyPresenter::applyIdentified);
-  connect(close, &QPushButton::clicked, this, &QDialog::close);
+  connect(close_, &QPushButton::clicked, this, &QDialog::close);
   connect(presenter_, &IdentifyPresenter::logLoaded, this, &IdentifyDialog::fillColumns);
   connect(presenter_, &IdentifyPresenter::busyChanged, this, &IdentifyDialog::setBusy);
   connect(presenter_, &IdentifyPresenter::finished, this, &IdentifyDialog::showResult);
@@ -146,8 +165,6 @@ IdentifyDialog::IdentifyDialog(IdentifyPresenter* presenter, QWidget* parent)
           [this](const QString& m) { summary_->setText(tr("The fit failed: %1").arg(m)); });
   connect(presenter_, &IdentifyPresenter::cancelled, this,
           [this] { summary_->setText(tr("Cancelled.")); });
-  if (presenter_->hasLog()) fillColumns();
-  if (presenter_->result()) showResult();
 }
 
 bool IdentifyDialog::setLogPath(const QString& path) { return presenter_->loadLog(path); }

@@ -1,8 +1,9 @@
 #pragma once
 // Run → Identify Model…: choose a measured log, map its columns (prefilled by the guess), pick
 // the free parameters, Fit (progress, Cancel), then the table parameter / project / identified /
-// ±95 % interval / unit / relative, the fit plot (measured vs model and the residual) and "Use Identified Model".
-// Passive: the IdentifyPresenter reads the log, fits and applies; the dialog shows what it holds.
+// ±95 % interval / unit / relative, the fit plot (measured vs model and the residual) and "Use
+// Identified Model". Passive: the IdentifyPresenter reads the log, fits and applies; the dialog
+// shows what it holds.
 
 #include <vector>
 
@@ -15,6 +16,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QFormLayout;
 class QProgressBar;
 class QPushButton;
 class QTableWidget;
@@ -48,6 +50,10 @@ class IdentifyDialog : public QDialog {
   [[nodiscard]] QString summaryText() const;
 
  private:
+  QFormLayout* buildForm();
+  void createResultWidgets();
+  void buildLayout(QFormLayout* form);  // and the buttons
+  void connectControls();
   void browse();
   void fillColumns();
   void showResult();
@@ -58,6 +64,7 @@ class IdentifyDialog : public QDialog {
   QComboBox* boxes_[4] = {};  // time, input, motor, load
   QCheckBox* free_[identification::kBeltParamCount] = {};
   QPushButton *fit_ = nullptr, *cancel_ = nullptr, *apply_ = nullptr;
+  QPushButton *browse_ = nullptr, *close_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QTableWidget* table_ = nullptr;
   QLabel* summary_ = nullptr;
