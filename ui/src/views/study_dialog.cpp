@@ -43,6 +43,32 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
   const bool tune = mode == Mode::kTune;
   setObjectName(tune ? QStringLiteral("tuneDialog") : QStringLiteral("robustnessDialog"));
   setWindowTitle(tune ? tr("Tune the Filter Pole γ") : tr("Robustness to Model Errors"));
+  QWidget* settings = buildSettings();  // in tab order: settings, results, buttons
+  createResultWidgets();
+  QHBoxLayout* buttons = buildButtons();
+  auto* left = new QVBoxLayout;
+  left->addWidget(settings);
+  left->addStretch(1);
+  auto* plots = new QVBoxLayout;
+  plots->addWidget(plot_, 3);
+  plots->addWidget(mc_plot_, 2);
+  auto* body = new QHBoxLayout;
+  body->addLayout(left, 0);
+  body->addLayout(plots, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(body, 1);
+  layout->addWidget(summary_);
+  layout->addLayout(buttons);
+  resize(1200, 820);
+  connectControls();
+  if (tune ? presenter_->tuneResult().has_value() : presenter_->robustnessResult().has_value()) {
+    showResult();
+  }
+}
+
+// The study's fields and the Run row.
+QWidget* StudyDialog::buildSettings() {
+  const bool tune = mode_ == Mode::kTune;
   auto* settings = new QWidget(this);
   auto* form = new QFormLayout(settings);
   form->setFieldGrowthPolicy(QFormLayout::ExpandingFieldsGrow);
@@ -63,7 +89,11 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
   run_row->addWidget(cancel_);
   run_row->addWidget(progress_, 1);
   form->addRow(run_row);
+  return settings;
+}
 
+void StudyDialog::createResultWidgets() {
+  const bool tune = mode_ == Mode::kTune;
   plot_ = new PlotPanel(this);
   plot_->setObjectName(QStringLiteral("studyPlot"));
   mc_plot_ = new PlotPanel(this);
@@ -78,7 +108,10 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
                               "point; the limits are checked on the simulated motor.")
                          : tr("Applies the taught data designed on the model to plants whose "
                               "parameters differ from it."));
+}
 
+QHBoxLayout* StudyDialog::buildButtons() {
+  const bool tune = mode_ == Mode::kTune;
   apply_ = new QPushButton(tr("Use Recommended γ"), this);
   apply_->setEnabled(false);
   apply_->setVisible(tune);
@@ -86,32 +119,21 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
   save_->setEnabled(false);
   copy_ = new QPushButton(tr("Copy JSON"), this);
   copy_->setEnabled(false);
-  auto* close = new QPushButton(tr("Close"), this);
+  close_ = new QPushButton(tr("Close"), this);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(apply_);
   buttons->addWidget(save_);
   buttons->addWidget(copy_);
   buttons->addStretch(1);
-  buttons->addWidget(close);
+  buttons->addWidget(close_);
+  return buttons;
+}
 
-  auto* left = new QVBoxLayout;
-  left->addWidget(settings);
-  left->addStretch(1);
-  auto* plots = new QVBoxLayout;
-  plots->addWidget(plot_, 3);
-  plots->addWidget(mc_plot_, 2);
-  auto* body = new QHBoxLayout;
-  body->addLayout(left, 0);
-  body->addLayout(plots, 1);
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(body, 1);
-  layout->addWidget(summary_);
-  layout->addLayout(buttons);
-  resize(1200, 820);
-
+void StudyDialog::connectControls() {
+  const bool tune = mode_ == Mode::kTune;
   connect(run_, &QPushButton::clicked, this, &StudyDialog::startStudy);
   connect(cancel_, &QPushButton::clicked, presenter_, &StudyPresenter::cancel);
-  connect(close, &QPushButton::clicked, this, &QDialog::close);
+  connect(close_, &QPushButton::clicked, this, &QDialog::close);
   connect(apply_, &QPushButton::clicked, presenter_, &StudyPresenter::applyRecommendedGamma);
   connect(save_, &QPushButton::clicked, this, &StudyDialog::saveRequested);
   connect(copy_, &QPushButton::clicked, this, &StudyDialog::copyJson);
@@ -133,9 +155,6 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
           [this](const QString& m) { summary_->setText(tr("The study failed: %1").arg(m)); });
   connect(presenter_, &StudyPresenter::cancelled, this,
           [this] { summary_->setText(tr("Cancelled.")); });
-  if (tune ? presenter_->tuneResult().has_value() : presenter_->robustnessResult().has_value()) {
-    showResult();
-  }
 }
 
 void StudyDialog::buildTuneForm(QFormLayout* form) {

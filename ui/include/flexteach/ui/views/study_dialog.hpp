@@ -16,6 +16,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QFormLayout;
+class QHBoxLayout;
 
 namespace flexteach::ui {
 
@@ -53,6 +54,10 @@ class StudyDialog : public QDialog {
   void saveRequested();  // store the shown study in the experiment log
 
  private:
+  QWidget* buildSettings();
+  void createResultWidgets();
+  QHBoxLayout* buildButtons();
+  void connectControls();
   void buildTuneForm(QFormLayout* form);
   void buildRobustnessForm(QFormLayout* form);
   void startStudy();
@@ -67,7 +72,7 @@ class StudyDialog : public QDialog {
   QLabel* summary_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QPushButton *run_ = nullptr, *cancel_ = nullptr, *apply_ = nullptr, *save_ = nullptr,
-              *copy_ = nullptr;
+              *copy_ = nullptr, *close_ = nullptr;
   QSpinBox* points_ = nullptr;
   // Tune.
   NumberSpinBox *tolerance_ = nullptr, *margin_ = nullptr;
