@@ -1,5 +1,7 @@
 #include "flexteach/ui/views/excitation_dialog.hpp"
 
+#include "view_parts.hpp"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -39,6 +41,37 @@ ExcitationDialog::ExcitationDialog(ExcitationPresenter* presenter, QWidget* pare
     : QDialog(parent), presenter_(presenter) {
   setObjectName(QStringLiteral("excitationDialog"));
   setWindowTitle(tr("Design an Excitation"));
+  // In tab order: the form, the results, the buttons.
+  QFormLayout* form = buildForm();
+  createResultWidgets();
+  QHBoxLayout* buttons = buildButtons();
+  auto* plots = new QVBoxLayout;
+  plots->addWidget(signal_plot_, 1);
+  plots->addWidget(spectrum_plot_, 1);
+  auto* left = new QVBoxLayout;
+  left->addLayout(form);
+  left->addWidget(limits_, 1);
+  auto* body = new QHBoxLayout;
+  body->addLayout(left, 0);
+  body->addLayout(plots, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(body, 1);
+  layout->addWidget(summary_);
+  layout->addLayout(buttons);
+  resize(1250, 780);
+  connectControls();
+  if (auto o = presenter_->initialOptions()) {
+    setOptions(*o);
+  } else {
+    summary_->setText(QString::fromStdString(o.error().message));
+    design_->setEnabled(false);
+  }
+  updateEnabled();
+  if (presenter_->result()) showResult();
+}
+
+// Kind, band, duration or periods, amplitude and the Design button.
+QFormLayout* ExcitationDialog::buildForm() {
   kind_ = new QComboBox(this);
   kind_->addItem(tr("Multisine (Schroeder phases, periodic)"), int(SignalKind::kMultisine));
   kind_->addItem(tr("PRBS (maximum-length, periodic)"), int(SignalKind::kPrbs));
@@ -70,52 +103,37 @@ ExcitationDialog::ExcitationDialog(ExcitationPresenter* presenter, QWidget* pare
   design_ = new QPushButton(tr("Design"), this);
   design_->setDefault(true);
   form->addRow(design_);
+  return form;
+}
 
-  limits_ = new QTableWidget(0, 5, this);
-  limits_->setObjectName(QStringLiteral("excitationLimits"));
-  limits_->setHorizontalHeaderLabels(
-      {tr("Peak of"), tr("Achieved"), tr("Limit"), tr("Used"), tr("Unit")});
-  limits_->verticalHeader()->setVisible(false);
-  limits_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  limits_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  limits_->horizontalHeader()->setStretchLastSection(true);
-  limits_->setMinimumWidth(520);
+// The achieved peaks against the limits, the signal and spectrum plots, the summary.
+void ExcitationDialog::createResultWidgets() {
+  limits_ = views::makeResultTable(
+      this, QStringLiteral("excitationLimits"),
+      {tr("Peak of"), tr("Achieved"), tr("Limit"), tr("Used"), tr("Unit")}, 520);
 
   signal_plot_ = new PlotPanel(this);
   signal_plot_->setObjectName(QStringLiteral("excitationSignalPlot"));
   spectrum_plot_ = new PlotPanel(this);
   spectrum_plot_->setObjectName(QStringLiteral("excitationSpectrumPlot"));
-  auto* plots = new QVBoxLayout;
-  plots->addWidget(signal_plot_, 1);
-  plots->addWidget(spectrum_plot_, 1);
-  summary_ = new QLabel(tr("Choose the signal and press Design."), this);
-  summary_->setWordWrap(true);
-  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  summary_->setMinimumHeight(3 * summary_->fontMetrics().lineSpacing());
-  summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  summary_ = views::makeSummaryLabel(this, 3, tr("Choose the signal and press Design."));
+}
 
+QHBoxLayout* ExcitationDialog::buildButtons() {
   export_ = new QPushButton(tr("Export…"), this);
   export_->setToolTip(tr("Write the excitation's taught data with the Export dialog"));
   save_ = new QPushButton(tr("Save to Log"), this);
   save_->setToolTip(tr("Store it in the experiment log as a run of kind \"excitation\""));
-  auto* close = new QPushButton(tr("Close"), this);
+  close_ = new QPushButton(tr("Close"), this);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(export_);
   buttons->addWidget(save_);
   buttons->addStretch(1);
-  buttons->addWidget(close);
-  auto* left = new QVBoxLayout;
-  left->addLayout(form);
-  left->addWidget(limits_, 1);
-  auto* body = new QHBoxLayout;
-  body->addLayout(left, 0);
-  body->addLayout(plots, 1);
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(body, 1);
-  layout->addWidget(summary_);
-  layout->addLayout(buttons);
-  resize(1250, 780);
+  buttons->addWidget(close_);
+  return buttons;
+}
 
+void ExcitationDialog::connectControls() {
   connect(design_, &QPushButton::clicked, this, [this] {
     summary_->setText(tr("Designing…"));
     presenter_->design(options());
@@ -132,19 +150,11 @@ ExcitationDialog::ExcitationDialog(ExcitationPresenter* presenter, QWidget* pare
   connect(largest_, &QCheckBox::toggled, this, &ExcitationDialog::updateEnabled);
   connect(export_, &QPushButton::clicked, this, &ExcitationDialog::exportRequested);
   connect(save_, &QPushButton::clicked, presenter_, &ExcitationPresenter::saveToLog);
-  connect(close, &QPushButton::clicked, this, &QDialog::close);
+  connect(close_, &QPushButton::clicked, this, &QDialog::close);
   connect(presenter_, &ExcitationPresenter::busyChanged, this, &ExcitationDialog::setBusy);
   connect(presenter_, &ExcitationPresenter::finished, this, &ExcitationDialog::showResult);
   connect(presenter_, &ExcitationPresenter::failed, this,
           [this](const QString& m) { summary_->setText(tr("No excitation: %1").arg(m)); });
-  if (auto o = presenter_->initialOptions()) {
-    setOptions(*o);
-  } else {
-    summary_->setText(QString::fromStdString(o.error().message));
-    design_->setEnabled(false);
-  }
-  updateEnabled();
-  if (presenter_->result()) showResult();
 }
 
 pipeline::ExcitationOptions ExcitationDialog::options() const {

@@ -1,5 +1,7 @@
 #include "flexteach/ui/views/frf_dialog.hpp"
 
+#include "view_parts.hpp"
+
 #include <QCheckBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -49,23 +51,13 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
   run_row->addWidget(cancel_);
   run_row->addWidget(progress_, 1);
 
-  table_ = new QTableWidget(0, 5, this);
-  table_->setObjectName(QStringLiteral("frfTable"));
-  table_->setHorizontalHeaderLabels(
-      {tr("Quantity"), tr("Project"), tr("Fitted"), tr("95 % interval"), tr("Unit")});
-  table_->verticalHeader()->setVisible(false);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
-  table_->setMinimumWidth(640);
+  table_ = views::makeResultTable(
+      this, QStringLiteral("frfTable"),
+      {tr("Quantity"), tr("Project"), tr("Fitted"), tr("95 % interval"), tr("Unit")}, 640);
 
   plot_ = new PlotPanel(this);
   plot_->setObjectName(QStringLiteral("frfPlot"));
-  summary_ = new QLabel(tr("Estimating…"), this);
-  summary_->setWordWrap(true);
-  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  summary_->setMinimumHeight(3 * summary_->fontMetrics().lineSpacing());
-  summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  summary_ = views::makeSummaryLabel(this, 3, tr("Estimating…"));
   apply_ = new QPushButton(tr("Use Fitted Model"), this);
   apply_->setEnabled(false);
   apply_->setToolTip(tr("Sets the fitted values on the open project (one undo step)."));

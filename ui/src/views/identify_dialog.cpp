@@ -21,6 +21,7 @@
 #include "flexteach/ui/plot/plot_panel.hpp"
 #include "flexteach/ui/presenters/identify_presenter.hpp"
 #include "flexteach/ui/presenters/identify_view_model.hpp"
+#include "view_parts.hpp"
 
 namespace flexteach::ui {
 
@@ -101,24 +102,15 @@ QFormLayout* IdentifyDialog::buildForm() {
 void IdentifyDialog::createResultWidgets() {
   // The interval's half-width in the parameter's unit, and apart from it the same relative to
   // the value: one column for one kind of number.
-  table_ = new QTableWidget(0, 6, this);
-  table_->setObjectName(QStringLiteral("identifyTable"));
-  table_->setHorizontalHeaderLabels({tr("Parameter"), tr("Project"), tr("Identified"),
-                                     tr("± 95 % interval"), tr("Unit"), tr("± relative [%]")});
-  table_->verticalHeader()->setVisible(false);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
-  table_->setMinimumWidth(430);
+  table_ = views::makeResultTable(this, QStringLiteral("identifyTable"),
+                                  {tr("Parameter"), tr("Project"), tr("Identified"),
+                                   tr("± 95 % interval"), tr("Unit"), tr("± relative [%]")},
+                                  430);
 
   plot_ = new PlotPanel(this);
   plot_->setObjectName(QStringLiteral("identifyPlot"));
-  summary_ = new QLabel(this);
-  summary_->setWordWrap(true);
-  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  summary_->setMinimumHeight(3 * summary_->fontMetrics().lineSpacing());
-  summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-  summary_->setText(
+  summary_ = views::makeSummaryLabel(
+      this, 3,
       tr("Fits the belt model to the measured motor and/or load position by "
          "least squares; the intervals are 95 % (from the Jacobian)."));
 }

@@ -1,5 +1,7 @@
 #include "flexteach/ui/views/study_dialog.hpp"
 
+#include "view_parts.hpp"
+
 #include <QApplication>
 #include <QCheckBox>
 #include <QClipboard>
@@ -99,11 +101,7 @@ void StudyDialog::createResultWidgets() {
   mc_plot_ = new PlotPanel(this);
   mc_plot_->setObjectName(QStringLiteral("monteCarloPlot"));
   mc_plot_->setVisible(false);
-  summary_ = new QLabel(this);
-  summary_->setWordWrap(true);
-  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  summary_->setMinimumHeight(5 * summary_->fontMetrics().lineSpacing());  // up to five lines
-  summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  summary_ = views::makeSummaryLabel(this, 5);  // up to five lines
   summary_->setText(tune ? tr("Scans γ on a log grid and simulates the whole pipeline at every "
                               "point; the limits are checked on the simulated motor.")
                          : tr("Applies the taught data designed on the model to plants whose "

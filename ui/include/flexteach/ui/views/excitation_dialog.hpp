@@ -11,6 +11,8 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
+class QHBoxLayout;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -45,6 +47,10 @@ class ExcitationDialog : public QDialog {
   void exportRequested();
 
  private:
+  QFormLayout* buildForm();
+  void createResultWidgets();
+  QHBoxLayout* buildButtons();
+  void connectControls();
   void showResult();
   void updateEnabled();
   void setBusy(bool busy);
@@ -54,7 +60,8 @@ class ExcitationDialog : public QDialog {
   QDoubleSpinBox *f_low_ = nullptr, *f_high_ = nullptr, *duration_ = nullptr, *amplitude_ = nullptr;
   QSpinBox* periods_ = nullptr;
   QCheckBox* largest_ = nullptr;
-  QPushButton *design_ = nullptr, *default_band_ = nullptr, *export_ = nullptr, *save_ = nullptr;
+  QPushButton *design_ = nullptr, *default_band_ = nullptr, *export_ = nullptr, *save_ = nullptr,
+              *close_ = nullptr;
   QTableWidget* limits_ = nullptr;
   PlotPanel *signal_plot_ = nullptr, *spectrum_plot_ = nullptr;
   QLabel* summary_ = nullptr;

@@ -1,0 +1,37 @@
+#pragma once
+// Parts the dialogs build the same way: a read-only result table and a selectable, wrapping
+// summary label of a few lines. One place, so every dialog's tables and summaries look and
+// behave alike.
+#include <QHeaderView>
+#include <QLabel>
+#include <QString>
+#include <QStringList>
+#include <QTableWidget>
+
+namespace flexteach::ui::views {
+
+// Columns sized to their contents, the last stretched, no row numbers, not editable.
+inline QTableWidget* makeResultTable(QWidget* parent, const QString& object_name,
+                                     const QStringList& headers, int min_width) {
+  auto* table = new QTableWidget(0, static_cast<int>(headers.size()), parent);
+  table->setObjectName(object_name);
+  table->setHorizontalHeaderLabels(headers);
+  table->verticalHeader()->setVisible(false);
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table->horizontalHeader()->setStretchLastSection(true);
+  table->setMinimumWidth(min_width);
+  return table;
+}
+
+// Wrapping, selectable, top-left aligned, at least `lines` lines high.
+inline QLabel* makeSummaryLabel(QWidget* parent, int lines, const QString& text = QString()) {
+  auto* label = new QLabel(text, parent);
+  label->setWordWrap(true);
+  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  label->setMinimumHeight(lines * label->fontMetrics().lineSpacing());
+  label->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  return label;
+}
+
+}  // namespace flexteach::ui::views
