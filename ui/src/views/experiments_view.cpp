@@ -35,6 +35,29 @@ QTableWidgetItem* readOnly(const QString& text) {
 
 ExperimentsView::ExperimentsView(QWidget* parent) : QWidget(parent) {
   setObjectName(QStringLiteral("experimentsView"));
+  createFilters();
+  createTable();
+  createActions();
+  auto* filters = new QHBoxLayout;
+  filters->addWidget(search_, 2);
+  filters->addWidget(kind_);
+  filters->addWidget(tag_, 1);
+  filters->addWidget(date_);
+  filters->addWidget(trash_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(database_);
+  layout->addLayout(filters);
+  layout->addWidget(table_, 1);
+  layout->addWidget(comparison_);
+  layout->addWidget(actions_);
+  connectControls();
+  setDatabase(QString());
+  updateButtons();
+}
+
+// The database line and the search, kind, tag, date and trash filters.
+void ExperimentsView::createFilters() {
   database_ = new QLabel(this);
   database_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   search_ = new QLineEdit(this);
@@ -55,7 +78,9 @@ ExperimentsView::ExperimentsView(QWidget* parent) : QWidget(parent) {
   date_->addItem(tr("Last 30 days"), 30);
   trash_ = new QCheckBox(tr("Trash"), this);
   trash_->setToolTip(tr("Show the runs in the trash instead"));
+}
 
+void ExperimentsView::createTable() {
   table_ = new QTableWidget(0, kColumns, this);
   table_->setHorizontalHeaderLabels({tr("#"), tr("Date"), tr("Kind"), tr("Name"), tr("Tags"),
                                      tr("Notes"), tr("Series"), tr("Measured"), tr("Status")});
@@ -74,43 +99,32 @@ ExperimentsView::ExperimentsView(QWidget* parent) : QWidget(parent) {
   comparison_->setWordWrap(true);
   comparison_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   comparison_->hide();
+}
 
+void ExperimentsView::createActions() {
   // A tool bar, so that a narrow dock folds the actions into its extension menu.
-  auto* actions = new QToolBar(this);
-  actions->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  actions_ = new QToolBar(this);
+  actions_->setToolButtonStyle(Qt::ToolButtonTextOnly);
   auto action = [&](const QString& text, const QString& tip) {
-    QAction* a = actions->addAction(text);
+    QAction* a = actions_->addAction(text);
     a->setToolTip(tip);
     return a;
   };
-  QAction* save = action(tr("Save Run"), tr("Store the run on screen with its project, metrics "
-                                            "and series (Ctrl+L)"));
+  save_ = action(tr("Save Run"), tr("Store the run on screen with its project, metrics "
+                                    "and series (Ctrl+L)"));
   open_ = action(tr("Open"), tr("Restore the run's project; its results are recomputed"));
   overlay_ = action(tr("Overlay"),
                     tr("Draw the selected runs and their latest measurement over the preview"));
-  QAction* clear =
-      action(tr("Clear"), tr("Remove the overlaid runs and measurements from the preview"));
-  actions->addSeparator();
+  clear_ = action(tr("Clear"), tr("Remove the overlaid runs and measurements from the preview"));
+  actions_->addSeparator();
   import_ = action(tr("Import…"), tr("Import a measured CSV log onto the selected run"));
-  actions->addSeparator();
+  actions_->addSeparator();
   trash_button_ = action(tr("Delete…"), tr("Move the selected runs to the trash"));
   restore_ = action(tr("Restore"), tr("Take the selected runs out of the trash"));
-  QAction* empty = action(tr("Empty Trash…"), tr("Delete the trashed runs for good"));
+  empty_ = action(tr("Empty Trash…"), tr("Delete the trashed runs for good"));
+}
 
-  auto* filters = new QHBoxLayout;
-  filters->addWidget(search_, 2);
-  filters->addWidget(kind_);
-  filters->addWidget(tag_, 1);
-  filters->addWidget(date_);
-  filters->addWidget(trash_);
-  auto* layout = new QVBoxLayout(this);
-  layout->setContentsMargins(4, 4, 4, 4);
-  layout->addWidget(database_);
-  layout->addLayout(filters);
-  layout->addWidget(table_, 1);
-  layout->addWidget(comparison_);
-  layout->addWidget(actions);
-
+void ExperimentsView::connectControls() {
   connect(search_, &QLineEdit::textChanged, this, &ExperimentsView::filterChanged);
   connect(tag_, &QLineEdit::textChanged, this, &ExperimentsView::filterChanged);
   connect(kind_, &QComboBox::currentIndexChanged, this, &ExperimentsView::filterChanged);
@@ -119,7 +133,7 @@ ExperimentsView::ExperimentsView(QWidget* parent) : QWidget(parent) {
     updateButtons();
     emit filterChanged();
   });
-  connect(save, &QAction::triggered, this, &ExperimentsView::saveRequested);
+  connect(save_, &QAction::triggered, this, &ExperimentsView::saveRequested);
   connect(open_, &QAction::triggered, this, [this] {
     if (auto ids = selectedIds(); ids.size() == 1) emit openRequested(ids.front());
   });
@@ -128,17 +142,15 @@ ExperimentsView::ExperimentsView(QWidget* parent) : QWidget(parent) {
     emit openRequested(table_->item(row, kId)->data(Qt::UserRole).toLongLong());
   });
   connect(overlay_, &QAction::triggered, this, &ExperimentsView::overlayRequested);
-  connect(clear, &QAction::triggered, this, &ExperimentsView::clearOverlayRequested);
+  connect(clear_, &QAction::triggered, this, &ExperimentsView::clearOverlayRequested);
   connect(import_, &QAction::triggered, this, [this] {
     if (auto ids = selectedIds(); ids.size() == 1) emit importRequested(ids.front());
   });
   connect(trash_button_, &QAction::triggered, this, &ExperimentsView::trashRequested);
   connect(restore_, &QAction::triggered, this, &ExperimentsView::restoreRequested);
-  connect(empty, &QAction::triggered, this, &ExperimentsView::emptyTrashRequested);
+  connect(empty_, &QAction::triggered, this, &ExperimentsView::emptyTrashRequested);
   connect(table_, &QTableWidget::itemSelectionChanged, this, &ExperimentsView::updateButtons);
   connect(table_, &QTableWidget::itemChanged, this, &ExperimentsView::onItemChanged);
-  setDatabase(QString());
-  updateButtons();
 }
 
 void ExperimentsView::setDatabase(const QString& path) {

@@ -17,6 +17,7 @@ class QLabel;
 class QLineEdit;
 class QAction;
 class QTableWidget;
+class QToolBar;
 class QTableWidgetItem;
 
 namespace flexteach::ui {
@@ -50,6 +51,10 @@ class ExperimentsView : public QWidget {
   void tagsEdited(qint64 id, const QStringList& tags);
 
  private:
+  void createFilters();
+  void createTable();
+  void createActions();  // the tool bar
+  void connectControls();
   void updateButtons();
   void onItemChanged(QTableWidgetItem* item);
 
@@ -66,6 +71,10 @@ class ExperimentsView : public QWidget {
   QAction* import_;
   QAction* trash_button_;
   QAction* restore_;
+  QAction* save_ = nullptr;
+  QAction* clear_ = nullptr;
+  QAction* empty_ = nullptr;
+  QToolBar* actions_ = nullptr;
   bool filling_ = false;
 };
 
