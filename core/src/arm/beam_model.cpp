@@ -132,7 +132,7 @@ Complex BeamModel::lambda(Complex s) const { return -tau2_ * s * s / (1.0 + c_ *
 
 Complex BeamModel::transferOfLambda(Complex lam) const {
   const double w = 1.0 + mu_ + jp_;
-  if (std::norm(lam) * w * w < 1e-6) {  // |λ|(1 + μ + j) < 1e−3
+  if (std::norm(lam) * w * w < kSeriesLambda * kSeriesLambda) {  // |λ|(1 + μ + j) < 1e−3
     return 1.0 + lam * (e_[1] + lam * (e_[2] + lam * (e_[3] + lam * e_[4])));
   }
   const Complex beta = principalFourthRoot(lam);
@@ -141,7 +141,7 @@ Complex BeamModel::transferOfLambda(Complex lam) const {
 }
 
 Complex BeamModel::transferOfLambdaDerivative(Complex lam) const {
-  if (std::abs(lam) * (1.0 + mu_ + jp_) < 1e-3) {
+  if (std::abs(lam) * (1.0 + mu_ + jp_) < kSeriesLambda) {
     return e_[1] + lam * (2.0 * e_[2] + lam * (3.0 * e_[3] + lam * 4.0 * e_[4]));
   }
   const Complex beta = principalFourthRoot(lam);

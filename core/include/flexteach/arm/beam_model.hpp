@@ -69,6 +69,9 @@ class BeamModel {
   [[nodiscard]] double jp() const { return jp_; }
   [[nodiscard]] double c() const { return c_; }
   [[nodiscard]] double h2() const;  // s², 1/G_tip = 1 + h₂ s² + …
+  // e_i of the series G = Σ e_i λ^i (i in [0, 4]) used for |λ|(1 + μ + J̄) < kSeriesLambda.
+  [[nodiscard]] double seriesCoefficient(int i) const { return e_[i]; }
+  static constexpr double kSeriesLambda = 1e-3;
   [[nodiscard]] const ArmParams& params() const { return params_; }
 
  private:
