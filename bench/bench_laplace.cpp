@@ -1,7 +1,9 @@
 // Inverse Laplace transform and arm benchmarks (issue 8): Hosono's FT per time point for smooth
 // pairs (k = 20, m = 15, a = 12, the default estimates included) on 1 and 2 threads; the arm's
 // hub-angle inversion at the project's default accuracy (paper-arm.json, paper-arm-payload.json:
-// adaptive, tolerance 1e-7, k_max 4096); the whole runArm.
+// adaptive, tolerance 1e-7, k_max 4096) next to the residue expansion (issue 23's fast path) on
+// the same points; the whole runArm by the fast path (the default) and by Hosono's FT at every
+// sample (`ilt:1`, the path before issue 23), side by side.
 // Counters: `us_per_point` (wall time per time point), `k_reached` for the arm.
 
 #include <benchmark/benchmark.h>
@@ -14,6 +16,7 @@
 
 #include "flexteach/arm/beam_model.hpp"
 #include "flexteach/arm/hub_inversion.hpp"
+#include "flexteach/arm/residue_expansion.hpp"
 #include "flexteach/arm/tip_trajectory.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/laplace/hosono.hpp"
@@ -108,10 +111,36 @@ void BM_HosonoArm(benchmark::State& state) {
   state.counters["k_reached"] = k;
 }
 
+// θ(t) by the residue expansion on the same 101 points (the expansion set up in every iteration,
+// as runArm does).
+void BM_FastArm(benchmark::State& state) {
+  const io::Project p = example(state.range(0) == 0 ? "paper-arm.json" : "paper-arm-payload.json");
+  const auto model = orDie(arm::BeamModel::make(p.arm.arm), "BeamModel::make");
+  const auto tip = orDie(arm::tipTrajectory(p.arm.tip_motion, p.arm.arm.l), "tipTrajectory");
+  const double horizon =
+      p.arm.tip_motion.delay + p.arm.tip_motion.duration + p.arm.tip_motion.settle_time;
+  std::vector<double> t(101);
+  for (std::size_t i = 0; i < t.size(); ++i) t[i] = horizon * static_cast<double>(i) / 100.0;
+  arm::FastHubOptions o;
+  o.velocity = false;
+  for (auto _ : state) {
+    auto e = arm::ResidueExpansion::make(model);
+    auto r = e ? arm::fastHubAngle(*e, tip, t, o) : Result<arm::FastHub>(tl::unexpected(e.error()));
+    if (!r) {
+      state.SkipWithError(r.error().message.c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(r);
+  }
+  perPoint(state, t.size());
+}
+
 void BM_RunArm(benchmark::State& state) {
   const io::Project p = example(state.range(0) == 0 ? "paper-arm.json" : "paper-arm-payload.json");
   pipeline::ArmRunOptions o;
   o.threads = static_cast<int>(state.range(1));
+  o.method = state.range(2) == 1 ? pipeline::ArmRunOptions::Method::kIlt
+                                 : pipeline::ArmRunOptions::Method::kFast;
   for (auto _ : state) {
     auto r = pipeline::runArm(p, o);
     if (!r) {
@@ -136,9 +165,11 @@ BENCHMARK(BM_HosonoArm)
     ->ArgNames({"payload", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_FastArm)->ArgsProduct({{0, 1}})->ArgNames({"payload"})->Unit(benchmark::kMillisecond);
+// range(2): 0 = the fast path (default), 1 = Hosono's FT at every sample (before issue 23).
 BENCHMARK(BM_RunArm)
-    ->ArgsProduct({{0, 1}, {1, 2}})
-    ->ArgNames({"payload", "threads"})
+    ->ArgsProduct({{0, 1}, {1, 2}, {0, 1}})
+    ->ArgNames({"payload", "threads", "ilt"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(3);

@@ -11,6 +11,8 @@ namespace {
 struct ArmOptions {
   std::string project;
   std::string csv;
+  std::string method = "fast";
+  bool check_every_sample = false;
 };
 }  // namespace
 
@@ -22,13 +24,22 @@ void registerArm(CLI::App& app, Action& action) {
       "dynamics by Hosono's numerical inverse Laplace transform with the right-half-plane poles "
       "removed), checked on the modal model. Prints {natural_frequencies_hz, zeros [1/s], hub "
       "{min, max [rad], min_velocity, max_velocity [rad/s]}, pre_actuation_s, post_actuation_s, "
-      "forward_check_max_error, rigid_input_residual_vibration, ilt {a, k, m, removed_poles, "
-      "error_estimate}, warnings, …}.");
+      "forward_check_max_error, rigid_input_residual_vibration, method {name, fallback_reason, "
+      "regions [{from, to, method, samples}], series_terms, series_tail_bound, error_estimate}, "
+      "hub_fast_vs_ilt [rad], ilt {a, k, m, removed_poles, error_estimate}, warnings, …}. The "
+      "hub angle comes from the residue expansion (fast, c = 0) and is cross-checked by "
+      "Hosono's FT on a coarse grid.");
   cmd->add_option("project", opts->project, "arm project file (JSON, kind \"arm\")")->required();
   cmd->add_option("--csv", opts->csv,
                   "write the series to this CSV file: t [s], tip_target, hub [rad], hub_vel "
                   "[rad/s], hub_acc [rad/s²], motor [rad], tip_forward (tip values are W_s/l), "
                   "%.17g");
+  cmd->add_option("--method", opts->method,
+                  "fast: the residue expansion where it applies (c = 0), else Hosono's FT; ilt: "
+                  "Hosono's FT at every sample")
+      ->check(CLI::IsMember({"fast", "ilt"}));
+  cmd->add_flag("--check-every-sample", opts->check_every_sample,
+                "compute hub_fast_vs_ilt at every sample (slow) instead of a coarse grid");
   cmd->callback([opts, &action] {
     action = [opts]() -> int {
       auto project = loadProjectOrReport(opts->project);
@@ -39,7 +50,11 @@ void registerArm(CLI::App& app, Action& action) {
                                  "arm needs an arm project (kind \"arm\"); for a belt drive use "
                                  "`flexteach-cli belt`"});
       }
-      auto run = pipeline::runArm(*project);
+      pipeline::ArmRunOptions ro;
+      ro.method = opts->method == "ilt" ? pipeline::ArmRunOptions::Method::kIlt
+                                        : pipeline::ArmRunOptions::Method::kFast;
+      ro.check_every_sample = opts->check_every_sample;
+      auto run = pipeline::runArm(*project, ro);
       if (!run) return reportRunError(run.error(), *project);
       if (!opts->csv.empty()) {
         auto w = io::writeCsv(opts->csv, {{"t", &run->t},

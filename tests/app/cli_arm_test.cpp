@@ -50,6 +50,32 @@ TEST(CliArm, PayloadExampleReportsTheSwingBackAndWritesTheCsv) {
   std::filesystem::remove(csv);
 }
 
+// Every shipped arm example through the CLI: the fast path, its regions and bounds, the
+// cross-check, and no warning (issue 23).
+TEST(CliArm, ExamplesReportTheMethodAndTheCrossCheckWithoutWarnings) {
+  for (const char* file : {"paper-arm.json", "paper-arm-payload.json"}) {
+    CliResult r = runCli(std::string("arm ") + example(file));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["warnings"].size(), 0u) << file << ": " << j["warnings"].dump();
+    EXPECT_EQ(j["method"]["name"], "residue_series");
+    ASSERT_GE(j["method"]["regions"].size(), 7u);  // series, switch, series, … (three switches)
+    EXPECT_EQ(j["method"]["regions"][1]["method"], "switch_integral");
+    EXPECT_NEAR(j["method"]["regions"][1]["from"].get<double>(), 0.5, 1e-12);
+    EXPECT_GT(j["method"]["series_terms"].get<int>(), 5);
+    EXPECT_LT(j["method"]["series_tail_bound"].get<double>(), 1e-12);
+    EXPECT_LT(j["method"]["error_estimate"].get<double>(), 1e-9);
+    EXPECT_LT(j["hub_fast_vs_ilt"].get<double>(), 1e-6);
+    EXPECT_GE(j["hub_fast_vs_ilt_points"].get<int>(), 8);
+  }
+  CliResult ilt = runCli("arm " + example("paper-arm.json") + " --method ilt");
+  ASSERT_EQ(ilt.status, 0) << ilt.err;
+  const auto j = nlohmann::json::parse(ilt.out);
+  EXPECT_EQ(j["method"]["name"], "ilt");
+  EXPECT_TRUE(j["hub_fast_vs_ilt"].is_null());
+  EXPECT_EQ(runCli("arm " + example("paper-arm.json") + " --method fft").status, 2);
+}
+
 TEST(CliArm, UnloadedExampleHasTheCantileverFrequencies) {
   CliResult r = runCli("arm " + example("paper-arm.json"));
   ASSERT_EQ(r.status, 0) << r.err;

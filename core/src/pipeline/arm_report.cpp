@@ -1,12 +1,40 @@
 #include "flexteach/pipeline/arm_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "record_support.hpp"
+
 namespace flexteach::pipeline {
 
 using nlohmann::json;
+
+using detail::finiteOrNull;
+
+namespace {
+
+// The method per region: runs of consecutive samples with the same method.
+json methodRegions(const ArmRun& run) {
+  static const char* const kNames[] = {"series", "switch_integral", "ilt"};
+  json regions = json::array();
+  const auto n = run.hub_method.size();
+  for (std::size_t i = 0; i < n;) {
+    std::size_t j = i;
+    while (j + 1 < n && run.hub_method[j + 1] == run.hub_method[i]) ++j;
+    const auto code =
+        static_cast<std::size_t>(std::min<int>(2, std::max<int>(0, run.hub_method[i])));
+    regions.push_back({{"from", run.t[static_cast<Eigen::Index>(i)]},
+                       {"to", run.t[static_cast<Eigen::Index>(j)]},
+                       {"method", kNames[code]},
+                       {"samples", j - i + 1}});
+    i = j + 1;
+  }
+  return regions;
+}
+
+}  // namespace
 
 json armReport(const ArmRun& run) {
   const ArmMetrics& m = run.metrics;
@@ -58,6 +86,19 @@ json armReport(const ArmRun& run) {
       {"forward_check_max_error", m.forward_check_max_error},
       {"rigid_input_residual_vibration", m.rigid_input_residual_vibration},
       {"compensated_residual_vibration", m.compensated_residual_vibration},
+      {"method",
+       {{"name", m.method},
+        {"fallback_reason", m.fallback_reason},
+        {"regions", methodRegions(run)},
+        {"series_samples", m.series_samples},
+        {"switch_samples", m.switch_samples},
+        {"series_terms", m.series_terms},
+        {"series_tail_bound", m.series_tail_bound},
+        {"error_estimate", m.fast_error_estimate},
+        {"velocity_error_estimate", m.fast_velocity_error}}},
+      {"hub_fast_vs_ilt", finiteOrNull(m.hub_fast_vs_ilt)},
+      {"hub_fast_vs_ilt_points", m.hub_fast_vs_ilt_points},
+      {"hub_fast_vs_ilt_ilt_error_estimate", m.hub_fast_vs_ilt_ilt_error},
       {"ilt",
        {{"a", m.ilt_a},
         {"k", m.ilt_k},

@@ -6,6 +6,7 @@
 
 #include "flexteach/arm/hub_inversion.hpp"
 #include "flexteach/arm/modal_forward.hpp"
+#include "flexteach/arm/residue_expansion.hpp"
 #include "flexteach/common/validate.hpp"
 
 namespace flexteach::pipeline {
@@ -55,6 +56,107 @@ Result<arm::HubInversion> invertChunked(const arm::BeamModel& model, const arm::
              "inverse");
   }
   return all;
+}
+
+arm::HubInversionOptions iltOptions(const arm::IltSettings& s, const ArmRunOptions& options) {
+  arm::HubInversionOptions o;
+  o.ilt.a = s.a;
+  o.ilt.k = s.k;
+  o.ilt.m = s.m;
+  o.ilt.adaptive = s.adaptive;
+  o.ilt.tolerance = s.tolerance;
+  o.ilt.k_max = s.k_max;
+  o.ilt.threads = options.threads;
+  o.ilt.cancel = options.cancel;
+  o.removed_poles = s.removed_poles;
+  o.velocity_tolerance = 100.0 * s.tolerance;
+  return o;
+}
+
+// The check samples of hub_fast_vs_ilt: every sample, or about `points` evenly spaced ones at
+// least 5 ms from every switch (Hosono converges slowly at a kink of the target).
+std::vector<Eigen::Index> checkSamples(const ArmRun& run, const ArmRunOptions& options) {
+  std::vector<Eigen::Index> idx;
+  const Eigen::Index n = run.t.size();
+  if (options.check_every_sample) {
+    for (Eigen::Index k = 0; k < n; ++k) idx.push_back(k);
+    return idx;
+  }
+  if (options.check_points <= 0 || n == 0) return idx;
+  const Eigen::Index step = std::max<Eigen::Index>(1, n / options.check_points);
+  for (Eigen::Index k = step / 2; k < n; k += step) {
+    for (Eigen::Index q = k; q < std::min(n, k + step); ++q) {
+      bool far = true;
+      for (const auto& sw : run.tip.switches)
+        far = far && std::abs(run.t[q] - sw.t) >= 5e-3 - 1e-12;
+      if (far) {
+        idx.push_back(q);
+        break;
+      }
+    }
+  }
+  return idx;
+}
+
+// The fast path on the fine grid and its cross-check; false when it does not apply.
+Result<bool> fastHub(ArmRun& run, const std::vector<double>& fine, arm::HubInversion& angle,
+                     const ArmRunOptions& options) {
+  ArmMetrics& m = run.metrics;
+  if (options.method != ArmRunOptions::Method::kFast) {
+    m.fallback_reason = "the general path was requested";
+    return false;
+  }
+  auto e = arm::ResidueExpansion::make(run.model);
+  if (!e) {
+    m.fallback_reason = e.error().message;
+    return false;
+  }
+  arm::FastHubOptions fo;
+  fo.velocity_every = 2;  // θ̇ at the samples (the even points of the fine grid)
+  auto f = arm::fastHubAngle(*e, run.tip, fine, fo);
+  if (!f) return fail(f.error());
+  angle.theta = f->theta;
+  angle.velocity = f->velocity;
+  angle.error_estimate = f->error_estimate;
+  const auto N = static_cast<std::size_t>(run.t.size());
+  run.hub_method.assign(N, 0);
+  for (std::size_t k = 0; k < N; ++k) {
+    run.hub_method[k] = f->near_switch[2 * k];
+    (run.hub_method[k] ? m.switch_samples : m.series_samples) += 1;
+  }
+  m.method = "residue_series";
+  m.series_terms = f->max_terms;
+  m.series_tail_bound = f->max_tail;
+  m.fast_error_estimate = 0.0;
+  for (std::size_t k = 0; k < N; ++k) {
+    m.fast_error_estimate =
+        std::max(m.fast_error_estimate, f->error_estimate[2 * static_cast<Eigen::Index>(k)]);
+  }
+  m.fast_velocity_error = f->max_velocity_error;
+  if (cancelled(options)) return armCancelled();
+  progress(options, 0.3, "inverse");
+  // The cross-check by Hosono's FT (θ only).
+  const std::vector<Eigen::Index> idx = checkSamples(run, options);
+  std::vector<double> tc;
+  tc.reserve(idx.size());
+  for (Eigen::Index k : idx) tc.push_back(run.t[k]);
+  arm::HubInversionOptions o = iltOptions(run.project.ilt, options);
+  o.velocity = false;
+  auto c = invertChunked(run.model, run.tip, tc, o, options, 0.3, 0.9);
+  if (!c) return fail(c.error());
+  angle.removed = c->removed;
+  angle.shift = c->shift;
+  angle.k_reached = c->k_reached;
+  angle.tolerance_met = c->tolerance_met;
+  angle.max_error_estimate = c->max_error_estimate;
+  m.hub_fast_vs_ilt_points = static_cast<int>(idx.size());
+  m.hub_fast_vs_ilt = idx.empty() ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  for (std::size_t q = 0; q < idx.size(); ++q) {
+    const auto j = static_cast<Eigen::Index>(q);
+    m.hub_fast_vs_ilt = std::max(m.hub_fast_vs_ilt, std::abs(f->theta[2 * idx[q]] - c->theta[j]));
+  }
+  m.hub_fast_vs_ilt_ilt_error = c->max_error_estimate;
+  return true;
 }
 
 void computeMetrics(ArmRun& run) {
@@ -150,22 +252,18 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   progress(options, 0.05, "model");
   if (cancelled(options)) return armCancelled();
 
-  arm::HubInversionOptions o;
-  o.ilt.a = p.ilt.a;
-  o.ilt.k = p.ilt.k;
-  o.ilt.m = p.ilt.m;
-  o.ilt.adaptive = p.ilt.adaptive;
-  o.ilt.tolerance = p.ilt.tolerance;
-  o.ilt.k_max = p.ilt.k_max;
-  o.ilt.threads = options.threads;
-  o.ilt.cancel = options.cancel;
-  o.removed_poles = p.ilt.removed_poles;
-  o.velocity_tolerance = 100.0 * p.ilt.tolerance;
-  // θ on the fine grid (T/2, for the FOH forward check) and θ̇ on the even samples (= the
-  // coarse grid), from one set of evaluations of Θ per time point.
-  o.velocity_every = 2;
-  auto angle = invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.9);
-  if (!angle) return fail(angle.error());
+  auto angle = [&]() -> Result<arm::HubInversion> {
+    arm::HubInversion a;
+    auto fast = fastHub(run, fine, a, options);
+    if (!fast) return fail(fast.error());
+    if (*fast) return a;
+    // The general path: θ on the fine grid (T/2, for the FOH forward check) and θ̇ on the even
+    // samples (= the coarse grid), from one set of evaluations of Θ per time point.
+    arm::HubInversionOptions o = iltOptions(p.ilt, options);
+    o.velocity_every = 2;
+    run.hub_method.assign(static_cast<std::size_t>(N + 1), 2);
+    return invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.9);
+  }();
   run.removed_poles = angle->removed;
   run.hub.resize(N + 1);
   run.hub_error_estimate.resize(N + 1);
@@ -204,7 +302,7 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   progress(options, 0.95, "metrics");
   ArmMetrics& m = run.metrics;
   m.ilt_a = p.ilt.a;
-  m.ilt_k = angle->k_reached;  // of θ and θ̇
+  m.ilt_k = angle->k_reached;  // of θ and θ̇ (fast path: of the check)
   m.ilt_m = p.ilt.m;
   m.ilt_tolerance_met = angle->tolerance_met;
   m.ilt_error_estimate = angle->max_error_estimate;
@@ -217,12 +315,26 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
              "grows like exp(|s|^(1/4))); the result is regularised by the truncation at k = " +
              std::to_string(m.ilt_k) + " terms and depends on it"});
   }
-  if (p.ilt.adaptive && !m.ilt_tolerance_met) {
+  if (m.method == "ilt" && p.ilt.adaptive && !m.ilt_tolerance_met) {
     run.warnings.push_back(
         {"ilt_tolerance_not_met",
          "the inverse Laplace transform reached k = " + std::to_string(m.ilt_k) +
              " (ilt.k_max) without meeting ilt.tolerance = " + formatNumber(p.ilt.tolerance) +
              " rad; the largest error estimate is " + formatNumber(m.ilt_error_estimate) + " rad"});
+  }
+  if (m.method != "ilt" && m.fast_error_estimate > p.ilt.tolerance) {
+    run.warnings.push_back(
+        {"fast_tolerance_not_met",
+         "the residue expansion's largest error bound is " + formatNumber(m.fast_error_estimate) +
+             " rad, above ilt.tolerance = " + formatNumber(p.ilt.tolerance) + " rad"});
+  }
+  if (m.method != "ilt" &&
+      m.hub_fast_vs_ilt > 10.0 * m.hub_fast_vs_ilt_ilt_error + p.ilt.tolerance) {
+    run.warnings.push_back(
+        {"fast_ilt_mismatch", "the residue expansion and Hosono's FT differ by " +
+                                  formatNumber(m.hub_fast_vs_ilt) +
+                                  " rad, beyond Hosono's error estimate " +
+                                  formatNumber(m.hub_fast_vs_ilt_ilt_error) + " rad"});
   }
   if (auto wz = run.model.imaginaryZero()) {
     run.warnings.push_back(

@@ -1,4 +1,5 @@
-// runArm on the two arm examples after the issue-8 speed-up (θ and θ̇ from one set of
+// runArm's general path (Hosono's FT, ArmRunOptions::Method::kIlt) on the two arm examples after
+// the issue-8 speed-up (θ and θ̇ from one set of
 // evaluations of Θ, cheaper G_tip): against the residue series (independent, docs/design.md §9.3),
 // against its numerical derivative for θ̇, and against values of the previous implementation
 // (separate θ and θ̇ inversions, std::exp/std::sqrt/complex division throughout; printed at
@@ -52,9 +53,15 @@ void checkAgainstPrevious(const pipeline::ArmRun& r, const std::vector<Reference
   }
 }
 
+pipeline::ArmRunOptions generalPath() {
+  pipeline::ArmRunOptions o;
+  o.method = pipeline::ArmRunOptions::Method::kIlt;
+  return o;
+}
+
 TEST(RunArmSpeedUp, PaperArmMatchesThePreviousImplementationAndTheResidueSeries) {
   const io::Project p = example("paper-arm.json");
-  auto r = pipeline::runArm(p);
+  auto r = pipeline::runArm(p, generalPath());
   ASSERT_TRUE(r) << r.error().message;
   checkAgainstPrevious(*r, {{0.0, 2.047565092392476e-09, 6.73354854416356e-08},
                             {0.3, 3.9432377964615854e-05, 0.0012967593149613133},
@@ -86,7 +93,7 @@ TEST(RunArmSpeedUp, PaperArmMatchesThePreviousImplementationAndTheResidueSeries)
 
 TEST(RunArmSpeedUp, PayloadArmMatchesThePreviousImplementation) {
   const io::Project p = example("paper-arm-payload.json");
-  auto r = pipeline::runArm(p);
+  auto r = pipeline::runArm(p, generalPath());
   ASSERT_TRUE(r) << r.error().message;
   checkAgainstPrevious(*r, {{0.0, 7.941036603964466e-09, 2.6114605910425983e-07},
                             {0.3, 0.00015292995135577047, 0.005029199597990709},
@@ -132,6 +139,63 @@ TEST(RunArmSpeedUp, VelocityOnEverySecondPointEqualsTheSeparateInversion) {
   }
   o.velocity_every = 0;
   EXPECT_FALSE(arm::invertHubAngle(*model, *tip, t, o));
+}
+
+// The fast path (the default): every shipped arm example meets its tolerance without a warning,
+// agrees with Hosono's FT (hub_fast_vs_ilt, and here the general path at every sample within
+// Hosono's own error estimate), and keeps the pre-/post-actuation and swing-back of the general
+// path.
+TEST(RunArmFast, ExamplesMeetTheirToleranceWithoutWarningsAndMatchTheGeneralPath) {
+  for (const char* file : {"paper-arm.json", "paper-arm-payload.json"}) {
+    const io::Project p = example(file);
+    auto fast = pipeline::runArm(p);
+    auto ilt = pipeline::runArm(p, generalPath());
+    ASSERT_TRUE(fast && ilt) << file;
+    const pipeline::ArmMetrics& m = fast->metrics;
+    EXPECT_EQ(m.method, "residue_series") << file;
+    EXPECT_TRUE(m.fallback_reason.empty());
+    EXPECT_TRUE(fast->warnings.empty()) << file << ": " << fast->warnings.front().code;
+    EXPECT_LE(m.fast_error_estimate, p.arm.ilt.tolerance);
+    EXPECT_EQ(m.switch_samples, 3);  // the three switch instants of the bang-bang target
+    EXPECT_EQ(m.series_samples + m.switch_samples, fast->t.size());
+    EXPECT_GT(m.series_terms, 5);
+    EXPECT_GE(m.hub_fast_vs_ilt_points, 8);
+    EXPECT_LE(m.hub_fast_vs_ilt, 10 * m.hub_fast_vs_ilt_ilt_error + p.arm.ilt.tolerance);
+    EXPECT_NEAR(fast->hub[fast->hub.size() - 1], 1.0, 1e-8);  // the post-actuation's tail
+    // Hosono's FT at the examples' settings (k_max 4096) is off by up to ~1.5e−6 rad near the
+    // switches, 10–20 times its own estimate there (the fast path agrees with the long-double
+    // series to 1e−9: residue_expansion_test); at every sample the two agree to that.
+    double worst = 0.0;
+    for (Eigen::Index k = 0; k < fast->t.size(); ++k) {
+      worst = std::max(worst, std::abs(fast->hub[k] - ilt->hub[k]));
+    }
+    EXPECT_LT(worst, 3e-6) << file;
+    EXPECT_GT(worst, 0.0);
+    EXPECT_NEAR(m.pre_actuation_s, ilt->metrics.pre_actuation_s, 1e-12);
+    EXPECT_NEAR(m.post_actuation_s, ilt->metrics.post_actuation_s, 1e-12);
+    EXPECT_EQ(m.swing_back, ilt->metrics.swing_back);
+    EXPECT_LT(m.forward_check_max_error, 1e-4);
+    EXPECT_NEAR(m.hub_min_velocity, ilt->metrics.hub_min_velocity, 1e-3);
+  }
+}
+
+TEST(RunArmFast, CheckOnEverySampleAndTheFallbackForDamping) {
+  io::Project p = example("paper-arm.json");
+  p.arm.tip_motion.T = 0.02;
+  pipeline::ArmRunOptions o;
+  o.check_every_sample = true;
+  auto r = pipeline::runArm(p, o);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->metrics.hub_fast_vs_ilt_points, r->t.size());
+  EXPECT_LE(r->metrics.hub_fast_vs_ilt, 10 * r->metrics.hub_fast_vs_ilt_ilt_error + 1e-7);
+  p.arm.arm.c = 1e-4;
+  p.arm.ilt.k_max = 256;
+  auto d = pipeline::runArm(p);
+  ASSERT_TRUE(d) << d.error().message;
+  EXPECT_EQ(d->metrics.method, "ilt");
+  EXPECT_NE(d->metrics.fallback_reason.find("arm.c = 0"), std::string::npos);
+  EXPECT_TRUE(std::isnan(d->metrics.hub_fast_vs_ilt));
+  for (char c : d->hub_method) EXPECT_EQ(c, 2);
 }
 
 }  // namespace
