@@ -76,6 +76,27 @@ TEST(CliArm, ExamplesReportTheMethodAndTheCrossCheckWithoutWarnings) {
   EXPECT_EQ(runCli("arm " + example("paper-arm.json") + " --method fft").status, 2);
 }
 
+// The jerk-limited tip target: `tip_motion.j_max` (rest_to_rest only), strict, absent = as before.
+TEST(CliArm, JerkLimitedTipTarget) {
+  const flexteach::test::TempDir tmp;
+  const auto file = tmp / "scurve.json";
+  {
+    std::ofstream out(file);
+    out << R"({"format":"flexteach-project","version":1,"kind":"arm","arm":{"M_p":0.1},
+      "tip_motion":{"profile":"rest_to_rest","distance":1.0,"v_max":2.0,"a_max":4.0,
+                    "j_max":40.0,"delay":0.5,"settle_time":1.0},
+      "ilt":{"tolerance":1e-7}})";
+  }
+  CliResult r = runCli("arm " + file.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["warnings"].size(), 0u) << j["warnings"].dump();
+  EXPECT_EQ(j["method"]["name"], "residue_series");
+  EXPECT_NEAR(j["tip"]["end"].get<double>(), 0.5 + 2 * (0.1 + std::sqrt(0.01 + 1.0)) / 2, 1e-12);
+  EXPECT_LT(j["hub_fast_vs_ilt"].get<double>(), 1e-6);
+  EXPECT_LT(j["forward_check_max_error"].get<double>(), 1e-4);
+}
+
 TEST(CliArm, UnloadedExampleHasTheCantileverFrequencies) {
   CliResult r = runCli("arm " + example("paper-arm.json"));
   ASSERT_EQ(r.status, 0) << r.err;
@@ -239,6 +260,28 @@ TEST(ArmProject, RoundTripAndStrictKeys) {
                                   "arm":{"J_p":-1}})");
   ASSERT_FALSE(neg);
   EXPECT_EQ(neg.error().message, "arm.J_p must be >= 0 kg·m², got -1");
+  // tip_motion.j_max: written only when set (the text, hence the hash, of a project without it
+  // is unchanged), strict, rest_to_rest only.
+  EXPECT_EQ(text.find("j_max"), std::string::npos);
+  p.arm.tip_motion.j_max = 40.0;
+  const std::string with = io::serializeProject(p);
+  auto jb = io::parseProject(with);
+  ASSERT_TRUE(jb) << jb.error().message;
+  EXPECT_EQ(jb->arm.tip_motion.j_max, 40.0);
+  EXPECT_EQ(io::serializeProject(*jb), with);
+  const std::string head = R"({"format":"flexteach-project","version":1,"kind":"arm",)";
+  auto neg_j = io::parseProject(head + R"("tip_motion":{"profile":"rest_to_rest","j_max":-1}})");
+  ASSERT_FALSE(neg_j);
+  EXPECT_EQ(neg_j.error().message, "tip_motion.j_max must be > 0 m/s³, got -1");
+  auto word = io::parseProject(head + R"("tip_motion":{"profile":"rest_to_rest","j_max":"x"}})");
+  ASSERT_FALSE(word);
+  EXPECT_NE(word.error().message.find("tip_motion.j_max"), std::string::npos)
+      << word.error().message;
+  auto bb = io::parseProject(head + R"("tip_motion":{"profile":"bang_bang","j_max":40}})");
+  ASSERT_FALSE(bb);
+  EXPECT_NE(bb.error().message.find("tip_motion.j_max needs profile \"rest_to_rest\""),
+            std::string::npos)
+      << bb.error().message;
   for (const auto& e : io::embeddedExamples()) {
     if (e.file_name.starts_with("paper-arm")) {
       EXPECT_TRUE(io::parseProject(e.json)) << e.file_name;

@@ -45,6 +45,15 @@ Result<void> TipMotion::validate() const {
   }
   if (auto r = requirePositive("tip_motion.v_max", v_max, "m/s"); !r) return r;
   if (auto r = requirePositive("tip_motion.a_max", a_max, "m/s²"); !r) return r;
+  if (j_max) {
+    if (auto r = requirePositive("tip_motion.j_max", *j_max, "m/s³"); !r) return r;
+    if (profile != TipProfile::kRestToRest) {
+      return fail(ErrorCode::kInvalidArgument,
+                  "tip_motion.j_max needs profile \"rest_to_rest\" (the planner's S-curve), got "
+                  "profile \"" +
+                      std::string(tipProfileName(profile)) + "\"");
+    }
+  }
   if (auto r = requirePositive("tip_motion.T", T, "s"); !r) return r;
   if (auto r = requireNonNegative("tip_motion.settle_time", settle_time, "s"); !r) return r;
   return {};

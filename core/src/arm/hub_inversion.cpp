@@ -14,9 +14,10 @@ using laplace::PrincipalPart;
 
 namespace {
 
-// Residue of e^(sτ)/(s³ G(s)) at a simple zero z of G.
-Complex zeroResidue(const BeamModel& model, Complex z, double tau) {
-  return std::exp(z * tau) / (z * z * z * model.tipTransferDerivative(z));
+// Residue of e^(sτ)/(s^order G(s)) at a simple zero z of G (order 3 or 4).
+Complex zeroResidue(const BeamModel& model, Complex z, double tau, int order = 3) {
+  const Complex zp = order == 4 ? z * z * z * z : z * z * z;
+  return std::exp(z * tau) / (zp * model.tipTransferDerivative(z));
 }
 
 }  // namespace
@@ -44,7 +45,8 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
     }
   }
   for (const auto& sw : tip.switches) {
-    if (!std::isfinite(sw.t) || !std::isfinite(sw.delta_a) || sw.t < 0) {
+    if (!std::isfinite(sw.t) || !std::isfinite(sw.delta_a) || !std::isfinite(sw.delta_j) ||
+        sw.t < 0) {
       return fail(ErrorCode::kInvalidArgument,
                   "the tip target must be finite and start at t >= 0, got a switch at t = " +
                       formatNumber(sw.t) + " s of " + formatNumber(sw.delta_a) + " 1/s²");
@@ -79,7 +81,10 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
   for (trajectory::Switch& sw : shifted) sw.t += shift;
   const laplace::Transform theta = [&model, shifted = std::move(shifted)](Complex s) {
     Complex w = 0.0;
-    for (const trajectory::Switch& sw : shifted) w += sw.delta_a * std::exp(-s * sw.t);
+    for (const trajectory::Switch& sw : shifted) {
+      w += (sw.delta_j == 0.0 ? Complex(sw.delta_a) : sw.delta_a + sw.delta_j / s) *
+           std::exp(-s * sw.t);
+    }
     const Complex den = s * s * s * model.tipTransfer(s);
     const double n = std::norm(den);  // w/den without __divdc3 when |den|² is normal
     return std::isnormal(n) ? w * std::conj(den) / n : w / den;
@@ -145,17 +150,22 @@ double hubAngleResidueSeries(const BeamModel& model, const TipTrajectory& tip, d
   const auto z = model.realZeros(zeros);
   const auto wz = model.imaginaryZero();
   double theta = 0.0;
+  // p₃ for the acceleration jumps; p₄ (1/(s⁴G_tip): τ³/6 + h₂τ + …) for the jerk jumps.
+  auto p = [&](double tau, int order) {
+    Complex v = 0.0;
+    if (tau > 0) {
+      v = order == 3 ? 0.5 * tau * tau + model.h2() : tau * tau * tau / 6.0 + model.h2() * tau;
+      for (const RealZero& r : z) v += zeroResidue(model, Complex(r.negative, 0.0), tau, order);
+      if (wz) v += 2.0 * zeroResidue(model, Complex(0.0, *wz), tau, order).real();
+    } else if (tau < 0) {
+      for (const RealZero& r : z) v -= zeroResidue(model, Complex(r.positive, 0.0), tau, order);
+    }
+    return v.real();
+  };
   for (const auto& sw : tip.switches) {
     const double tau = t - sw.t;
-    Complex p = 0.0;
-    if (tau > 0) {
-      p = 0.5 * tau * tau + model.h2();
-      for (const RealZero& r : z) p += zeroResidue(model, Complex(r.negative, 0.0), tau);
-      if (wz) p += 2.0 * zeroResidue(model, Complex(0.0, *wz), tau).real();
-    } else if (tau < 0) {
-      for (const RealZero& r : z) p -= zeroResidue(model, Complex(r.positive, 0.0), tau);
-    }
-    theta += sw.delta_a * p.real();
+    if (sw.delta_a != 0.0) theta += sw.delta_a * p(tau, 3);
+    if (sw.delta_j != 0.0) theta += sw.delta_j * p(tau, 4);
   }
   return theta;
 }

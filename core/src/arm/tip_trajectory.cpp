@@ -10,7 +10,10 @@ using laplace::Complex;
 
 Complex TipTrajectory::laplace(Complex s) const {
   Complex sum = 0.0;
-  for (const trajectory::Switch& sw : switches) sum += sw.delta_a * std::exp(-s * sw.t);
+  for (const trajectory::Switch& sw : switches) {
+    sum += (sw.delta_j == 0.0 ? Complex(sw.delta_a) : sw.delta_a + sw.delta_j / s) *
+           std::exp(-s * sw.t);
+  }
   return sum / (s * s * s);
 }
 
@@ -36,12 +39,26 @@ Result<TipTrajectory> bangBangTip(double duration, double delay, double final_va
   return tip;
 }
 
-Result<TipTrajectory> restToRestTip(double distance, double v_max, double a_max, double delay) {
+Result<TipTrajectory> restToRestTip(double distance, double v_max, double a_max, double delay,
+                                    std::optional<double> j_max) {
   if (auto r = requireNonNegative("tip_motion.delay", delay, "s"); !r) return fail(r.error());
   if (!std::isfinite(distance) || distance == 0.0) {
     return fail(
         ErrorCode::kInvalidArgument,
         "the tip target's distance must be finite and non-zero, got " + formatNumber(distance));
+  }
+  if (j_max) {  // the planner's S-curve: jerk jumps only (Δa = 0 at every switch)
+    auto sc = trajectory::planSCurveMove(distance, v_max, a_max, *j_max, 1.0,
+                                         trajectory::ProfileMode::kExact);
+    if (!sc) return fail(sc.error());
+    sc->t_start = delay;
+    TipTrajectory tip;
+    tip.shape = trajectory::exactMoveShape(*sc, 0.0);
+    tip.switches = tip.shape.switches();
+    tip.start = delay;
+    tip.end = tip.shape.endTime();
+    tip.final_value = distance;
+    return tip;
   }
   // T only matters in grid mode; the exact profile is independent of it.
   auto mv = trajectory::planMove(distance, v_max, a_max, 1.0, trajectory::ProfileMode::kExact);
@@ -73,8 +90,10 @@ Result<TipTrajectory> tipTrajectory(const TipMotion& motion, double arm_length) 
   if (motion.profile == TipProfile::kBangBang) {
     return bangBangTip(motion.duration, motion.delay, final_value);
   }
+  std::optional<double> j;
+  if (motion.j_max) j = *motion.j_max / arm_length;
   return restToRestTip(final_value, motion.v_max / arm_length, motion.a_max / arm_length,
-                       motion.delay);
+                       motion.delay, j);
 }
 
 }  // namespace flexteach::arm

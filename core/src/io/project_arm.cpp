@@ -36,6 +36,7 @@ Result<void> parseTipMotion(const json& value, arm::TipMotion& t, const std::str
   if (!pr) return fail(pr.error());
   t.profile = *pr;
   if (auto x = r->optionalNumber("distance", t.distance); !x) return x;
+  if (auto x = r->optionalNumber("j_max", t.j_max); !x) return x;
   for (auto [key, field] : {std::pair{"duration", &t.duration},
                             {"delay", &t.delay},
                             {"v_max", &t.v_max},
@@ -112,6 +113,8 @@ void writeArmSections(const arm::ArmProject& in, json& root) {
                         {"a_max", t.a_max},
                         {"T", t.T},
                         {"settle_time", t.settle_time}};
+  // Written only when set: projects without it keep their text and hash.
+  if (t.j_max) root["tip_motion"]["j_max"] = *t.j_max;
   const arm::IltSettings& s = in.ilt;
   root["ilt"] = {{"a", s.a},
                  {"k", s.k},

@@ -44,6 +44,7 @@ trajectory::SyncAxis syncAxis(const io::AxisProject& a) {
   s.distance = t.distance.value_or(a.arm.arm.l);
   s.v_max = t.v_max;
   s.a_max = t.a_max;
+  s.j_max = t.j_max;                         // the tip's S-curve (tip_trajectory)
   s.mode = trajectory::ProfileMode::kExact;  // the tip profile is planned exact (tip_trajectory)
   return s;
 }

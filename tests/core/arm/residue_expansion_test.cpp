@@ -259,6 +259,57 @@ TEST(ResidueExpansion, SeriesAndIntegralAgreeWhereBothConverge) {
   }
 }
 
+// The jerk-limited tip target (the planner's S-curve, W = Σ Δj e^(−st_j)/s⁴): its switches are
+// off the sample grid; θ, θ̇ against the long-double series (ψ₄, ψ₃) and the model's own
+// residue series, and the oscillation of θ̇ near the switches against the bang-bang target's.
+TEST(ResidueExpansion, JerkLimitedTargetAgainstTheLongDoubleSeries) {
+  const auto sc = arm::restToRestTip(1.0, 2.0, 4.0, 0.5, 40.0);
+  ASSERT_TRUE(sc) << sc.error().message;
+  for (const auto& sw : sc->switches) EXPECT_EQ(sw.delta_a, 0.0);
+  ASSERT_FALSE(sc->switches.empty());
+  std::vector<double> t;
+  for (int k = 0; k <= 500; ++k) t.push_back(0.005 * k);
+  for (const Case& c : {kCases[1], kCases[2], kCases[4]}) {
+    const arm::ArmParams p = armOf(c.steel, c.M_p, c.J_p);
+    const auto model = arm::BeamModel::make(p);
+    const auto e = arm::ResidueExpansion::make(*model);
+    const auto f = arm::fastHubAngle(*e, *sc, t);
+    ASSERT_TRUE(e && f);
+    const LongDoubleSeries ref(p);
+    double worst = 0.0, worst_v = 0.0, worst_r = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      EXPECT_LE(f->error_estimate[k], 1e-7) << t[i];
+      if (nearSwitch(*sc, t[i], 5e-3)) continue;
+      worst = std::max(worst, std::abs(f->theta[k] - ref.hub(*sc, t[i])));
+      worst_v = std::max(worst_v, std::abs(f->velocity[k] - ref.hub(*sc, t[i], 1)));
+      if (!nearSwitch(*sc, t[i], 0.02)) {
+        worst_r = std::max(worst_r,
+                           std::abs(f->theta[k] - arm::hubAngleResidueSeries(*model, *sc, t[i])));
+      }
+    }
+    EXPECT_LE(worst, 1e-9);
+    EXPECT_LE(worst_v, 1e-8);
+    EXPECT_LE(worst_r, 1e-9);
+    if (c.J_p == 0.0) {  // (with J_p > 0 the hub keeps oscillating at ω_z)
+      EXPECT_NEAR(f->theta[static_cast<Eigen::Index>(t.size()) - 1], 1.0, 1e-9);
+    }
+  }
+  // The S-curve removes the fast oscillation of θ̇ near the switches: the largest second
+  // difference of θ̇ over the samples, P2's payload arm.
+  const auto model = arm::BeamModel::make(armOf(false, 0.1, 0.0));
+  const auto e = arm::ResidueExpansion::make(*model);
+  const auto bb = arm::fastHubAngle(*e, *arm::bangBangTip(1.0, 0.5, 1.0), t);
+  const auto js = arm::fastHubAngle(*e, *sc, t);
+  auto wiggle = [](const Eigen::VectorXd& v) {
+    double w = 0.0;
+    for (Eigen::Index k = 1; k + 1 < v.size(); ++k)
+      w = std::max(w, std::abs(v[k + 1] - 2 * v[k] + v[k - 1]));
+    return w;
+  };
+  EXPECT_GT(wiggle(bb->velocity), 10.0 * wiggle(js->velocity));
+}
+
 TEST(ResidueExpansion, DampingAndBadInput) {
   arm::ArmParams p;
   p.c = 1e-4;

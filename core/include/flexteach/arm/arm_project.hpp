@@ -25,7 +25,8 @@ struct ArmParams {
 };
 
 // `bang_bang`: P2's target, acceleration +A for duration/2, −A for duration/2 (A = 4·final/
-// duration²). `rest_to_rest`: the trajectory planner's minimum-time profile under v_max, a_max.
+// duration²). `rest_to_rest`: the trajectory planner's minimum-time profile under v_max, a_max,
+// and with j_max set its jerk-limited S-curve (docs/design.md §3.1, §9.4).
 enum class TipProfile { kBangBang, kRestToRest };
 std::string_view tipProfileName(TipProfile profile);
 Result<TipProfile> parseTipProfile(std::string_view text);  // kParse naming the allowed values
@@ -37,6 +38,7 @@ struct TipMotion {
   std::optional<double> distance;  // m, tip travel W_s(l); empty: normalised, W_s/l → 1
   double v_max = 2.0;              // m/s, rest_to_rest limit of the tip
   double a_max = 4.0;              // m/s², rest_to_rest limit of the tip
+  std::optional<double> j_max;     // m/s³, rest_to_rest jerk limit (S-curve); empty: none
   double T = 0.005;                // s, period of the hub-angle samples (P2: 5 ms)
   double settle_time = 0.5;        // s, samples after the tip stops
 

@@ -57,7 +57,8 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
                                     const HubInversionOptions& options = {});
 
 // Independent check: the residue series of θ (docs/design.md §9.3). With p the inverse of
-// 1/(s³G_tip) and W = Σ_j Δa_j e^(−st_j)/s³: θ(t) = Σ_j Δa_j p(t − t_j), where
+// 1/(s³G_tip) and W = Σ_j Δa_j e^(−st_j)/s³: θ(t) = Σ_j Δa_j p(t − t_j) (jerk jumps Δj_j: the
+// same with 1/(s⁴G_tip), τ³/6 + h₂τ and σ⁴ in place of τ²/2 + h₂ and σ³), where
 // p(τ) = τ²/2 + h₂ + Σ_n e^(σ₋τ)/(σ₋³G′(σ₋)) (+ the imaginary zero pair) for τ > 0 and
 // p(τ) = −Σ_n e^(σ₊τ)/(σ₊³G′(σ₊)) for τ < 0, over the first `zeros` zero pairs. The series
 // converges fast except within ~0.02 s of a switch instant (terms grow like e^(g_n/√2)).
