@@ -142,7 +142,7 @@ Result<bool> fastHub(ArmRun& run, const std::vector<double>& fine, arm::HubInver
   for (Eigen::Index k : idx) tc.push_back(run.t[k]);
   arm::HubInversionOptions o = iltOptions(run.project.ilt, options);
   o.velocity = false;
-  auto c = invertChunked(run.model, run.tip, tc, o, options, 0.3, 0.9);
+  auto c = invertChunked(run.model, run.tip, tc, o, options, 0.3, 0.85);
   if (!c) return fail(c.error());
   angle.removed = c->removed;
   angle.shift = c->shift;
