@@ -50,8 +50,10 @@ std::string nonFinite(const nlohmann::json& report,
                       const std::map<std::string, std::set<std::string>>& baseline) {
   std::map<std::string, std::set<std::string>> types;
   collectTypes(report, "", types);
-  // Keys whose null is a documented value ("did not settle within the horizon", "no safe γ").
-  static const std::regex kNullable(R"((settling_time|settling_time_s|safe_gamma_rad_s)$)");
+  // Keys whose null is a documented value ("did not settle within the horizon", "no safe γ",
+  // "no fast path: no cross-check").
+  static const std::regex kNullable(
+      R"((settling_time|settling_time_s|safe_gamma_rad_s|hub_fast_vs_ilt)$)");
   for (const auto& [path, kinds] : types) {
     if (!kinds.count("null") || std::regex_search(path, kNullable)) continue;
     auto it = baseline.find(path);

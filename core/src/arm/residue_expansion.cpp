@@ -52,6 +52,14 @@ Result<ResidueExpansion> ResidueExpansion::make(const BeamModel& model) {
   e.s1_zero_err_ = i2.error;
   e.sm1_zero_ = -i4.value;
   e.sm1_zero_err_ = i4.error;
+  // Parameters far outside an arm's range (e.g. E = 1e308, J_p = 1e−300) can leave the switch
+  // constants unevaluable: the caller then uses Hosono's FT.
+  if (!std::isfinite(e.s1_zero_ + e.s1_zero_err_ + e.sm1_zero_ + e.sm1_zero_err_) ||
+      !std::isfinite(e.tau_b_) || !(e.tau_b_ > 0) || e.sigma_.empty()) {
+    return fail(ErrorCode::kUnsupported,
+                "the residue expansion's switch constants are not finite for these arm "
+                "parameters");
+  }
   return e;
 }
 
@@ -73,7 +81,7 @@ double ResidueExpansion::causal(int m, double tau) const {
 BasisValue ResidueExpansion::series(int k, double x) const {
   BasisValue out;
   long double sum = 0.0L;
-  double abs_sum = 0.0, prev = 0.0;
+  double abs_sum = 0.0, prev_lg = -std::numeric_limits<double>::infinity();
   const auto n = sigma_.size();
   for (std::size_t i = 0; i < n; ++i) {
     const double lg = log_c_[i] + k * std::log(sigma_[i]) - sigma_[i] * x;
@@ -82,16 +90,17 @@ BasisValue ResidueExpansion::series(int k, double x) const {
     abs_sum += mag;
     out.terms = static_cast<int>(i + 1);
     // Past the peak the terms are log-concave in n (exponent u − 2u²x/τ_b + …): with the ratio
-    // r of the last two, the tail is below |t| r/(1 − r).
-    if (i > 0 && prev > 0 && mag < 0.5 * prev) {
-      const double r = mag / prev;
+    // r of the last two, the tail is below |t| r/(1 − r). (Ratios in logarithms: the terms may
+    // all underflow, e.g. for a very stiff beam.)
+    if (i > 0 && lg < prev_lg - std::numbers::ln2) {
+      const double r = std::exp(lg - prev_lg);
       const double tail = mag * r / (1.0 - r);
       if (tail <= 1e-3 * kSeriesEps * abs_sum || tail < 1e-300) {
         out.tail = tail;
         break;
       }
     }
-    prev = mag;
+    prev_lg = lg;
     if (i + 1 == n) out.tail = std::numeric_limits<double>::infinity();
   }
   out.value = static_cast<double>(sum);
@@ -135,12 +144,16 @@ BasisValue ResidueExpansion::basis(int m, double tau, double series_tolerance) c
   if (x == 0.0) return atZero();
   BasisValue r = series(k, x);
   if (!(r.error <= series_tolerance)) {
-    if (x >= kMinFourierX) {
-      r = integral(k, x);
+    BasisValue q;
+    q.error = std::numeric_limits<double>::infinity();
+    if (x >= kMinFourierX) q = integral(k, x);
+    if (std::isfinite(q.error)) {
+      r = q;
     } else {
-      // Rare (a switch within 10 µs of a sample, off the grid): the value at the switch, with
-      // a bound on the change over x (ψ_{m−1} is bounded for m ≥ 3, ψ₁ ~ |τ|^(−1/2) or, with a
-      // payload, a chirp whose integral grows like √|τ|).
+      // Rare (a switch within 10 µs of a sample, off the grid; or an integral too long to
+      // evaluate): the value at the switch, with a bound on the change over x (ψ_{m−1} is
+      // bounded for m >= 3, ψ₁ ~ |τ|^(−1/2) or, with a payload, a chirp whose integral grows
+      // like √|τ|).
       BasisValue z = atZero();
       const double slope = m >= 3 ? std::abs(basis(m - 1, 0.0).value) + 1.0 : 0.0;
       z.error += m >= 3 ? 2.0 * x * slope : 10.0 * std::sqrt(x * tau_b_) * (1.0 + mu_ + jp_);

@@ -81,6 +81,11 @@ SwitchIntegral::Value SwitchIntegral::evaluate(int p, double x) const {
   if (p % 2 == 1 && x == 0.0) return {};
   const double kappa = x / tau_b_;
   const double B = kappa > 0 ? std::max(b0_, 0.75 / kappa) : b0_;
+  // About (B + κB²)/3 panels: refuse what would take seconds (the caller's series covers large
+  // κ; this guards nonsensical parameters, e.g. E = 1e308).
+  if (!((B + kappa * B * B) / 3.0 < 2e5)) {
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  }
   const Gauss& g = gauss();
   double sum = 0.0, err = 0.0;
   const double e1 = model_.seriesCoefficient(1);

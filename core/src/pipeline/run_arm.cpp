@@ -115,6 +115,10 @@ Result<bool> fastHub(ArmRun& run, const std::vector<double>& fine, arm::HubInver
   fo.velocity_every = 2;  // θ̇ at the samples (the even points of the fine grid)
   auto f = arm::fastHubAngle(*e, run.tip, fine, fo);
   if (!f) return fail(f.error());
+  if (!f->theta.allFinite() || !f->velocity.allFinite()) {
+    m.fallback_reason = "the residue expansion gave a non-finite value for these parameters";
+    return false;
+  }
   angle.theta = f->theta;
   angle.velocity = f->velocity;
   angle.error_estimate = f->error_estimate;
@@ -264,6 +268,7 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
     run.hub_method.assign(static_cast<std::size_t>(N + 1), 2);
     return invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.9);
   }();
+  if (!angle) return fail(angle.error());
   run.removed_poles = angle->removed;
   run.hub.resize(N + 1);
   run.hub_error_estimate.resize(N + 1);
