@@ -370,5 +370,35 @@ TEST_F(MainWindowTest, TheArmExampleShowsHubTipAndRigidInput) {
   EXPECT_TRUE(resultText(window_->metricsView()->report()).contains("Forward check"));
 }
 
+// Issue 23.4: the arm's Parameters dock says what the hub inversion used — the fast path, its
+// bound and the cross-check's k — not only Hosono's starting k; the payload example warns of
+// nothing.
+TEST_F(MainWindowTest, TheArmDockShowsTheMethodAndSettingsUsed) {
+  ASSERT_TRUE(window_->files()->openExample("paper-arm-payload.json"));
+  ASSERT_TRUE(waitFor(
+      [this] {
+        auto* r = window_->runPresenter();
+        return !r->isBusy() && r->runsInFlight() == 0 && r->lastResult().arm != nullptr;
+      },
+      120000));
+  auto arm = window_->runPresenter()->lastResult().arm;
+  ASSERT_EQ(arm->metrics.method, "residue_series");
+  EXPECT_TRUE(arm->warnings.empty()) << arm->warnings.front().message;
+  const QString note = window_->parameterPanel()->sectionNote(iltSection());
+  EXPECT_TRUE(note.contains(QStringLiteral("residue series"))) << note.toStdString();
+  EXPECT_TRUE(note.contains(QStringLiteral("k up to %1").arg(arm->metrics.ilt_k)))
+      << note.toStdString();
+  const QString text = resultText(window_->metricsView()->report());
+  EXPECT_TRUE(text.contains(QStringLiteral("Check vs ILT"))) << text.toStdString();
+  EXPECT_FALSE(text.contains(QStringLiteral("Tolerance met"))) << text.toStdString();
+  EXPECT_TRUE(window_->statusText().contains(QStringLiteral("residue series")))
+      << window_->statusText().toStdString();
+  // A belt project has no such note.
+  ASSERT_TRUE(window_->files()->openExample("paper-belt.json"));
+  ASSERT_TRUE(waitIdle());
+  ASSERT_TRUE(waitFor([this] { return window_->runPresenter()->lastResult().belt != nullptr; }));
+  EXPECT_TRUE(window_->parameterPanel()->sectionNote(iltSection()).isEmpty());
+}
+
 }  // namespace
 }  // namespace flexteach::ui

@@ -214,6 +214,7 @@ void MainWindow::redrawLastRun() {
 }
 
 void MainWindow::showBeltRun(const std::shared_ptr<const pipeline::BeltRun>& run) {
+  params_->setSectionNote(iltSection(), QString());
   PlotSpec spec = beltPlotSpec(*run);
   addOverlays(spec, experiments_->presenter()->overlays());
   plot_->setSpec(std::move(spec));
@@ -235,10 +236,12 @@ void MainWindow::showArmRun(const std::shared_ptr<const ArmRunResult>& run) {
   const MetricsReport report = armMetricsReport(*run);
   metrics_->setReport(report);
   params_->setErrors({});
+  params_->setSectionNote(iltSection(), armMethodNote(*run));
   status_->setText(report.summary);
 }
 
 void MainWindow::showMultiRun(const std::shared_ptr<const pipeline::MultiRun>& run) {
+  params_->setSectionNote(iltSection(), QString());
   plot_->setSpec(multiPlotSpec(*run));
   if (fit_next_) plot_->resetView();
   fit_next_ = false;

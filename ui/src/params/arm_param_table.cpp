@@ -62,7 +62,7 @@ ParamTable makeArmTable() {
   const arm::TipMotion tm;
   const arm::IltSettings il;
   const QString tip = QStringLiteral("Tip motion");
-  const QString ilt = QStringLiteral("Inverse Laplace (ILT)");
+  const QString ilt = iltSection();
   ParamMeta profile = makeNumber(
       "tip_motion.profile", tip, "Profile", "", "—", 0, 1, 0,
       "bang_bang: P2's target, +A for half the motion time, −A for the other half.\n"
@@ -123,7 +123,8 @@ ParamTable makeArmTable() {
       [](io::Project& p, double v) { p.arm.ilt.a = v; }));
   ParamMeta k = makeNumber(
       "ilt.k", ilt, "Terms", "k", "1", 1, laplace::kHosonoMaxTerms, il.k,
-      "Initial number of terms of the series (raised when adaptive).",
+      "Initial number of terms of the series (raised when adaptive); the k the last run reached "
+      "is in the note above.",
       [](const io::Project& p) { return double(p.arm.ilt.k); },
       [](io::Project& p, double v) { p.arm.ilt.k = int(std::lround(v)); });
   k.step = 1;

@@ -61,6 +61,88 @@ PlotSpec armPlotSpec(const pipeline::ArmRun& run) {
   return spec;
 }
 
+namespace {
+
+bool isFast(const pipeline::ArmMetrics& m) { return m.method == "residue_series"; }
+
+// The hub inversion's method and its accuracy: the fast path's bound and its cross-check by
+// Hosono's FT, or Hosono's own settings and estimate (the general path).
+template <typename Add>
+void addInversionRows(const pipeline::ArmRun& run, Add& add) {
+  const auto& m = run.metrics;
+  const QString inv = QStringLiteral("Hub inversion");
+  if (isFast(m)) {
+    add(inv, QStringLiteral("Method"), QStringLiteral("residue series"), "",
+        QStringLiteral("θ = Σ Δa·φ(t − t_j): the residue series over the real zeros of G_tip, "
+                       "and an integral along the imaginary axis at the %1 samples next to a "
+                       "switch (docs/design.md §9.4).")
+            .arg(m.switch_samples),
+        Severity::kGood);
+    add(inv, QStringLiteral("Zero pairs"), QString::number(m.series_terms), "",
+        QStringLiteral("The longest series used; its tail is bounded from the asymptotic zeros."));
+    add(inv, QStringLiteral("Error bound"), formatQuantity(m.fast_error_estimate),
+        QStringLiteral("rad"),
+        QStringLiteral("Tail, rounding and quadrature bound of θ, largest over the samples."),
+        m.fast_error_estimate <= run.project.ilt.tolerance ? Severity::kGood : Severity::kWarning);
+    add(inv, QStringLiteral("Check vs ILT"), formatQuantity(m.hub_fast_vs_ilt),
+        QStringLiteral("rad"),
+        QStringLiteral("Largest |θ − θ_Hosono| on %1 samples at least 5 ms from every switch; "
+                       "Hosono's own estimate there is %2 rad (its k reaches %3).")
+            .arg(m.hub_fast_vs_ilt_points)
+            .arg(formatQuantity(m.hub_fast_vs_ilt_ilt_error))
+            .arg(m.ilt_k));
+  } else {
+    add(inv, QStringLiteral("Method"), QStringLiteral("Hosono's FT"), "",
+        m.fallback_reason.empty()
+            ? QStringLiteral("Hosono's numerical inverse Laplace transform at every sample.")
+            : QStringLiteral("The fast path does not apply: %1")
+                  .arg(QString::fromStdString(m.fallback_reason)));
+    add(inv, QStringLiteral("a, k, m"),
+        QStringLiteral("%1, %2, %3").arg(formatQuantity(m.ilt_a)).arg(m.ilt_k).arg(m.ilt_m), "",
+        QStringLiteral("Hosono's abscissa a, the terms k and the Euler-averaged terms m used."));
+    add(inv, QStringLiteral("Error estimate"), formatQuantity(m.ilt_error_estimate),
+        QStringLiteral("rad"),
+        QStringLiteral("The method's estimate of its error in the hub angle."),
+        m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
+    add(inv, QStringLiteral("Tolerance met"),
+        m.ilt_tolerance_met ? QStringLiteral("yes") : QStringLiteral("no"), "",
+        QStringLiteral("Whether the error estimate is within ilt.tolerance."),
+        m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
+  }
+  add(inv, QStringLiteral("Run time"), formatQuantity(run.compute_seconds * 1e3), "ms",
+      QStringLiteral("Wall-clock time of the core's run."));
+}
+
+}  // namespace
+
+QString armMethodNote(const pipeline::ArmRun& run) {
+  const auto& m = run.metrics;
+  if (isFast(m)) {
+    return QObject::tr(
+               "Last run: the residue series (%1 zero pairs), the imaginary-axis integral "
+               "at %2 samples next to a switch; error bound %3 rad. Hosono's FT with "
+               "these settings only checks %4 samples: |difference| %5 rad (k up to %6).")
+        .arg(m.series_terms)
+        .arg(m.switch_samples)
+        .arg(formatQuantity(m.fast_error_estimate, 2))
+        .arg(m.hub_fast_vs_ilt_points)
+        .arg(formatQuantity(m.hub_fast_vs_ilt, 2))
+        .arg(m.ilt_k);
+  }
+  QString note = QObject::tr(
+                     "Last run: Hosono's FT at every sample, k = %1, error estimate %2 rad "
+                     "(%3).")
+                     .arg(m.ilt_k)
+                     .arg(formatQuantity(m.ilt_error_estimate, 2))
+                     .arg(m.ilt_tolerance_met ? QObject::tr("tolerance met")
+                                              : QObject::tr("tolerance not met"));
+  if (!m.fallback_reason.empty()) {
+    note += QLatin1Char(' ') + QObject::tr("The fast path does not apply: %1")
+                                   .arg(QString::fromStdString(m.fallback_reason));
+  }
+  return note;
+}
+
 MetricsReport armMetricsReport(const pipeline::ArmRun& run) {
   MetricsReport report;
   report.title = QString::fromStdString(run.name);
@@ -124,33 +206,23 @@ MetricsReport armMetricsReport(const pipeline::ArmRun& run) {
   add(tip, QStringLiteral("Residual, rigid input"),
       formatQuantity(m.rigid_input_residual_vibration), QStringLiteral("of final"),
       QStringLiteral("Residual vibration with the rigid input θ = W_s/l, for comparison."));
-  const QString ilt = QStringLiteral("Inverse Laplace transform");
-  add(ilt, QStringLiteral("a, k, m"),
-      QStringLiteral("%1, %2, %3").arg(formatQuantity(m.ilt_a)).arg(m.ilt_k).arg(m.ilt_m), "",
-      QStringLiteral("Hosono's abscissa a, the terms k and the Euler-averaged terms m used."));
-  add(ilt, QStringLiteral("Error estimate"), formatQuantity(m.ilt_error_estimate),
-      QStringLiteral("rad"), QStringLiteral("The method's estimate of its error in the hub angle."),
-      m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
-  add(ilt, QStringLiteral("Tolerance met"),
-      m.ilt_tolerance_met ? QStringLiteral("yes") : QStringLiteral("no"), "",
-      QStringLiteral("Whether the error estimate is within ilt.tolerance."),
-      m.ilt_tolerance_met ? Severity::kInfo : Severity::kWarning);
-  add(ilt, QStringLiteral("Run time"), formatQuantity(run.compute_seconds * 1e3), "ms",
-      QStringLiteral("Wall-clock time of the core's run."));
+  addInversionRows(run, add);
   const QString warnings = QStringLiteral("Warnings");
   for (const Warning& w : run.warnings) {
     add(warnings, QString::fromStdString(w.code), QString::fromStdString(w.message), "",
         QString::fromStdString(w.message), Severity::kWarning);
   }
   if (run.warnings.empty()) add(warnings, QStringLiteral("none"), "", "", "", Severity::kGood);
-  report.summary = QStringLiteral(
-                       "arm · k = %1 · forward check %2 · residual %3 (rigid input %4) · %5 "
-                       "warning(s)")
-                       .arg(m.ilt_k)
-                       .arg(formatQuantity(m.forward_check_max_error, 3),
-                            formatQuantity(m.compensated_residual_vibration, 3),
-                            formatQuantity(m.rigid_input_residual_vibration, 3),
-                            QString::number(run.warnings.size()));
+  const QString method = isFast(m) ? QStringLiteral("residue series (%1 zero pairs), bound %2 rad")
+                                         .arg(m.series_terms)
+                                         .arg(formatQuantity(m.fast_error_estimate, 2))
+                                   : QStringLiteral("Hosono k = %1").arg(m.ilt_k);
+  report.summary =
+      QStringLiteral("arm · %1 · forward check %2 · residual %3 (rigid input %4) · %5 warning(s)")
+          .arg(method, formatQuantity(m.forward_check_max_error, 3),
+               formatQuantity(m.compensated_residual_vibration, 3),
+               formatQuantity(m.rigid_input_residual_vibration, 3),
+               QString::number(run.warnings.size()));
   return report;
 }
 

@@ -98,6 +98,7 @@ void ParameterPanel::setKind(io::ProjectKind kind) {
   general_error_->hide();
   content_layout_->addWidget(general_error_);
 
+  notes_.clear();
   QString current;
   QGroupBox* group = nullptr;
   QGridLayout* grid = nullptr;
@@ -111,13 +112,35 @@ void ParameterPanel::setKind(io::ProjectKind kind) {
       grid->setHorizontalSpacing(6);
       grid->setVerticalSpacing(3);
       content_layout_->addWidget(group);
-      row = 0;
+      // A note on what the last run did with this section's settings (setSectionNote).
+      auto* note = new QLabel(group);
+      note->setObjectName(QStringLiteral("sectionNote"));
+      note->setWordWrap(true);
+      note->setTextInteractionFlags(Qt::TextSelectableByMouse);
+      note->setVisible(!notes_text_[current].isEmpty());
+      note->setText(notes_text_[current]);
+      grid->addWidget(note, 0, 0, 1, -1);
+      notes_[current] = note;
+      row = 1;
     }
     addField(meta, group, grid, row);
     row += 2;
   }
   content_layout_->addStretch(1);
   updateGeometry();  // other fields, another minimum width
+}
+
+void ParameterPanel::setSectionNote(const QString& section, const QString& text) {
+  notes_text_[section] = text;
+  if (auto it = notes_.find(section); it != notes_.end()) {
+    it->second->setText(text);
+    it->second->setVisible(!text.isEmpty());
+  }
+}
+
+QString ParameterPanel::sectionNote(const QString& section) const {
+  auto it = notes_text_.find(section);
+  return it == notes_text_.end() ? QString() : it->second;
 }
 
 void ParameterPanel::addField(const ParamMeta& meta, QWidget* group, QGridLayout* grid, int row) {

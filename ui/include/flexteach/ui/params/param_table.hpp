@@ -45,6 +45,10 @@ struct ParamMeta {
 using ParamTable = std::vector<ParamMeta>;
 
 // The table of a kind; references stay valid for the program's lifetime.
+// The arm's section of Hosono's settings (the Parameters dock notes there what the last run
+// used: armMethodNote).
+inline QString iltSection() { return QStringLiteral("Inverse Laplace (ILT)"); }
+
 const ParamTable& paramTable(io::ProjectKind kind);
 const ParamMeta* findParam(io::ProjectKind kind, std::string_view key);
 

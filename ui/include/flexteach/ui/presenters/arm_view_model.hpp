@@ -9,5 +9,8 @@ namespace flexteach::ui {
 
 PlotSpec armPlotSpec(const pipeline::ArmRun& run);
 MetricsReport armMetricsReport(const pipeline::ArmRun& run);
+// What the last run's hub inversion used, for the Parameters dock's ILT section (issue 23: the
+// fields are Hosono's settings; the default fast path uses them only for its cross-check).
+QString armMethodNote(const pipeline::ArmRun& run);
 
 }  // namespace flexteach::ui

@@ -4,6 +4,8 @@
 // invalid. Passive: it shows values and errors it is given and reports edits as signals.
 
 #include <map>
+
+#include <QString>
 #include <string>
 
 #include <QStringList>
@@ -38,6 +40,10 @@ class ParameterPanel : public QWidget {
   // Marks these fields with their messages and clears all others; key "" is a general message.
   void setErrors(const std::map<std::string, std::string>& errors);
   [[nodiscard]] QString errorText(const std::string& key) const;
+  // A note under a section's title (e.g. "Inverse Laplace (ILT)": what the last run used);
+  // "" hides it. Kept across setKind for the section of that name.
+  void setSectionNote(const QString& section, const QString& text);
+  [[nodiscard]] QString sectionNote(const QString& section) const;
   // The editor of a field (a NumberSpinBox, QComboBox or, for optional fields, the spin box).
   [[nodiscard]] QWidget* editor(const std::string& key) const;
   // Wide enough for every field next to the vertical scroll bar: the dock cannot be made so
@@ -69,6 +75,8 @@ class ParameterPanel : public QWidget {
   QVBoxLayout* content_layout_ = nullptr;
   QLabel* general_error_ = nullptr;
   std::map<std::string, Field*> fields_;
+  std::map<QString, QLabel*> notes_;       // of the sections on screen
+  std::map<QString, QString> notes_text_;  // by section, also of sections not on screen
   std::map<std::string, int> sessions_;
   int next_session_ = 1;
 };
