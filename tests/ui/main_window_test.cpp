@@ -393,6 +393,19 @@ TEST_F(MainWindowTest, TheArmDockShowsTheMethodAndSettingsUsed) {
   EXPECT_FALSE(text.contains(QStringLiteral("Tolerance met"))) << text.toStdString();
   EXPECT_TRUE(window_->statusText().contains(QStringLiteral("residue series")))
       << window_->statusText().toStdString();
+  // The jerk-limited tip target is a field of the dock (issue 23.3), set by its example.
+  ASSERT_TRUE(window_->files()->openExample("paper-arm-payload-scurve.json"));
+  auto* j_max = qobject_cast<NumberSpinBox*>(window_->parameterPanel()->editor("tip_motion.j_max"));
+  ASSERT_NE(j_max, nullptr);
+  EXPECT_EQ(j_max->value(), 40.0);
+  ASSERT_TRUE(waitFor(
+      [this] {
+        auto* r = window_->runPresenter();
+        return !r->isBusy() && r->runsInFlight() == 0 && r->lastResult().arm != nullptr &&
+               r->lastResult().arm->project.tip_motion.j_max.has_value();
+      },
+      120000));
+  EXPECT_TRUE(window_->runPresenter()->lastResult().arm->warnings.empty());
   // A belt project has no such note.
   ASSERT_TRUE(window_->files()->openExample("paper-belt.json"));
   ASSERT_TRUE(waitIdle());

@@ -105,6 +105,16 @@ ParamTable makeArmTable() {
       tm.a_max, "Acceleration limit of the tip (rest_to_rest profile).",
       [](const io::Project& p) { return p.arm.tip_motion.a_max; },
       [](io::Project& p, double v) { p.arm.tip_motion.a_max = v; }));
+  ParamMeta j_max = makeNumber(
+      "tip_motion.j_max", tip, "Tip jerk limit", "j<sub>max</sub>", "m/s³", 0.01, 1e6, kNaN,
+      "Optional, rest to rest only: the tip follows the planner's jerk-limited S-curve, so the "
+      "hub has no oscillation near the switches (the bang-bang target's acceleration jumps ask "
+      "the dispersive beam for ever faster hub motion there) at the cost of a slightly longer "
+      "move.",
+      [](const io::Project& p) { return fromOptional(p.arm.tip_motion.j_max); },
+      [](io::Project& p, double v) { p.arm.tip_motion.j_max = toOptional(v); });
+  j_max.type = ParamType::kOptional;
+  t.push_back(j_max);
   t.push_back(makeNumber(
       "tip_motion.T", tip, "Sample period", "T", "s", 1e-4, 0.1, tm.T,
       "Period of the hub-angle samples (P2: 5 ms).",
