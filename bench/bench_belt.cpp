@@ -174,6 +174,56 @@ void BM_RunBeltStudy(benchmark::State& state) {
   });
 }
 
+// runBelt as `flexteach-cli belt` without --csv calls it (issue 22): metrics only, the run
+// streamed in chunks (BeltRunOptions::series = false), O(1) memory in N.
+void BM_RunBeltMetrics(benchmark::State& state) {
+  const io::Project p = projectWithSamples(state.range(0));
+  const auto n = static_cast<Eigen::Index>(
+      orDie(trajectory::planTrajectory(p.belt.motion, false), "planTrajectory").sample_count);
+  pipeline::BeltRunOptions options;
+  options.series = false;
+  measure(state, n, [&] {
+    auto run = pipeline::runBelt(p, options);
+    if (!run) state.SkipWithError(run.error().message.c_str());
+    benchmark::DoNotOptimize(run);
+  });
+}
+
+// runBelt on the paper's move as a jerk-limited S-curve (j_max = 2e6 rad/s³, 2.16 ms longer),
+// side by side with BM_RunBelt: the closed forms of its jerk jumps are sampled by the same
+// recursion as the trapezoid's acceleration jumps (issue 22: within 1.5× per sample).
+void BM_RunBeltSCurve(benchmark::State& state) {
+  io::Project p = projectWithSamples(state.range(0));
+  p.belt.motion.j_max = 2.0e6;
+  const auto n = static_cast<Eigen::Index>(
+      orDie(trajectory::planTrajectory(p.belt.motion, false), "planTrajectory").sample_count);
+  measure(state, n, [&] {
+    auto run = pipeline::runBelt(p);
+    if (!run) state.SkipWithError(run.error().message.c_str());
+    benchmark::DoNotOptimize(run);
+  });
+}
+
+// A sequence of state.range(0) one-step moves (±a_max T², each a triangle of two samples, no
+// dwell) at the paper's T, with series (issue 18: 100,000 moves took 19 s when the closed forms
+// summed every switch again at each reseed). Items are samples; `moves_per_s` the moves.
+void BM_RunBeltMoves(benchmark::State& state) {
+  io::Project p = io::defaultProject();
+  auto& m = p.belt.motion;
+  const double d = m.a_max * m.T * m.T;
+  for (std::int64_t i = 0; i < state.range(0); ++i)
+    m.moves.push_back({i % 2 ? -d : d, {}, {}, 0.0, {}});
+  const auto n = static_cast<Eigen::Index>(
+      orDie(trajectory::planTrajectory(m, false), "planTrajectory").sample_count);
+  measure(state, n, [&] {
+    auto run = pipeline::runBelt(p);
+    if (!run) state.SkipWithError(run.error().message.c_str());
+    benchmark::DoNotOptimize(run);
+  });
+  state.counters["moves_per_s"] = benchmark::Counter(static_cast<double>(state.range(0)),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // runBelt with the drive changed on every call (K_L alternating by 1e-12 relative), so that the
 // per-thread reuse of the model's discretisation, partial fractions and eigendecomposition
 // (NumericStepper, AnalyticStepper, ResidualProjector) never applies: a first run's fixed cost.
@@ -247,6 +297,9 @@ BENCHMARK(BM_SimulateAnalytic)->Apply(sizes);
 BENCHMARK(BM_SpikeVibrationAnalysis)->Apply(sizes);
 BENCHMARK(BM_RunBelt)->Apply(sizes);
 BENCHMARK(BM_RunBeltStudy)->Apply(sizes);
+BENCHMARK(BM_RunBeltMetrics)->Apply(sizes);
+BENCHMARK(BM_RunBeltSCurve)->Apply(sizes);
+BENCHMARK(BM_RunBeltMoves)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RunBeltNewDrive)->Apply(sizes);
 BENCHMARK(BM_LimitKernel)->Apply(sizes);
 BENCHMARK(BM_LimitKernelNoStore)->Apply(sizes);

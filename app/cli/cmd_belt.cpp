@@ -14,6 +14,7 @@ struct BeltOptions {
   std::string method;
   double j_max = 0.0;
   bool j_max_set = false;
+  double memory_budget = 0.0;  // bytes, 0: the default
   MultiCliOptions multi;
 };
 }  // namespace
@@ -42,6 +43,12 @@ void registerBelt(CLI::App& app, Action& action) {
         opts->j_max_set = true;
       },
       "override motion.j_max [rad/s³]: the jerk-limited S-curve objective");
+  cmd->add_option("--memory-budget", opts->memory_budget,
+                  "refuse a run whose memory estimate exceeds this many bytes (suffixes k, M, G "
+                  "as 1024-based units, e.g. 2G); default: half the physical memory. Without "
+                  "--csv the run streams its metrics in O(1) memory")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::PositiveNumber);
   addMultiOptions(cmd, opts->multi);
   cmd->callback([opts, &action] {
     action = [opts]() -> int {
@@ -61,6 +68,8 @@ void registerBelt(CLI::App& app, Action& action) {
       if (opts->j_max_set) project->belt.motion.j_max = opts->j_max;
       pipeline::BeltRunOptions ro;
       if (!opts->method.empty()) ro.method = *compensation::parseMethod(opts->method);
+      ro.series = !opts->csv.empty();  // the report needs the metrics only
+      ro.memory_budget_bytes = opts->memory_budget;
       auto run = pipeline::runBelt(*project, ro);
       if (!run) return reportRunError(run.error(), *project);
       if (!opts->csv.empty()) {

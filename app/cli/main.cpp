@@ -81,7 +81,8 @@ int printReport(const nlohmann::json& j, const io::Project& project) {
 }  // namespace flexteach::cli
 
 int main(int argc, char** argv) {
-  flexteach::tuneHeapForLargeSeries();  // keep freed series warm (process_tuning.hpp)
+  flexteach::restartWithHugePages(argv);  // 2 MiB pages for the series (process_tuning.hpp)
+  flexteach::tuneHeapForLargeSeries();    // keep freed series warm (process_tuning.hpp)
   using namespace flexteach::cli;
   CLI::App app{
       "flexteach-cli: plan minimum-time moves, compute the feed-forward taught data of belt "

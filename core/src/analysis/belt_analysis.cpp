@@ -16,63 +16,76 @@ double predictedSpikePeak(const belt::BeltParams& p, double gamma, double delta_
   return (p.J_L / p.K_L) * delta_a * gamma * 27.0 * std::exp(-3.0) / 6.0;
 }
 
-std::vector<Spike> findSpikes(const Eigen::VectorXd& t, const Eigen::VectorXd& dev,
-                              const std::vector<trajectory::Switch>& switches, double window,
-                              const Eigen::VectorXd* ideal_dev) {
-  std::vector<Spike> out;
-  if (t.size() == 0) return out;
-  // Clusters of switches closer than the window.
-  std::vector<std::pair<std::size_t, std::size_t>> clusters;  // [first, last] indices
+std::vector<std::pair<std::size_t, std::size_t>> SpikeTracker::clusters(
+    const std::vector<trajectory::Switch>& switches, double window) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;  // [first, last] indices
   for (std::size_t i = 0; i < switches.size(); ++i) {
-    if (!clusters.empty() && switches[i].t - switches[clusters.back().second].t < window) {
-      clusters.back().second = i;
+    if (!out.empty() && switches[i].t - switches[out.back().second].t < window) {
+      out.back().second = i;
     } else {
-      clusters.emplace_back(i, i);
+      out.emplace_back(i, i);
     }
   }
-  const double t_end = t[t.size() - 1];
-  for (std::size_t c = 0; c < clusters.size(); ++c) {
-    const auto [first, last] = clusters[c];
-    Spike s;
+  return out;
+}
+
+double SpikeTracker::stopOf(const std::vector<trajectory::Switch>& switches,
+                            const std::vector<std::pair<std::size_t, std::size_t>>& c,
+                            std::size_t i, double window, double t_end, double dt) {
+  double stop = switches[c[i].second].t + window;
+  if (i + 1 < c.size()) stop = std::min(stop, switches[c[i + 1].first].t);
+  return std::min(stop, t_end + 0.5 * dt);
+}
+
+void SpikeTracker::init(const std::vector<trajectory::Switch>& switches, double window,
+                        double /*t_end*/, double /*dt*/,
+                        const std::vector<std::pair<Eigen::Index, Eigen::Index>>& ranges) {
+  const auto c = clusters(switches, window);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const auto [first, last] = c[i];
+    const auto [begin, end] = ranges[i];
+    if (begin >= end) continue;
+    Window w;
+    Spike& s = w.spike;
     s.switch_time = switches[first].t;
     s.last_switch_time = switches[last].t;
     s.switch_count = static_cast<int>(last - first + 1);
-    for (std::size_t i = first; i <= last; ++i) s.delta_a += switches[i].delta_a;
-    double stop = s.last_switch_time + window;
-    if (c + 1 < clusters.size()) stop = std::min(stop, switches[clusters[c + 1].first].t);
-    stop = std::min(stop, t_end + 0.5 * (t.size() > 1 ? t[1] - t[0] : 0.0));
-    // Samples in [switch_time, stop).
-    const auto* begin = std::lower_bound(t.data(), t.data() + t.size(), s.switch_time);
-    const auto* end = std::lower_bound(t.data(), t.data() + t.size(), stop);
-    if (begin >= end) continue;
+    for (std::size_t j = first; j <= last; ++j) s.delta_a += switches[j].delta_a;
     s.max = -std::numeric_limits<double>::infinity();
     s.min = std::numeric_limits<double>::infinity();
-    for (const double* it = begin; it < end; ++it) {
-      const Eigen::Index k = it - t.data();
-      if (dev[k] > s.max) {
-        s.max = dev[k];
-        s.t_max = t[k];
-      }
-      if (dev[k] < s.min) {
-        s.min = dev[k];
-        s.t_min = t[k];
-      }
-    }
+    w.begin = begin;
+    w.end = end;
+    windows_.push_back(w);
+  }
+}
+
+std::vector<Spike> SpikeTracker::result() const {
+  std::vector<Spike> out;
+  for (const Window& w : windows_) {
+    Spike s = w.spike;
     const bool max_wins = std::abs(s.max) >= std::abs(s.min);
     s.peak = max_wins ? s.max : s.min;
     s.t_peak = max_wins ? s.t_max : s.t_min;
     s.peak_to_peak = s.max - s.min;
-    if (ideal_dev) {
-      double best = 0.0;
-      for (const double* it = begin; it < end; ++it) {
-        const double v = (*ideal_dev)[it - t.data()];
-        if (std::abs(v) > std::abs(best)) best = v;
-      }
-      s.predicted_peak = best;
-    }
+    if (with_ideal_) s.predicted_peak = w.best;
     out.push_back(s);
   }
   return out;
+}
+
+std::vector<Spike> findSpikes(const Eigen::VectorXd& t, const Eigen::VectorXd& dev,
+                              const std::vector<trajectory::Switch>& switches, double window,
+                              const Eigen::VectorXd* ideal_dev) {
+  if (t.size() == 0) return {};
+  const Eigen::Index n = t.size();
+  const double* const t0 = t.data();
+  SpikeTracker tracker(
+      switches, window, t[n - 1], n > 1 ? t[1] - t[0] : 0.0, ideal_dev != nullptr,
+      [&](double x) { return static_cast<Eigen::Index>(std::lower_bound(t0, t0 + n, x) - t0); });
+  tracker.add(
+      0, n, [&](Eigen::Index k) { return t[k]; }, dev.data(),
+      ideal_dev ? ideal_dev->data() : nullptr);
+  return tracker.result();
 }
 
 ResidualProjector ResidualProjector::make(const belt::BeltModel& model) {
@@ -134,14 +147,15 @@ double residualEnvelope(const belt::BeltModel& model, const Eigen::Vector4d& x_m
   return ResidualProjector::make(model).envelope(x_minus_eq);
 }
 
+HoldTracker::HoldTracker(double u_last, double D, Eigen::Index n)
+    : last_(u_last), tol_(1e-9 * std::max(1.0, std::abs(D))), n_(n) {}
+
 Eigen::Index holdIndex(const Eigen::VectorXd& u, double D) {
   const Eigen::Index n = u.size();
   if (n == 0) return 0;
-  const double tol = 1e-9 * std::max(1.0, std::abs(D));
-  const double last = u[n - 1];
-  Eigen::Index k = n - 1;
-  while (k > 0 && std::abs(u[k - 1] - last) <= tol) --k;
-  return k;
+  HoldTracker hold(u[n - 1], D, n);
+  for (Eigen::Index k = 0; k < n; ++k) hold.add(k, u[k]);
+  return hold.index();
 }
 
 Result<HeldLoadError> heldLoadError(const belt::BeltModel& model, const Eigen::VectorXd& u,
@@ -158,20 +172,15 @@ Result<HeldLoadError> heldLoadError(const belt::BeltModel& model, const Eigen::V
   return out;
 }
 
+SettlingTracker::SettlingTracker(const std::vector<double>& tolerances)
+    : tol_(tolerances), last_exceed_(tolerances.size(), -1) {}
+
 std::vector<SettlingTime> settlingTimes(const Eigen::VectorXd& t, const Eigen::VectorXd& error,
                                         const std::vector<double>& tolerances) {
-  std::vector<SettlingTime> out;
+  SettlingTracker tracker(tolerances);
   const Eigen::Index n = error.size();
-  for (double tol : tolerances) {
-    SettlingTime s{tol, std::nullopt};
-    if (n > 0 && std::abs(error[n - 1]) <= tol) {
-      Eigen::Index k = n - 1;
-      while (k > 0 && std::abs(error[k - 1]) <= tol) --k;
-      s.time = t[k];
-    }
-    out.push_back(s);
-  }
-  return out;
+  for (Eigen::Index k = 0; k < n; ++k) tracker.add(k, error[k]);
+  return tracker.result(n, [&](Eigen::Index k) { return t[k]; });
 }
 
 }  // namespace flexteach::analysis

@@ -198,7 +198,23 @@ PiecewisePolynomial exactMoveShape(const MoveProfile& m, double p_start) {
   return PiecewisePolynomial(std::move(b.segments), p_start + m.distance);
 }
 
-Result<Trajectory> planTrajectory(const MotionParams& params) {
+void sampleTrajectory(const Trajectory& r, std::size_t k0, std::size_t k1, double* t, double* pos,
+                      double* vel, double* acc) {
+  const std::size_t n = r.motion_samples;
+  const double final_position = r.exact.finalPosition();
+  for (std::size_t k = k0; k < k1; ++k) {
+    const std::size_t i = k - k0;
+    const double tk = static_cast<double>(k) * r.T;
+    if (t) t[i] = tk;
+    State s{final_position, 0.0, 0.0, 0.0};
+    if (k < n) s = r.exact.evaluate(tk);
+    if (pos) pos[i] = s.pos;
+    if (vel) vel[i] = s.vel;
+    if (acc) acc[i] = s.acc;
+  }
+}
+
+Result<Trajectory> planTrajectory(const MotionParams& params, bool sample) {
   if (auto r = params.validate(); !r) return fail(r.error());
   const double T = params.T;
   std::vector<MoveSpec> specs = params.moves;
@@ -257,27 +273,16 @@ Result<Trajectory> planTrajectory(const MotionParams& params) {
                     formatNumber(n_motion + n_extra + 1) +
                     " samples for this move and settle time; at most 1e+08 are allowed");
   }
-  const auto n = static_cast<Eigen::Index>(n_motion);
-  const auto total = static_cast<Eigen::Index>(n_motion + n_extra) + 1;
-  out.motion_samples = static_cast<std::size_t>(n);
+  out.motion_samples = static_cast<std::size_t>(n_motion);
+  out.sample_count = static_cast<std::size_t>(n_motion + n_extra) + 1;
+  if (!sample) return out;
+  const auto total = static_cast<Eigen::Index>(out.sample_count);
   out.t.resize(total);
   out.pos.resize(total);
   out.vel.resize(total);
   out.acc.resize(total);
-  for (Eigen::Index k = 0; k < total; ++k) {
-    const double tk = static_cast<double>(k) * T;
-    out.t[k] = tk;
-    if (k >= n) {
-      out.pos[k] = final_position;
-      out.vel[k] = 0.0;
-      out.acc[k] = 0.0;
-    } else {
-      const State s = out.exact.evaluate(tk);
-      out.pos[k] = s.pos;
-      out.vel[k] = s.vel;
-      out.acc[k] = s.acc;
-    }
-  }
+  sampleTrajectory(out, 0, out.sample_count, out.t.data(), out.pos.data(), out.vel.data(),
+                   out.acc.data());
   return out;
 }
 

@@ -38,6 +38,14 @@ Compensator makeCompensator(const belt::BeltModel& model, double gamma, Target t
 // to r, a jerk jump Δj contributes Δj (t − t_j)₊³/6 (S-curves). Never evaluated as a sum of
 // ramps, so there is no cancellation: the error is a few ulps of
 // max(|r|, f1|ṙ|, f2|r̈|, f3|r⃛|) plus the transients' rounding.
+// Up to this many switches (acceleration or jerk jumps) the recursion of sampleTogether reseeds
+// every 64 samples from all switches passed; with more it advances its previous seed by 64
+// samples in one step and adds only the switches since (the cost stays linear in the samples and
+// the switches: 100,000 moves took 19 s when every reseed summed all of them, issue 18). Then a
+// chunk that does not start at 0 reseeds from all switches at its start and differs from the
+// whole pass in the last bits.
+inline constexpr std::size_t kMaxSwitchesForChunks = 32;
+
 class ExactResponse {
  public:
   // Errors: kUnsupported when R has a repeated root (critically damped load zeros).
@@ -48,8 +56,8 @@ class ExactResponse {
   // series (resized). `r` is the sampled trajectory whose r.exact made this response. The same
   // values as evaluate(t_k) up to a few ulps of the transients, ~10× faster: each pole's sum
   // over the switches is advanced from sample to sample instead of re-evaluating an
-  // exponential per switch per sample (exact.cpp). A jerk-limited objective is evaluated sample
-  // by sample with evaluate() (not yet recursive for jerk jumps).
+  // exponential per switch per sample (exact.cpp); a jerk-limited objective's jerk jumps the
+  // same way (sums weighted by Δj with ψ's coefficients).
   void sample(const trajectory::Trajectory& r, Eigen::VectorXd* pos, Eigen::VectorXd* vel,
               Eigen::VectorXd* acc) const;
   struct SampleTarget {
@@ -67,6 +75,19 @@ class ExactResponse {
   // advanced once for all.
   static void sampleTogether(const trajectory::Trajectory& r,
                              std::span<const SampleTarget> targets);
+  // The objective's samples k0 … k1 − 1 (sampleTrajectory's pos, vel, acc).
+  struct ObjectiveChunk {
+    std::size_t k0 = 0, k1 = 0;
+    const double *pos = nullptr, *vel = nullptr, *acc = nullptr;
+  };
+  // sampleTogether on the samples k0 <= k < k1 only, for callers that stream the run in chunks
+  // (runBelt without series): the series are resized to k1 − k0 and hold sample k at k − k0; a
+  // maximum is combined with the value already there (max(*max_abs, chunk's), so start it at 0).
+  // r need not be sampled (r.sample_count). With k0 a multiple of 64 (the recursion's reseed
+  // interval) and at most kMaxSwitchesForChunks switches in r, the values are those of
+  // sampleTogether bit for bit.
+  static void sampleChunk(const trajectory::Trajectory& r, const ObjectiveChunk& chunk,
+                          std::span<const SampleTarget> targets);
   [[nodiscard]] const Eigen::Vector4d& taylor() const { return f_; }  // f0, f1, f2, f3
   // φ and its derivatives at 0+: continuity of y needs f2 + φ(0) = 0 and f1 + φ'(0) = 0.
   [[nodiscard]] double transient(double tau, int derivative) const;

@@ -54,11 +54,37 @@ struct BeltRunOptions {
   // false: no analytic simulation to cross-check the numeric one against;
   // metrics.numerical_vs_analytical_position and _velocity are NaN.
   bool analytic_check = true;
+  // false (metrics only): the run is streamed in chunks of kBeltChunkSamples and only the
+  // metrics and warnings are kept; objective.t/pos/vel/acc, load_ideal and both series stay
+  // empty (objective.sample_count and metrics.samples are set). Memory is O(1) in N, except for
+  // the discrete compensation methods (zoh, foh, tustin: u and the objective are stored), a
+  // motion with more than compensation::kMaxSwitchesForChunks (32) acceleration or jerk switches
+  // (a sequence of more than ~8 moves: stored), and a run that does not settle before its end
+  // (repeated with series for the held-load check). The metrics
+  // and warnings are the same bit for bit as with series (tests/core/pipeline).
+  bool series = true;
+  // Bytes the run may allocate (its estimate, estimateBeltRunBytes, is checked before anything
+  // large is allocated); 0: the default, kDefaultMemoryFraction of the physical memory.
+  double memory_budget_bytes = 0.0;
 };
 
+// Samples per chunk of a metrics-only run (a multiple of the exact recursion's reseed interval).
+inline constexpr std::size_t kBeltChunkSamples = 16384;
+// The default memory budget: this fraction of the machine's physical memory.
+inline constexpr double kDefaultMemoryFraction = 0.5;
+
+// The budget that options.memory_budget_bytes stands for (bytes).
+double beltMemoryBudget(const BeltRunOptions& options);
+// Peak bytes a run of `samples` samples allocates with these options (within ~10 % of the
+// measured peak heap, bench/README.md: ~184 B per sample with series, O(1) without).
+double estimateBeltRunBytes(std::size_t samples, const BeltRunOptions& options,
+                            compensation::Method method);
+
 // Errors: any input error (kInvalidArgument naming the field), kInfeasible (T >= the move, too
-// many samples), kUnstable, kCancelled; never throws. Cost O(N), about 5× the bare ZOH recursion
-// of the model per sample plus ~10 µs (bench/bench_belt.cpp, bench/README.md).
+// many samples, or more memory than the budget: the message names motion.T, the horizon, the
+// estimate and the budget; also when an allocation fails), kUnstable, kCancelled; never throws.
+// Cost O(N), about 5× the bare ZOH recursion of the model per sample plus ~10 µs
+// (bench/bench_belt.cpp, bench/README.md).
 Result<BeltRun> runBelt(const io::Project& project, const BeltRunOptions& options = {});
 
 }  // namespace flexteach::pipeline

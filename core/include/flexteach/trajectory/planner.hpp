@@ -115,7 +115,8 @@ struct Trajectory {
   ProfileKind kind = ProfileKind::kEmpty;
   double move_time = 0.0;            // s, end of the last move
   std::size_t motion_samples = 0;    // N: first sample index with the motion finished
-  Eigen::VectorXd t, pos, vel, acc;  // samples k = 0 … N + N_extra at t = kT
+  Eigen::VectorXd t, pos, vel, acc;  // samples k = 0 … N + N_extra at t = kT (empty: unsampled)
+  std::size_t sample_count = 0;      // N + N_extra + 1, also when the samples are not stored
   double peak_velocity = 0.0;        // rad/s, max |ṙ| of the exact profile
   double peak_acceleration = 0.0;    // rad/s², max |r̈|
   double peak_jerk = 0.0;            // rad/s³, max |r⃛| (0 for quadratic profiles)
@@ -127,6 +128,14 @@ struct Trajectory {
 // A move is an S-curve when its j_max (MoveSpec::j_max, else MotionParams::j_max) is set.
 // Errors: those of MotionParams::validate(), and kInfeasible when the sample count would exceed
 // 1e8 (a period far too small for the move).
-Result<Trajectory> planTrajectory(const MotionParams& params);
+// `sample` false: t, pos, vel, acc stay empty (sample_count is set): for a caller that samples
+// the objective in chunks with sampleTrajectory and must not hold 32 B per sample.
+Result<Trajectory> planTrajectory(const MotionParams& params, bool sample = true);
+
+// Samples k0 <= k < k1 of a planned trajectory (k1 <= r.sample_count), the values
+// planTrajectory stores, bit for bit: t[k − k0] = kT, pos, vel, acc (rad, rad/s, rad/s²).
+// A null pointer skips that series.
+void sampleTrajectory(const Trajectory& r, std::size_t k0, std::size_t k1, double* t, double* pos,
+                      double* vel, double* acc);
 
 }  // namespace flexteach::trajectory
