@@ -84,8 +84,10 @@ Result<void> checkBeltRun(const BeltRun& run, const BeltRunOptions& options) {
   }
   if (!options.analytic_check) return {};
   // The objective's scale, not the taught data's: a bad run's u is as wrong as its response.
+  // A metrics-only run keeps no objective series: then its exact final position.
   const double scale_pos =
-      std::max(1.0, run.objective.pos.size() > 0 ? run.objective.pos.cwiseAbs().maxCoeff() : 0.0);
+      std::max({1.0, std::abs(run.objective.exact.finalPosition()),
+                run.objective.pos.size() > 0 ? run.objective.pos.cwiseAbs().maxCoeff() : 0.0});
   const double scale_vel = std::max(1.0, run.objective.peak_velocity);
   const double tol_pos = kCrossCheckRelativeTolerance * scale_pos;
   const double tol_vel = kCrossCheckRelativeTolerance * scale_vel;
