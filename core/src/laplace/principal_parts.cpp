@@ -43,11 +43,21 @@ namespace {
 Result<void> checkParts(const std::vector<PrincipalPart>& parts) {
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const PrincipalPart& p = parts[i];
-    if (!std::isfinite(p.pole.real()) || !std::isfinite(p.pole.imag()) ||
-        !std::isfinite(p.residue.real()) || !std::isfinite(p.residue.imag())) {
+    auto text = [](Complex z) {
+      return formatNumber(z.real()) + (z.imag() < 0 ? " - " : " + ") +
+             formatNumber(std::abs(z.imag())) + "j";
+    };
+    const bool pole_ok = std::isfinite(p.pole.real()) && std::isfinite(p.pole.imag());
+    const bool residue_ok = std::isfinite(p.residue.real()) && std::isfinite(p.residue.imag());
+    // Say which of the two is not finite: a finite pole quoted as "must be finite" misleads.
+    if (!pole_ok || !residue_ok) {
       return fail(ErrorCode::kInvalidArgument,
-                  "removed pole " + std::to_string(i) + " must be finite, got " +
-                      formatNumber(p.pole.real()) + " + " + formatNumber(p.pole.imag()) + "j");
+                  "removed pole " + std::to_string(i) + (pole_ok ? " = " : " is not finite: ") +
+                      text(p.pole) +
+                      (residue_ok ? ""
+                                  : (pole_ok ? ", its residue is not finite: " : ", residue ") +
+                                        text(p.residue)) +
+                      " (the model's values overflow a double)");
     }
   }
   return {};

@@ -120,7 +120,21 @@ TEST(HosonoDerivative, BadInputIsRejected) {
   EXPECT_FALSE(hosonoInvertWithDerivative(F, {-1.0}, {}, o, o));
   EXPECT_FALSE(hosonoInvertWithDerivative(Transform{}, {1.0}, {}, o, o));
   const std::vector<PrincipalPart> bad{{Complex(NAN, 0.0), Complex(1.0, 0.0)}};
-  EXPECT_FALSE(hosonoInvertRemovingWithDerivative(F, bad, PoleInverse::kCausal, {1.0}, {}, o, o));
+  auto b = hosonoInvertRemovingWithDerivative(F, bad, PoleInverse::kCausal, {1.0}, {}, o, o);
+  ASSERT_FALSE(b);
+  EXPECT_NE(b.error().message.find("removed pole 0 is not finite: NaN + 0j"), std::string::npos)
+      << b.error().message;
+  // A finite pole with an overflowed residue (an arm with M_p = 1e308): the message says that
+  // the residue is the bad one, not the pole.
+  const std::vector<PrincipalPart> residue{{Complex(-1.0, 0.0), Complex(1.0, 0.0)},
+                                           {Complex(32.8856, -2.0), Complex(INFINITY, NAN)}};
+  auto r = hosonoInvertRemoving(F, residue, PoleInverse::kCausal, {1.0}, o);
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().code, ErrorCode::kInvalidArgument);
+  EXPECT_NE(r.error().message.find("removed pole 1 = 32.8856 - 2j, its residue is not finite: "
+                                   "inf + NaNj"),
+            std::string::npos)
+      << r.error().message;
 }
 
 }  // namespace
