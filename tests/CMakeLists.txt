@@ -4,7 +4,9 @@ include(GoogleTest)
 # area's library (and what its tests need besides), so each area builds and tests on its own.
 set(test_extra_simulation flexteach::compensation)
 set(test_extra_analysis flexteach::belt)
-set(test_extra_io flexteach::storage)  # the log-import corpus replay builds measurements too
+# The log-import corpus replay builds measurements too; the import's checks are tested against
+# compare's (analysis) for the same rule.
+set(test_extra_io flexteach::storage flexteach::analysis)
 file(GLOB area_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/core/*)
 foreach(dir IN LISTS area_dirs)
   if(IS_DIRECTORY ${dir})

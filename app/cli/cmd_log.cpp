@@ -1,10 +1,7 @@
 // `flexteach-cli log …`: the experiment log (SQLite) from the command line. JSON on stdout.
-#include <fstream>
-#include <iterator>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 
 #include "commands.hpp"
 #include "flexteach/io/csv_writer.hpp"
@@ -15,142 +12,16 @@
 #include "flexteach/pipeline/run_records.hpp"
 #include "flexteach/storage/experiment_log.hpp"
 #include "flexteach/storage/measurement_import.hpp"
+#include "log_access.hpp"
+#include "log_cli.hpp"
 
 namespace flexteach::cli {
 
+Result<storage::ExperimentLog> openLog(const LogOptions& o, bool create) {
+  return openLogAt(o.db, create);
+}
+
 namespace {
-
-struct LogOptions {
-  std::string db;
-  std::string project, file, name, notes, csv, series, map, scale;
-  std::vector<std::string> tags;
-  std::int64_t id = 0, limit = 0, measurement = 0;
-  double max_offset = analysis::CompareParams{}.max_offset_s;
-  storage::RunFilter filter;
-  std::string text, tag, kind, from, to;
-  bool trash = false, preview = false, json = true, resample = false;
-};
-
-Result<storage::ExperimentLog> openLog(const LogOptions& o) {
-  std::filesystem::path path = o.db;
-  if (path.empty()) {
-    auto def = storage::defaultDatabasePath();
-    if (!def) return fail(def.error());
-    path = *def;
-  }
-  return storage::ExperimentLog::open(path);
-}
-
-// A database that cannot be opened or created where --db (or the default) points is bad input
-// (exit 2), like a project file that cannot be read; other failures keep reportError's code.
-int reportOpenError(const Error& error) {
-  const int code = reportError(error);
-  return error.code == ErrorCode::kIo ? kExitBadInput : code;
-}
-
-// "time=COL,motor=COL" → pairs. Errors name the bad item.
-Result<std::vector<std::pair<std::string, std::string>>> parsePairs(const std::string& text,
-                                                                    const std::string& option) {
-  std::vector<std::pair<std::string, std::string>> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
-      return fail(
-          ErrorCode::kInvalidArgument,
-          option + " expects role=value items (roles time, motor, load), got \"" + item + "\"");
-    }
-    const std::string role = item.substr(0, eq);
-    if (role != "time" && role != "motor" && role != "load") {
-      return fail(ErrorCode::kInvalidArgument,
-                  option + ": unknown role \"" + role + "\" (time, motor or load)");
-    }
-    out.emplace_back(role, item.substr(eq + 1));
-  }
-  return out;
-}
-
-Result<storage::ChannelMap> channelMap(const io::LogTable& table, const LogOptions& o) {
-  storage::ChannelMap map = storage::guessChannelMap(table);
-  if (!o.map.empty()) {
-    auto pairs = parsePairs(o.map, "--map");
-    if (!pairs) return fail(pairs.error());
-    map.motor.reset();
-    map.load.reset();
-    for (const auto& [role, col] : *pairs) {
-      storage::ChannelSpec spec{col, std::nullopt};
-      if (role == "time") map.time = spec;
-      if (role == "motor") map.motor = spec;
-      if (role == "load") map.load = spec;
-    }
-  }
-  if (!o.scale.empty()) {
-    auto pairs = parsePairs(o.scale, "--scale");
-    if (!pairs) return fail(pairs.error());
-    for (const auto& [role, text] : *pairs) {
-      double v = 0.0;
-      try {
-        std::size_t used = 0;
-        v = std::stod(text, &used);
-        if (used != text.size()) throw std::invalid_argument(text);
-      } catch (const std::exception&) {
-        return fail(ErrorCode::kInvalidArgument,
-                    "--scale " + role + " must be a number, got \"" + text + "\"");
-      }
-      auto* spec = role == "time"    ? &map.time
-                   : role == "motor" ? (map.motor ? &*map.motor : nullptr)
-                                     : (map.load ? &*map.load : nullptr);
-      if (spec == nullptr) {
-        return fail(ErrorCode::kInvalidArgument,
-                    "--scale " + role + ": that channel is not mapped");
-      }
-      spec->scale = v;
-    }
-  }
-  map.resample = o.resample;
-  if (auto r = map.validate(); !r) return fail(r.error());
-  return map;
-}
-
-nlohmann::json previewJson(const io::LogTable& t, const storage::ChannelMap& map,
-                           const Result<storage::MeasurementRecord>& check) {
-  nlohmann::json cols = nlohmann::json::array();
-  for (const auto& c : t.columns) {
-    nlohmann::json first = nlohmann::json::array();
-    for (std::size_t i = 0; i < std::min<std::size_t>(3, c.values.size()); ++i) {
-      first.push_back(c.values[i]);
-    }
-    nlohmann::json col = {{"name", c.name}, {"unit", c.unit}, {"first", first}};
-    if (c.time_column) {  // several time bases (TwinCAT Scope): each column's own
-      col["time_column"] = t.columns[*c.time_column].name;
-      col["sample_time_s"] = c.sample_time_s;
-      col["samples"] = c.values.size();
-      for (const auto& [k, v] : c.attributes) col["attributes"][k] = v;
-    }
-    cols.push_back(col);
-  }
-  nlohmann::json warnings = nlohmann::json::array();
-  for (const auto& w : t.warnings) warnings.push_back({{"code", w.code}, {"message", w.message}});
-  auto spec = [](const std::optional<storage::ChannelSpec>& s) {
-    return s ? nlohmann::json(s->column) : nlohmann::json();
-  };
-  return {{"format", io::logFormatName(t.format)},
-          {"encoding", t.encoding},
-          {"delimiter", std::string(1, t.delimiter)},
-          {"decimal_comma", t.decimal_comma},
-          {"rows", t.rows()},
-          {"first_data_line", t.first_data_line},
-          {"columns", cols},
-          {"map",
-           {{"time", map.time.column},
-            {"motor", spec(map.motor)},
-            {"load", spec(map.load)},
-            {"resample", map.resample}}},
-          // Whether the import would succeed with this map (e.g. channels of other time bases).
-          {"map_error", check ? nlohmann::json() : nlohmann::json(check.error().message)},
-          {"warnings", warnings}};
-}
 
 int runAdd(const LogOptions& o) {
   auto project = loadProjectOrReport(o.project);
@@ -172,42 +43,17 @@ int runAdd(const LogOptions& o) {
   if (!o.name.empty()) record.name = o.name;
   if (!o.notes.empty()) record.notes = o.notes;
   record.tags = o.tags;
-  auto log = openLog(o);
-  if (!log) return reportOpenError(log.error());
+  auto log = openLog(o, true);
+  if (!log) return reportError(log.error());
   auto id = log->addRun(record);
   if (!id) return reportError(id.error());
   printJson({{"id", *id}, {"series", record.series.size()}, {"db", log->path().string()}});
   return kExitOk;
 }
 
-int runImport(const LogOptions& o) {
-  auto table = io::readLog(o.file);
-  if (!table) return reportError(table.error());
-  auto map = channelMap(*table, o);
-  if (!map) return reportError(map.error());
-  if (o.preview) {
-    printJson(previewJson(*table, *map, storage::makeMeasurement(o.id, *table, *map, "", "")));
-    return kExitOk;
-  }
-  std::ifstream in(o.file, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  auto m = storage::makeMeasurement(o.id, *table, *map,
-                                    std::filesystem::path(o.file).filename().string(), bytes);
-  if (!m) return reportError(m.error());
-  auto log = openLog(o);
-  if (!log) return reportOpenError(log.error());
-  auto id = log->addMeasurement(*m);
-  if (!id) return reportError(id.error());
-  printJson({{"measurement_id", *id},
-             {"run_id", o.id},
-             {"rows", m->series.front().values.size()},
-             {"channel_map", m->channel_map}});
-  return kExitOk;
-}
-
 int runSeries(const LogOptions& o) {
   auto log = openLog(o);
-  if (!log) return reportOpenError(log.error());
+  if (!log) return reportError(log.error());
   auto s = log->loadSeries(o.id, o.series);
   if (!s) return reportError(s.error());
   const auto n = static_cast<Eigen::Index>(s->values.size());
@@ -226,7 +72,7 @@ int runCompare(const LogOptions& o) {
   params.max_offset_s = o.max_offset;
   if (auto v = params.validate(); !v) return reportError(v.error());
   auto log = openLog(o);
-  if (!log) return reportOpenError(log.error());
+  if (!log) return reportError(log.error());
   auto run = log->loadRun(o.id, true);
   if (!run) return reportError(run.error());
   std::optional<storage::MeasurementRecord> m;
@@ -260,7 +106,9 @@ void registerLog(CLI::App& app, Action& action) {
       "Experiment log (SQLite, default $XDG_DATA_HOME/FlexTeach/experiments.sqlite): add "
       "runs, list, show, export series, import measured logs and compare them with the run, "
       "check and back up.");
-  log->add_option("--db", o->db, "database file (created when missing)");
+  log->add_option("--db", o->db,
+                  "database file (`log add` creates it when missing or empty; every other "
+                  "command needs an existing log)");
   log->require_subcommand(1);
   auto set = [&action, o](std::function<int(const LogOptions&)> f) {
     return [&action, o, f] { action = [o, f] { return f(*o); }; };
@@ -268,7 +116,7 @@ void registerLog(CLI::App& app, Action& action) {
   auto with_db = [o, set](std::function<int(storage::ExperimentLog&, const LogOptions&)> f) {
     return set([f](const LogOptions& opts) -> int {
       auto lg = openLog(opts);
-      if (!lg) return reportOpenError(lg.error());
+      if (!lg) return reportError(lg.error());
       return f(*lg, opts);
     });
   };
@@ -314,7 +162,8 @@ void registerLog(CLI::App& app, Action& action) {
   CLI::App* show = log->add_subcommand(
       "show",
       "Show a run: parameters, metrics, series (name, unit, dt, count, checksum) and "
-      "measurements; every series is read and verified.");
+      "measurements; every series, the measurements' too, is read and verified as by `check` "
+      "(exit 1 when one fails).");
   show->add_option("id", o->id, "run id")->required();
   show->add_flag("--json", o->json, "JSON output (the default)");
   show->callback(with_db([](storage::ExperimentLog& lg, const LogOptions& opts) -> int {
@@ -326,6 +175,15 @@ void registerLog(CLI::App& app, Action& action) {
     if (!measured) return reportError(measured.error());
     for (const auto& m : *measured) ms.push_back(storage::toJson(m));
     j["measurements"] = ms;
+    // The series checks of `log check` on this run and its measurements: a damaged series or
+    // an unusable time axis fails the command (exit 1) as it fails check.
+    auto verified = lg.checkRun(opts.id);
+    if (!verified) return reportError(verified.error());
+    if (!verified->ok) {
+      std::string what;
+      for (const auto& c : verified->corrupt) what += (what.empty() ? "" : "; ") + c.message;
+      return reportError(Error{ErrorCode::kCorrupt, what});
+    }
     printJson(j);
     return kExitOk;
   }));
@@ -336,24 +194,7 @@ void registerLog(CLI::App& app, Action& action) {
   series->add_option("--csv", o->csv, "output file, %.17g")->required();
   series->callback(set(runSeries));
 
-  CLI::App* imp = log->add_subcommand(
-      "import",
-      "Import a measured CSV log (drive, scope, TwinCAT Scope) onto a run. Delimiter, "
-      "decimal comma, encoding and units are detected; --preview shows the result "
-      "and the column map without storing.");
-  imp->add_option("id", o->id, "run id")->required();
-  imp->add_option("file", o->file, "measured log (CSV)")->required()->check(CLI::ExistingFile);
-  imp->add_option("--map", o->map, "time=COL,motor=COL,load=COL (name or #number)");
-  imp->add_option("--scale", o->scale,
-                  "factor to SI per role, e.g. time=0.001,motor=1.5708e-4 (default: from units)");
-  imp->add_flag("--resample", o->resample,
-                "TwinCAT Scope logs of several time bases: resample the mapped channels onto the "
-                "time column's base (only where the sample times are integer multiples; "
-                "default: refuse channels of another base)");
-  imp->add_flag("--preview", o->preview,
-                "parse and print the preview only (columns with their time column and sample "
-                "time, the map, map_error when the import would fail)");
-  imp->callback(set(runImport));
+  registerLogImport(log, action, o);
 
   CLI::App* compare = log->add_subcommand(
       "compare",
@@ -370,8 +211,8 @@ void registerLog(CLI::App& app, Action& action) {
 
   CLI::App* check = log->add_subcommand(
       "check",
-      "Integrity check: SQLite integrity_check, foreign keys, every series' checksum. "
-      "Exit 1 when anything is wrong.");
+      "Integrity check: SQLite integrity_check, foreign keys, every series' checksum and time "
+      "axis (dt, t0, a measurement's sample times). Exit 1 when anything is wrong.");
   check->callback(with_db([](storage::ExperimentLog& lg, const LogOptions&) -> int {
     auto r = lg.check();
     if (!r) return reportError(r.error());

@@ -5,7 +5,7 @@
 
 namespace flexteach::cli {
 
-Result<storage::ExperimentLog> openExistingLog(const std::string& db) {
+Result<storage::ExperimentLog> openLogAt(const std::string& db, bool create) {
   std::filesystem::path path = db;
   if (path.empty()) {
     auto def = storage::defaultDatabasePath();
@@ -13,8 +13,12 @@ Result<storage::ExperimentLog> openExistingLog(const std::string& db) {
     path = *def;
   }
   storage::OpenOptions open;
-  open.create = false;
+  open.create = create;
   return storage::ExperimentLog::open(path, open);
+}
+
+Result<storage::ExperimentLog> openExistingLog(const std::string& db) {
+  return openLogAt(db, false);
 }
 
 Result<MeasuredRun> loadMeasuredRun(const std::string& db, std::int64_t measurement_id) {

@@ -9,8 +9,13 @@
 
 namespace flexteach::cli {
 
-// The log at `db` (empty: the user's default), which must exist. Errors: those of
-// storage::defaultDatabasePath and ExperimentLog::open (kIo for a missing file).
+// The log at `db` (empty: the user's default). create: a missing or empty (0-byte) file becomes
+// a new log (only commands that create logs pass true). Errors: those of
+// storage::defaultDatabasePath and ExperimentLog::open, each naming the file and the cause
+// (kInvalidArgument — exit 2 — for a file that cannot serve as a log; kIo — exit 1 — for a full
+// disk or an I/O error).
+Result<storage::ExperimentLog> openLogAt(const std::string& db, bool create);
+// openLogAt(db, false): the log must exist.
 Result<storage::ExperimentLog> openExistingLog(const std::string& db);
 
 struct MeasuredRun {

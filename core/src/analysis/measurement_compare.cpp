@@ -6,6 +6,7 @@
 #include <string>
 
 #include "flexteach/analysis/belt_analysis.hpp"
+#include "flexteach/common/sampled_series.hpp"
 #include "flexteach/common/validate.hpp"
 
 namespace flexteach::analysis {
@@ -24,6 +25,27 @@ Result<void> requireFiniteValues(std::string_view field, std::span<const double>
     }
   }
   return {};
+}
+
+// The measured-series rule shared with the log importer (common/sampled_series.hpp).
+Result<void> checkMeasured(const SampledSignal& meas) {
+  const std::span<const double> channels[] = {meas.values};
+  const common::SampleCheck check = common::checkSampledSeries(meas.t, channels, 1);
+  if (check.ok()) return {};
+  const common::SampleIssue& e = check.issues.front();
+  const std::string i = std::to_string(e.index);
+  switch (e.kind) {
+    case common::SampleIssueKind::kTimeNotFinite:
+      return fail(invalid("measured.t[" + i + "] must be finite, got " + formatNumber(e.value)));
+    case common::SampleIssueKind::kValueNotFinite:
+      return fail(
+          invalid("measured.values[" + i + "] must be finite, got " + formatNumber(e.value)));
+    case common::SampleIssueKind::kTimeNotIncreasing:
+      break;
+  }
+  return fail(invalid("measured.t must be strictly increasing: t[" + i +
+                      "] = " + formatNumber(e.value) + " s <= t[" + std::to_string(e.index - 1) +
+                      "] = " + formatNumber(e.previous) + " s"));
 }
 
 // Second-order derivative by central differences on any strictly increasing times (one-sided,
@@ -212,15 +234,7 @@ Result<ChannelComparison> compareChannel(const UniformSignal& sim, const Sampled
                         std::to_string(meas.t.size()) + " and " +
                         std::to_string(meas.values.size())));
   }
-  if (auto r = requireFiniteValues("measured.t", meas.t); !r) return fail(r.error());
-  if (auto r = requireFiniteValues("measured.values", meas.values); !r) return fail(r.error());
-  for (std::size_t i = 1; i < meas.t.size(); ++i) {
-    if (!(meas.t[i] > meas.t[i - 1])) {
-      return fail(invalid("measured.t must be strictly increasing: t[" + std::to_string(i) +
-                          "] = " + formatNumber(meas.t[i]) + " s <= t[" + std::to_string(i - 1) +
-                          "] = " + formatNumber(meas.t[i - 1]) + " s"));
-    }
-  }
+  if (auto r = checkMeasured(meas); !r) return fail(r.error());
   if (reference != nullptr) {
     const UniformSignal& r = reference->position;
     if (r.values.size() != sim.values.size() || std::abs(r.dt - sim.dt) > 1e-9 * sim.dt ||

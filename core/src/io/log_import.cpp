@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <fstream>
 #include <optional>
 #include <tuple>
 
@@ -231,6 +230,13 @@ Result<void> LogParseOptions::validate() const {
       std::find(kDelimiters.begin(), kDelimiters.end(), *delimiter) == kDelimiters.end()) {
     return fail(ErrorCode::kInvalidArgument, "delimiter must be tab, ';', ',' or space");
   }
+  for (auto [name, value] :
+       {std::pair{"max_line_bytes", max_line_bytes}, std::pair{"max_file_bytes", max_file_bytes},
+        std::pair{"max_rows", max_rows}}) {
+    if (value == 0) {
+      return fail(ErrorCode::kInvalidArgument, std::string(name) + " must be >= 1, got 0");
+    }
+  }
   return {};
 }
 
@@ -243,9 +249,16 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
     body.remove_prefix(3);
     t.encoding = "utf-8-bom";
   }
-  const std::size_t nuls = body.size() - (body.find_last_not_of('\0') + 1);
+  detail::BinaryScan scan(options.max_trailing_nul_bytes);
+  if (auto r = scan.feed(bytes); !r) return fail(r.error());
+  const std::size_t nuls = scan.trailingNuls();
   body.remove_suffix(nuls);
-  if (nuls > 0) t.warnings.push_back({"trailing_nul", "NUL bytes at the end dropped"});
+  if (!body.empty() && body.back() == '\x1a') body.remove_suffix(1);  // DOS end-of-file mark
+  if (nuls > 0) {
+    t.warnings.push_back({"trailing_nul", std::to_string(nuls) +
+                                              " NUL bytes at the end dropped (a preallocated "
+                                              "file cut short?)"});
+  }
   if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     return fail(ErrorCode::kParse, "the file is empty");
   }
@@ -265,8 +278,11 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
           no, 0,
           "longer than " + std::to_string(options.max_line_bytes) + " bytes; not a text log?"));
     }
-    if (const std::size_t z = line.find('\0'); z != std::string_view::npos) {
-      return fail(parseError(no, z + 1, "NUL byte (a binary or UTF-16 file?)"));
+    // The data block starts within the detection window, so more lines mean more rows.
+    if (lines.size() > kDetectLines && lines.size() - kDetectLines >= options.max_rows) {
+      return fail(parseError(no, 0,
+                             "more than " + std::to_string(options.max_rows) +
+                                 " data rows (the import's max_rows, --max-rows)"));
     }
     lines.push_back(line);
     start = end + 1;
@@ -301,6 +317,12 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
     }
     if (!ok) return fail(rowError(i, lines[i], c));
     t.last_data_line = i + 1;
+    t.data_lines.push_back(i + 1);
+    if (t.data_lines.size() > options.max_rows) {
+      return fail(parseError(i + 1, 0,
+                             "more than " + std::to_string(options.max_rows) +
+                                 " data rows (the import's max_rows, --max-rows)"));
+    }
   }
   t.first_data_line = c.start + 1;
   // Above the block: headers and metadata; numeric rows there mean an interrupted block.
@@ -344,26 +366,6 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
       value += (j > 1 ? " " : "") + std::string(above[k][j].text);
     t.metadata.emplace_back(std::string(above[k][0].text), value);
   }
-  return t;
-}
-
-Result<LogTable> readLog(const std::filesystem::path& path, const LogParseOptions& options) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec)
-    return fail(ErrorCode::kIo, path.string() + ": cannot read the file (" + ec.message() + ")");
-  if (size > options.max_file_bytes) {
-    return fail(ErrorCode::kParse, path.string() + ": " + std::to_string(size) +
-                                       " bytes, more than the limit of " +
-                                       std::to_string(options.max_file_bytes));
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(size)))
-    ec = std::error_code(EIO, std::generic_category());
-  if (ec) return fail(ErrorCode::kIo, path.string() + ": cannot read the file");
-  auto t = parseLog(bytes, options);
-  if (!t) return fail(t.error().withContext(path.filename().string()));
   return t;
 }
 

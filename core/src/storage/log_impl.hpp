@@ -28,6 +28,8 @@ inline constexpr const char* kNowSql = "strftime('%Y-%m-%dT%H:%M:%fZ','now')";
 // IMMEDIATE transaction (re-reading user_version inside it, so that two processes opening an old
 // file at once migrate it once).
 Result<void> migrate(const sql::Db& db);
+// The tables that migration `version` (1 … kSchemaVersion) creates, read from its SQL.
+std::vector<std::string> schemaTables(int version);
 
 // Inserts a series row and its chunks (inside the caller's transaction).
 Result<void> writeSeries(const sql::Db& db, std::int64_t run_id,
@@ -40,6 +42,11 @@ Result<std::vector<SeriesInfo>> listSeriesInfo(const sql::Db& db, std::int64_t r
 Result<std::vector<double>> readSeriesValues(const sql::Db& db, const SeriesInfo& info,
                                              const std::string& context);
 Series toSeries(const SeriesInfo& info, std::vector<double> values);
+
+// Checks the checksum and time axis of every series (run_id: of that run only) into report
+// (series_checked, corrupt); ExperimentLog::check() states the rules.
+Result<void> checkSeries(const sql::Db& db, std::optional<std::int64_t> run_id,
+                         CheckReport& report);
 
 // Error for a missing row.
 Error notFound(const std::string& what, std::int64_t id);

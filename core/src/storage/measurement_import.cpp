@@ -224,12 +224,16 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
   if (!time) return fail(time.error());
   std::vector<double> tv = std::move(time->values);
   if (tv.size() < 2) return fail(ErrorCode::kInvalidArgument, "the log has fewer than 2 rows");
-  for (std::size_t i = 1; i < tv.size(); ++i) {
-    if (!(tv[i] > tv[i - 1])) {
-      return fail(ErrorCode::kInvalidArgument,
-                  "time is not strictly increasing at data row " + std::to_string(i + 1) +
-                      " (line " + std::to_string(t.first_data_line + i) + " if no blank lines)");
-    }
+  // What `log compare` would refuse is not stored (the one rule: common/sampled_series.hpp).
+  auto check = checkMappedColumns(t, map, 1);
+  if (!check) return fail(check.error());
+  if (!check->ok()) {
+    const std::string more = check->total > 1 ? "; " + std::to_string(check->total) +
+                                                    " such cells (--preview lists them)"
+                                              : "";
+    return fail(ErrorCode::kInvalidArgument,
+                check->findings.front().message +
+                    ": a measurement needs finite values and strictly increasing times" + more);
   }
   // The position channels, on the time column's base (resampled when allowed).
   std::vector<std::pair<const char*, MappedColumn>> mapped;

@@ -1,5 +1,6 @@
 // Opening, checking and backing up the experiment log.
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +25,7 @@ struct Probe {
   std::int64_t application_id = 0;
   std::int64_t user_version = 0;
   std::int64_t objects = 0;  // rows of sqlite_schema
+  std::vector<std::string> tables;
 };
 
 // `busy_timeout_ms` as the real connection's: another process writing (or checkpointing) must
@@ -32,17 +34,49 @@ Result<Probe> probe(const std::filesystem::path& path, int busy_timeout_ms) {
   auto db = sql::Db::open(path, SQLITE_OPEN_READONLY);
   if (!db) return fail(db.error());
   sqlite3_busy_timeout(db->get(), busy_timeout_ms);
+  // One snapshot for the header and the tables: another process may be migrating the file.
+  auto snapshot = sql::Transaction::beginDeferred(*db);
+  if (!snapshot) return fail(sql::namingFile(snapshot.error(), path));
   Probe p;
   auto app = db->queryInt("PRAGMA application_id");
-  if (!app) return fail(app.error().withContext(path.string()));
+  if (!app) return fail(sql::namingFile(app.error(), path));
   p.application_id = *app;
   auto ver = db->queryInt("PRAGMA user_version");
-  if (!ver) return fail(ver.error().withContext(path.string()));
+  if (!ver) return fail(sql::namingFile(ver.error(), path));
   p.user_version = *ver;
   auto n = db->queryInt("SELECT count(*) FROM sqlite_schema");
-  if (!n) return fail(n.error().withContext(path.string()));
+  if (!n) return fail(sql::namingFile(n.error(), path));
   p.objects = *n;
+  auto tables = db->queryTexts(
+      "SELECT name FROM sqlite_schema WHERE type = 'table' AND name NOT LIKE 'sqlite_%'");
+  if (!tables) return fail(sql::namingFile(tables.error(), path));
+  p.tables = std::move(*tables);
   return p;
+}
+
+// A log at schema version v has the tables of migrations 1 … v, and none of a later one
+// (unknown tables of the user's own are tolerated). Otherwise it is foreign or half-made, and
+// migrating it would fail half-way ("table projects already exists").
+Result<void> checkTables(const std::filesystem::path& path, const Probe& p) {
+  auto has = [&](const std::string& name) {
+    return std::find(p.tables.begin(), p.tables.end(), name) != p.tables.end();
+  };
+  std::string missing, later;
+  for (int v = 1; v <= kSchemaVersion; ++v) {
+    for (const std::string& table : detail::schemaTables(v)) {
+      std::string& list = v <= p.user_version ? missing : later;
+      if ((v <= p.user_version) != has(table)) list += (list.empty() ? "" : ", ") + table;
+    }
+  }
+  if (missing.empty() && later.empty()) return {};
+  const std::string version = std::to_string(p.user_version);
+  return fail(
+      ErrorCode::kInvalidArgument,
+      path.string() + " is a foreign or half-made database, not a usable FlexTeach " +
+          "experiment log: its header says schema version " + version +
+          (missing.empty() ? "" : ", but the tables " + missing + " are missing") +
+          (later.empty() ? "" : ", but it has the tables " + later + " of a later version") +
+          "; choose another file or restore a backup");
 }
 
 Result<void> checkProbe(const std::filesystem::path& path, const Probe& p) {
@@ -64,7 +98,12 @@ Result<void> checkProbe(const std::filesystem::path& path, const Probe& p) {
                     "; it was written by a newer FlexTeach and is left untouched — update "
                     "FlexTeach to open it");
   }
-  return {};
+  if (p.user_version < 0) {
+    return fail(ErrorCode::kInvalidArgument, path.string() + " has schema version " +
+                                                 std::to_string(p.user_version) +
+                                                 ": not a FlexTeach experiment log");
+  }
+  return checkTables(path, p);
 }
 
 }  // namespace
@@ -85,7 +124,8 @@ Result<std::filesystem::path> defaultDatabasePath() {
   } else {
     const char* home = std::getenv("HOME");
     if (home == nullptr || *home == '\0') {
-      return fail(ErrorCode::kIo, "neither XDG_DATA_HOME nor HOME is set; pass --db FILE");
+      return fail(ErrorCode::kInvalidArgument,
+                  "neither XDG_DATA_HOME nor HOME is set; pass --db FILE");
     }
     base = std::filesystem::path(home) / ".local" / "share";
   }
@@ -104,24 +144,45 @@ Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
                                           const OpenOptions& options) {
   if (auto r = options.validate(); !r) return fail(r.error());
   std::error_code ec;
-  const bool exists = std::filesystem::exists(path, ec);
+  const auto status = std::filesystem::status(path, ec);
+  const bool exists = std::filesystem::exists(status);
+  if (exists && !std::filesystem::is_regular_file(status)) {
+    return fail(ErrorCode::kInvalidArgument,
+                path.string() +
+                    (std::filesystem::is_directory(status) ? " is a folder" : " is not a file") +
+                    ", not an experiment log; give the log's file name (e.g. " +
+                    (path / "experiments.sqlite").string() + ")");
+  }
+  const std::uintmax_t size = exists ? std::filesystem::file_size(path, ec) : 0;
+  // A 0-byte file is a new log only where a log may be created (e.g. a name made by mktemp);
+  // elsewhere it may be a log that lost its content, which must not pass as an empty one.
+  if (exists && size == 0 && (!options.create || options.read_only)) {
+    return fail(ErrorCode::kInvalidArgument,
+                path.string() +
+                    " is empty (0 bytes), not an experiment log (a truncated copy? restore a "
+                    "backup); `log add` makes a new log in an empty or missing file");
+  }
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->read_only = options.read_only;
-  if (exists && std::filesystem::file_size(path, ec) > 0) {
+  if (exists && size > 0) {
     auto p = probe(path, options.busy_timeout_ms);
     if (!p) return fail(p.error());
     if (auto r = checkProbe(path, *p); !r) return fail(r.error());
     impl->opened_version = static_cast<int>(p->user_version);
   } else if (!exists) {
     if (!options.create || options.read_only) {
-      return fail(ErrorCode::kIo, path.string() + ": no such experiment log");
+      return fail(
+          ErrorCode::kInvalidArgument,
+          path.string() + ": no such experiment log (`log add` creates one; check the --db path)");
     }
     if (path.has_parent_path()) {
       std::filesystem::create_directories(path.parent_path(), ec);
       if (ec) {
-        return fail(ErrorCode::kIo, path.parent_path().string() + ": cannot create the folder (" +
-                                        ec.message() + ")");
+        const bool full = ec.value() == ENOSPC || ec.value() == EDQUOT;
+        return fail(full ? ErrorCode::kIo : ErrorCode::kInvalidArgument,
+                    path.parent_path().string() + ": cannot create the folder for the log (" +
+                        ec.message() + ")");
       }
     }
   }
@@ -137,17 +198,17 @@ Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
   sqlite3_busy_timeout(db->get(), options.busy_timeout_ms);
   if (!options.read_only) {
     auto mode = db->queryTexts("PRAGMA journal_mode = WAL");
-    if (!mode) return fail(mode.error().withContext(path.string()));
+    if (!mode) return fail(sql::namingFile(mode.error(), path));
     if (mode->empty() || (*mode)[0] != "wal") {
       return fail(ErrorCode::kIo, path.string() + ": cannot switch to WAL journal mode");
     }
   }
   if (auto r = db->exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;"); !r) {
-    return fail(r.error().withContext(path.string()));
+    return fail(sql::namingFile(r.error(), path));
   }
   if (options.quick_check) {
     auto qc = db->queryTexts("PRAGMA quick_check");
-    if (!qc) return fail(qc.error().withContext(path.string()));
+    if (!qc) return fail(sql::namingFile(qc.error(), path));
     if (qc->size() != 1 || (*qc)[0] != "ok") {
       std::string first = qc->empty() ? "no answer" : (*qc)[0];
       return fail(ErrorCode::kCorrupt, path.string() + ": quick_check failed (" + first +
@@ -155,7 +216,7 @@ Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
     }
   }
   if (!options.read_only && impl->opened_version < kSchemaVersion) {
-    if (auto r = detail::migrate(*db); !r) return fail(r.error().withContext(path.string()));
+    if (auto r = detail::migrate(*db); !r) return fail(sql::namingFile(r.error(), path));
   }
   impl->db = std::move(*db);
   return ExperimentLog(std::move(impl));
@@ -175,26 +236,7 @@ Result<CheckReport> ExperimentLog::check() const {
     if (!*row) break;
     ++report.foreign_key_violations;
   }
-  auto st = sql::Stmt::prepare(
-      db,
-      "SELECT id, run_id, measurement_id, name, unit, dt, t0, count, checksum FROM series "
-      "ORDER BY id");
-  if (!st) return fail(st.error());
-  while (true) {
-    auto row = st->step();
-    if (!row) return fail(row.error());
-    if (!*row) break;
-    SeriesInfo info{st->columnInt(0),    st->columnText(3), st->columnText(4), st->columnDouble(5),
-                    st->columnDouble(6), st->columnInt(7),  st->columnText(8)};
-    CorruptSeries c{info.id, st->columnInt(1), std::nullopt, info.name, ""};
-    if (!st->isNull(2)) c.measurement_id = st->columnInt(2);
-    ++report.series_checked;
-    auto values = detail::readSeriesValues(db, info, "series " + std::to_string(info.id));
-    if (!values) {
-      c.message = values.error().message;
-      report.corrupt.push_back(std::move(c));
-    }
-  }
+  if (auto r = detail::checkSeries(db, std::nullopt, report); !r) return fail(r.error());
   report.ok = report.integrity.size() == 1 && report.integrity[0] == "ok" &&
               report.foreign_key_violations == 0 && report.corrupt.empty();
   return report;

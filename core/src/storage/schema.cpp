@@ -2,6 +2,8 @@
 
 #include <array>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "log_impl.hpp"
 
@@ -92,6 +94,19 @@ constexpr std::array<const char*, 2> kMigrations = {kMigration1, kMigration2};
 static_assert(kMigrations.size() == static_cast<std::size_t>(kSchemaVersion));
 
 }  // namespace
+
+std::vector<std::string> schemaTables(int version) {
+  std::vector<std::string> out;
+  if (version < 1 || version > kSchemaVersion) return out;
+  const std::string_view sql = kMigrations[static_cast<std::size_t>(version - 1)];
+  constexpr std::string_view kCreate = "CREATE TABLE ";
+  for (std::size_t at = sql.find(kCreate); at != std::string_view::npos;
+       at = sql.find(kCreate, at + 1)) {
+    const std::size_t begin = at + kCreate.size();
+    out.emplace_back(sql.substr(begin, sql.find_first_of(" (", begin) - begin));
+  }
+  return out;
+}
 
 Result<void> migrate(const sql::Db& db) {
   auto current = db.queryInt("PRAGMA user_version");

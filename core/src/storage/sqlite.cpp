@@ -1,25 +1,111 @@
 #include "sqlite.hpp"
 
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <limits>
 
 namespace flexteach::storage::sql {
 
-Error sqliteError(sqlite3* db, int rc, std::string_view what) {
-  std::string msg(what);
-  msg += ": ";
-  msg += (db != nullptr && sqlite3_errcode(db) == rc) ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+namespace {
+
+std::filesystem::path folderOf(const std::filesystem::path& file) {
+  return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+}
+
+bool readOnlyFileSystem(const std::filesystem::path& file) {
+  struct statvfs fs {};
+  return ::statvfs(folderOf(file).c_str(), &fs) == 0 && (fs.f_flag & ST_RDONLY) != 0;
+}
+
+// Why the file system refuses to let `file` be written, as far as it can be told.
+std::string readOnlyCause(const std::filesystem::path& file) {
+  const std::filesystem::path dir = folderOf(file);
+  if (readOnlyFileSystem(file)) return "it is on a read-only file system";
+  if (::access(file.c_str(), F_OK) == 0 && ::access(file.c_str(), W_OK) != 0) {
+    return "the file is read-only (no write permission)";
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    return "its folder is read-only (SQLite creates the -wal and -shm files beside the log)";
+  }
+  return "the file, its folder or its file system is read-only";
+}
+
+}  // namespace
+
+Error classifyError(const std::filesystem::path& file, int rc, int system_errno,
+                    const std::string& detail) {
   const int primary = rc & 0xff;
-  const ErrorCode code = (primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB)
-                             ? ErrorCode::kCorrupt
-                             : ErrorCode::kIo;
-  return Error{code, std::move(msg)};
+  // errno is only the cause of errors that come from a system call (else it may be stale).
+  if (primary != SQLITE_IOERR && primary != SQLITE_CANTOPEN && primary != SQLITE_FULL &&
+      primary != SQLITE_READONLY) {
+    system_errno = 0;
+  }
+  const std::string where = file.empty() ? "" : file.string() + ": ";
+  std::error_code ec;
+  if (!file.empty() && std::filesystem::is_directory(file, ec)) {
+    return Error{ErrorCode::kInvalidArgument,
+                 where + "is a folder, not an experiment log; give a file name (" + detail + ")"};
+  }
+  if (primary == SQLITE_FULL || system_errno == ENOSPC || system_errno == EDQUOT) {
+    return Error{ErrorCode::kIo, where +
+                                     "the disk is full (No space left on device); nothing was "
+                                     "stored: free some space or choose another file (" +
+                                     detail + ")"};
+  }
+  if (primary == SQLITE_READONLY || system_errno == EROFS || system_errno == EACCES ||
+      system_errno == EPERM) {
+    return Error{ErrorCode::kInvalidArgument,
+                 where + "cannot write: " + readOnlyCause(file) + " (" + detail + ")"};
+  }
+  if (primary == SQLITE_CANTOPEN) {
+    const bool ro = readOnlyFileSystem(file);
+    return Error{ErrorCode::kInvalidArgument,
+                 where + "cannot open the file" +
+                     (ro ? ": it is on a read-only file system (SQLite needs to write the -shm "
+                           "file beside the log)"
+                         : "") +
+                     " (" + detail + ")"};
+  }
+  if (primary == SQLITE_NOTADB) {
+    return Error{ErrorCode::kInvalidArgument,
+                 where +
+                     "not an SQLite database, so not a FlexTeach experiment log (or one whose "
+                     "first page is damaged: restore a backup) (" +
+                     detail + ")"};
+  }
+  if (primary == SQLITE_CORRUPT) {
+    return Error{ErrorCode::kCorrupt, where + "the database is damaged (" + detail +
+                                          "): run `log check` or restore a backup"};
+  }
+  std::string sys = system_errno != 0 ? std::string(", ") + std::strerror(system_errno) : "";
+  return Error{ErrorCode::kIo, where + detail + sys};
+}
+
+Error sqliteError(sqlite3* db, int rc, std::string_view what) {
+  std::string detail(what);
+  detail += ": ";
+  detail += (db != nullptr && sqlite3_errcode(db) == rc) ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+  return classifyError(fileOf(db), rc, db != nullptr ? sqlite3_system_errno(db) : 0, detail);
+}
+
+std::filesystem::path fileOf(sqlite3* db) {
+  const char* name = db != nullptr ? sqlite3_db_filename(db, "main") : nullptr;
+  return name != nullptr ? std::filesystem::path(name) : std::filesystem::path();
 }
 
 Result<Db> Db::open(const std::filesystem::path& path, int flags) {
   sqlite3* raw = nullptr;
   const int rc = sqlite3_open_v2(path.c_str(), &raw, flags | SQLITE_OPEN_NOMUTEX, nullptr);
   Db db(raw);
-  if (rc != SQLITE_OK) return fail(sqliteError(raw, rc, path.string()));
+  if (rc != SQLITE_OK) {
+    // The failed handle may not know its file name: name the one asked for.
+    return fail(classifyError(
+        path, rc, raw != nullptr ? sqlite3_system_errno(raw) : 0,
+        std::string("open: ") + (raw != nullptr ? sqlite3_errmsg(raw) : sqlite3_errstr(rc))));
+  }
   sqlite3_extended_result_codes(raw, 1);
   return db;
 }
@@ -38,10 +124,7 @@ Result<void> Db::exec(std::string_view sql) const {
   if (rc != SQLITE_OK) {
     std::string msg = err != nullptr ? err : sqlite3_errstr(rc);
     sqlite3_free(err);
-    const int primary = rc & 0xff;
-    return fail((primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB) ? ErrorCode::kCorrupt
-                                                                        : ErrorCode::kIo,
-                msg);
+    return fail(classifyError(fileOf(db_), rc, sqlite3_system_errno(db_), msg));
   }
   return {};
 }

@@ -17,8 +17,27 @@
 
 namespace flexteach::storage::sql {
 
-// Maps a SQLite result code to an Error: kCorrupt for SQLITE_CORRUPT/NOTADB, kIo otherwise.
+// Maps a SQLite result code to an Error that names the database file (when db has one) and the
+// cause, with SQLite's own text in parentheses. The kind decides the CLI's exit code (README,
+// "Experiment log"): kInvalidArgument when the file cannot serve as a log — a folder, not an
+// SQLite database (NOTADB), a read-only file, folder or file system (READONLY, EROFS, EACCES),
+// cannot be opened (CANTOPEN); kIo for a full disk (FULL, ENOSPC) and other I/O errors;
+// kCorrupt for a damaged database (CORRUPT).
 Error sqliteError(sqlite3* db, int rc, std::string_view what);
+// The same from the parts: `file` may be empty, system_errno 0 when unknown.
+Error classifyError(const std::filesystem::path& file, int rc, int system_errno,
+                    const std::string& detail);
+// The main database file of a connection ("" for none or an in-memory one).
+std::filesystem::path fileOf(sqlite3* db);
+// `e` with the file named in front unless its message names it already.
+inline Error namingFile(const Error& e, const std::filesystem::path& file) {
+  std::error_code ec;
+  for (const auto& name :
+       {file, std::filesystem::absolute(file, ec), std::filesystem::weakly_canonical(file, ec)}) {
+    if (!name.empty() && e.message.find(name.string()) != std::string::npos) return e;
+  }
+  return e.withContext(file.string());
+}
 
 class Db {
  public:

@@ -40,7 +40,7 @@ TEST(ExperimentLog, CreatesAFreshDatabaseWithTheLatestSchema) {
   ASSERT_TRUE(again);
   EXPECT_EQ(again->openedSchemaVersion(), kSchemaVersion);
   auto missing = ExperimentLog::open(dir.file("none.sqlite"), OpenOptions{.create = false});
-  EXPECT_EQ(missing.error().code, ErrorCode::kIo);
+  EXPECT_EQ(missing.error().code, ErrorCode::kInvalidArgument);  // log_files_test.cpp
 }
 
 TEST(ExperimentLog, RunRoundTripIsBitIdentical) {

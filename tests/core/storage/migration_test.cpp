@@ -91,7 +91,9 @@ TEST(Migration, ForeignDatabasesAndGarbageAreRefused) {
   std::ofstream(junk, std::ios::binary) << std::string(5000, 'x');
   auto c = ExperimentLog::open(junk);
   ASSERT_FALSE(c);
-  EXPECT_EQ(c.error().code, ErrorCode::kCorrupt) << c.error().message;
+  // Not an SQLite file: not a log at all, so bad input (the CLI's exit 2), not a damaged log.
+  EXPECT_EQ(c.error().code, ErrorCode::kInvalidArgument) << c.error().message;
+  EXPECT_NE(c.error().message.find("not an SQLite database"), std::string::npos);
 }
 
 TEST(Migration, ReadOnlyOpensWithoutWriting) {

@@ -4,8 +4,13 @@
 //
 // Detection
 // - Encoding: UTF-8 (with or without BOM); any byte sequence that is not valid UTF-8 is read as
-//   Windows-1252. NUL bytes are an error, except a run of NULs at the very end (a file
-//   preallocated and cut short by a crash), which is dropped with a warning.
+//   Windows-1252. Binary content is refused naming its byte offset (0-based, from the file's
+//   start), line and column: a NUL byte, or a control byte other than tab, LF, VT, FF, CR and
+//   SUB (0x1A, DOS end of file). Exception: a run of at most max_trailing_nul_bytes NULs at the
+//   very end (a file preallocated and cut short by a crash) is dropped with a warning.
+// - Size: readLog refuses a file larger than max_file_bytes before reading it, and reads it in
+//   chunks, stopping at the first binary byte (a sparse or binary file of any size costs one
+//   chunk); more than max_rows data rows are refused.
 // - Delimiter (tab, ';', ',', space) and decimal separator ('.' or ',') by field-count
 //   consistency: the combination giving the longest run of rows with the same number (>= 2) of
 //   numeric fields wins; ties go to tab, ';', ',', space in that order. Blank lines are skipped.
@@ -62,6 +67,12 @@ struct LogTable {
   std::vector<std::pair<std::string, std::string>> metadata;  // "key<d>value" lines above
   std::vector<LogColumn> columns;
   std::vector<Warning> warnings;
+  // Delimited logs: the 1-based line of each data row (blank lines inside the block skipped).
+  // Empty for TwinCAT Scope, whose sample k is on line first_data_line + k.
+  std::vector<std::size_t> data_lines;
+  [[nodiscard]] std::size_t lineOfRow(std::size_t row) const {
+    return row < data_lines.size() ? data_lines[row] : first_data_line + row;
+  }
   // The longest column's length (all columns have it unless they have a time_column).
   [[nodiscard]] std::size_t rows() const {
     std::size_t n = 0;
@@ -71,19 +82,28 @@ struct LogTable {
 };
 
 struct LogParseOptions {
-  std::optional<char> delimiter;          // force one of '\t', ';', ',', ' '
-  std::optional<bool> decimal_comma;      // force the decimal separator
-  std::size_t max_line_bytes = 1u << 20;  // longer lines are an error (not a text log)
-  std::size_t max_file_bytes = 1u << 30;  // readLog refuses larger files
+  std::optional<char> delimiter;                      // force one of '\t', ';', ',', ' '
+  std::optional<bool> decimal_comma;                  // force the decimal separator
+  std::size_t max_line_bytes = 1u << 20;              // longer lines are an error (not a text log)
+  std::size_t max_file_bytes = std::size_t{2} << 30;  // 2 GiB; readLog refuses larger files
+  std::size_t max_rows = 100'000'000;                 // more data rows are refused
+  std::size_t max_trailing_nul_bytes = 1u << 20;      // NULs at the end dropped up to this many
+  // Errors (kInvalidArgument): a delimiter not in the list, max_line_bytes, max_file_bytes or
+  // max_rows of 0.
   [[nodiscard]] Result<void> validate() const;
 };
 
 // Parses a whole log held in memory. Errors (kParse), each naming the line (1-based) and, where
-// it applies, the column (1-based character position) and field: empty file, NUL byte, overlong
-// line, no block of at least two numeric columns, ragged/truncated/non-numeric row.
+// it applies, the column (1-based character position) and field: empty file, binary content
+// (also its byte offset), overlong line, more than max_rows rows, no block of at least two
+// numeric columns, ragged/truncated/non-numeric row.
 Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options = {});
-// Reads the file and parses it; messages start with the file name. kIo when it cannot be read.
-Result<LogTable> readLog(const std::filesystem::path& path, const LogParseOptions& options = {});
+// Reads the file in chunks (see Size above) and parses it; messages start with the file name.
+// `content`, when given, receives the file's bytes (e.g. for the measurement's source hash, so
+// the file is read once). Errors: kIo when it cannot be read (a directory, no permission, not
+// enough memory), kParse for a file over max_file_bytes (its size and the limit) and parseLog's.
+Result<LogTable> readLog(const std::filesystem::path& path, const LogParseOptions& options = {},
+                         std::string* content = nullptr);
 
 // Splits "motor pos [rad]" or "t (ms)" into name and unit; no unit: {text, ""}.
 std::pair<std::string, std::string> splitNameAndUnit(std::string_view header);

@@ -94,9 +94,16 @@ class ExperimentLog {
   Result<std::vector<ExportRecord>> listExports(std::optional<std::int64_t> run_id = {}) const;
 
   // Maintenance ---------------------------------------------------------------------------
-  // Full integrity_check, foreign_key_check and every series' checksum. Errors only when the
-  // checks cannot run; findings are in the report.
+  // Full integrity_check, foreign_key_check and every series' checksum and time axis. Errors
+  // only when the checks cannot run; findings are in the report. Time axes: dt and t0 finite,
+  // dt >= 0; dt > 0 for the series of belt, arm, multi and excitation runs (a study's item
+  // series have dt = 0); a measurement's series have dt > 0, or dt = 0 with a series "t" of the
+  // same length; "t" is finite and strictly increasing (common/sampled_series.hpp). Each finding
+  // names the run, the measurement, the series and the value.
   Result<CheckReport> check() const;
+  // The same series checks for one run's own series and its measurements' (integrity and
+  // foreign keys are left out; `log show`). Errors: kInvalidArgument for an unknown run.
+  Result<CheckReport> checkRun(std::int64_t run_id) const;
   // A consistent copy made with SQLite's online backup API while others keep writing; written
   // with common::writeFileAtomically, so dest is complete or as it was (a full disk leaves no
   // temporary file). Errors: kIo naming dest and the cause.

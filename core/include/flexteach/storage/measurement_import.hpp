@@ -59,11 +59,35 @@ struct ResampledChannel {
 Result<ResampledChannel> resampleChannel(const std::vector<double>& t, const std::vector<double>& v,
                                          const std::vector<double>& target);
 
+// A cell of the mapped columns that breaks the measured-series rule of `log compare`
+// (common/sampled_series.hpp: finite times and values, strictly increasing times).
+struct ImportFinding {
+  std::size_t line = 0;  // 1-based line of the file
+  std::string column;    // the column's name
+  double value = 0.0;    // the cell as read (before the scale to SI)
+  // e.g. "line 7, column \"load\": NaN is not finite"; "line 9, column \"t\": 0.002 ms is not
+  // after the previous time 0.002 ms (a duplicate time)".
+  std::string message;
+};
+struct ImportCheck {
+  std::vector<ImportFinding> findings;  // the first max_findings, in row order per time base
+  std::size_t total = 0;                // every finding
+  [[nodiscard]] bool ok() const { return total == 0; }
+};
+
+// The rule applied to what makeMeasurement would store: the time column with the channels on
+// its base, and a channel of another time base (TwinCAT Scope) with its own time column, each
+// scaled to SI (a finite cell that its scale makes infinite is a finding too). Errors: those of
+// map.validate(), findColumn and unitScale.
+Result<ImportCheck> checkMappedColumns(const io::LogTable& table, const ChannelMap& map,
+                                       std::size_t max_findings = 20);
+
 // The measurement for run_id: series "t" [s] always, "motor_pos" / "load_pos" [rad] as mapped,
 // all with t0 = first time and dt = the sample period when uniform (|Δt − dt| <= 1e-6·dt for
 // every step), else dt = 0. channel_map records columns, units and scales used; source_hash is
 // "fnv1a64:…" of source_bytes. Errors: those of validate() and findColumn, unknown units,
-// fewer than 2 rows, time not strictly increasing (kInvalidArgument naming the data line); with
+// fewer than 2 rows, a finding of checkMappedColumns (kInvalidArgument: the first finding's
+// message and how many there are); with
 // several time bases: a time column that is a channel, a channel not on the time column's base
 // without map.resample (naming both columns and their sample times), resampling errors. The
 // series then cover the instants where every mapped channel has data (channel_map "rows").
