@@ -41,7 +41,8 @@ class BinaryScan {
   struct Place {
     std::size_t offset = 0, line = 1, column = 1;
   };
-  Error binary(const Place& at, const std::string& what, const std::string& why) const;
+  [[nodiscard]] Error binary(const Place& at, const std::string& what,
+                             const std::string& why) const;
   std::size_t max_trailing_nul_;
   Place here_{};
   Place first_nul_{};
