@@ -18,8 +18,8 @@
 namespace flexteach::storage::sql {
 
 // Maps a SQLite result code to an Error that names the database file (when db has one) and the
-// cause, with SQLite's own text in parentheses. The kind decides the CLI's exit code (README,
-// "Experiment log"): kInvalidArgument when the file cannot serve as a log — a folder, not an
+// cause, with SQLite's own text in parentheses. The kind decides the CLI's exit code
+// (docs/experiment-log.md): kInvalidArgument when the file cannot serve as a log — a folder, not an
 // SQLite database (NOTADB), a read-only file, folder or file system (READONLY, EROFS, EACCES),
 // cannot be opened (CANTOPEN); kIo for a full disk (FULL, ENOSPC) and other I/O errors;
 // kCorrupt for a damaged database (CORRUPT).

@@ -6,7 +6,7 @@
 // Pairing (measurement series → run series):
 // - belt: "motor_pos" → "comp_motor_pos", "load_pos" → "comp_load_pos"; the spikes are those of
 //   v minus the velocity of the ideal load H·r ("load_ideal"): for the motor ≈ θ̇_M − θ̇_L, the
-//   belt stretch rate where README/docs/design.md §7 measure the spikes; for the load its residual
+//   belt stretch rate where docs/design.md §7 measures the spikes; for the load its residual
 //   vibration. Per switch of the objective re-planned from the run's project (window
 //   W = spike_window_gamma/γ) when the run has its project; else the global extreme only.
 // - arm: "motor_pos" → "motor" (gear_ratio·θ), "load_pos" → "hub" (θ); no spikes.

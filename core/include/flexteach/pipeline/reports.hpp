@@ -15,7 +15,7 @@ nlohmann::json planReport(const trajectory::Trajectory& trajectory);
 
 // The belt run's report: poles, resonance_hz, resonance_zeta, move_time, samples, taught, motor,
 // load, spikes, residual_vibration, settling_time, numerical_vs_analytical, warnings, … (the keys
-// of `flexteach-cli belt`, documented in the README).
+// of `flexteach-cli belt`, documented in docs/cli.md).
 nlohmann::json beltReport(const BeltRun& run);
 
 }  // namespace flexteach::pipeline

@@ -2,7 +2,7 @@
 // One class per controller format. Every text format carries the metadata (format version,
 // project name and hash, signal, unit and scaling, T, cycle, sample count, resampling, FlexTeach
 // version, creation time) in its own comment syntax; values are written with %.17g (exact
-// round trip) or as integer counts. See README "flexteach-cli export" for excerpts.
+// round trip) or as integer counts. See docs/cli.md, "export", for excerpts.
 
 #include "flexteach/io/export/exporter.hpp"
 
