@@ -105,7 +105,7 @@ void IdentifyDialog::createResultWidgets() {
   table_ = views::makeResultTable(this, QStringLiteral("identifyTable"),
                                   {tr("Parameter"), tr("Project"), tr("Identified"),
                                    tr("± 95 % interval"), tr("Unit"), tr("± relative [%]")},
-                                  430);
+                                  560);
 
   plot_ = new PlotPanel(this);
   plot_->setObjectName(QStringLiteral("identifyPlot"));
