@@ -72,7 +72,10 @@ TEST(ProfileCompareDialog, RunsFromTheMenuAppliesJerkAndSaves) {
   QSignalSpy done(presenter, &ProfileComparePresenter::finished);
   ProfileCompareDialog* dialog = window.profiles()->showDialog();  // starts a comparison
   ASSERT_NE(dialog, nullptr);
-  EXPECT_TRUE(presenter->isBusy());
+  // Running, or already done: a comparison that finishes before QFuture::then attaches its
+  // continuation is delivered at once (the S-curve recursion made it that fast; this was the
+  // flake noted in session 8).
+  EXPECT_TRUE(presenter->isBusy() || done.count() == 1);
   ASSERT_TRUE(waitFor([&] { return done.count() == 1; }));
   ASSERT_TRUE(presenter->result());
   EXPECT_EQ(presenter->result()->j_max_source, "belt mode");

@@ -14,6 +14,7 @@ namespace flexteach::pipeline {
 namespace {
 
 constexpr double kMaxSamples = 2e5;
+constexpr double kMinMoveSamples = 20;        // the move sampled at least this often
 constexpr double kActuationThreshold = 1e-3;  // of |final|
 constexpr std::size_t kChunk = 100;           // samples per inversion call (progress, cancel)
 static_assert(kChunk % 2 == 0, "velocity_every = 2 must see the global parity in every chunk");
@@ -241,6 +242,16 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   run.zeros = run.model.realZeros(p.ilt.removed_poles + 2);
   const double T = p.tip_motion.T;
   const double horizon = run.tip.end + p.tip_motion.settle_time;
+  // A servo period as long as the move samples nothing of it (issue 18: T = 1e308 gave one
+  // sample and exit 0): the move needs at least kMinMoveSamples samples.
+  const double move = run.tip.end - run.tip.start;
+  if (!(T * kMinMoveSamples <= move)) {
+    return fail(ErrorCode::kInvalidArgument,
+                "tip_motion.T = " + formatNumber(T) + " s is too coarse for the tip's move of " +
+                    formatNumber(move) + " s: at most " + formatNumber(move / kMinMoveSamples) +
+                    " s (" + std::to_string(static_cast<int>(kMinMoveSamples)) +
+                    " samples of the move)");
+  }
   const double steps = std::ceil(horizon / T - 1e-9);
   if (!(steps < kMaxSamples)) {
     return fail(ErrorCode::kInfeasible, "tip_motion.T = " + formatNumber(T) + " s gives " +

@@ -199,3 +199,24 @@ TEST(RunArmFast, CheckOnEverySampleAndTheFallbackForDamping) {
 }
 
 }  // namespace
+
+namespace flexteach::pipeline {
+namespace {
+
+// Issue 18: a servo period as long as the move used to give one sample and exit 0.
+TEST(RunArmInput, APeriodTooCoarseForTheMoveIsRefusedNamingTheField) {
+  for (const double T : {1e308, 0.5, 0.06}) {
+    io::Project p = example("paper-arm.json");
+    p.arm.tip_motion.T = T;
+    auto run = runArm(p);
+    ASSERT_FALSE(run) << "T = " << T;
+    EXPECT_EQ(run.error().code, ErrorCode::kInvalidArgument);
+    EXPECT_EQ(run.error().message.rfind("tip_motion.T = ", 0), 0u) << run.error().message;
+  }
+  io::Project p = example("paper-arm.json");
+  p.arm.tip_motion.T = 0.05;  // 20 samples of P2's 1 s move: allowed
+  EXPECT_TRUE(runArm(p));
+}
+
+}  // namespace
+}  // namespace flexteach::pipeline
