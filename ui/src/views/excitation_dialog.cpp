@@ -51,13 +51,7 @@ ExcitationDialog::ExcitationDialog(ExcitationPresenter* presenter, QWidget* pare
   auto* left = new QVBoxLayout;
   left->addLayout(form);
   left->addWidget(limits_, 1);
-  auto* body = new QHBoxLayout;
-  body->addLayout(left, 0);
-  body->addLayout(plots, 1);
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(body, 1);
-  layout->addWidget(summary_);
-  layout->addLayout(buttons);
+  views::layOutStudyDialog(this, left, plots, summary_, buttons);
   resize(1250, 780);
   connectControls();
   if (auto o = presenter_->initialOptions()) {

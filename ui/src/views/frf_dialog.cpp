@@ -72,13 +72,9 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
   left->addLayout(free_grid);
   left->addLayout(run_row);
   left->addWidget(table_, 1);
-  auto* body = new QHBoxLayout;
-  body->addLayout(left, 0);
-  body->addWidget(plot_, 1);
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(body, 1);
-  layout->addWidget(summary_);
-  layout->addLayout(buttons);
+  auto* plots = new QVBoxLayout;
+  plots->addWidget(plot_);
+  views::layOutStudyDialog(this, left, plots, summary_, buttons);
   resize(1450, 820);
 
   connect(fit_, &QPushButton::clicked, this, [this] {

@@ -128,13 +128,9 @@ void IdentifyDialog::buildLayout(QFormLayout* form) {
   auto* left = new QVBoxLayout;
   left->addLayout(form);
   left->addWidget(table_, 1);
-  auto* body = new QHBoxLayout;
-  body->addLayout(left, 0);
-  body->addWidget(plot_, 1);
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(body, 1);
-  layout->addWidget(summary_);
-  layout->addLayout(buttons);
+  auto* plots = new QVBoxLayout;
+  plots->addWidget(plot_);
+  views::layOutStudyDialog(this, left, plots, summary_, buttons);
   resize(1250, 760);
 }
 

@@ -54,13 +54,7 @@ StudyDialog::StudyDialog(Mode mode, StudyPresenter* presenter, QWidget* parent)
   auto* plots = new QVBoxLayout;
   plots->addWidget(plot_, 3);
   plots->addWidget(mc_plot_, 2);
-  auto* body = new QHBoxLayout;
-  body->addLayout(left, 0);
-  body->addLayout(plots, 1);
-  auto* layout = new QVBoxLayout(this);
-  layout->addLayout(body, 1);
-  layout->addWidget(summary_);
-  layout->addLayout(buttons);
+  views::layOutStudyDialog(this, left, plots, summary_, buttons);
   resize(1200, 820);
   connectControls();
   if (tune ? presenter_->tuneResult().has_value() : presenter_->robustnessResult().has_value()) {

@@ -2,6 +2,8 @@
 // Parts the dialogs build the same way: a read-only result table and a selectable, wrapping
 // summary label of a few lines. One place, so every dialog's tables and summaries look and
 // behave alike.
+#include <QBoxLayout>
+#include <QDialog>
 #include <QHeaderView>
 #include <QLabel>
 #include <QString>
@@ -32,6 +34,19 @@ inline QLabel* makeSummaryLabel(QWidget* parent, int lines, const QString& text 
   label->setMinimumHeight(lines * label->fontMetrics().lineSpacing());
   label->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   return label;
+}
+
+// The dialogs' layout: the settings column left, the plots right (taking the width), the summary
+// and the button row under both.
+inline void layOutStudyDialog(QDialog* dialog, QLayout* left, QLayout* plots, QWidget* summary,
+                              QLayout* buttons) {
+  auto* body = new QHBoxLayout;
+  body->addLayout(left, 0);
+  body->addLayout(plots, 1);
+  auto* layout = new QVBoxLayout(dialog);
+  layout->addLayout(body, 1);
+  layout->addWidget(summary);
+  layout->addLayout(buttons);
 }
 
 }  // namespace flexteach::ui::views
