@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QComboBox>
 #include <QLineEdit>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -18,6 +19,7 @@
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 #include "flexteach/ui/presenters/project_document.hpp"
 #include "flexteach/ui/views/experiments_view.hpp"
+#include "flexteach/ui/views/import_dialog.hpp"
 #include "ui_fixtures.hpp"
 #include "ui_test_support.hpp"
 
@@ -177,6 +179,34 @@ TEST_F(ExperimentsPresenterTest, AMeasurementIsImportedAndOverlaidAndABadOneStor
   ASSERT_TRUE(idle());
   EXPECT_EQ(failed.count(), 1);
   EXPECT_EQ(presenter_.runs()[0].measurement_count, 1);
+}
+
+// Issue 18: the import dialog shows what the import would refuse (the rule of `log compare`) and
+// does not offer Import until the mapping is clean.
+TEST(ImportDialogFindings, ANonFiniteCellOrARepeatedTimeIsShownBeforeImport) {
+  const std::string csv = "time [ms],motor [deg],load [deg]\n0,0,0\n1,1,nan\n2,2,2\n2,3,3\n";
+  auto table = io::parseLog(csv);
+  ASSERT_TRUE(table) << table.error().message;
+  ImportDialog dialog(QStringLiteral("bad.csv"), *table, storage::guessChannelMap(*table));
+  dialog.setMappingCheck([&](const storage::ChannelMap& map) {
+    return ExperimentsPresenter::importFindings(*table, map);
+  });
+  const QString text = dialog.findingsText();
+  EXPECT_TRUE(text.contains(QStringLiteral("2 problem(s)"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("line 3"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("duplicate"))) << text.toStdString();
+  EXPECT_FALSE(dialog.importEnabled());
+  // Only the motor column, and a log without the repeated time: nothing to refuse.
+  auto clean = io::parseLog("time [ms],motor [deg],load [deg]\n0,0,0\n1,1,nan\n2,2,2\n");
+  ASSERT_TRUE(clean);
+  ImportDialog ok(QStringLiteral("ok.csv"), *clean, storage::guessChannelMap(*clean));
+  ok.setMappingCheck([&](const storage::ChannelMap& map) {
+    return ExperimentsPresenter::importFindings(*clean, map);
+  });
+  EXPECT_FALSE(ok.findingsText().isEmpty());
+  ok.columnBox(2)->setCurrentIndex(ok.columnBox(2)->findData(-1));  // load: (none)
+  EXPECT_TRUE(ok.findingsText().isEmpty()) << ok.findingsText().toStdString();
+  EXPECT_TRUE(ok.importEnabled());
 }
 
 TEST(ExperimentsPresenter, AFileThatIsNotALogIsRefusedAndLeftAlone) {

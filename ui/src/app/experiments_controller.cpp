@@ -178,6 +178,9 @@ bool ExperimentsController::importMeasurementFile(qint64 run_id, const QString& 
     return false;
   }
   ImportDialog dialog(file, *table, storage::guessChannelMap(*table), window_);
+  dialog.setMappingCheck([&table = *table](const storage::ChannelMap& map) {
+    return ExperimentsPresenter::importFindings(table, map);
+  });
   while (dialog.exec() == QDialog::Accepted) {
     const storage::ChannelMap map = dialog.channelMap();
     if (auto ok = map.validate(); !ok) {

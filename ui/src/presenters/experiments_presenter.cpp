@@ -267,6 +267,18 @@ void ExperimentsPresenter::emptyTrash() {
       });
 }
 
+QString ExperimentsPresenter::importFindings(const io::LogTable& table,
+                                             const storage::ChannelMap& map) {
+  constexpr std::size_t kShown = 3;
+  auto check = storage::checkMappedColumns(table, map, kShown);
+  if (!check) return QString::fromStdString(check.error().message);
+  if (check->ok()) return {};
+  QStringList lines{tr("The import would refuse this mapping: %n problem(s), e.g.", nullptr,
+                       static_cast<int>(check->total))};
+  for (const auto& f : check->findings) lines << QString::fromStdString(f.message);
+  return lines.join(QLatin1Char('\n'));
+}
+
 Result<io::LogTable> ExperimentsPresenter::previewLog(const QString& file) {
   return io::readLog(file.toStdString());
 }

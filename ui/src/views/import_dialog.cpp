@@ -110,8 +110,14 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
     row->addWidget(scales_[ch], 1);
     row->addWidget(hints_[ch], 2);
     form->addRow(tr(kChannelNames[ch]) + QLatin1Char(':'), row);
-    connect(columns_[ch], &QComboBox::currentIndexChanged, this, [this, ch] { updateHint(ch); });
-    connect(scales_[ch], &QLineEdit::textChanged, this, [this, ch] { updateHint(ch); });
+    connect(columns_[ch], &QComboBox::currentIndexChanged, this, [this, ch] {
+      updateHint(ch);
+      updateFindings();
+    });
+    connect(scales_[ch], &QLineEdit::textChanged, this, [this, ch] {
+      updateHint(ch);
+      updateFindings();
+    });
     updateHint(ch);
   }
 
@@ -122,10 +128,18 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
                             this);
   resample_->setChecked(guess.resample);
   resample_->setVisible(bases);
+  connect(resample_, &QCheckBox::toggled, this, &ImportDialog::updateFindings);
   form->addRow(QString(), resample_);
 
+  findings_ = new QLabel(this);
+  findings_->setObjectName(QStringLiteral("importFindings"));
+  findings_->setWordWrap(true);
+  findings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  findings_->setStyleSheet(QStringLiteral("color: #d32f2f;"));
+  findings_->hide();
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-  buttons->button(QDialogButtonBox::Ok)->setText(tr("Import"));
+  import_ = buttons->button(QDialogButtonBox::Ok);
+  import_->setText(tr("Import"));
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
 
@@ -138,6 +152,7 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
   }
   layout->addWidget(preview, 1);
   layout->addLayout(form);
+  layout->addWidget(findings_);
   layout->addWidget(buttons);
   resize(820, 560);
 }
@@ -166,6 +181,26 @@ void ImportDialog::updateHint(int channel) {
         tr("%1 → ×%2").arg(QString::fromStdString(column.unit)).arg(*scale, 0, 'g', 10));
   }
 }
+
+void ImportDialog::setMappingCheck(MappingCheck check) {
+  check_ = std::move(check);
+  updateFindings();
+}
+
+void ImportDialog::updateFindings() {
+  if (!check_ || !findings_) return;
+  const storage::ChannelMap map = channelMap();
+  // An incomplete mapping (no position channel yet) is said at Import, not as a finding.
+  const QString text = map.validate() ? check_(map) : QString();
+  findings_->setText(text);
+  findings_->setVisible(!text.isEmpty());
+  import_->setEnabled(text.isEmpty());
+}
+
+QString ImportDialog::findingsText() const {
+  return findings_->isHidden() ? QString() : findings_->text();
+}
+bool ImportDialog::importEnabled() const { return import_->isEnabled(); }
 
 storage::ChannelMap ImportDialog::channelMap() const {
   storage::ChannelMap map;

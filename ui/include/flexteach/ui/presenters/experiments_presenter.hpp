@@ -71,6 +71,10 @@ class ExperimentsPresenter : public QObject {
 
   // Measured logs. previewLog parses the file (pure, any thread) for the import dialog.
   [[nodiscard]] static Result<io::LogTable> previewLog(const QString& file);
+  // What the import would refuse with this mapping (storage::checkMappedColumns, the rule of
+  // `log compare`): "" when nothing, else the count and the first findings, one a line.
+  [[nodiscard]] static QString importFindings(const io::LogTable& table,
+                                              const storage::ChannelMap& map);
   // Imports onto the run (nothing is stored on error), then overlays it: measurementImported.
   void importMeasurement(std::int64_t run_id, const QString& file, const storage::ChannelMap& map);
 

@@ -6,6 +6,7 @@
 // channel map goes out.
 
 #include <QDialog>
+#include <functional>
 
 #include "flexteach/io/log_import.hpp"
 #include "flexteach/storage/measurement_import.hpp"
@@ -14,6 +15,7 @@ class QCheckBox;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 
 namespace flexteach::ui {
 
@@ -28,15 +30,25 @@ class ImportDialog : public QDialog {
   [[nodiscard]] QComboBox* columnBox(int channel) const { return columns_[channel]; }
   [[nodiscard]] QLineEdit* scaleField(int channel) const { return scales_[channel]; }
   [[nodiscard]] QCheckBox* resampleBox() const { return resample_; }
+  // What the import would refuse with the mapping shown ("" when nothing): the caller supplies
+  // the check (ExperimentsPresenter::importFindings); the dialog shows it and disables Import.
+  using MappingCheck = std::function<QString(const storage::ChannelMap&)>;
+  void setMappingCheck(MappingCheck check);
+  [[nodiscard]] QString findingsText() const;
+  [[nodiscard]] bool importEnabled() const;
 
  private:
   void updateHint(int channel);
+  void updateFindings();
 
   const io::LogTable& table_;
   QComboBox* columns_[3];  // time, motor, load
   QLineEdit* scales_[3];
   QLabel* hints_[3];
   QCheckBox* resample_;  // shown for logs of several time bases
+  QLabel* findings_ = nullptr;
+  QPushButton* import_ = nullptr;
+  MappingCheck check_;
 };
 
 }  // namespace flexteach::ui
