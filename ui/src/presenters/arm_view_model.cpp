@@ -113,6 +113,25 @@ void addInversionRows(const pipeline::ArmRun& run, Add& add) {
       QStringLiteral("Wall-clock time of the core's run."));
 }
 
+// The tip: the forward check and the residual vibration with the computed and the rigid input.
+template <typename Add>
+void addTipRows(const pipeline::ArmRun& run, Add& add) {
+  const auto& m = run.metrics;
+  const QString tip = QStringLiteral("Tip");
+  add(tip, QStringLiteral("Forward check"), formatQuantity(m.forward_check_max_error),
+      QStringLiteral("of final"),
+      QStringLiteral("Largest error of the tip simulated on the modal model with the computed "
+                     "hub angle, relative to the final angle."));
+  add(tip, QStringLiteral("Residual, computed θ"), formatQuantity(m.compensated_residual_vibration),
+      QStringLiteral("of final"),
+      QStringLiteral("Residual vibration of the tip with the computed hub angle, relative to the "
+                     "final angle."),
+      Severity::kGood);
+  add(tip, QStringLiteral("Residual, rigid input"),
+      formatQuantity(m.rigid_input_residual_vibration), QStringLiteral("of final"),
+      QStringLiteral("Residual vibration with the rigid input θ = W_s/l, for comparison."));
+}
+
 }  // namespace
 
 QString armMethodNote(const pipeline::ArmRun& run) {
@@ -193,19 +212,7 @@ MetricsReport armMetricsReport(const pipeline::ArmRun& run) {
   add(hub, QStringLiteral("Post-actuation"), formatQuantity(m.post_actuation_s),
       QStringLiteral("s"),
       QStringLiteral("How long after the tip has arrived the hub still moves."));
-  const QString tip = QStringLiteral("Tip");
-  add(tip, QStringLiteral("Forward check"), formatQuantity(m.forward_check_max_error),
-      QStringLiteral("of final"),
-      QStringLiteral("Largest error of the tip simulated on the modal model with the computed "
-                     "hub angle, relative to the final angle."));
-  add(tip, QStringLiteral("Residual, computed θ"), formatQuantity(m.compensated_residual_vibration),
-      QStringLiteral("of final"),
-      QStringLiteral("Residual vibration of the tip with the computed hub angle, relative to the "
-                     "final angle."),
-      Severity::kGood);
-  add(tip, QStringLiteral("Residual, rigid input"),
-      formatQuantity(m.rigid_input_residual_vibration), QStringLiteral("of final"),
-      QStringLiteral("Residual vibration with the rigid input θ = W_s/l, for comparison."));
+  addTipRows(run, add);
   addInversionRows(run, add);
   const QString warnings = QStringLiteral("Warnings");
   for (const Warning& w : run.warnings) {

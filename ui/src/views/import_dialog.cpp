@@ -64,24 +64,7 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
                  this);
   summary->setWordWrap(true);
 
-  auto* preview =
-      new QTableWidget(static_cast<int>(std::min<std::size_t>(table.rows(), kPreviewRows)),
-                       static_cast<int>(table.columns.size()), this);
-  QStringList headers;
-  for (const auto& c : table.columns) headers << columnLabel(c);
-  preview->setHorizontalHeaderLabels(headers);
-  preview->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  for (int col = 0; col < preview->columnCount(); ++col) {
-    const auto& values = table.columns[static_cast<std::size_t>(col)].values;
-    // Columns of a slower time base are shorter (TwinCAT Scope): their rows stay empty.
-    const int n = static_cast<int>(std::min<std::size_t>(values.size(), kPreviewRows));
-    for (int row = 0; row < n; ++row) {
-      preview->setItem(
-          row, col,
-          new QTableWidgetItem(QString::number(values[static_cast<std::size_t>(row)], 'g', 10)));
-    }
-  }
-  preview->resizeColumnsToContents();
+  QTableWidget* preview = makePreview(table);
 
   auto* form = new QFormLayout;
   const std::optional<storage::ChannelSpec> specs[3] = {guess.time, guess.motor, guess.load};
@@ -155,6 +138,28 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
   layout->addWidget(findings_);
   layout->addWidget(buttons);
   resize(820, 560);
+}
+
+QTableWidget* ImportDialog::makePreview(const io::LogTable& table) {
+  auto* preview =
+      new QTableWidget(static_cast<int>(std::min<std::size_t>(table.rows(), kPreviewRows)),
+                       static_cast<int>(table.columns.size()), this);
+  QStringList headers;
+  for (const auto& c : table.columns) headers << columnLabel(c);
+  preview->setHorizontalHeaderLabels(headers);
+  preview->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  for (int col = 0; col < preview->columnCount(); ++col) {
+    const auto& values = table.columns[static_cast<std::size_t>(col)].values;
+    // Columns of a slower time base are shorter (TwinCAT Scope): their rows stay empty.
+    const int n = static_cast<int>(std::min<std::size_t>(values.size(), kPreviewRows));
+    for (int row = 0; row < n; ++row) {
+      preview->setItem(
+          row, col,
+          new QTableWidgetItem(QString::number(values[static_cast<std::size_t>(row)], 'g', 10)));
+    }
+  }
+  preview->resizeColumnsToContents();
+  return preview;
 }
 
 void ImportDialog::updateHint(int channel) {

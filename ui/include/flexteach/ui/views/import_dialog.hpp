@@ -16,6 +16,7 @@ class QComboBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
+class QTableWidget;
 
 namespace flexteach::ui {
 
@@ -38,6 +39,7 @@ class ImportDialog : public QDialog {
   [[nodiscard]] bool importEnabled() const;
 
  private:
+  QTableWidget* makePreview(const io::LogTable& table);  // the first rows, read-only
   void updateHint(int channel);
   void updateFindings();
 
