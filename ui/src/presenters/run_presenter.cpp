@@ -1,7 +1,6 @@
 #include "flexteach/ui/presenters/run_presenter.hpp"
 
-#include <QFutureWatcher>
-#include <QtConcurrent/QtConcurrentRun>
+#include <QThread>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,7 +10,9 @@
 namespace flexteach::ui {
 
 RunPresenter::RunPresenter(RunFunction run, QObject* parent)
-    : QObject(parent), run_(std::move(run)) {
+    : QObject(parent),
+      run_(std::move(run)),
+      job_({}, {JobPolicy::kNewer, std::max(2, QThread::idealThreadCount())}) {
   debounce_.setSingleShot(true);
   debounce_.setInterval(kMaxDebounceMs);  // until the first run says how long runs take
   // The interval ends: the coalesced edit runs, and the next interval starts with it.
@@ -22,13 +23,8 @@ RunPresenter::RunPresenter(RunFunction run, QObject* parent)
   });
 }
 
-RunPresenter::~RunPresenter() {
-  if (control_) control_->cancel.store(true);
-  for (auto* watcher : findChildren<QFutureWatcher<RunOutcome>*>()) {
-    watcher->disconnect(this);
-    watcher->waitForFinished();
-  }
-}
+// The job cancels and waits for its runs (the run function may refer to its owner's state).
+RunPresenter::~RunPresenter() = default;
 
 void RunPresenter::request(const io::Project& project) {
   pending_ = project;
@@ -39,7 +35,7 @@ void RunPresenter::request(const io::Project& project) {
   // the timer is not restarted by them (a throttle, not a debounce), so a continuous drag still
   // gets a run per interval.
   if (!debounce_.isActive()) {
-    if (in_flight_ == 0) startPending();
+    if (job_.pending() == 0) startPending();
     debounce_.start();
   }
   updateBusy();
@@ -56,7 +52,7 @@ void RunPresenter::runNow(const io::Project& project, bool full) {
 void RunPresenter::cancel() {
   debounce_.stop();
   pending_.reset();
-  if (control_) control_->cancel.store(true);
+  job_.cancel();
   ++generation_;
   accepted_generation_ = generation_;
   running_generation_ = 0;
@@ -70,9 +66,9 @@ void RunPresenter::startPending() {
   pending_.reset();
   const quint64 generation = generation_;
 
-  if (control_) control_->cancel.store(true);  // the previous run is superseded
   auto errors = validationErrors(project);
   if (!errors.empty()) {
+    job_.cancel();  // the previous run is superseded
     setErrors(std::move(errors));
     accepted_generation_ = generation;
     updateBusy();
@@ -86,23 +82,24 @@ void RunPresenter::startPending() {
   pending_full_ = false;
   control_ = control;
   running_generation_ = generation;
-  auto* watcher = new QFutureWatcher<RunOutcome>(this);
   const io::ProjectKind kind = project.kind;
-  connect(watcher, &QFutureWatcher<RunOutcome>::finished, this, [this, watcher, generation, kind] {
-    --in_flight_;
-    RunOutcome outcome = watcher->result();
-    watcher->deleteLater();
-    finish(generation, kind, std::move(outcome));
-  });
-  ++in_flight_;
-  // The worker owns copies of everything it reads: it never touches `this`.
-  watcher->setFuture(QtConcurrent::run([run = run_, project = std::move(project), control] {
-    const auto t0 = std::chrono::steady_clock::now();
-    RunOutcome outcome = run(project, *control);
-    if (!outcome.project) outcome.project = std::make_shared<const io::Project>(project);
-    outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return outcome;
-  }));
+  // The worker owns copies of everything it reads: it never touches `this`. The job supersedes
+  // (cancels) the previous run through its control block's flag.
+  job_.start<RunOutcome>(
+      this,
+      [run = run_, project = std::move(project), control](const std::atomic<bool>*,
+                                                          quint64) -> Result<RunOutcome> {
+        const auto t0 = std::chrono::steady_clock::now();
+        RunOutcome outcome = run(project, *control);
+        if (!outcome.project) outcome.project = std::make_shared<const io::Project>(project);
+        outcome.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return outcome;
+      },
+      [this, generation, kind](RunOutcome outcome) {
+        finish(generation, kind, std::move(outcome));
+      },
+      BackgroundJob::CancelFlag(control, &control->cancel));
   updateBusy();
   emit runStarted(generation);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Runs the pipeline for the current project off the GUI thread (QtConcurrent). Requests are
+// Runs the pipeline for the current project off the GUI thread (BackgroundJob). Requests are
 // throttled, every run has a generation number, and a result is stale, and dropped, when one of a
 // newer generation is already on screen (a failed or cancelled run of an older generation is
 // dropped too): so during a drag the curves follow the edits, at most one run behind, and never
@@ -21,6 +21,7 @@
 #include "flexteach/pipeline/run_belt.hpp"
 #include "flexteach/pipeline/run_multi.hpp"
 #include "flexteach/ui/presenters/arm_support.hpp"
+#include "flexteach/ui/presenters/background_job.hpp"
 
 namespace flexteach::ui {
 
@@ -83,13 +84,13 @@ class RunPresenter : public QObject {
 
   // The latest request is not answered yet (waiting for the debounce or running).
   [[nodiscard]] bool isBusy() const { return accepted_generation_ != generation_; }
-  [[nodiscard]] int runsInFlight() const { return in_flight_; }
+  [[nodiscard]] int runsInFlight() const { return job_.pending(); }
   [[nodiscard]] bool isRunning() const { return running_generation_ != 0; }
   [[nodiscard]] quint64 generation() const { return generation_; }
   [[nodiscard]] quint64 acceptedGeneration() const { return accepted_generation_; }
   [[nodiscard]] const RunOutcome& lastResult() const { return last_; }
   [[nodiscard]] const std::map<std::string, std::string>& fieldErrors() const { return errors_; }
-  [[nodiscard]] int droppedResults() const { return dropped_; }
+  [[nodiscard]] int droppedResults() const { return dropped_ + job_.dropped(); }
   // Progress of the current run in [0, 1], or negative when it is unknown or nothing runs.
   [[nodiscard]] double progress() const;
 
@@ -122,11 +123,12 @@ class RunPresenter : public QObject {
   quint64 generation_ = 0;
   quint64 running_generation_ = 0;
   quint64 accepted_generation_ = 0;
-  int in_flight_ = 0;
   int dropped_ = 0;
   bool busy_ = false;
   RunOutcome last_;
   std::map<std::string, std::string> errors_;
+  BackgroundJob
+      job_;  // last: destroyed first, so no result arrives into a half-destroyed presenter
 };
 
 }  // namespace flexteach::ui
