@@ -131,21 +131,21 @@ int runImport(const LogOptions& o) {
   io::LogParseOptions parse;
   parse.max_file_bytes = o.max_bytes;
   parse.max_rows = o.max_rows;
-  std::string bytes;  // the file as read, for the source hash (read once)
-  auto table = io::readLog(o.file, parse, &bytes);
-  if (!table) return reportError(table.error());
-  auto map = channelMap(*table, o);
+  auto read = storage::readMeasuredLog(o.file, parse);
+  if (!read) return reportError(read.error());
+  const io::LogTable& table = read->table;
+  auto map = channelMap(table, o);
   if (!map) return reportError(map.error());
   if (o.preview) {
-    auto findings = storage::checkMappedColumns(*table, *map, kPreviewFindings);
+    auto findings = storage::checkMappedColumns(table, *map, kPreviewFindings);
     printJson(
-        previewJson(*table, *map, storage::makeMeasurement(o.id, *table, *map, "", ""), findings));
+        previewJson(table, *map, storage::makeMeasurement(o.id, table, *map, "", ""), findings));
     return kExitOk;
   }
-  const std::string name = std::filesystem::path(o.file).filename().string();
-  auto m = storage::makeMeasurement(o.id, *table, *map, name, bytes);
-  if (!m) return reportError(m.error().withContext(name));
-  bytes = std::string();
+  auto m = storage::measurementOf(o.id, *read, *map);
+  if (!m) return reportError(m.error());
+  read->bytes = std::string();  // the measurement holds what it needs: free the file's copy
+  // The database is opened only now: a log that cannot be imported leaves no new database.
   auto log = openLog(o);
   if (!log) return reportError(log.error());
   auto id = log->addMeasurement(*m);

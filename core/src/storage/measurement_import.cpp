@@ -278,4 +278,21 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
   return m;
 }
 
+Result<MeasuredLog> readMeasuredLog(const std::filesystem::path& file,
+                                    const io::LogParseOptions& parse) {
+  MeasuredLog log;
+  auto table = io::readLog(file, parse, &log.bytes);
+  if (!table) return tl::unexpected(table.error());
+  log.table = std::move(*table);
+  log.name = file.filename().string();
+  return log;
+}
+
+Result<MeasurementRecord> measurementOf(std::int64_t run_id, const MeasuredLog& log,
+                                        const ChannelMap& map) {
+  auto m = makeMeasurement(run_id, log.table, map, log.name, log.bytes);
+  if (!m) return tl::unexpected(m.error().withContext(log.name));
+  return m;
+}
+
 }  // namespace flexteach::storage

@@ -1,12 +1,7 @@
 #include "flexteach/ui/presenters/experiments_presenter.hpp"
 
 #include <QDir>
-#include <QFileInfo>
-#include <QFuture>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 
 #include "flexteach/pipeline/run_records.hpp"
 #include "flexteach/storage/experiment_log.hpp"
@@ -14,8 +9,6 @@
 #include "text.hpp"
 
 namespace flexteach::ui {
-
-namespace {}  // namespace
 
 void addOverlays(PlotSpec& spec, const std::vector<PlotOverlay>& overlays) {
   for (const PlotOverlay& o : overlays) {
@@ -31,12 +24,11 @@ void addOverlays(PlotSpec& spec, const std::vector<PlotOverlay>& overlays) {
   }
 }
 
-ExperimentsPresenter::ExperimentsPresenter(QObject* parent) : QObject(parent) {
-  pool_.setMaxThreadCount(1);  // one connection, one query at a time
-  pool_.setExpiryTimeout(-1);
-}
+// One connection, one query at a time, every write kept: a queue on a thread of its own.
+ExperimentsPresenter::ExperimentsPresenter(QObject* parent)
+    : QObject(parent), job_({}, {JobPolicy::kQueue, 1}) {}
 
-ExperimentsPresenter::~ExperimentsPresenter() { pool_.waitForDone(); }
+ExperimentsPresenter::~ExperimentsPresenter() = default;  // the job waits for its queries
 
 template <typename T, typename Work, typename Done>
 void ExperimentsPresenter::submit(Work work, Done done) {
@@ -44,41 +36,40 @@ void ExperimentsPresenter::submit(Work work, Done done) {
     emit failed(tr("No experiment database is open (Experiments → Database…)"));
     return;
   }
-  ++pending_;
-  std::shared_ptr<storage::ExperimentLog> log = log_;
-  QFuture<T> future = QtConcurrent::run(
-      &pool_, [log, work = std::move(work)]() mutable -> T { return work(*log); });
-  future.then(this, [this, done = std::move(done)](T result) mutable {
-    --pending_;
-    done(std::move(result));
-  });
+  using Value = typename T::value_type;
+  job_.submit<Value>(
+      this,
+      [log = log_, work = std::move(work)](const std::atomic<bool>*, quint64) mutable -> T {
+        return work(*log);
+      },
+      std::move(done));
 }
 
 void ExperimentsPresenter::openDatabase(const QString& path) {
-  ++pending_;
   const std::string file = QDir::cleanPath(path).toStdString();
-  using Opened = Result<std::shared_ptr<storage::ExperimentLog>>;
-  QFuture<Opened> future = QtConcurrent::run(&pool_, [file]() -> Opened {
-    auto log = storage::ExperimentLog::open(file);
-    if (!log) return tl::unexpected(log.error());
-    return std::make_shared<storage::ExperimentLog>(std::move(*log));
-  });
-  future.then(this, [this, path](Opened opened) {
-    --pending_;
-    if (!opened) {
-      emit failed(tr("Cannot open the experiment database %1: %2")
-                      .arg(QDir::toNativeSeparators(path), utf8Text(opened.error().message)));
-      return;
-    }
-    log_ = std::move(*opened);
-    path_ = path;
-    runs_.clear();
-    overlays_.clear();
-    comparison_.clear();
-    emit databaseChanged(path_);
-    emit overlaysChanged();
-    refresh();
-  });
+  using Log = std::shared_ptr<storage::ExperimentLog>;
+  job_.submit<Log>(
+      this,
+      [file](const std::atomic<bool>*, quint64) -> Result<Log> {
+        auto log = storage::ExperimentLog::open(file);
+        if (!log) return tl::unexpected(log.error());
+        return std::make_shared<storage::ExperimentLog>(std::move(*log));
+      },
+      [this, path](Result<Log> opened) {
+        if (!opened) {
+          emit failed(tr("Cannot open the experiment database %1: %2")
+                          .arg(QDir::toNativeSeparators(path), utf8Text(opened.error().message)));
+          return;
+        }
+        log_ = std::move(*opened);
+        path_ = path;
+        runs_.clear();
+        overlays_.clear();
+        comparison_.clear();
+        emit databaseChanged(path_);
+        emit overlaysChanged();
+        refresh();
+      });
 }
 
 void ExperimentsPresenter::setFilter(const storage::RunFilter& filter) {
@@ -285,16 +276,12 @@ Result<io::LogTable> ExperimentsPresenter::previewLog(const QString& file) {
 
 void ExperimentsPresenter::importMeasurement(std::int64_t run_id, const QString& file,
                                              const storage::ChannelMap& map) {
-  const std::string path = file.toStdString();
-  const std::string source_name = QFileInfo(file).fileName().toStdString();
   submit<Result<std::int64_t>>(
-      [run_id, path, source_name, map](storage::ExperimentLog& log) -> Result<std::int64_t> {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) return fail(ErrorCode::kIo, "cannot read " + path);
-        const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-        auto table = io::parseLog(bytes);
-        if (!table) return tl::unexpected(table.error());
-        auto m = storage::makeMeasurement(run_id, *table, map, source_name, bytes);
+      [run_id, path = file.toStdString(),
+       map](storage::ExperimentLog& log) -> Result<std::int64_t> {
+        auto read = storage::readMeasuredLog(path);  // the same caps and messages as `log import`
+        if (!read) return tl::unexpected(read.error());
+        auto m = storage::measurementOf(run_id, *read, map);
         if (!m) return tl::unexpected(m.error());
         return log.addMeasurement(*m);
       },

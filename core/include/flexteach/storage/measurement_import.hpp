@@ -5,6 +5,7 @@
 // makeMeasurement → ExperimentLog::addMeasurement. All functions are pure (any thread).
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -94,5 +95,20 @@ Result<ImportCheck> checkMappedColumns(const io::LogTable& table, const ChannelM
 Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTable& table,
                                           const ChannelMap& map, const std::string& source_name,
                                           std::string_view source_bytes);
+
+// A measured log as read for import (the GUI's Import Measurement and `log import` alike): the
+// table, the file's bytes (for the source hash: the file is read once) and its name.
+struct MeasuredLog {
+  io::LogTable table;
+  std::string bytes;
+  std::string name;  // the file name without its folder, as the measurement's source
+};
+// io::readLog with `parse`'s caps (size, rows). Errors: readLog's (they name the file).
+Result<MeasuredLog> readMeasuredLog(const std::filesystem::path& file,
+                                    const io::LogParseOptions& parse = {});
+// makeMeasurement of `log` for run_id with `map`, its source the file's name and bytes. Errors:
+// makeMeasurement's, prefixed with the file name.
+Result<MeasurementRecord> measurementOf(std::int64_t run_id, const MeasuredLog& log,
+                                        const ChannelMap& map);
 
 }  // namespace flexteach::storage

@@ -15,7 +15,7 @@
 #include <QObject>
 #include <QString>
 #include <QStringList>
-#include <QThreadPool>
+#include "flexteach/ui/presenters/background_job.hpp"
 
 #include "flexteach/io/log_import.hpp"
 #include "flexteach/io/project.hpp"
@@ -103,7 +103,7 @@ class ExperimentsPresenter : public QObject {
   void check();
 
   // Queries submitted and not yet back on the GUI thread (tests wait for 0).
-  [[nodiscard]] int pending() const { return pending_; }
+  [[nodiscard]] int pending() const { return job_.pending(); }
 
  signals:
   void databaseChanged(const QString& path);
@@ -125,7 +125,6 @@ class ExperimentsPresenter : public QObject {
   void submit(Work work, Done done);
   void modifyAndRefresh(std::function<Result<void>(storage::ExperimentLog&)> change);
 
-  QThreadPool pool_;
   std::shared_ptr<storage::ExperimentLog> log_;
   QString path_;
   storage::RunFilter filter_;
@@ -135,7 +134,7 @@ class ExperimentsPresenter : public QObject {
   quint64 list_generation_ = 0;
   std::shared_ptr<const void> saved_run_;  // the run last saved (kept alive), and its id
   std::int64_t saved_run_id_ = 0;
-  int pending_ = 0;
+  BackgroundJob job_;  // last: destroyed first, waiting for the query in flight
 };
 
 }  // namespace flexteach::ui
