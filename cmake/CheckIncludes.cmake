@@ -3,8 +3,10 @@
 # 1. A core area includes only its own headers and those of the areas it declares in
 #    core/CMakeLists.txt (flexteach_add_area(<area> DEPS …), transitively).
 # 2. No core file includes a Qt header (the core is Qt-free).
-# 3. Presenters (ui/src/presenters, ui/include/flexteach/ui/presenters) include no QtWidgets
-#    header: presenters own state and never touch widgets.
+# 3. Presenters and parameter tables (ui/src/presenters, ui/src/params and their headers: the
+#    flexteach::presenters target) include no QtWidgets header, directly or through a
+#    flexteach/ui header: presenters own state and never touch widgets.
+# tests/architecture/check_includes_self_test.cmake shows that each rule fails when broken.
 # Prints every violation with file:line and fails when there is one.
 cmake_minimum_required(VERSION 3.25)
 if(NOT SOURCE_DIR)
@@ -119,7 +121,8 @@ endfunction()
 
 if(QT_WIDGETS_INCLUDE_DIR)
   file(GLOB_RECURSE files ${SOURCE_DIR}/ui/src/presenters/*.cpp ${SOURCE_DIR}/ui/src/presenters/*.hpp
-       ${SOURCE_DIR}/ui/include/flexteach/ui/presenters/*.hpp)
+       ${SOURCE_DIR}/ui/include/flexteach/ui/presenters/*.hpp ${SOURCE_DIR}/ui/src/params/*.cpp
+       ${SOURCE_DIR}/ui/src/params/*.hpp ${SOURCE_DIR}/ui/include/flexteach/ui/params/*.hpp)
   foreach(file IN LISTS files)
     file(RELATIVE_PATH rel ${SOURCE_DIR} ${file})
     flexteach_includes(${file} items)

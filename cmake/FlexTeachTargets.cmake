@@ -149,11 +149,13 @@ option(FLEXTEACH_PCH "Precompiled headers for the heavy third-party headers" ON)
 
 set(flexteach_pch_std <algorithm> <array> <cmath> <complex> <cstdint> <functional> <limits>
     <map> <memory> <optional> <string> <string_view> <utility> <vector>)
-set(flexteach_pch_groups core test cli qt qt_test)
+set(flexteach_pch_groups core test cli qt_core qt qt_test)
 set(flexteach_pch_core_headers ${flexteach_pch_std} <Eigen/Core> <Eigen/Dense>
     <tl/expected.hpp> <nlohmann/json.hpp>)
 set(flexteach_pch_test_headers ${flexteach_pch_core_headers} <gtest/gtest.h>)
 set(flexteach_pch_cli_headers ${flexteach_pch_core_headers} <CLI/CLI.hpp>)
+set(flexteach_pch_qt_core_headers ${flexteach_pch_core_headers} <QObject> <QString>
+    <QtConcurrent/QtConcurrentRun>)  # the presenters: no widget header
 set(flexteach_pch_qt_headers ${flexteach_pch_core_headers} <qcustomplot.h>
     <QtConcurrent/QtConcurrent>)
 set(flexteach_pch_qt_test_headers ${flexteach_pch_qt_headers} <gtest/gtest.h> <QtTest/QTest>
@@ -173,7 +175,7 @@ endfunction()
 #   target of the group reuses it (REUSE_FROM). These targets are non-PIC static libraries and
 #   executables without Qt, so their flags match the carrier's (gcc refuses a PCH built with other
 #   -fpic/-fpie settings; -Winvalid-pch makes that an error under -Werror, never a silent miss).
-# - cli, qt, qt_test: the target's own PCH. Qt imposes -fPIC on libraries and -fPIE on
+# - cli, qt_core, qt, qt_test: the target's own PCH. Qt imposes -fPIC on libraries and -fPIE on
 #   executables, so one carrier could not serve both; each of these groups has one or two targets.
 function(flexteach_use_pch target group)
   if(NOT FLEXTEACH_PCH)

@@ -52,3 +52,7 @@ add_test(NAME Architecture.Includes
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DQT_WIDGETS_INCLUDE_DIR=${qt_widgets_dir}
                  -P ${PROJECT_SOURCE_DIR}/cmake/CheckIncludes.cmake)
+add_test(NAME Architecture.IncludesSelfTest
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes_self_test.cmake)
