@@ -1,4 +1,5 @@
 #include "flexteach/ui/presenters/arm_view_model.hpp"
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "plot_series.hpp"
 
 #include <cmath>
@@ -14,15 +15,12 @@ using plot_series::Group;
 using plot_series::series;
 using plot_series::toQVector;
 
-const Group kTarget{"target", "tip target W_s/l", {QColor(0x70, 0x70, 0x70), Qt::DashLine, 1.6}};
-const Group kHub{"hub", "hub angle θ", {QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.8}};
-const Group kArmMotor{"motor", "motor angle n·θ", {QColor(0xe6, 0x7e, 0x22), Qt::SolidLine, 1.5}};
-const Group kForward{
-    "forward", "tip, forward check", {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.8}};
-const Group kRigid{
-    "rigid", "tip, rigid input θ = W_s/l", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.3}};
-const Group kEstimate{
-    "estimate", "ILT error estimate", {QColor(0x8e, 0x44, 0xad), Qt::SolidLine, 1.2}};
+const Group kTarget{"target", "tip target W_s/l", {palette::kGrey, Qt::DashLine, 1.6}};
+const Group kHub{"hub", "hub angle θ", {palette::kBlue, Qt::SolidLine, 1.8}};
+const Group kArmMotor{"motor", "motor angle n·θ", {palette::kOrange, Qt::SolidLine, 1.5}};
+const Group kForward{"forward", "tip, forward check", {palette::kGreen, Qt::SolidLine, 1.8}};
+const Group kRigid{"rigid", "tip, rigid input θ = W_s/l", {palette::kRed, Qt::DashLine, 1.3}};
+const Group kEstimate{"estimate", "ILT error estimate", {palette::kPurple, Qt::SolidLine, 1.2}};
 
 }  // namespace
 

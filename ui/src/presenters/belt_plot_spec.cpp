@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "flexteach/ui/presenters/belt_view_model.hpp"
 #include "plot_series.hpp"
 
@@ -11,14 +12,13 @@ using plot_series::Group;
 using plot_series::series;
 using plot_series::toQVector;
 
-const Group kObjective{"objective", "objective r", {QColor(0x70, 0x70, 0x70), Qt::DashLine, 1.4}};
-const Group kTaught{"taught", "taught u", {QColor(0xe6, 0x7e, 0x22), Qt::SolidLine, 1.4}};
-const Group kMotor{"motor", "motor θ_M", {QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.8}};
-const Group kLoad{"load", "load θ_L", {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.8}};
-const Group kIdeal{"ideal", "ideal H·r", {QColor(0x8e, 0x44, 0xad), Qt::DotLine, 2.0}};
-const Group kMotorUnc{
-    "motor_unc", "motor (u = r)", {QColor(0x5d, 0xad, 0xe2), Qt::DashDotLine, 1.2}};
-const Group kLoadUnc{"load_unc", "load (u = r)", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.2}};
+const Group kObjective{"objective", "objective r", {palette::kGrey, Qt::DashLine, 1.4}};
+const Group kTaught{"taught", "taught u", {palette::kOrange, Qt::SolidLine, 1.4}};
+const Group kMotor{"motor", "motor θ_M", {palette::kBlue, Qt::SolidLine, 1.8}};
+const Group kLoad{"load", "load θ_L", {palette::kGreen, Qt::SolidLine, 1.8}};
+const Group kIdeal{"ideal", "ideal H·r", {palette::kPurple, Qt::DotLine, 2.0}};
+const Group kMotorUnc{"motor_unc", "motor (u = r)", {palette::kSkyBlue, Qt::DashDotLine, 1.2}};
+const Group kLoadUnc{"load_unc", "load (u = r)", {palette::kRed, Qt::DashLine, 1.2}};
 const QColor kSpikeColor(0xc0, 0x1c, 0x28);
 
 QString spikeLabel(const analysis::Spike& s) {

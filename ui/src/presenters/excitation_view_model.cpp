@@ -5,16 +5,17 @@
 #include <cmath>
 
 #include "flexteach/common/validate.hpp"
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
 
-const SeriesStyle kCommand{QColor(0x70, 0x70, 0x70), Qt::SolidLine, 1.2};
-const SeriesStyle kExcitationMotor{QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.2};
-const SeriesStyle kExcitationLoad{QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 1.2};
-const SeriesStyle kSpectrum{QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.4};
+const SeriesStyle kCommand{palette::kGrey, Qt::SolidLine, 1.2};
+const SeriesStyle kExcitationMotor{palette::kBlue, Qt::SolidLine, 1.2};
+const SeriesStyle kExcitationLoad{palette::kRed, Qt::SolidLine, 1.2};
+const SeriesStyle kSpectrum{palette::kGreen, Qt::SolidLine, 1.4};
 const QColor kBand(0xb0, 0x40, 0xb0);
 
 // At most ~20000 points per curve: a long excitation is decimated for the preview only.

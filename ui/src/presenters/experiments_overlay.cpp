@@ -5,6 +5,7 @@
 #include "flexteach/pipeline/compare_measurement.hpp"
 #include "flexteach/pipeline/run_records.hpp"
 #include "flexteach/storage/experiment_log.hpp"
+#include "flexteach/ui/plot/plot_palette.hpp"
 
 namespace flexteach::ui {
 
@@ -27,9 +28,7 @@ constexpr std::array kRunCurves{CurvePlace{"comp_motor_pos", "position", "θ_M"}
                                 CurvePlace{"tip_forward", "tip", "W/l"}};
 
 // Dashed, distinct from the live run's solid curves.
-const std::array<QColor, 6> kPalette{QColor(0x8e, 0x44, 0xad), QColor(0x16, 0xa0, 0x85),
-                                     QColor(0xd3, 0x54, 0x00), QColor(0x7f, 0x8c, 0x8d),
-                                     QColor(0xc0, 0x39, 0x2b), QColor(0x27, 0x60, 0x9e)};
+const std::array<QColor, 6>& kPalette = palette::kExtra;
 
 SeriesStyle style(int index, Qt::PenStyle pen) {
   return {kPalette[static_cast<std::size_t>(index) % kPalette.size()], pen, 1.4};

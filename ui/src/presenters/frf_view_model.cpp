@@ -7,6 +7,7 @@
 
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/validate.hpp"
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "text.hpp"
 
 namespace flexteach::ui {
@@ -15,11 +16,11 @@ namespace {
 
 using identification::FrfChannel;
 
-const SeriesStyle kFrfMeasured[] = {{QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 2.2},
-                                    {QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 2.2},
-                                    {QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 2.0}};
-const SeriesStyle kFrfModel{QColor(0x80, 0x80, 0x80), Qt::DashLine, 1.4};
-const SeriesStyle kFit{QColor(0xe0, 0x8a, 0x00), Qt::DashDotLine, 1.8};
+const SeriesStyle kFrfMeasured[] = {{palette::kBlue, Qt::SolidLine, 2.2},
+                                    {palette::kRed, Qt::SolidLine, 2.2},
+                                    {palette::kGreen, Qt::SolidLine, 2.0}};
+const SeriesStyle kFrfModel{palette::kLightGrey, Qt::DashLine, 1.4};
+const SeriesStyle kFit{palette::kAmber, Qt::DashDotLine, 1.8};
 const QColor kFrfResonance(0xb0, 0x40, 0xb0), kFrfAnti(0x20, 0x90, 0x90);
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

@@ -3,16 +3,17 @@
 #include <QObject>
 
 #include "flexteach/common/validate.hpp"
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
 
-const SeriesStyle kIdentifyMeasured{QColor(0x70, 0x70, 0x70), Qt::SolidLine, 2.4};
-const SeriesStyle kIdentifyModel{QColor(0x1f, 0x6f, 0xc5), Qt::DashLine, 1.6};
-const SeriesStyle kResidual[] = {{QColor(0x2a, 0x9d, 0x3f), Qt::SolidLine, 1.4},
-                                 {QColor(0xd6, 0x3a, 0x2f), Qt::SolidLine, 1.4}};
+const SeriesStyle kIdentifyMeasured{palette::kGrey, Qt::SolidLine, 2.4};
+const SeriesStyle kIdentifyModel{palette::kBlue, Qt::DashLine, 1.6};
+const SeriesStyle kResidual[] = {{palette::kGreen, Qt::SolidLine, 1.4},
+                                 {palette::kRed, Qt::SolidLine, 1.4}};
 
 }  // namespace
 

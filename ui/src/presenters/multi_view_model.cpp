@@ -2,6 +2,7 @@
 
 #include <QObject>
 
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "metrics_builder.hpp"
 #include "plot_series.hpp"
 
@@ -11,10 +12,7 @@ namespace {
 
 using plot_series::panel;
 
-const QColor kAxisColors[] = {QColor(0x1f, 0x6f, 0xc5), QColor(0xd6, 0x3a, 0x2f),
-                              QColor(0x2a, 0x9d, 0x3f), QColor(0xe6, 0x7e, 0x22),
-                              QColor(0x8e, 0x44, 0xad), QColor(0x16, 0xa0, 0x85),
-                              QColor(0x7f, 0x8c, 0x8d), QColor(0xc0, 0x39, 0x2b)};
+const std::array<QColor, 8>& kAxisColors = palette::kSeries;
 
 PlotSeries axisSeries(const QString& axis, const QString& name, const QVector<double>& t,
                       const Eigen::VectorXd& y, const SeriesStyle& style) {

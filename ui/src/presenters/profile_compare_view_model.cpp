@@ -2,6 +2,7 @@
 
 #include <QObject>
 
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "plot_series.hpp"
 #include "text.hpp"
 
@@ -18,12 +19,12 @@ QString sourceText(const std::string& source) {
 
 using plot_series::Group;
 using plot_series::panel;
-const Group kTrap{"trapezoid", "trapezoid + feed-forward", {QColor(0x1f, 0x6f, 0xc5)}};
-const Group kSCurve{"scurve", "S-curve + feed-forward", {QColor(0xd6, 0x3a, 0x2f)}};
+const Group kTrap{"trapezoid", "trapezoid + feed-forward", {palette::kBlue}};
+const Group kSCurve{"scurve", "S-curve + feed-forward", {palette::kRed}};
 const Group kTrapNone{
-    "trapezoid_none", "trapezoid, no compensation", {QColor(0x1f, 0x6f, 0xc5), Qt::DashLine, 1.2}};
+    "trapezoid_none", "trapezoid, no compensation", {palette::kBlue, Qt::DashLine, 1.2}};
 const Group kSCurveNone{
-    "scurve_none", "S-curve, no compensation", {QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.2}};
+    "scurve_none", "S-curve, no compensation", {palette::kRed, Qt::DashLine, 1.2}};
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <QObject>
 #include <algorithm>
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "text.hpp"
 
 namespace flexteach::ui {
@@ -50,9 +51,8 @@ ComparisonTable shaperTable(const pipeline::ShaperComparison& c) {
 }
 
 PlotSpec shaperRobustnessPlot(const pipeline::ShaperComparison& c) {
-  static const QColor kColors[] = {QColor(0xd6, 0x3a, 0x2f), QColor(0x1f, 0x6f, 0xc5),
-                                   QColor(0x2a, 0x9d, 0x3f), QColor(0xe6, 0x7e, 0x22),
-                                   QColor(0x8e, 0x44, 0xad), QColor(0x16, 0xa0, 0x85)};
+  static const QColor kColors[] = {palette::kRed,    palette::kBlue,   palette::kGreen,
+                                   palette::kOrange, palette::kPurple, palette::kTeal};
   PlotSpec spec;
   spec.x_label = QObject::tr("belt stiffness error K_L (plant / model − 1) [%]");
   PlotPanelSpec ps;
@@ -75,7 +75,7 @@ PlotSpec shaperRobustnessPlot(const pipeline::ShaperComparison& c) {
     if (i == 0) {
       QVector<double> thr;
       for (double v : row.residuals) thr.push_back(std::max(v * c.params.threshold_ratio, 1e-300));
-      const SeriesStyle dashed{QColor(0x70, 0x70, 0x70), Qt::DotLine, 1.4};
+      const SeriesStyle dashed{palette::kGrey, Qt::DotLine, 1.4};
       ps.series.push_back({QStringLiteral("threshold"), QStringLiteral("threshold"),
                            QObject::tr("threshold"), x, thr, dashed});
       spec.legend.push_back(

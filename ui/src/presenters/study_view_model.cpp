@@ -7,20 +7,21 @@
 #include <QObject>
 
 #include "flexteach/common/validate.hpp"
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "text.hpp"
 
 namespace flexteach::ui {
 
 namespace {
 
-const SeriesStyle kCurve{QColor(0x1f, 0x6f, 0xc5), Qt::SolidLine, 1.8};
-const SeriesStyle kMotorCurve{QColor(0x2a, 0x9d, 0x3f), Qt::DashLine, 1.6};
-const SeriesStyle kUncomp{QColor(0xd6, 0x3a, 0x2f), Qt::DashLine, 1.4};
-const SeriesStyle kLimit{QColor(0xc0, 0x1c, 0x28), Qt::DashDotLine, 1.4};
+const SeriesStyle kCurve{palette::kBlue, Qt::SolidLine, 1.8};
+const SeriesStyle kMotorCurve{palette::kGreen, Qt::DashLine, 1.6};
+const SeriesStyle kUncomp{palette::kRed, Qt::DashLine, 1.4};
+const SeriesStyle kLimit{palette::kSignal, Qt::DashDotLine, 1.4};
 const QColor kChosen(0xe6, 0x7e, 0x22);
 const QColor kProject(0x70, 0x70, 0x70);
-const QColor kExtra[] = {QColor(0x8e, 0x44, 0xad), QColor(0x16, 0xa0, 0x85),
-                         QColor(0xd3, 0x54, 0x00), QColor(0x7f, 0x8c, 0x8d)};
+const QColor kExtra[] = {palette::kExtra[0], palette::kExtra[1], palette::kExtra[2],
+                         palette::kExtra[3]};
 
 QString fmt(double x, int digits = 3) { return QString::number(x, 'g', digits); }
 
