@@ -27,18 +27,7 @@ QString formatPole(const lti::Complex& p) {
   return s;
 }
 
-}  // namespace
-
-MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
-  MetricsReport report;
-  report.title = QString::fromStdString(run.name);
-  const auto& m = run.metrics;
-  const auto& model = run.model;
-  Builder b(report);
-
-  // Short names, distinct within their section (the dock is narrow: "Residual vibration,
-  // compensated" and "…, uncompensated" were both cut to "Residual vibratio…"); the tooltips say
-  // it in full.
+void addModelRows(Builder& b, const belt::BeltModel& model) {
   b.section(QStringLiteral("Model"));
   if (model.has_belt_mode) {
     b.num(QStringLiteral("Belt resonance f"), model.resonance_hz, QStringLiteral("Hz"),
@@ -60,7 +49,9 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
           QStringLiteral("A pole of the closed loop G_L(s) (servo and belt)."));
     index += pair ? 2 : 1;
   }
+}
 
+void addMotionRows(Builder& b, const analysis::BeltMetrics& m) {
   b.section(QStringLiteral("Motion"));
   b.num(QStringLiteral("Move time"), m.move_time, QStringLiteral("s"),
         QStringLiteral("Duration of the objective r from start to the target D."));
@@ -85,9 +76,11 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
         QStringLiteral("Largest motor acceleration |d²θ_M/dt²| in the simulation."));
   b.num(QStringLiteral("max |τ_M|"), m.motor_max_abs_torque, QStringLiteral("N·m"),
         QStringLiteral("Largest motor torque of the servo model in the simulation."));
+}
 
+void addSpikeRows(Builder& b, const analysis::BeltMetrics& m) {
   b.section(QStringLiteral("Velocity spikes ω_M − ω_L"));
-  index = 1;
+  int index = 1;
   for (const analysis::Spike& s : m.spikes) {
     const QString switches = s.switch_count > 1
                                  ? QStringLiteral("%1–%2").arg(formatTimeMs(s.switch_time),
@@ -120,7 +113,9 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
     b.add(QStringLiteral("Spikes"), QStringLiteral("none"), QString(),
           QStringLiteral("No acceleration switch of the objective excites the belt mode."));
   }
+}
 
+void addLoadRows(Builder& b, const analysis::BeltMetrics& m) {
   b.section(QStringLiteral("Load"));
   b.num(QStringLiteral("Error at move end"), m.load_error_at_end_of_motion, QStringLiteral("rad"),
         QStringLiteral("θ_L − D at the move time."));
@@ -152,7 +147,10 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
               .arg(formatValue(s.tolerance)),
           s.time ? Severity::kInfo : Severity::kWarning);
   }
+}
 
+void addCheckRows(Builder& b, const pipeline::BeltRun& run) {
+  const auto& m = run.metrics;
   b.section(QStringLiteral("Numerical vs analytical"));
   b.num(QStringLiteral("position θ"), m.numerical_vs_analytical_position, QStringLiteral("rad"),
         QStringLiteral("Largest difference of the two independent simulations (ZOH state space "
@@ -174,7 +172,23 @@ MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
   if (run.warnings.empty()) {
     b.add(QStringLiteral("none"), QString(), QString(), QString(), Severity::kGood);
   }
+}
 
+}  // namespace
+
+MetricsReport beltMetricsReport(const pipeline::BeltRun& run) {
+  MetricsReport report;
+  report.title = QString::fromStdString(run.name);
+  const auto& m = run.metrics;
+  Builder b(report);
+  // Short names, distinct within their section (the dock is narrow: "Residual vibration,
+  // compensated" and "…, uncompensated" were both cut to "Residual vibratio…"); the tooltips say
+  // it in full.
+  addModelRows(b, run.model);
+  addMotionRows(b, m);
+  addSpikeRows(b, m);
+  addLoadRows(b, m);
+  addCheckRows(b, run);
   report.summary = QStringLiteral(
                        "move %1 s · %2 spikes · residual %3 rad (uncompensated %4) · "
                        "numeric vs analytic %5 rad · %6 warning(s)")

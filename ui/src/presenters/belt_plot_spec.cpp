@@ -19,7 +19,7 @@ const Group kLoad{"load", "load θ_L", {palette::kGreen, Qt::SolidLine, 1.8}};
 const Group kIdeal{"ideal", "ideal H·r", {palette::kPurple, Qt::DotLine, 2.0}};
 const Group kMotorUnc{"motor_unc", "motor (u = r)", {palette::kSkyBlue, Qt::DashDotLine, 1.2}};
 const Group kLoadUnc{"load_unc", "load (u = r)", {palette::kRed, Qt::DashLine, 1.2}};
-const QColor kSpikeColor(0xc0, 0x1c, 0x28);
+const QColor& kSpikeColor = palette::kSignal;
 
 QString spikeLabel(const analysis::Spike& s) {
   return QStringLiteral("%1 rad/s\n@ %2 ms")

@@ -10,6 +10,7 @@
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/lti/frequency_response.hpp"
+#include "flexteach/ui/plot/plot_palette.hpp"
 #include "text.hpp"
 
 namespace flexteach::ui {
@@ -17,9 +18,9 @@ namespace flexteach::ui {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-const QColor kBodeMotor(0x1f, 0x6f, 0xc5), kBodeLoad(0xd6, 0x3a, 0x2f),
-    kBodeRatio(0x2a, 0x9d, 0x3f);
-const QColor kBodeResonance(0xb0, 0x40, 0xb0), kBodeAnti(0x20, 0x90, 0x90);
+const QColor &kBodeMotor = palette::kBlue, &kBodeLoad = palette::kRed,
+             &kBodeRatio = palette::kGreen;
+const QColor &kBodeResonance = palette::kResonance, &kBodeAnti = palette::kAntiResonance;
 
 }  // namespace
 

@@ -16,7 +16,7 @@ const SeriesStyle kCommand{palette::kGrey, Qt::SolidLine, 1.2};
 const SeriesStyle kExcitationMotor{palette::kBlue, Qt::SolidLine, 1.2};
 const SeriesStyle kExcitationLoad{palette::kRed, Qt::SolidLine, 1.2};
 const SeriesStyle kSpectrum{palette::kGreen, Qt::SolidLine, 1.4};
-const QColor kBand(0xb0, 0x40, 0xb0);
+const QColor& kBand = palette::kResonance;
 
 // At most ~20000 points per curve: a long excitation is decimated for the preview only.
 QVector<double> decimated(const Eigen::VectorXd& v, Eigen::Index step) {

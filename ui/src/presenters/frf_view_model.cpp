@@ -21,7 +21,7 @@ const SeriesStyle kFrfMeasured[] = {{palette::kBlue, Qt::SolidLine, 2.2},
                                     {palette::kGreen, Qt::SolidLine, 2.0}};
 const SeriesStyle kFrfModel{palette::kLightGrey, Qt::DashLine, 1.4};
 const SeriesStyle kFit{palette::kAmber, Qt::DashDotLine, 1.8};
-const QColor kFrfResonance(0xb0, 0x40, 0xb0), kFrfAnti(0x20, 0x90, 0x90);
+const QColor &kFrfResonance = palette::kResonance, &kFrfAnti = palette::kAntiResonance;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<std::complex<double>> toStd(const Eigen::VectorXcd& v) {

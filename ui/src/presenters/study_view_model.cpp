@@ -18,8 +18,8 @@ const SeriesStyle kCurve{palette::kBlue, Qt::SolidLine, 1.8};
 const SeriesStyle kMotorCurve{palette::kGreen, Qt::DashLine, 1.6};
 const SeriesStyle kUncomp{palette::kRed, Qt::DashLine, 1.4};
 const SeriesStyle kLimit{palette::kSignal, Qt::DashDotLine, 1.4};
-const QColor kChosen(0xe6, 0x7e, 0x22);
-const QColor kProject(0x70, 0x70, 0x70);
+const QColor& kChosen = palette::kOrange;
+const QColor& kProject = palette::kGrey;
 const QColor kExtra[] = {palette::kExtra[0], palette::kExtra[1], palette::kExtra[2],
                          palette::kExtra[3]};
 
@@ -48,100 +48,150 @@ std::vector<pipeline::TunePoint> byGamma(const pipeline::TuneResult& r) {
 
 }  // namespace
 
+namespace {
+
+using TuneGet = double (*)(const pipeline::TunePoint&);
+struct TuneCurve {
+  const char* id;
+  QString name;
+  TuneGet get;
+  SeriesStyle style;
+};
+struct TunePanelDef {
+  QString id, label, unit, y_short;
+  std::vector<TuneCurve> curves;
+  std::optional<double> limit;
+  bool y_log = true;
+};
+
+// The panels of the γ study: one quantity each, against γ, with its limit.
+std::vector<TunePanelDef> tunePanelDefs(const pipeline::TuneResult& r) {
+  using P = pipeline::TunePoint;
+  std::vector<TunePanelDef> d;
+  // Settling: a point that never settles is left out of the curve (NaN breaks the line).
+  d.push_back({QStringLiteral("settling"),
+               QObject::tr("load settling time [s]"),
+               QStringLiteral("s"),
+               QStringLiteral("t_s [s]"),
+               {{"settling", QObject::tr("settling time"),
+                 [](const P& p) {
+                   return p.settling_time.value_or(std::numeric_limits<double>::quiet_NaN());
+                 },
+                 kCurve}},
+               std::nullopt,
+               false});
+  d.push_back(
+      {QStringLiteral("torque"),
+       QObject::tr("peak motor torque [N·m]"),
+       QStringLiteral("N·m"),
+       QStringLiteral("τ [N·m]"),
+       {{"torque", QObject::tr("peak torque"), [](const P& p) { return p.peak_torque; }, kCurve}},
+       r.limits.torque});
+  if (r.limits.torque_rate) {
+    d.push_back({QStringLiteral("torque_rate"),
+                 QObject::tr("peak torque rate [N·m/s]"),
+                 QStringLiteral("N·m/s"),
+                 QStringLiteral("τ̇ [N·m/s]"),
+                 {{"torque_rate", QObject::tr("torque rate"),
+                   [](const P& p) { return p.peak_torque_rate; }, kCurve}},
+                 r.limits.torque_rate});
+  }
+  d.push_back({QStringLiteral("velocity"),
+               QObject::tr("peak velocity [rad/s]"),
+               QStringLiteral("rad/s"),
+               QStringLiteral("v [rad/s]"),
+               {{"taught_vel", QObject::tr("taught u̇"),
+                 [](const P& p) { return p.taught_peak_velocity; }, kCurve},
+                {"motor_vel", QObject::tr("motor ω_M"),
+                 [](const P& p) { return p.motor_peak_velocity; }, kMotorCurve}},
+               r.limits.velocity});
+  d.push_back({QStringLiteral("acceleration"),
+               QObject::tr("peak acceleration [rad/s²]"),
+               QStringLiteral("rad/s²"),
+               QStringLiteral("a [rad/s²]"),
+               {{"taught_acc", QObject::tr("taught ü"),
+                 [](const P& p) { return p.taught_peak_acceleration; }, kCurve},
+                {"motor_acc", QObject::tr("motor α_M"),
+                 [](const P& p) { return p.motor_peak_acceleration; }, kMotorCurve}},
+               r.limits.acceleration});
+  d.push_back(
+      {QStringLiteral("spike"),
+       QObject::tr("velocity spike [rad/s]"),
+       QStringLiteral("rad/s"),
+       QStringLiteral("spike [rad/s]"),
+       {{"spike", QObject::tr("spike height"), [](const P& p) { return p.spike_height; }, kCurve}},
+       r.limits.spike});
+  return d;
+}
+
+// Draws the panels of one study: the points sorted by γ, the project's and the recommended point
+// marked on each panel's first curve.
+class TunePanels {
+ public:
+  TunePanels(const pipeline::TuneResult& r, std::optional<double> project_gamma)
+      : r_(r), project_gamma_(project_gamma), pts_(byGamma(r)) {
+    for (const auto& p : pts_) g_.push_back(p.gamma);
+  }
+  [[nodiscard]] bool empty() const { return pts_.empty(); }
+
+  [[nodiscard]] PlotPanelSpec make(const TunePanelDef& d) const {
+    PlotPanelSpec ps;
+    ps.id = d.id;
+    ps.y_label = d.label;
+    ps.unit = d.unit;
+    ps.y_short = d.y_short;
+    ps.y_log = d.y_log;
+    for (const auto& c : d.curves) {
+      QVector<double> y;
+      for (const auto& p : pts_) y.push_back(d.y_log ? positive(c.get(p)) : c.get(p));
+      // Grouped by style, so the legend has one entry per colour (toggling it hides them all).
+      const QString group =
+          c.style.color == kMotorCurve.color ? QStringLiteral("motor") : QStringLiteral("study");
+      ps.series.push_back(
+          line(QString::fromLatin1(c.id), group, c.name, g_, std::move(y), c.style));
+    }
+    if (d.limit) ps.series.push_back(limitLine(g_.front(), g_.back(), *d.limit));
+    const bool moved = project_gamma_ && r_.project_point && !isNow(r_.project_point->gamma);
+    if (r_.project_point) {
+      mark(ps, d, *r_.project_point, moved ? QObject::tr("study start") : QObject::tr("project"),
+           kProject);
+    }
+    if (r_.recommended) {
+      mark(ps, d, *r_.recommended,
+           moved && isNow(r_.recommended->gamma) ? QObject::tr("applied = recommended")
+                                                 : QObject::tr("recommended"),
+           kChosen);
+    }
+    return ps;
+  }
+
+ private:
+  // Equal to the shown digits: the applied recommendation is rounded (kShownGammaDigits).
+  [[nodiscard]] bool isNow(double gamma) const {
+    return project_gamma_ && std::abs(*project_gamma_ - gamma) <= 1e-3 * std::abs(gamma);
+  }
+  static void mark(PlotPanelSpec& ps, const TunePanelDef& d, const pipeline::TunePoint& p,
+                   const QString& what, const QColor& color) {
+    const double y = d.curves.front().get(p);
+    ps.markers.push_back({p.gamma, d.y_log ? positive(y) : y,
+                          what + QStringLiteral(" γ = ") + fmt(p.gamma, 4), color});
+  }
+
+  const pipeline::TuneResult& r_;
+  std::optional<double> project_gamma_;
+  std::vector<pipeline::TunePoint> pts_;
+  QVector<double> g_;
+};
+
+}  // namespace
+
 PlotSpec tunePlotSpec(const pipeline::TuneResult& r, std::optional<double> project_gamma) {
   PlotSpec spec;
   spec.x_label = QObject::tr("filter pole γ [rad/s]");
   spec.x_log = true;
-  const auto pts = byGamma(r);
-  if (pts.empty()) return spec;
-  QVector<double> g;
-  for (const auto& p : pts) g.push_back(p.gamma);
-  const double g0 = g.front(), g1 = g.back();
-  using Get = double (*)(const pipeline::TunePoint&);
-  struct Curve {
-    const char* id;
-    QString name;
-    Get get;
-    SeriesStyle style;
-  };
-  auto panel = [&](QString id, QString label, QString unit, QString y_short,
-                   std::vector<Curve> curves, std::optional<double> limit, bool y_log) {
-    PlotPanelSpec ps;
-    ps.id = std::move(id);
-    ps.y_label = std::move(label);
-    ps.unit = std::move(unit);
-    ps.y_short = std::move(y_short);
-    ps.y_log = y_log;
-    for (const auto& c : curves) {
-      QVector<double> y;
-      for (const auto& p : pts) y.push_back(y_log ? positive(c.get(p)) : c.get(p));
-      // Grouped by style, so the legend has one entry per colour (toggling it hides them all).
-      const QString group =
-          c.style.color == kMotorCurve.color ? QStringLiteral("motor") : QStringLiteral("study");
-      ps.series.push_back(line(QString::fromLatin1(c.id), group, c.name, g, std::move(y), c.style));
-    }
-    if (limit) ps.series.push_back(limitLine(g0, g1, *limit));
-    auto mark = [&](const pipeline::TunePoint& p, const QString& what, const QColor& color) {
-      const double y = curves.front().get(p);
-      ps.markers.push_back({p.gamma, y_log ? positive(y) : y,
-                            what + QStringLiteral(" γ = ") + fmt(p.gamma, 4), color});
-    };
-    // Equal to the shown digits: the applied recommendation is rounded (kShownGammaDigits).
-    auto is_now = [&](double gamma) {
-      return project_gamma && std::abs(*project_gamma - gamma) <= 1e-3 * std::abs(gamma);
-    };
-    const bool moved = project_gamma && r.project_point && !is_now(r.project_point->gamma);
-    if (r.project_point) {
-      mark(*r.project_point, moved ? QObject::tr("study start") : QObject::tr("project"), kProject);
-    }
-    if (r.recommended) {
-      mark(*r.recommended,
-           moved && is_now(r.recommended->gamma) ? QObject::tr("applied = recommended")
-                                                 : QObject::tr("recommended"),
-           kChosen);
-    }
-    spec.panels.push_back(std::move(ps));
-  };
-  // Settling: a point that never settles is left out of the curve (NaN breaks the line).
-  panel(QStringLiteral("settling"), QObject::tr("load settling time [s]"), QStringLiteral("s"),
-        QStringLiteral("t_s [s]"),
-        {{"settling", QObject::tr("settling time"),
-          [](const pipeline::TunePoint& p) {
-            return p.settling_time.value_or(std::numeric_limits<double>::quiet_NaN());
-          },
-          kCurve}},
-        std::nullopt, false);
-  panel(QStringLiteral("torque"), QObject::tr("peak motor torque [N·m]"), QStringLiteral("N·m"),
-        QStringLiteral("τ [N·m]"),
-        {{"torque", QObject::tr("peak torque"),
-          [](const pipeline::TunePoint& p) { return p.peak_torque; }, kCurve}},
-        r.limits.torque, true);
-  if (r.limits.torque_rate) {
-    panel(QStringLiteral("torque_rate"), QObject::tr("peak torque rate [N·m/s]"),
-          QStringLiteral("N·m/s"), QStringLiteral("τ̇ [N·m/s]"),
-          {{"torque_rate", QObject::tr("torque rate"),
-            [](const pipeline::TunePoint& p) { return p.peak_torque_rate; }, kCurve}},
-          r.limits.torque_rate, true);
-  }
-  panel(QStringLiteral("velocity"), QObject::tr("peak velocity [rad/s]"), QStringLiteral("rad/s"),
-        QStringLiteral("v [rad/s]"),
-        {{"taught_vel", QObject::tr("taught u̇"),
-          [](const pipeline::TunePoint& p) { return p.taught_peak_velocity; }, kCurve},
-         {"motor_vel", QObject::tr("motor ω_M"),
-          [](const pipeline::TunePoint& p) { return p.motor_peak_velocity; }, kMotorCurve}},
-        r.limits.velocity, true);
-  panel(QStringLiteral("acceleration"), QObject::tr("peak acceleration [rad/s²]"),
-        QStringLiteral("rad/s²"), QStringLiteral("a [rad/s²]"),
-        {{"taught_acc", QObject::tr("taught ü"),
-          [](const pipeline::TunePoint& p) { return p.taught_peak_acceleration; }, kCurve},
-         {"motor_acc", QObject::tr("motor α_M"),
-          [](const pipeline::TunePoint& p) { return p.motor_peak_acceleration; }, kMotorCurve}},
-        r.limits.acceleration, true);
-  panel(QStringLiteral("spike"), QObject::tr("velocity spike [rad/s]"), QStringLiteral("rad/s"),
-        QStringLiteral("spike [rad/s]"),
-        {{"spike", QObject::tr("spike height"),
-          [](const pipeline::TunePoint& p) { return p.spike_height; }, kCurve}},
-        r.limits.spike, true);
+  const TunePanels panels(r, project_gamma);
+  if (panels.empty()) return spec;
+  for (const TunePanelDef& d : tunePanelDefs(r)) spec.panels.push_back(panels.make(d));
   spec.legend = {{QStringLiteral("study"), QObject::tr("each panel's quantity"), kCurve, true},
                  {QStringLiteral("motor"), QObject::tr("motor (simulated)"), kMotorCurve, true},
                  {QStringLiteral("limits"), QObject::tr("limits"), kLimit, true}};

@@ -24,6 +24,8 @@ inline const QColor kAmber{0xe0, 0x8a, 0x00};      // a fit
 inline const QColor kGrey{0x70, 0x70, 0x70};       // objectives, commands, measurements
 inline const QColor kLightGrey{0x80, 0x80, 0x80};  // a model next to a measurement
 inline const QColor kSignal{0xc0, 0x1c, 0x28};     // limits and spikes
+inline const QColor kResonance{0xb0, 0x40, 0xb0};  // resonance lines and excitation bands
+inline const QColor kAntiResonance{0x20, 0x90, 0x90};
 
 // A sequence of like series (axes, shapers), each distinct from its neighbours.
 inline const std::array<QColor, 8> kSeries{kBlue,   kRed,  kGreen,    kOrange,
