@@ -56,11 +56,12 @@ PlotSpec multiPlotSpec(const pipeline::MultiRun& run) {
   return spec;
 }
 
-MetricsReport multiMetricsReport(const pipeline::MultiRun& run) {
-  MetricsReport report;
-  report.title = QString::fromStdString(run.name);
-  detail::Builder b(report);
-  const QString s = QStringLiteral("s"), rad = QStringLiteral("rad");
+namespace {
+
+const QString kSeconds = QStringLiteral("s"), kRad = QStringLiteral("rad");
+
+void addSynchronisationRows(detail::Builder& b, const pipeline::MultiRun& run) {
+  const QString &s = kSeconds, &rad = kRad;
   b.section(QObject::tr("Synchronisation"));
   b.num(QObject::tr("Common move time"), run.move_time, s,
         QObject::tr("Set by the slowest axis; the others are stretched to it within their limits"));
@@ -79,59 +80,75 @@ MetricsReport multiMetricsReport(const pipeline::MultiRun& run) {
     b.num(QObject::tr("Largest peak torque"), run.summary.max_peak_torque, QStringLiteral("N·m"),
           QObject::tr("On axis %1").arg(QString::fromStdString(run.summary.max_peak_torque_axis)));
   }
+}
 
+void addAxisRows(detail::Builder& b, const pipeline::AxisRun& a) {
+  const QString &s = kSeconds, &rad = kRad;
+  const QString name = QString::fromStdString(a.name);
+  b.section(
+      QObject::tr("Axis %1 (%2)")
+          .arg(name, a.kind == io::AxisKind::kArm ? QObject::tr("arm") : QObject::tr("belt")));
+  b.num(QObject::tr("Own minimum move time"), a.sync.min_duration, s);
+  b.num(QObject::tr("Stretch factor"), a.sync.stretch_factor, QStringLiteral("1"),
+        QObject::tr("Common move time / the axis' own minimum"));
+  b.num(a.kind == io::AxisKind::kArm ? QObject::tr("Tip v_max used")
+                                     : QObject::tr("Cruise velocity used"),
+        a.sync.v_max,
+        a.kind == io::AxisKind::kArm ? QStringLiteral("m/s") : QStringLiteral("rad/s"));
+  if (a.kind == io::AxisKind::kBelt) {
+    b.num(QObject::tr("Residual vibration"), a.residual_vibration, rad);
+    b.num(QObject::tr("Final load error"), a.final_error, rad);
+    b.num(QObject::tr("Peak motor torque"), a.peak_torque, QStringLiteral("N·m"));
+    if (a.settling_time) {
+      b.num(QObject::tr("Load settled (1e-4 rad)"), *a.settling_time, s);
+    } else {
+      b.add(QObject::tr("Load settled (1e-4 rad)"), QObject::tr("not within the run"), QString(),
+            QString(), Severity::kWarning);
+    }
+  } else {
+    b.num(QObject::tr("Residual tip vibration"), a.residual_vibration, QStringLiteral("1"),
+          QObject::tr("Relative to the final tip position"));
+  }
+}
+
+void addInertiaRows(detail::Builder& b, const QString& name, const pipeline::InertiaStudy& in) {
+  const QString& rad = kRad;
+  b.section(QObject::tr("Load inertia %1").arg(name));
+  b.add(QObject::tr("J_L over the travel"),
+        formatQuantity(in.J_L_min) + QStringLiteral(" … ") + formatQuantity(in.J_L_max),
+        QStringLiteral("kg·m²"),
+        QObject::tr("From the load_inertia_table, the design uses J_L = %1 kg·m²")
+            .arg(formatQuantity(in.nominal_J_L)));
+  const pipeline::InertiaSample& w = in.worstSample();
+  b.num(QObject::tr("Worst residual vibration"), w.residual_vibration, rad,
+        QObject::tr("At position %1 rad, J_L = %2 kg·m²")
+            .arg(formatQuantity(w.position), formatQuantity(w.J_L)),
+        in.all_within ? Severity::kGood : Severity::kWarning);
+  b.num(QObject::tr("… at position"), w.position, rad);
+  if (in.safe_gamma) {
+    b.num(QObject::tr("Safe γ for the whole range"), *in.safe_gamma, QStringLiteral("rad/s"),
+          QString::fromStdString(in.safe_gamma_reason),
+          *in.safe_gamma >= in.gamma ? Severity::kGood : Severity::kWarning);
+  } else if (!in.safe_gamma_searched) {
+    b.add(QObject::tr("Safe γ for the whole range"), QObject::tr("not searched"), QString(),
+          QObject::tr("A scan of full runs, left out of an edit's re-run: Run → Search Safe γ "
+                      "(F6)"));
+  } else {
+    b.add(QObject::tr("Safe γ for the whole range"), QObject::tr("none"), QString(),
+          QString::fromStdString(in.safe_gamma_reason), Severity::kWarning);
+  }
+}
+
+}  // namespace
+
+MetricsReport multiMetricsReport(const pipeline::MultiRun& run) {
+  MetricsReport report;
+  report.title = QString::fromStdString(run.name);
+  detail::Builder b(report);
+  addSynchronisationRows(b, run);
   for (const pipeline::AxisRun& a : run.axes) {
-    const QString name = QString::fromStdString(a.name);
-    b.section(
-        QObject::tr("Axis %1 (%2)")
-            .arg(name, a.kind == io::AxisKind::kArm ? QObject::tr("arm") : QObject::tr("belt")));
-    b.num(QObject::tr("Own minimum move time"), a.sync.min_duration, s);
-    b.num(QObject::tr("Stretch factor"), a.sync.stretch_factor, QStringLiteral("1"),
-          QObject::tr("Common move time / the axis' own minimum"));
-    b.num(a.kind == io::AxisKind::kArm ? QObject::tr("Tip v_max used")
-                                       : QObject::tr("Cruise velocity used"),
-          a.sync.v_max,
-          a.kind == io::AxisKind::kArm ? QStringLiteral("m/s") : QStringLiteral("rad/s"));
-    if (a.kind == io::AxisKind::kBelt) {
-      b.num(QObject::tr("Residual vibration"), a.residual_vibration, rad);
-      b.num(QObject::tr("Final load error"), a.final_error, rad);
-      b.num(QObject::tr("Peak motor torque"), a.peak_torque, QStringLiteral("N·m"));
-      if (a.settling_time) {
-        b.num(QObject::tr("Load settled (1e-4 rad)"), *a.settling_time, s);
-      } else {
-        b.add(QObject::tr("Load settled (1e-4 rad)"), QObject::tr("not within the run"), QString(),
-              QString(), Severity::kWarning);
-      }
-    } else {
-      b.num(QObject::tr("Residual tip vibration"), a.residual_vibration, QStringLiteral("1"),
-            QObject::tr("Relative to the final tip position"));
-    }
-    if (!a.inertia) continue;
-    const pipeline::InertiaStudy& in = *a.inertia;
-    b.section(QObject::tr("Load inertia %1").arg(name));
-    b.add(QObject::tr("J_L over the travel"),
-          formatQuantity(in.J_L_min) + QStringLiteral(" … ") + formatQuantity(in.J_L_max),
-          QStringLiteral("kg·m²"),
-          QObject::tr("From the load_inertia_table, the design uses J_L = %1 kg·m²")
-              .arg(formatQuantity(in.nominal_J_L)));
-    const pipeline::InertiaSample& w = in.worstSample();
-    b.num(QObject::tr("Worst residual vibration"), w.residual_vibration, rad,
-          QObject::tr("At position %1 rad, J_L = %2 kg·m²")
-              .arg(formatQuantity(w.position), formatQuantity(w.J_L)),
-          in.all_within ? Severity::kGood : Severity::kWarning);
-    b.num(QObject::tr("… at position"), w.position, rad);
-    if (in.safe_gamma) {
-      b.num(QObject::tr("Safe γ for the whole range"), *in.safe_gamma, QStringLiteral("rad/s"),
-            QString::fromStdString(in.safe_gamma_reason),
-            *in.safe_gamma >= in.gamma ? Severity::kGood : Severity::kWarning);
-    } else if (!in.safe_gamma_searched) {
-      b.add(QObject::tr("Safe γ for the whole range"), QObject::tr("not searched"), QString(),
-            QObject::tr("A scan of full runs, left out of an edit's re-run: Run → Search Safe γ "
-                        "(F6)"));
-    } else {
-      b.add(QObject::tr("Safe γ for the whole range"), QObject::tr("none"), QString(),
-            QString::fromStdString(in.safe_gamma_reason), Severity::kWarning);
-    }
+    addAxisRows(b, a);
+    if (a.inertia) addInertiaRows(b, QString::fromStdString(a.name), *a.inertia);
   }
   if (!run.warnings.empty()) {
     b.section(QObject::tr("Warnings"));
