@@ -22,9 +22,10 @@ Complex zeroResidue(const BeamModel& model, Complex z, double tau, int order = 3
 
 }  // namespace
 
-Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory& tip,
-                                    const std::vector<double>& t,
-                                    const HubInversionOptions& options) {
+namespace {
+
+Result<void> validateInversion(const TipTrajectory& tip, const std::vector<double>& t,
+                               const HubInversionOptions& options) {
   if (auto r = options.ilt.validate(); !r) return fail(r.error());
   if (!(options.velocity_tolerance > 0) || !std::isfinite(options.velocity_tolerance)) {
     return fail(ErrorCode::kInvalidArgument, "velocity tolerance must be > 0 rad/s, got " +
@@ -52,34 +53,46 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
                       formatNumber(sw.t) + " s of " + formatNumber(sw.delta_a) + " 1/s²");
     }
   }
+  return {};
+}
+
+// The principal parts of Θ at the removed right-half-plane poles σ (and of sΘ for θ̇), for the
+// time axis shifted by out.shift, which is chosen here: far enough that the first pole kept is
+// below the tolerance. Also fills out.removed (the residues on the caller's axis).
+struct RemovedParts {
+  std::vector<PrincipalPart> angle, velocity;
+};
+RemovedParts removePoles(const BeamModel& model, const TipTrajectory& tip,
+                         const HubInversionOptions& options, HubInversion& out) {
   const int removed = options.removed_poles;
   const auto zeros = model.realZeros(removed + 1);
-  // Residues of Θ at the RHP poles σ₊ for the caller's time axis.
   auto residueAt = [&](double sigma, double shift) {
     const Complex s(sigma, 0.0);
     return std::exp(-s * shift) * tip.laplace(s) / model.tipTransferDerivative(s);
   };
-  HubInversion out;
   if (removed > 0 && static_cast<int>(zeros.size()) > removed) {
     const double sig = zeros[static_cast<std::size_t>(removed)].positive;
     const double R = std::abs(residueAt(sig, 0.0));
     const double need = std::log(R * std::exp(options.ilt.a) / (0.02 * options.ilt.tolerance));
     out.shift = std::max(0.0, need / sig);
   }
-  std::vector<PrincipalPart> parts, vparts;
+  RemovedParts parts;
   for (int n = 0; n < removed && n < static_cast<int>(zeros.size()); ++n) {
     const double sig = zeros[static_cast<std::size_t>(n)].positive;
     const Complex R = residueAt(sig, out.shift);
-    parts.push_back({Complex(sig, 0.0), R});
-    vparts.push_back({Complex(sig, 0.0), sig * R});
+    parts.angle.push_back({Complex(sig, 0.0), R});
+    parts.velocity.push_back({Complex(sig, 0.0), sig * R});
     out.removed.push_back({Complex(sig, 0.0), residueAt(sig, 0.0)});
   }
-  const double shift = out.shift;
-  // W(s) e^(−s·shift) = Σ_j Δa_j e^(−s(t_j + shift))/s³: the shift folded into the switch times
-  // (one complex exponential per switch, none for the shift).
+  return parts;
+}
+
+// Θ(s) e^(−s·shift) = Σ_j Δa_j e^(−s(t_j + shift))/(s³ G_tip(s)): the shift folded into the
+// switch times (one complex exponential per switch, none for the shift).
+laplace::Transform shiftedTheta(const BeamModel& model, const TipTrajectory& tip, double shift) {
   std::vector<trajectory::Switch> shifted = tip.switches;
   for (trajectory::Switch& sw : shifted) sw.t += shift;
-  const laplace::Transform theta = [&model, shifted = std::move(shifted)](Complex s) {
+  return [&model, shifted = std::move(shifted)](Complex s) {
     Complex w = 0.0;
     for (const trajectory::Switch& sw : shifted) {
       w += (sw.delta_j == 0.0 ? Complex(sw.delta_a) : sw.delta_a + sw.delta_j / s) *
@@ -89,37 +102,64 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
     const double n = std::norm(den);  // w/den without __divdc3 when |den|² is normal
     return std::isnormal(n) ? w * std::conj(den) / n : w / den;
   };
-  std::vector<double> ti;  // internal times > 0
+}
+
+// The samples Hosono inverts: internal times t + shift > 0, with what each wants (1: θ, 2: θ̇).
+struct InternalTimes {
+  std::vector<double> t;
   std::vector<std::size_t> where;
-  std::vector<char> want;  // 1: θ, 2: θ̇
+  std::vector<char> want;
+};
+InternalTimes internalTimes(const std::vector<double>& t, double shift,
+                            const HubInversionOptions& options) {
+  InternalTimes it;
   const auto every = static_cast<std::size_t>(options.velocity_every);
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] + shift > 0) {
       const char bits =
           static_cast<char>((options.angle ? 1 : 0) | (options.velocity && i % every == 0 ? 2 : 0));
       if (bits == 0) continue;
-      ti.push_back(t[i] + shift);
-      where.push_back(i);
-      want.push_back(bits);
+      it.t.push_back(t[i] + shift);
+      it.where.push_back(i);
+      it.want.push_back(bits);
     }
   }
+  return it;
+}
+
+// t + shift <= 0: the anti-causal parts only. θ is continuous there (the tip starts later): the
+// left limit −Σ R_n e^(σ_n t).
+void fillAntiCausal(const std::vector<double>& t, const RemovedParts& parts,
+                    const HubInversionOptions& options, HubInversion& out) {
+  const auto every = static_cast<std::size_t>(options.velocity_every);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] + out.shift > 0) continue;
+    Complex th = 0.0, v = 0.0;
+    for (std::size_t q = 0; q < parts.angle.size(); ++q) {
+      th -= parts.angle[q].residue * std::exp(parts.angle[q].pole * (t[i] + out.shift));
+      v -= parts.velocity[q].residue * std::exp(parts.velocity[q].pole * (t[i] + out.shift));
+    }
+    if (options.angle) out.theta[static_cast<Eigen::Index>(i)] = th.real();
+    if (options.velocity && i % every == 0) out.velocity[static_cast<Eigen::Index>(i)] = v.real();
+  }
+}
+
+}  // namespace
+
+Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory& tip,
+                                    const std::vector<double>& t,
+                                    const HubInversionOptions& options) {
+  if (auto v = validateInversion(tip, t, options); !v) return fail(v.error());
+  HubInversion out;
+  const RemovedParts parts = removePoles(model, tip, options, out);
+  const laplace::Transform theta = shiftedTheta(model, tip, out.shift);
+  const InternalTimes it = internalTimes(t, out.shift, options);
   const auto n = static_cast<Eigen::Index>(t.size());
   out.theta = Eigen::VectorXd::Zero(n);
   out.velocity = Eigen::VectorXd::Zero(n);
   out.error_estimate = Eigen::VectorXd::Zero(n);
-  for (std::size_t i = 0; i < t.size(); ++i) {  // t + shift <= 0: anti-causal parts only
-    if (t[i] + shift <= 0) {
-      // θ is continuous here (the tip starts later): the left limit −Σ R_n e^(σ_n t).
-      Complex th = 0.0, v = 0.0;
-      for (std::size_t q = 0; q < parts.size(); ++q) {
-        th -= parts[q].residue * std::exp(parts[q].pole * (t[i] + shift));
-        v -= vparts[q].residue * std::exp(vparts[q].pole * (t[i] + shift));
-      }
-      if (options.angle) out.theta[static_cast<Eigen::Index>(i)] = th.real();
-      if (options.velocity && i % every == 0) out.velocity[static_cast<Eigen::Index>(i)] = v.real();
-    }
-  }
-  if (ti.empty()) return out;
+  fillAntiCausal(t, parts, options, out);
+  if (it.t.empty()) return out;
   // θ and θ̇ = L⁻¹{sΘ} from the same evaluations of Θ (the transcendental G_tip dominates).
   // The velocity converges more slowly in k (Θ·s ~ s^−1.5 at high frequency); rad/s errors of
   // velocity_tolerance are plenty for the swing-back and the accelerations.
@@ -127,17 +167,17 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
   vo.tolerance = options.velocity_tolerance;
   vo.estimate_discretisation = false;
   auto r = laplace::hosonoInvertRemovingWithDerivative(
-      theta, parts, laplace::PoleInverse::kAntiCausal, ti, want, options.ilt, vo);
+      theta, parts.angle, laplace::PoleInverse::kAntiCausal, it.t, it.want, options.ilt, vo);
   if (!r) return fail(r.error());
   const laplace::IltResult& rt = r->value;
   const laplace::IltResult& rv = r->derivative;
-  for (std::size_t j = 0; j < ti.size(); ++j) {
-    const auto i = static_cast<Eigen::Index>(where[j]);
-    if (want[j] & 1) {
+  for (std::size_t j = 0; j < it.t.size(); ++j) {
+    const auto i = static_cast<Eigen::Index>(it.where[j]);
+    if (it.want[j] & 1) {
       out.theta[i] = rt.points[j].f;
       out.error_estimate[i] = rt.points[j].error_estimate;
     }
-    if (want[j] & 2) out.velocity[i] = rv.points[j].f;
+    if (it.want[j] & 2) out.velocity[i] = rv.points[j].f;
   }
   out.k_reached = std::max(rt.k_reached, rv.k_reached);
   out.tolerance_met = options.angle ? rt.tolerance_met : rv.tolerance_met;
