@@ -56,6 +56,116 @@ std::string cell(double rad, const ExportParams& params) {
   return g17(v);
 }
 
+// Every value must be finite, and fit INT32 when written as counts.
+Result<void> checkCombinedValues(const MultiTable& table, const ExportParams& params) {
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    for (Eigen::Index k = 0; k < table.columns[c].size(); ++k) {
+      const double v = params.scale() * table.columns[c][k];
+      if (!std::isfinite(v) || (params.unit == Unit::kCounts && std::abs(v) > 2147483647.0)) {
+        return fail(ErrorCode::kInvalidArgument,
+                    "axis " + table.names[c] + ": sample " + std::to_string(k) + " value " +
+                        formatNumber(v) + " " + std::string(io::exporting::unitName(params.unit)) +
+                        " is not finite or does not fit INT32 counts");
+      }
+    }
+  }
+  return {};
+}
+
+using Meta = std::vector<std::pair<std::string, std::string>>;
+
+Meta combinedMeta(const io::Project& project, const MultiRun& run, const MultiTable& table,
+                  const ExportParams& params, const std::string& names) {
+  const std::string unit(io::exporting::unitName(params.unit));
+  const std::string signal(io::exporting::signalKindName(params.signal));
+  std::string offsets;
+  for (std::size_t c = 0; c < run.axes.size(); ++c) {
+    offsets += (c ? "," : "") + g17(run.axes[c].time_offset);
+  }
+  return {{"format", "flexteach-multi-export"},
+          {"format_version", "1"},
+          {"project", oneLine(project.name)},
+          {"project_hash", io::projectHash(project)},
+          {"signal", signal},
+          {"unit", unit},
+          {"scale", g17(params.scale())},
+          {"T_s", g17(table.T)},
+          {"samples", std::to_string(table.t.size())},
+          {"axes", oneLine(names)},
+          {"time_offsets_s", offsets},
+          {"move_time_s", g17(run.move_time)},
+          {"motion_start_s", g17(run.motion_start)},
+          {"flexteach_version", kVersionString},
+          {"created", io::exporting::utcNow()}};
+}
+
+std::string combinedCsv(const MultiTable& table, const ExportParams& params, const Meta& meta) {
+  const std::string unit(io::exporting::unitName(params.unit));
+  const auto n = static_cast<std::size_t>(table.t.size());
+  std::string text;
+  for (const auto& [k, v] : meta) text += "#" + k + "=" + v + "\n";
+  text += "t_s";
+  for (const auto& name : table.names) text += "," + oneLine(name) + "_" + unit;
+  text += "\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    text += g17(table.t[i]);
+    for (const auto& col : table.columns) text += "," + cell(col[i], params);
+    text += "\n";
+  }
+  return text;
+}
+
+std::string combinedJson(const MultiRun& run, const MultiTable& table, const ExportParams& params,
+                         const Meta& meta) {
+  nlohmann::json j;
+  j["format"] = "flexteach-multi-export";
+  j["format_version"] = 1;
+  nlohmann::json m = nlohmann::json::object();
+  for (const auto& [k, v] : meta) m[k] = v;
+  j["metadata"] = m;
+  j["t"] = std::vector<double>(table.t.data(), table.t.data() + table.t.size());
+  nlohmann::json axes = nlohmann::json::array();
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    nlohmann::json values = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < table.columns[c].size(); ++k) {
+      const double v = params.scale() * table.columns[c][k];
+      if (params.unit == Unit::kCounts) {
+        values.push_back(std::llround(v));
+      } else {
+        values.push_back(v);
+      }
+    }
+    axes.push_back(
+        {{"name", table.names[c]}, {"time_offset_s", run.axes[c].time_offset}, {"values", values}});
+  }
+  j["axes"] = axes;
+  return j.dump(1) + "\n";
+}
+
+io::exporting::ExportSummary combinedSummary(const MultiTable& table, const ExportParams& params,
+                                             const std::filesystem::path& path,
+                                             const std::string& names) {
+  const auto n = static_cast<std::size_t>(table.t.size());
+  io::exporting::ExportSummary s;
+  s.format = params.format;
+  s.file = path.string();
+  s.samples = n;
+  s.cycle = table.T;
+  s.source_T = table.T;
+  s.unit = std::string(io::exporting::unitName(params.unit));
+  s.scale = params.scale();
+  s.resampling = "none";
+  s.velocity_source = "none";
+  s.final_value = table.columns.empty() ? 0.0 : params.scale() * table.columns[0][n - 1];
+  nlohmann::json finals = nlohmann::json::object();
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    finals[table.names[c]] = params.scale() * table.columns[c][n - 1];
+  }
+  s.details = {{"axes", names}, {"final_values", finals}};
+  return s;
+}
+
 Result<io::exporting::ExportSummary> writeCombined(const io::Project& project, const MultiRun& run,
                                                    const ExportParams& params,
                                                    const std::filesystem::path& path) {
@@ -68,97 +178,14 @@ Result<io::exporting::ExportSummary> writeCombined(const io::Project& project, c
                     " s; resampling to cycle " + formatNumber(*params.cycle) +
                     " s is not supported (use a per-axis format)");
   }
-  for (std::size_t c = 0; c < table->columns.size(); ++c) {
-    for (Eigen::Index k = 0; k < table->columns[c].size(); ++k) {
-      const double v = params.scale() * table->columns[c][k];
-      if (!std::isfinite(v) || (params.unit == Unit::kCounts && std::abs(v) > 2147483647.0)) {
-        return fail(ErrorCode::kInvalidArgument,
-                    "axis " + table->names[c] + ": sample " + std::to_string(k) + " value " +
-                        formatNumber(v) + " " + std::string(io::exporting::unitName(params.unit)) +
-                        " is not finite or does not fit INT32 counts");
-      }
-    }
-  }
-  const std::string unit(io::exporting::unitName(params.unit));
-  const std::string signal(io::exporting::signalKindName(params.signal));
-  const auto n = static_cast<std::size_t>(table->t.size());
-  std::string names, offsets;
-  for (std::size_t c = 0; c < run.axes.size(); ++c) {
-    names += (c ? "," : "") + run.axes[c].name;
-    offsets += (c ? "," : "") + g17(run.axes[c].time_offset);
-  }
-  const std::vector<std::pair<std::string, std::string>> meta = {
-      {"format", "flexteach-multi-export"},
-      {"format_version", "1"},
-      {"project", oneLine(project.name)},
-      {"project_hash", io::projectHash(project)},
-      {"signal", signal},
-      {"unit", unit},
-      {"scale", g17(params.scale())},
-      {"T_s", g17(table->T)},
-      {"samples", std::to_string(n)},
-      {"axes", oneLine(names)},
-      {"time_offsets_s", offsets},
-      {"move_time_s", g17(run.move_time)},
-      {"motion_start_s", g17(run.motion_start)},
-      {"flexteach_version", kVersionString},
-      {"created", io::exporting::utcNow()}};
-  std::string text;
-  if (params.format == Format::kCsv) {
-    for (const auto& [k, v] : meta) text += "#" + k + "=" + v + "\n";
-    text += "t_s";
-    for (const auto& name : table->names) text += "," + oneLine(name) + "_" + unit;
-    text += "\n";
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto i = static_cast<Eigen::Index>(k);
-      text += g17(table->t[i]);
-      for (const auto& col : table->columns) text += "," + cell(col[i], params);
-      text += "\n";
-    }
-  } else {
-    nlohmann::json j;
-    j["format"] = "flexteach-multi-export";
-    j["format_version"] = 1;
-    nlohmann::json m = nlohmann::json::object();
-    for (const auto& [k, v] : meta) m[k] = v;
-    j["metadata"] = m;
-    j["t"] = std::vector<double>(table->t.data(), table->t.data() + table->t.size());
-    nlohmann::json axes = nlohmann::json::array();
-    for (std::size_t c = 0; c < table->columns.size(); ++c) {
-      nlohmann::json values = nlohmann::json::array();
-      for (Eigen::Index k = 0; k < table->columns[c].size(); ++k) {
-        const double v = params.scale() * table->columns[c][k];
-        if (params.unit == Unit::kCounts) {
-          values.push_back(std::llround(v));
-        } else {
-          values.push_back(v);
-        }
-      }
-      axes.push_back({{"name", table->names[c]},
-                      {"time_offset_s", run.axes[c].time_offset},
-                      {"values", values}});
-    }
-    j["axes"] = axes;
-    text = j.dump(1) + "\n";
-  }
+  if (auto ok = checkCombinedValues(*table, params); !ok) return fail(ok.error());
+  std::string names;
+  for (std::size_t c = 0; c < run.axes.size(); ++c) names += (c ? "," : "") + run.axes[c].name;
+  const Meta meta = combinedMeta(project, run, *table, params, names);
+  const std::string text = params.format == Format::kCsv ? combinedCsv(*table, params, meta)
+                                                         : combinedJson(run, *table, params, meta);
   if (auto w = common::writeFileAtomically(path, text); !w) return fail(w.error());
-  io::exporting::ExportSummary s;
-  s.format = params.format;
-  s.file = path.string();
-  s.samples = n;
-  s.cycle = table->T;
-  s.source_T = table->T;
-  s.unit = unit;
-  s.scale = params.scale();
-  s.resampling = "none";
-  s.velocity_source = "none";
-  s.final_value = table->columns.empty() ? 0.0 : params.scale() * table->columns[0][n - 1];
-  nlohmann::json finals = nlohmann::json::object();
-  for (std::size_t c = 0; c < table->columns.size(); ++c) {
-    finals[table->names[c]] = params.scale() * table->columns[c][n - 1];
-  }
-  s.details = {{"axes", names}, {"final_values", finals}};
-  return s;
+  return combinedSummary(*table, params, path, names);
 }
 
 }  // namespace
