@@ -182,6 +182,56 @@ Result<void> ontoTimeBase(const io::LogTable& t, const ChannelMap& map, std::siz
   return {};
 }
 
+// One mapped column scaled to SI (the spec's scale, else its unit's), recorded in `channels`
+// under `role`.
+Result<MappedColumn> mappedColumn(const io::LogTable& t, const ChannelSpec& spec,
+                                  const std::string& role, bool is_time, nlohmann::json& channels) {
+  auto index = findColumn(t, spec.column);
+  if (!index) return fail(index.error());
+  const io::LogColumn& col = t.columns[*index];
+  if (is_time && col.time_column && *col.time_column != *index) {
+    return fail(ErrorCode::kInvalidArgument,
+                "column \"" + col.name +
+                    "\" is a channel, not a time column; its time column is \"" +
+                    t.columns[*col.time_column].name + "\"");
+  }
+  double scale = 1.0;
+  if (spec.scale) {
+    scale = *spec.scale;
+  } else {
+    auto s = unitScale(col.unit, is_time);
+    if (!s) return fail(s.error().withContext("column \"" + col.name + "\""));
+    scale = *s;
+  }
+  channels[role] = {
+      {"column", col.name}, {"index", *index + 1}, {"unit", col.unit}, {"scale", scale}};
+  MappedColumn out{*index, col.values, 0};
+  for (double& x : out.values) x *= scale;
+  return out;
+}
+
+// What `log compare` would refuse is not stored (the one rule: common/sampled_series.hpp).
+Result<void> refuseWhatCompareRefuses(const io::LogTable& t, const ChannelMap& map) {
+  auto check = checkMappedColumns(t, map, 1);
+  if (!check) return fail(check.error());
+  if (check->ok()) return {};
+  const std::string more =
+      check->total > 1 ? "; " + std::to_string(check->total) + " such cells (--preview lists them)"
+                       : "";
+  return fail(ErrorCode::kInvalidArgument,
+              check->findings.front().message +
+                  ": a measurement needs finite values and strictly increasing times" + more);
+}
+
+// The sample period when every step is within 1e-6 of the mean step, else 0 (non-uniform).
+double uniformStep(const std::vector<double>& tv) {
+  const double dt = (tv.back() - tv.front()) / static_cast<double>(tv.size() - 1);
+  for (std::size_t i = 1; i < tv.size(); ++i) {
+    if (!(std::abs((tv[i] - tv[i - 1]) - dt) <= 1e-6 * dt)) return 0.0;
+  }
+  return dt;
+}
+
 }  // namespace
 
 Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTable& t,
@@ -195,52 +245,17 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
   m.source_hash = checksumString(fnv1a64(source_bytes));
   m.format = std::string(io::logFormatName(t.format));
   nlohmann::json channels = nlohmann::json::object();
-  auto channel = [&](const ChannelSpec& spec, const std::string& role,
-                     bool is_time) -> Result<MappedColumn> {
-    auto index = findColumn(t, spec.column);
-    if (!index) return fail(index.error());
-    const io::LogColumn& col = t.columns[*index];
-    if (is_time && col.time_column && *col.time_column != *index) {
-      return fail(ErrorCode::kInvalidArgument,
-                  "column \"" + col.name +
-                      "\" is a channel, not a time column; its time column is \"" +
-                      t.columns[*col.time_column].name + "\"");
-    }
-    double scale = 1.0;
-    if (spec.scale) {
-      scale = *spec.scale;
-    } else {
-      auto s = unitScale(col.unit, is_time);
-      if (!s) return fail(s.error().withContext("column \"" + col.name + "\""));
-      scale = *s;
-    }
-    channels[role] = {
-        {"column", col.name}, {"index", *index + 1}, {"unit", col.unit}, {"scale", scale}};
-    MappedColumn out{*index, col.values, 0};
-    for (double& x : out.values) x *= scale;
-    return out;
-  };
-  auto time = channel(map.time, "time", true);
+  auto time = mappedColumn(t, map.time, "time", true, channels);
   if (!time) return fail(time.error());
   std::vector<double> tv = std::move(time->values);
   if (tv.size() < 2) return fail(ErrorCode::kInvalidArgument, "the log has fewer than 2 rows");
-  // What `log compare` would refuse is not stored (the one rule: common/sampled_series.hpp).
-  auto check = checkMappedColumns(t, map, 1);
-  if (!check) return fail(check.error());
-  if (!check->ok()) {
-    const std::string more = check->total > 1 ? "; " + std::to_string(check->total) +
-                                                    " such cells (--preview lists them)"
-                                              : "";
-    return fail(ErrorCode::kInvalidArgument,
-                check->findings.front().message +
-                    ": a measurement needs finite values and strictly increasing times" + more);
-  }
+  if (auto ok = refuseWhatCompareRefuses(t, map); !ok) return fail(ok.error());
   // The position channels, on the time column's base (resampled when allowed).
   std::vector<std::pair<const char*, MappedColumn>> mapped;
   std::size_t lo = 0, hi = tv.size();
   for (auto [spec, role] : {std::pair{&map.motor, "motor_pos"}, std::pair{&map.load, "load_pos"}}) {
     if (!*spec) continue;
-    auto v = channel(**spec, role, false);
+    auto v = mappedColumn(t, **spec, role, false, channels);
     if (!v) return fail(v.error());
     if (auto r = ontoTimeBase(t, map, time->index, tv, role, *v, channels[role]); !r) {
       return fail(r.error());
@@ -255,12 +270,8 @@ Result<MeasurementRecord> makeMeasurement(std::int64_t run_id, const io::LogTabl
   }
   tv = std::vector<double>(tv.begin() + static_cast<std::ptrdiff_t>(lo),
                            tv.begin() + static_cast<std::ptrdiff_t>(hi));
-  const double dt = (tv.back() - tv.front()) / static_cast<double>(tv.size() - 1);
-  bool uniform = true;
-  for (std::size_t i = 1; i < tv.size() && uniform; ++i) {
-    uniform = std::abs((tv[i] - tv[i - 1]) - dt) <= 1e-6 * dt;
-  }
-  const double series_dt = uniform ? dt : 0.0;
+  const double series_dt = uniformStep(tv);
+  const bool uniform = series_dt != 0.0;
   m.series.push_back({"t", "s", series_dt, tv.front(), tv});
   for (auto& [role, v] : mapped) {
     const auto from = static_cast<std::ptrdiff_t>(lo - v.first);
