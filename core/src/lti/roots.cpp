@@ -46,25 +46,12 @@ Complex polish(const std::vector<double>& c, Complex z, double separation) {
   return z;
 }
 
-}  // namespace
-
-Result<std::vector<Complex>> Polynomial::roots() const {
-  if (auto ok = detail::requireNonZeroPolynomial(*this, "polynomial"); !ok) return fail(ok.error());
-  std::vector<Complex> out;
-  const int n = degree();
-  if (n == 0) return out;
-
-  // Zero coefficients at the low end are exact zero roots: take them out exactly.
-  std::size_t k = 0;
-  while (c_[k] == 0.0) ++k;
-  out.assign(k, Complex(0.0));
-  const std::vector<double> q(c_.begin() + static_cast<std::ptrdiff_t>(k), c_.end());
+// The companion-matrix eigenvalues of q (ascending coefficients, q.back() != 0, degree m >= 1),
+// in the scaled variable x = s/σ: σ the geometric mean of the root magnitudes makes the monic
+// polynomial in x have |constant| = 1, so the companion matrix of a widely spread polynomial (the
+// belt quartic spans 10 decades) is well scaled before Eigen balances it.
+Result<std::vector<Complex>> companionEstimates(const std::vector<double>& q) {
   const int m = static_cast<int>(q.size()) - 1;
-  if (m == 0) return out;
-
-  // s = σ x with σ the geometric mean of the root magnitudes makes the monic polynomial in x have
-  // |constant| = 1, so the companion matrix of a widely spread polynomial (the belt quartic spans
-  // 10 decades) is well scaled before Eigen balances it.
   double sigma = std::exp((std::log(std::abs(q.front())) - std::log(std::abs(q.back()))) / m);
   Eigen::VectorXd scaled(m + 1);
   auto fillScaled = [&] {
@@ -83,15 +70,15 @@ Result<std::vector<Complex>> Polynomial::roots() const {
     }
   }
   scaled(m) = 1.0;
-
   std::vector<Complex> estimates;
   if (m == 1) {
     estimates.emplace_back(-q[0] / q[1], 0.0);
   } else {
     Eigen::PolynomialSolver<double, Eigen::Dynamic> solver;
     solver.compute(scaled);
-    for (Eigen::Index i = 0; i < solver.roots().size(); ++i)
+    for (Eigen::Index i = 0; i < solver.roots().size(); ++i) {
       estimates.push_back(solver.roots()(i) * sigma);
+    }
   }
   for (const Complex& z : estimates) {
     if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) {
@@ -99,9 +86,13 @@ Result<std::vector<Complex>> Polynomial::roots() const {
                   "polynomial roots: the companion eigenvalue iteration did not converge");
     }
   }
+  return estimates;
+}
 
-  // Eigen's real Schur form yields real eigenvalues with imaginary part exactly 0 and complex ones
-  // in exactly conjugate pairs: polish the real ones and the upper halves, mirror the rest.
+// Eigen's real Schur form yields real eigenvalues with imaginary part exactly 0 and complex ones
+// in exactly conjugate pairs: polish the real ones and the upper halves, mirror the rest.
+Result<void> polishInto(const std::vector<double>& q, const std::vector<Complex>& estimates,
+                        std::vector<Complex>& out) {
   std::size_t upper = 0, lower = 0;
   for (std::size_t i = 0; i < estimates.size(); ++i) {
     const Complex z = estimates[i];
@@ -126,6 +117,27 @@ Result<std::vector<Complex>> Polynomial::roots() const {
     return fail(ErrorCode::kInternal,
                 "polynomial roots: complex eigenvalues not in conjugate pairs");
   }
+  return {};
+}
+
+}  // namespace
+
+Result<std::vector<Complex>> Polynomial::roots() const {
+  if (auto ok = detail::requireNonZeroPolynomial(*this, "polynomial"); !ok) return fail(ok.error());
+  std::vector<Complex> out;
+  const int n = degree();
+  if (n == 0) return out;
+
+  // Zero coefficients at the low end are exact zero roots: take them out exactly.
+  std::size_t k = 0;
+  while (c_[k] == 0.0) ++k;
+  out.assign(k, Complex(0.0));
+  const std::vector<double> q(c_.begin() + static_cast<std::ptrdiff_t>(k), c_.end());
+  if (q.size() == 1) return out;
+
+  auto estimates = companionEstimates(q);
+  if (!estimates) return fail(estimates.error());
+  if (auto ok = polishInto(q, *estimates, out); !ok) return fail(ok.error());
   std::sort(out.begin(), out.end(), [](const Complex& a, const Complex& b) {
     return a.real() != b.real() ? a.real() < b.real() : a.imag() < b.imag();
   });
