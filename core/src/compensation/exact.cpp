@@ -42,6 +42,35 @@ Polynomial powGammaFactor(double gamma) {  // (s+γ)⁴
   return lin * lin * lin * lin;
 }
 
+// The pole terms of γ⁴ P(s) / ((s+γ)⁴ s^n R(s)), n = 3 (acceleration jumps) or 4 (jerk); num =
+// γ⁴ P, roots those of R (distinct).
+std::vector<lti::PoleTerm> poleTerms(const Polynomial& num, const Polynomial& R,
+                                     const std::vector<Complex>& roots, double g, int n) {
+  std::vector<lti::PoleTerm> terms;
+  // The 4-fold pole at −γ: coefficients of γ⁴ P(s) / (s^n R(s)) expanded at −γ.
+  std::vector<double> sn(static_cast<std::size_t>(n) + 1, 0.0);
+  sn.back() = 1.0;
+  const Polynomial snR = Polynomial(sn) * R;
+  const auto g_series = seriesDivide(taylorAt(num, Complex(-g)), taylorAt(snR, Complex(-g)), 4);
+  lti::PoleTerm t;
+  t.pole = Complex(-g);
+  t.multiplicity = 4;
+  t.coeffs.resize(4);
+  for (int i = 0; i < 4; ++i) t.coeffs[static_cast<std::size_t>(i)] = g_series[3 - i];
+  terms.push_back(t);
+  // Simple poles at the roots of R (motor target): residue γ⁴P(p) / ((p+γ)⁴ p^n R'(p)).
+  const Polynomial dR = R.derivative();
+  for (const Complex p : roots) {
+    if (p.imag() < 0) continue;  // its conjugate is counted through 2 Re
+    const Complex pg = p + g;
+    Complex pn = p * p * p;
+    if (n == 4) pn *= p;
+    const Complex res = num.evaluate(p) / (pg * pg * pg * pg * pn * dR.evaluate(p));
+    terms.push_back(lti::PoleTerm{p, 1, {res}});
+  }
+  return terms;
+}
+
 }  // namespace
 
 lti::TransferFunction Compensator::transferFunction() const {
@@ -106,32 +135,6 @@ Result<ExactResponse> ExactResponse::make(const Compensator& f,
       }
     }
   }
-  const Polynomial dR = f.R.derivative();
-  // The pole terms of γ⁴ P(s) / ((s+γ)⁴ s^n R(s)), n = 3 (acceleration jumps) or 4 (jerk).
-  auto poleTerms = [&](int n) {
-    std::vector<lti::PoleTerm> terms;
-    // The 4-fold pole at −γ: coefficients of γ⁴ P(s) / (s^n R(s)) expanded at −γ.
-    std::vector<double> sn(static_cast<std::size_t>(n) + 1, 0.0);
-    sn.back() = 1.0;
-    const Polynomial snR = Polynomial(sn) * f.R;
-    const auto g_series = seriesDivide(taylorAt(num, Complex(-g)), taylorAt(snR, Complex(-g)), 4);
-    lti::PoleTerm t;
-    t.pole = Complex(-g);
-    t.multiplicity = 4;
-    t.coeffs.resize(4);
-    for (int i = 0; i < 4; ++i) t.coeffs[static_cast<std::size_t>(i)] = g_series[3 - i];
-    terms.push_back(t);
-    // Simple poles at the roots of R (motor target): residue γ⁴P(p) / ((p+γ)⁴ p^n R'(p)).
-    for (const Complex p : *roots) {
-      if (p.imag() < 0) continue;  // its conjugate is counted through 2 Re
-      const Complex pg = p + g;
-      Complex pn = p * p * p;
-      if (n == 4) pn *= p;
-      const Complex res = num.evaluate(p) / (pg * pg * pg * pg * pn * dR.evaluate(p));
-      terms.push_back(lti::PoleTerm{p, 1, {res}});
-    }
-    return terms;
-  };
   // The derivative coefficients c^(d), exactly as transient() forms them.
   auto derivatives = [](const std::vector<lti::PoleTerm>& terms) {
     std::vector<DerivativeCoeffs> out_d;
@@ -149,9 +152,9 @@ Result<ExactResponse> ExactResponse::make(const Compensator& f,
     }
     return out_d;
   };
-  out.terms_ = poleTerms(3);
+  out.terms_ = poleTerms(num, f.R, *roots, g, 3);
   out.derivatives_ = derivatives(out.terms_);
-  out.jerk_terms_ = poleTerms(4);
+  out.jerk_terms_ = poleTerms(num, f.R, *roots, g, 4);
   out.jerk_derivatives_ = derivatives(out.jerk_terms_);
   return out;
 }
