@@ -140,9 +140,12 @@ ExperimentLog::~ExperimentLog() = default;
 const std::filesystem::path& ExperimentLog::path() const { return impl_->path; }
 int ExperimentLog::openedSchemaVersion() const { return impl_->opened_version; }
 
-Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
-                                          const OpenOptions& options) {
-  if (auto r = options.validate(); !r) return fail(r.error());
+namespace {
+
+// What the file is before SQLite sees it: a folder or a 0-byte file is refused with what to do; an
+// existing log is probed (its schema version into opened_version); a missing one gets its folder.
+Result<void> prepareFile(const std::filesystem::path& path, const OpenOptions& options,
+                         int& opened_version) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   const bool exists = std::filesystem::exists(status);
@@ -162,14 +165,11 @@ Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
                     " is empty (0 bytes), not an experiment log (a truncated copy? restore a "
                     "backup); `log add` makes a new log in an empty or missing file");
   }
-  auto impl = std::make_unique<Impl>();
-  impl->path = path;
-  impl->read_only = options.read_only;
   if (exists && size > 0) {
     auto p = probe(path, options.busy_timeout_ms);
     if (!p) return fail(p.error());
     if (auto r = checkProbe(path, *p); !r) return fail(r.error());
-    impl->opened_version = static_cast<int>(p->user_version);
+    opened_version = static_cast<int>(p->user_version);
   } else if (!exists) {
     if (!options.create || options.read_only) {
       return fail(
@@ -186,6 +186,44 @@ Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
       }
     }
   }
+  return {};
+}
+
+// WAL, full sync, foreign keys; the quick check when asked.
+Result<void> configureConnection(sql::Db& db, const std::filesystem::path& path,
+                                 const OpenOptions& options) {
+  sqlite3_busy_timeout(db.get(), options.busy_timeout_ms);
+  if (!options.read_only) {
+    auto mode = db.queryTexts("PRAGMA journal_mode = WAL");
+    if (!mode) return fail(sql::namingFile(mode.error(), path));
+    if (mode->empty() || (*mode)[0] != "wal") {
+      return fail(ErrorCode::kIo, path.string() + ": cannot switch to WAL journal mode");
+    }
+  }
+  if (auto r = db.exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;"); !r) {
+    return fail(sql::namingFile(r.error(), path));
+  }
+  if (options.quick_check) {
+    auto qc = db.queryTexts("PRAGMA quick_check");
+    if (!qc) return fail(sql::namingFile(qc.error(), path));
+    if (qc->size() != 1 || (*qc)[0] != "ok") {
+      std::string first = qc->empty() ? "no answer" : (*qc)[0];
+      return fail(ErrorCode::kCorrupt, path.string() + ": quick_check failed (" + first +
+                                           "); restore a backup or run `log check`");
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
+                                          const OpenOptions& options) {
+  if (auto r = options.validate(); !r) return fail(r.error());
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  impl->read_only = options.read_only;
+  if (auto r = prepareFile(path, options, impl->opened_version); !r) return fail(r.error());
   if (options.read_only && impl->opened_version < kSchemaVersion) {
     return fail(ErrorCode::kVersion, path.string() + " has schema version " +
                                          std::to_string(impl->opened_version) +
@@ -195,26 +233,7 @@ Result<ExperimentLog> ExperimentLog::open(const std::filesystem::path& path,
       options.read_only ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   auto db = sql::Db::open(path, flags);
   if (!db) return fail(db.error());
-  sqlite3_busy_timeout(db->get(), options.busy_timeout_ms);
-  if (!options.read_only) {
-    auto mode = db->queryTexts("PRAGMA journal_mode = WAL");
-    if (!mode) return fail(sql::namingFile(mode.error(), path));
-    if (mode->empty() || (*mode)[0] != "wal") {
-      return fail(ErrorCode::kIo, path.string() + ": cannot switch to WAL journal mode");
-    }
-  }
-  if (auto r = db->exec("PRAGMA synchronous = FULL; PRAGMA foreign_keys = ON;"); !r) {
-    return fail(sql::namingFile(r.error(), path));
-  }
-  if (options.quick_check) {
-    auto qc = db->queryTexts("PRAGMA quick_check");
-    if (!qc) return fail(sql::namingFile(qc.error(), path));
-    if (qc->size() != 1 || (*qc)[0] != "ok") {
-      std::string first = qc->empty() ? "no answer" : (*qc)[0];
-      return fail(ErrorCode::kCorrupt, path.string() + ": quick_check failed (" + first +
-                                           "); restore a backup or run `log check`");
-    }
-  }
+  if (auto r = configureConnection(*db, path, options); !r) return fail(r.error());
   if (!options.read_only && impl->opened_version < kSchemaVersion) {
     if (auto r = detail::migrate(*db); !r) return fail(sql::namingFile(r.error(), path));
   }
