@@ -68,41 +68,7 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
 
   auto* form = new QFormLayout;
   const std::optional<storage::ChannelSpec> specs[3] = {guess.time, guess.motor, guess.load};
-  for (int ch = 0; ch < 3; ++ch) {
-    columns_[ch] = new QComboBox(this);
-    if (ch > 0) columns_[ch]->addItem(tr("(none)"), -1);
-    for (std::size_t i = 0; i < table.columns.size(); ++i) {
-      columns_[ch]->addItem(columnLabel(table.columns[i]), static_cast<int>(i));
-    }
-    if (specs[ch]) {
-      auto index = storage::findColumn(table, specs[ch]->column);
-      if (index) columns_[ch]->setCurrentIndex(columns_[ch]->findData(static_cast<int>(*index)));
-    } else {
-      columns_[ch]->setCurrentIndex(0);
-    }
-    scales_[ch] = new QLineEdit(this);
-    scales_[ch]->setPlaceholderText(tr("from the unit"));
-    scales_[ch]->setToolTip(ch == 0 ? tr("Factor from the column's values to seconds")
-                                    : tr("Factor from the column's values to radians"));
-    if (specs[ch] && specs[ch]->scale)
-      scales_[ch]->setText(QString::number(*specs[ch]->scale, 'g', 12));
-    hints_[ch] = new QLabel(this);
-    auto* row = new QHBoxLayout;
-    row->addWidget(columns_[ch], 2);
-    row->addWidget(new QLabel(tr("× scale"), this));
-    row->addWidget(scales_[ch], 1);
-    row->addWidget(hints_[ch], 2);
-    form->addRow(tr(kChannelNames[ch]) + QLatin1Char(':'), row);
-    connect(columns_[ch], &QComboBox::currentIndexChanged, this, [this, ch] {
-      updateHint(ch);
-      updateFindings();
-    });
-    connect(scales_[ch], &QLineEdit::textChanged, this, [this, ch] {
-      updateHint(ch);
-      updateFindings();
-    });
-    updateHint(ch);
-  }
+  for (int ch = 0; ch < 3; ++ch) addChannelRow(form, ch, specs[ch]);
 
   const bool bases = std::any_of(table.columns.begin(), table.columns.end(),
                                  [](const io::LogColumn& c) { return c.time_column.has_value(); });
@@ -138,6 +104,43 @@ ImportDialog::ImportDialog(const QString& file, const io::LogTable& table,
   layout->addWidget(findings_);
   layout->addWidget(buttons);
   resize(820, 560);
+}
+
+void ImportDialog::addChannelRow(QFormLayout* form, int ch,
+                                 const std::optional<storage::ChannelSpec>& spec) {
+  const io::LogTable& table = table_;
+  columns_[ch] = new QComboBox(this);
+  if (ch > 0) columns_[ch]->addItem(tr("(none)"), -1);
+  for (std::size_t i = 0; i < table.columns.size(); ++i) {
+    columns_[ch]->addItem(columnLabel(table.columns[i]), static_cast<int>(i));
+  }
+  if (spec) {
+    auto index = storage::findColumn(table, spec->column);
+    if (index) columns_[ch]->setCurrentIndex(columns_[ch]->findData(static_cast<int>(*index)));
+  } else {
+    columns_[ch]->setCurrentIndex(0);
+  }
+  scales_[ch] = new QLineEdit(this);
+  scales_[ch]->setPlaceholderText(tr("from the unit"));
+  scales_[ch]->setToolTip(ch == 0 ? tr("Factor from the column's values to seconds")
+                                  : tr("Factor from the column's values to radians"));
+  if (spec && spec->scale) scales_[ch]->setText(QString::number(*spec->scale, 'g', 12));
+  hints_[ch] = new QLabel(this);
+  auto* row = new QHBoxLayout;
+  row->addWidget(columns_[ch], 2);
+  row->addWidget(new QLabel(tr("× scale"), this));
+  row->addWidget(scales_[ch], 1);
+  row->addWidget(hints_[ch], 2);
+  form->addRow(tr(kChannelNames[ch]) + QLatin1Char(':'), row);
+  connect(columns_[ch], &QComboBox::currentIndexChanged, this, [this, ch] {
+    updateHint(ch);
+    updateFindings();
+  });
+  connect(scales_[ch], &QLineEdit::textChanged, this, [this, ch] {
+    updateHint(ch);
+    updateFindings();
+  });
+  updateHint(ch);
 }
 
 QTableWidget* ImportDialog::makePreview(const io::LogTable& table) {

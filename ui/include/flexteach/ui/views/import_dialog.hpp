@@ -17,6 +17,7 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QTableWidget;
+class QFormLayout;
 
 namespace flexteach::ui {
 
@@ -40,6 +41,8 @@ class ImportDialog : public QDialog {
 
  private:
   QTableWidget* makePreview(const io::LogTable& table);  // the first rows, read-only
+  // The row of channel ch (0 time, 1 motor, 2 load): column, scale and the unit hint.
+  void addChannelRow(QFormLayout* form, int ch, const std::optional<storage::ChannelSpec>& spec);
   void updateHint(int channel);
   void updateFindings();
 
