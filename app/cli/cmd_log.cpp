@@ -97,6 +97,120 @@ int runCompare(const LogOptions& o) {
   return kExitOk;
 }
 
+int runList(storage::ExperimentLog& lg, const LogOptions& opts) {
+  storage::RunFilter f;
+  f.text = opts.text;
+  if (!opts.tag.empty()) f.tag = opts.tag;
+  if (!opts.kind.empty()) f.kind = opts.kind;
+  if (!opts.from.empty()) f.from = opts.from;
+  if (!opts.to.empty()) f.to = opts.to;
+  f.trash = opts.trash ? storage::TrashFilter::kOnly : storage::TrashFilter::kExclude;
+  f.limit = opts.limit;
+  auto runs = lg.listRuns(f);
+  if (!runs) return reportError(runs.error());
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : *runs) out.push_back(storage::toJson(r));
+  printJson(out);
+  return kExitOk;
+}
+
+int runShow(storage::ExperimentLog& lg, const LogOptions& opts) {
+  auto run = lg.loadRun(opts.id, true);
+  if (!run) return reportError(run.error());
+  nlohmann::json j = storage::toJson(*run);
+  nlohmann::json ms = nlohmann::json::array();
+  auto measured = lg.listMeasurements(opts.id);
+  if (!measured) return reportError(measured.error());
+  for (const auto& m : *measured) ms.push_back(storage::toJson(m));
+  j["measurements"] = ms;
+  // The series checks of `log check` on this run and its measurements: a damaged series or
+  // an unusable time axis fails the command (exit 1) as it fails check.
+  auto verified = lg.checkRun(opts.id);
+  if (!verified) return reportError(verified.error());
+  if (!verified->ok) {
+    std::string what;
+    for (const auto& c : verified->corrupt) what += (what.empty() ? "" : "; ") + c.message;
+    return reportError(Error{ErrorCode::kCorrupt, what});
+  }
+  printJson(j);
+  return kExitOk;
+}
+
+int runCheck(storage::ExperimentLog& lg, const LogOptions&) {
+  auto r = lg.check();
+  if (!r) return reportError(r.error());
+  printJson(storage::toJson(*r));
+  return r->ok ? kExitOk : kExitFailed;
+}
+
+int runBackup(storage::ExperimentLog& lg, const LogOptions& opts) {
+  auto r = lg.backup(opts.file);
+  if (!r) return reportError(r.error());
+  printJson({{"backup", opts.file}, {"from", lg.path().string()}});
+  return kExitOk;
+}
+
+int runTrash(storage::ExperimentLog& lg, const LogOptions& opts) {
+  auto r = lg.trashRun(opts.id);
+  if (!r) return reportError(r.error());
+  printJson({{"trashed", opts.id}});
+  return kExitOk;
+}
+
+int runRestore(storage::ExperimentLog& lg, const LogOptions& opts) {
+  auto r = lg.restoreRun(opts.id);
+  if (!r) return reportError(r.error());
+  printJson({{"restored", opts.id}});
+  return kExitOk;
+}
+
+int runEmptyTrash(storage::ExperimentLog& lg, const LogOptions&) {
+  auto n = lg.emptyTrash();
+  if (!n) return reportError(n.error());
+  printJson({{"deleted", *n}});
+  return kExitOk;
+}
+
+// What a subcommand's callback sets: the action run after parsing, with or without the log open.
+struct LogCallbacks {
+  Action& action;
+  std::shared_ptr<LogOptions> o;
+  [[nodiscard]] std::function<void()> plain(std::function<int(const LogOptions&)> f) const {
+    return [&a = action, o = o, f] { a = [o, f] { return f(*o); }; };
+  }
+  [[nodiscard]] std::function<void()> withDb(
+      std::function<int(storage::ExperimentLog&, const LogOptions&)> f) const {
+    return plain([f](const LogOptions& opts) -> int {
+      auto lg = openLog(opts);
+      if (!lg) return reportError(lg.error());
+      return f(*lg, opts);
+    });
+  }
+};
+
+void registerLogMaintenance(CLI::App* log, const LogCallbacks& cb) {
+  const std::shared_ptr<LogOptions>& o = cb.o;
+  CLI::App* check = log->add_subcommand(
+      "check",
+      "Integrity check: SQLite integrity_check, foreign keys, every series' checksum and time "
+      "axis (dt, t0, a measurement's sample times). Exit 1 when anything is wrong.");
+  check->callback(cb.withDb(runCheck));
+
+  CLI::App* backup = log->add_subcommand(
+      "backup", "Write a consistent copy (SQLite online backup; safe while others write).");
+  backup->add_option("file", o->file, "destination file")->required();
+  backup->callback(cb.withDb(runBackup));
+
+  CLI::App* trash = log->add_subcommand("trash", "Move a run to the trash (see list --trash).");
+  trash->add_option("id", o->id, "run id")->required();
+  trash->callback(cb.withDb(runTrash));
+  CLI::App* restore = log->add_subcommand("restore", "Take a run out of the trash.");
+  restore->add_option("id", o->id, "run id")->required();
+  restore->callback(cb.withDb(runRestore));
+  CLI::App* empty = log->add_subcommand("empty-trash", "Delete the trashed runs for good.");
+  empty->callback(cb.withDb(runEmptyTrash));
+}
+
 }  // namespace
 
 void registerLog(CLI::App& app, Action& action) {
@@ -110,16 +224,7 @@ void registerLog(CLI::App& app, Action& action) {
                   "database file (`log add` creates it when missing or empty; every other "
                   "command needs an existing log)");
   log->require_subcommand(1);
-  auto set = [&action, o](std::function<int(const LogOptions&)> f) {
-    return [&action, o, f] { action = [o, f] { return f(*o); }; };
-  };
-  auto with_db = [o, set](std::function<int(storage::ExperimentLog&, const LogOptions&)> f) {
-    return set([f](const LogOptions& opts) -> int {
-      auto lg = openLog(opts);
-      if (!lg) return reportError(lg.error());
-      return f(*lg, opts);
-    });
-  };
+  const LogCallbacks cb{action, o};
 
   CLI::App* add = log->add_subcommand(
       "add",
@@ -131,7 +236,7 @@ void registerLog(CLI::App& app, Action& action) {
   add->add_option("--name", o->name, "run name (default: the project's)");
   add->add_option("--notes", o->notes, "notes");
   add->add_option("--tag", o->tags, "tag (repeatable)");
-  add->callback(set(runAdd));
+  add->callback(cb.plain(runAdd));
 
   CLI::App* list = log->add_subcommand("list", "List runs, newest first (JSON array).");
   list->add_option("--text", o->text, "substring of name, notes or a tag (case-insensitive)");
@@ -142,22 +247,7 @@ void registerLog(CLI::App& app, Action& action) {
   list->add_flag("--trash", o->trash, "list the trash instead");
   list->add_option("--limit", o->limit, "at most N runs")->check(CLI::NonNegativeNumber);
   list->add_flag("--json", o->json, "JSON output (the default)");
-  list->callback(with_db([](storage::ExperimentLog& lg, const LogOptions& opts) -> int {
-    storage::RunFilter f;
-    f.text = opts.text;
-    if (!opts.tag.empty()) f.tag = opts.tag;
-    if (!opts.kind.empty()) f.kind = opts.kind;
-    if (!opts.from.empty()) f.from = opts.from;
-    if (!opts.to.empty()) f.to = opts.to;
-    f.trash = opts.trash ? storage::TrashFilter::kOnly : storage::TrashFilter::kExclude;
-    f.limit = opts.limit;
-    auto runs = lg.listRuns(f);
-    if (!runs) return reportError(runs.error());
-    nlohmann::json out = nlohmann::json::array();
-    for (const auto& r : *runs) out.push_back(storage::toJson(r));
-    printJson(out);
-    return kExitOk;
-  }));
+  list->callback(cb.withDb(runList));
 
   CLI::App* show = log->add_subcommand(
       "show",
@@ -166,33 +256,13 @@ void registerLog(CLI::App& app, Action& action) {
       "(exit 1 when one fails).");
   show->add_option("id", o->id, "run id")->required();
   show->add_flag("--json", o->json, "JSON output (the default)");
-  show->callback(with_db([](storage::ExperimentLog& lg, const LogOptions& opts) -> int {
-    auto run = lg.loadRun(opts.id, true);
-    if (!run) return reportError(run.error());
-    nlohmann::json j = storage::toJson(*run);
-    nlohmann::json ms = nlohmann::json::array();
-    auto measured = lg.listMeasurements(opts.id);
-    if (!measured) return reportError(measured.error());
-    for (const auto& m : *measured) ms.push_back(storage::toJson(m));
-    j["measurements"] = ms;
-    // The series checks of `log check` on this run and its measurements: a damaged series or
-    // an unusable time axis fails the command (exit 1) as it fails check.
-    auto verified = lg.checkRun(opts.id);
-    if (!verified) return reportError(verified.error());
-    if (!verified->ok) {
-      std::string what;
-      for (const auto& c : verified->corrupt) what += (what.empty() ? "" : "; ") + c.message;
-      return reportError(Error{ErrorCode::kCorrupt, what});
-    }
-    printJson(j);
-    return kExitOk;
-  }));
+  show->callback(cb.withDb(runShow));
 
   CLI::App* series = log->add_subcommand("series", "Write one series of a run as CSV (t, value).");
   series->add_option("id", o->id, "run id")->required();
   series->add_option("name", o->series, "series name (see `log show`)")->required();
   series->add_option("--csv", o->csv, "output file, %.17g")->required();
-  series->callback(set(runSeries));
+  series->callback(cb.plain(runSeries));
 
   registerLogImport(log, action, o);
 
@@ -207,52 +277,9 @@ void registerLog(CLI::App& app, Action& action) {
   compare->add_option("--max-offset", o->max_offset, "bound of the offset search, s (0 … 10)")
       ->capture_default_str();
   compare->add_flag("--json", o->json, "JSON output (the default)");
-  compare->callback(set(runCompare));
+  compare->callback(cb.plain(runCompare));
 
-  CLI::App* check = log->add_subcommand(
-      "check",
-      "Integrity check: SQLite integrity_check, foreign keys, every series' checksum and time "
-      "axis (dt, t0, a measurement's sample times). Exit 1 when anything is wrong.");
-  check->callback(with_db([](storage::ExperimentLog& lg, const LogOptions&) -> int {
-    auto r = lg.check();
-    if (!r) return reportError(r.error());
-    printJson(storage::toJson(*r));
-    return r->ok ? kExitOk : kExitFailed;
-  }));
-
-  CLI::App* backup = log->add_subcommand(
-      "backup", "Write a consistent copy (SQLite online backup; safe while others write).");
-  backup->add_option("file", o->file, "destination file")->required();
-  backup->callback(with_db([](storage::ExperimentLog& lg, const LogOptions& opts) -> int {
-    auto r = lg.backup(opts.file);
-    if (!r) return reportError(r.error());
-    printJson({{"backup", opts.file}, {"from", lg.path().string()}});
-    return kExitOk;
-  }));
-
-  CLI::App* trash = log->add_subcommand("trash", "Move a run to the trash (see list --trash).");
-  trash->add_option("id", o->id, "run id")->required();
-  trash->callback(with_db([](storage::ExperimentLog& lg, const LogOptions& opts) -> int {
-    auto r = lg.trashRun(opts.id);
-    if (!r) return reportError(r.error());
-    printJson({{"trashed", opts.id}});
-    return kExitOk;
-  }));
-  CLI::App* restore = log->add_subcommand("restore", "Take a run out of the trash.");
-  restore->add_option("id", o->id, "run id")->required();
-  restore->callback(with_db([](storage::ExperimentLog& lg, const LogOptions& opts) -> int {
-    auto r = lg.restoreRun(opts.id);
-    if (!r) return reportError(r.error());
-    printJson({{"restored", opts.id}});
-    return kExitOk;
-  }));
-  CLI::App* empty = log->add_subcommand("empty-trash", "Delete the trashed runs for good.");
-  empty->callback(with_db([](storage::ExperimentLog& lg, const LogOptions&) -> int {
-    auto n = lg.emptyTrash();
-    if (!n) return reportError(n.error());
-    printJson({{"deleted", *n}});
-    return kExitOk;
-  }));
+  registerLogMaintenance(log, cb);
 }
 
 }  // namespace flexteach::cli
