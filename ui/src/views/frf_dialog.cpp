@@ -41,15 +41,11 @@ FrfDialog::FrfDialog(FrfPresenter* presenter, QWidget* parent)
     free_[i]->setChecked(i < 4);
     free_grid->addWidget(free_[i], i / 3, 1 + i % 3);
   }
-  fit_ = new QPushButton(tr("Fit"), this);
-  cancel_ = new QPushButton(tr("Cancel"), this);
-  cancel_->setEnabled(false);
-  progress_ = new QProgressBar(this);
-  progress_->setRange(0, 1);
-  auto* run_row = new QHBoxLayout;
-  run_row->addWidget(fit_);
-  run_row->addWidget(cancel_);
-  run_row->addWidget(progress_, 1);
+  const views::RunRow row = views::makeRunRow(this, tr("Fit"));
+  fit_ = row.run;
+  cancel_ = row.cancel;
+  progress_ = row.progress;
+  QHBoxLayout* run_row = row.layout;
 
   table_ = views::makeResultTable(
       this, QStringLiteral("frfTable"),

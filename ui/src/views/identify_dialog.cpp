@@ -83,18 +83,13 @@ QFormLayout* IdentifyDialog::buildForm() {
     free_grid->addWidget(free_[i], i / 3, i % 3);
   }
   form->addRow(tr("Fit"), free_grid);
-  fit_ = new QPushButton(tr("Fit"), this);
+  const views::RunRow row = views::makeRunRow(this, tr("Fit"));
+  fit_ = row.run;
   fit_->setEnabled(false);
-  cancel_ = new QPushButton(tr("Cancel"), this);
-  cancel_->setEnabled(false);
-  progress_ = new QProgressBar(this);
-  progress_->setRange(0, 1);
+  cancel_ = row.cancel;
+  progress_ = row.progress;
   progress_->setValue(0);
-  auto* run_row = new QHBoxLayout;
-  run_row->addWidget(fit_);
-  run_row->addWidget(cancel_);
-  run_row->addWidget(progress_, 1);
-  form->addRow(run_row);
+  form->addRow(row.layout);
   return form;
 }
 

@@ -73,18 +73,13 @@ QWidget* StudyDialog::buildSettings() {
   } else {
     buildRobustnessForm(form);
   }
-  run_ = new QPushButton(tr("Run"), this);
+  const views::RunRow row = views::makeRunRow(this, tr("Run"));
+  run_ = row.run;
   run_->setDefault(true);
-  cancel_ = new QPushButton(tr("Cancel"), this);
-  cancel_->setEnabled(false);
-  progress_ = new QProgressBar(this);
-  progress_->setRange(0, 1);
+  cancel_ = row.cancel;
+  progress_ = row.progress;
   progress_->setValue(0);
-  auto* run_row = new QHBoxLayout;
-  run_row->addWidget(run_);
-  run_row->addWidget(cancel_);
-  run_row->addWidget(progress_, 1);
-  form->addRow(run_row);
+  form->addRow(row.layout);
   return settings;
 }
 

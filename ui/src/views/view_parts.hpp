@@ -1,11 +1,13 @@
 #pragma once
-// Parts the dialogs build the same way: a read-only result table and a selectable, wrapping
-// summary label of a few lines. One place, so every dialog's tables and summaries look and
-// behave alike.
+// Parts the dialogs build the same way: a read-only result table, a selectable, wrapping
+// summary label of a few lines, the layout and the row that runs the study. One place, so every
+// dialog's tables and summaries look and behave alike.
 #include <QBoxLayout>
 #include <QDialog>
 #include <QHeaderView>
 #include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QString>
 #include <QStringList>
 #include <QTableWidget>
@@ -47,6 +49,28 @@ inline void layOutStudyDialog(QDialog* dialog, QLayout* left, QLayout* plots, QW
   layout->addLayout(body, 1);
   layout->addWidget(summary);
   layout->addLayout(buttons);
+}
+
+// The row that starts a study: its button, Cancel (disabled until it runs) and the progress bar
+// (range 0 … 1 until the study says how many steps it has) taking the rest of the width.
+struct RunRow {
+  QPushButton* run = nullptr;
+  QPushButton* cancel = nullptr;
+  QProgressBar* progress = nullptr;
+  QHBoxLayout* layout = nullptr;
+};
+inline RunRow makeRunRow(QWidget* parent, const QString& run_text) {
+  RunRow r;
+  r.run = new QPushButton(run_text, parent);
+  r.cancel = new QPushButton(QObject::tr("Cancel"), parent);
+  r.cancel->setEnabled(false);
+  r.progress = new QProgressBar(parent);
+  r.progress->setRange(0, 1);
+  r.layout = new QHBoxLayout;
+  r.layout->addWidget(r.run);
+  r.layout->addWidget(r.cancel);
+  r.layout->addWidget(r.progress, 1);
+  return r;
 }
 
 }  // namespace flexteach::ui::views
