@@ -178,6 +178,24 @@ double legend(Pages& pg, const PlotSpec& spec, bool paint) {
   return y + line_h + 4;
 }
 
+// Draws the plot at the page's position, pg.width() × h. The plot adapts its labels to the panel
+// height after its layout: it is laid out once at this size (into a scratch image) first, so that
+// the margins fit the labels drawn.
+void drawPlot(Pages& pg, PlotPanel& panel, double h) {
+  QImage scratch(int(pg.width()), int(h), QImage::Format_ARGB32_Premultiplied);
+  scratch.setDotsPerMeterX(int(std::lround(kDpi / 0.0254)));
+  scratch.setDotsPerMeterY(int(std::lround(kDpi / 0.0254)));
+  {
+    QCPPainter layout_pass(&scratch);
+    panel.plot()->toPainter(&layout_pass, int(pg.width()), int(h));
+  }
+  QCPPainter* p = pg.painter();
+  p->save();
+  p->translate(pg.left(), pg.y());
+  panel.plot()->toPainter(p, int(pg.width()), int(h));
+  p->restore();
+}
+
 // The plot pages, drawn by a PlotPanel as vectors; every panel has the same height.
 void plotPages(Pages& pg, const ReportContent& c, PlotPanel* panel) {
   const auto& panels = c.plots.panels;
@@ -199,20 +217,7 @@ void plotPages(Pages& pg, const ReportContent& c, PlotPanel* panel) {
       for (std::size_t i = 0; i < panels.size(); ++i) {
         panel->setPanelVisible(panels[i].id, i >= first && i < last);
       }
-      // The plot adapts its labels to the panel height after its layout: lay it out once at
-      // this size (into a scratch image), so that the margins fit the labels drawn.
-      QImage scratch(int(pg.width()), int(h), QImage::Format_ARGB32_Premultiplied);
-      scratch.setDotsPerMeterX(int(std::lround(kDpi / 0.0254)));
-      scratch.setDotsPerMeterY(int(std::lround(kDpi / 0.0254)));
-      {
-        QCPPainter layout_pass(&scratch);
-        panel->plot()->toPainter(&layout_pass, int(pg.width()), int(h));
-      }
-      QCPPainter* p = pg.painter();
-      p->save();
-      p->translate(pg.left(), pg.y());
-      panel->plot()->toPainter(p, int(pg.width()), int(h));
-      p->restore();
+      drawPlot(pg, *panel, h);
     }
     pg.skip(h);
   }
@@ -231,18 +236,7 @@ void bodePages(Pages& pg, const ReportContent& c, const std::vector<PlotPanel*>&
     const double h = std::min(pg.remaining() - 4, 0.75 * pg.width());
     PlotPanel* panel = i < panels.size() ? panels[i] : nullptr;
     if (panel && pg.painter()) {
-      QImage scratch(int(pg.width()), int(h), QImage::Format_ARGB32_Premultiplied);
-      scratch.setDotsPerMeterX(int(std::lround(kDpi / 0.0254)));
-      scratch.setDotsPerMeterY(int(std::lround(kDpi / 0.0254)));
-      {
-        QCPPainter layout_pass(&scratch);
-        panel->plot()->toPainter(&layout_pass, int(pg.width()), int(h));
-      }
-      QCPPainter* p = pg.painter();
-      p->save();
-      p->translate(pg.left(), pg.y());
-      panel->plot()->toPainter(p, int(pg.width()), int(h));
-      p->restore();
+      drawPlot(pg, *panel, h);
     }
     pg.skip(h);
   }
