@@ -114,7 +114,8 @@ void registerIdentify(CLI::App& app, Action& action) {
   cmd->add_option("--map", o->map,
                   "time=COL,input=COL,motor=COL,load=COL (name or #number; default: guessed)");
   cmd->add_option("--free", o->free, "free parameters: J_M,J_L,K_L,D_L[,Kp,Kv]");
-  cmd->add_option("--max-offset", o->max_offset, "s, bound of the offset search (0.02)");
+  cmd->add_option("--max-offset", o->max_offset, "s, bound of the offset search")
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_option("--out", o->out, "write the project with the identified model here");
   cmd->callback([o, &action] {

@@ -165,11 +165,14 @@ void registerTune(CLI::App& app, Action& action) {
   cmd->add_option("--axis", o->axis,
                   "multi-axis project: the belt axis to tune, synchronised as the multi run "
                   "runs it (set its compensation.gamma)");
-  cmd->add_option("--tolerance", o->params.tolerance, "load settling tolerance [rad] (1e-4)");
+  cmd->add_option("--tolerance", o->params.tolerance, "load settling tolerance [rad]")
+      ->capture_default_str();
   cmd->add_option("--gamma-min", o->params.gamma_min, "scan start [rad/s] (2 / move time)");
   cmd->add_option("--gamma-max", o->params.gamma_max, "scan end [rad/s] (min(0.2π/T, 10 ω_belt))");
-  cmd->add_option("--points", o->params.scan_points, "log-spaced scan points (41)");
-  cmd->add_option("--margin", o->params.margin, "lower every limit by this fraction (0)");
+  cmd->add_option("--points", o->params.scan_points, "log-spaced scan points")
+      ->capture_default_str();
+  cmd->add_option("--margin", o->params.margin, "lower every limit by this fraction")
+      ->capture_default_str();
   cmd->add_option("--max-velocity", o->v, "motor velocity limit [rad/s]");
   cmd->add_option("--max-acceleration", o->a, "motor acceleration limit [rad/s²]");
   cmd->add_option("--max-torque", o->torque, "motor torque limit [N·m]");
@@ -255,13 +258,15 @@ void registerRobustness(CLI::App& app, Action& action) {
                   "runs it");
   cmd->add_option("--param", o->params, "K_L, J_L, D_L, J_M, Kp or Kv; once or twice (K_L)");
   cmd->add_option("--range", o->range, "error range LOW:HIGH in percent (-20:20)");
-  cmd->add_option("--points", o->rp.points, "grid points per parameter (41)");
+  cmd->add_option("--points", o->rp.points, "grid points per parameter")->capture_default_str();
   cmd->add_option("--threshold", o->rp.threshold_ratio,
-                  "band threshold, fraction of the uncompensated residual (0.05)");
-  cmd->add_option("--monte-carlo", o->rp.monte_carlo, "Monte Carlo samples (0)");
+                  "band threshold, fraction of the uncompensated residual")
+      ->capture_default_str();
+  cmd->add_option("--monte-carlo", o->rp.monte_carlo, "Monte Carlo samples")->capture_default_str();
   cmd->add_option("--mc-param", o->mc_params, "parameters varied by Monte Carlo (K_L J_L D_L J_M)");
-  cmd->add_option("--spread", o->spread_percent, "Monte Carlo uniform error ± percent (10)");
-  cmd->add_option("--seed", o->rp.seed, "Monte Carlo seed (1)");
+  cmd->add_option("--spread", o->spread_percent, "Monte Carlo uniform error ± percent")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->rp.seed, "Monte Carlo seed")->capture_default_str();
   cmd->add_flag(
       "--no-grid", [o](std::int64_t) { o->params.clear(); }, "Monte Carlo only");
   cmd->add_option("--threads", o->rp.threads, "worker threads (0: all cores)");
