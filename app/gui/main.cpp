@@ -12,6 +12,7 @@
 #include <QRegularExpression>
 #include <QTimer>
 #include <iostream>
+#include <optional>
 
 #include "flexteach/common/atomic_file.hpp"
 #include "flexteach/common/process_tuning.hpp"
@@ -55,19 +56,16 @@ int saveReport(flexteach::ui::MainWindow& window, const QString& path) {
   return 0;
 }
 
-}  // namespace
+// What the command line asks for.
+struct GuiOptions {
+  QString project_file, db, output;  // output: the screenshot or report file
+  bool dark = false, report = false, offscreen = false;
+  QSize size{1400, 900};
+};
 
-int main(int argc, char** argv) {
-  // Before anything allocates: every edit reruns the pipeline, whose series then reuse the
-  // previous run's memory instead of faulting in fresh pages (process_tuning.hpp).
-  flexteach::tuneHeapForLargeSeries();
-  QApplication app(argc, argv);
-  QApplication::setApplicationName("FlexTeach");
-  QApplication::setOrganizationName("FlexTeach");
-  QApplication::setApplicationVersion(flexteach::kVersionString);
-  QApplication::setWindowIcon(QIcon(":/icons/flexteach.svg"));
-  QApplication::setDesktopFileName("flexteach");
-
+// Parses the command line (exits on --help/--version); nullopt with a message on stderr for a
+// bad --size.
+std::optional<GuiOptions> parseOptions(const QApplication& app) {
   QCommandLineParser parser;
   parser.setApplicationDescription("FlexTeach: feed-forward commissioning of flexible servo axes");
   parser.addHelpOption();
@@ -85,29 +83,78 @@ int main(int argc, char** argv) {
   parser.addOptions({screenshot, size, dark, db, report});
   parser.process(app);
 
-  const bool to_report = parser.isSet(report);
-  const bool shot = parser.isSet(screenshot) || to_report;
-  QSize window_size(1400, 900);
+  GuiOptions o;
+  o.report = parser.isSet(report);
+  o.offscreen = parser.isSet(screenshot) || o.report;
+  o.output = o.report ? parser.value(report) : parser.value(screenshot);
+  o.dark = parser.isSet(dark);
+  o.db = parser.value(db);
+  if (!parser.positionalArguments().isEmpty()) {
+    o.project_file = QFileInfo(parser.positionalArguments().first()).absoluteFilePath();
+  }
   if (parser.isSet(size)) {
     const auto m = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(parser.value(size));
     if (!m.hasMatch() || m.captured(1).toInt() < 200 || m.captured(2).toInt() < 150) {
       std::cerr << "flexteach: --size must be WxH (at least 200x150), got "
                 << parser.value(size).toStdString() << "\n";
-      return 2;
+      return std::nullopt;
     }
-    window_size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+    o.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
   }
+  return o;
+}
+
+// --screenshot / --report: shows the window offscreen, waits until the run has settled and the
+// experiment log's table has arrived, saves, and returns the exit status.
+int runOffscreen(flexteach::ui::MainWindow& window, const GuiOptions& o) {
+  window.setAttribute(Qt::WA_DontShowOnScreen);
+  window.resize(o.size);
+  window.show();
+  int status = 1;
+  auto* runner = window.runPresenter();
+  // The report carries what an edit's re-run leaves out (a multi project's safe γ).
+  if (o.report) runner->runNow(window.document()->project(), true);
+  bool settled = false;
+  QObject::connect(runner, &flexteach::ui::RunPresenter::settled, &window, [&] { settled = true; });
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, &window, [&] {
+    if (!settled || runner->isBusy() || window.experiments()->presenter()->pending() > 0) return;
+    poll.stop();
+    status = o.report ? saveReport(window, o.output) : saveScreenshot(window, o.output);
+    QApplication::exit(status);
+  });
+  poll.start(20);
+  QTimer::singleShot(120000, &window, [] {
+    std::cerr << "flexteach: the run did not finish within 120 s\n";
+    QApplication::exit(1);
+  });
+  QApplication::exec();
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Before anything allocates: every edit reruns the pipeline, whose series then reuse the
+  // previous run's memory instead of faulting in fresh pages (process_tuning.hpp).
+  flexteach::tuneHeapForLargeSeries();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("FlexTeach");
+  QApplication::setOrganizationName("FlexTeach");
+  QApplication::setApplicationVersion(flexteach::kVersionString);
+  QApplication::setWindowIcon(QIcon(":/icons/flexteach.svg"));
+  QApplication::setDesktopFileName("flexteach");
+  const auto options = parseOptions(app);
+  if (!options) return 2;
   // Screenshots do not depend on (or change) the user's remembered settings.
-  if (shot) QApplication::setOrganizationName("FlexTeach-screenshot");
-  flexteach::ui::applyTheme(
-      parser.isSet(dark) ? flexteach::ui::Theme::kDark
-                         : (shot ? flexteach::ui::Theme::kLight : flexteach::ui::savedTheme()));
+  if (options->offscreen) QApplication::setOrganizationName("FlexTeach-screenshot");
+  flexteach::ui::applyTheme(options->dark ? flexteach::ui::Theme::kDark
+                                          : (options->offscreen ? flexteach::ui::Theme::kLight
+                                                                : flexteach::ui::savedTheme()));
 
   flexteach::io::Project project = flexteach::io::defaultProject();
-  QString project_file;
-  if (!parser.positionalArguments().isEmpty()) {
-    project_file = QFileInfo(parser.positionalArguments().first()).absoluteFilePath();
-    auto loaded = flexteach::io::loadProject(project_file.toStdString());
+  if (!options->project_file.isEmpty()) {
+    auto loaded = flexteach::io::loadProject(options->project_file.toStdString());
     if (!loaded) {
       std::cerr << "flexteach: " << loaded.error().message << "\n";
       return 2;
@@ -115,36 +162,11 @@ int main(int argc, char** argv) {
     project = *loaded;
   }
   flexteach::ui::MainWindow window(project, nullptr, flexteach::ui::pipelineRunFunction(),
-                                   parser.value(db));
-  if (!project_file.isEmpty()) window.document()->linkFile(project_file);  // title, Ctrl+S
-  if (!shot) {
+                                   options->db);
+  if (!options->project_file.isEmpty()) window.document()->linkFile(options->project_file);
+  if (!options->offscreen) {
     window.show();
     return QApplication::exec();
   }
-
-  window.setAttribute(Qt::WA_DontShowOnScreen);
-  window.resize(window_size);
-  window.show();
-  int status = 1;
-  const QString path = to_report ? parser.value(report) : parser.value(screenshot);
-  auto* runner = window.runPresenter();
-  // The report carries what an edit's re-run leaves out (a multi project's safe γ).
-  if (to_report) runner->runNow(window.document()->project(), true);
-  // Saved once the run has settled and the experiment log's table has arrived.
-  bool settled = false;
-  QObject::connect(runner, &flexteach::ui::RunPresenter::settled, &app, [&] { settled = true; });
-  QTimer poll;
-  QObject::connect(&poll, &QTimer::timeout, &app, [&] {
-    if (!settled || runner->isBusy() || window.experiments()->presenter()->pending() > 0) return;
-    poll.stop();
-    status = to_report ? saveReport(window, path) : saveScreenshot(window, path);
-    QApplication::exit(status);
-  });
-  poll.start(20);
-  QTimer::singleShot(120000, &app, [] {
-    std::cerr << "flexteach: the run did not finish within 120 s\n";
-    QApplication::exit(1);
-  });
-  QApplication::exec();
-  return status;
+  return runOffscreen(window, *options);
 }
