@@ -5,12 +5,13 @@
 
 namespace flexteach::ui::detail {
 
-ParamTable makeArmTable() {
+namespace {
+
+void addArmRows(ParamTable& t) {
   const arm::ArmParams a;
   const QString beam = QStringLiteral("Arm");
   const QString payload = QStringLiteral("Payload");
   const QString drive = QStringLiteral("Drive");
-  ParamTable t;
   t.push_back(makeNumber(
       "arm.E", beam, "Young's modulus", "E", "Pa", 1e9, 4e11, a.E,
       "Young's modulus of the arm material (aluminium 70 GPa; P2 does not state the material).",
@@ -58,11 +59,11 @@ ParamTable makeArmTable() {
       [](io::Project& p, double v) { p.arm.arm.gear_ratio = v; });
   gear.step = 1.0;
   t.push_back(gear);
+}
 
+void addTipMotionRows(ParamTable& t) {
   const arm::TipMotion tm;
-  const arm::IltSettings il;
   const QString tip = QStringLiteral("Tip motion");
-  const QString ilt = iltSection();
   ParamMeta profile = makeNumber(
       "tip_motion.profile", tip, "Profile", "", "—", 0, 1, 0,
       "bang_bang: P2's target, +A for half the motion time, −A for the other half.\n"
@@ -125,6 +126,11 @@ ParamTable makeArmTable() {
       "Samples after the tip stops.",
       [](const io::Project& p) { return p.arm.tip_motion.settle_time; },
       [](io::Project& p, double v) { p.arm.tip_motion.settle_time = v; }));
+}
+
+void addIltRows(ParamTable& t) {
+  const arm::IltSettings il;
+  const QString ilt = iltSection();
   t.push_back(makeNumber(
       "ilt.a", ilt, "Contour abscissa", "a", "1", laplace::kHosonoMinA, laplace::kHosonoMaxA, il.a,
       "Hosono's a: the contour is Re s = a/t. Below a ≈ 12 the error is e^(−2a)·max|f(3t)|, "
@@ -181,6 +187,15 @@ ParamTable makeArmTable() {
       [](io::Project& p, double v) { p.arm.ilt.modes = int(std::lround(v)); });
   modes.step = 1;
   t.push_back(modes);
+}
+
+}  // namespace
+
+ParamTable makeArmTable() {
+  ParamTable t;
+  addArmRows(t);
+  addTipMotionRows(t);
+  addIltRows(t);
   return t;
 }
 

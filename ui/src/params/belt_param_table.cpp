@@ -3,14 +3,15 @@
 
 namespace flexteach::ui::detail {
 
-ParamTable makeBeltTable() {
+namespace {
+
+const QString kDrive = QStringLiteral("Drive");
+const QString kMotion = QStringLiteral("Motion");
+const QString kCompensation = QStringLiteral("Compensation");
+
+void addDriveRows(ParamTable& t) {
   const belt::BeltParams d;
-  const trajectory::MotionParams m;
-  const compensation::CompensationParams c;
-  const QString drive = QStringLiteral("Drive");
-  const QString motion = QStringLiteral("Motion");
-  const QString comp = QStringLiteral("Compensation");
-  ParamTable t;
+  const QString& drive = kDrive;
   t.push_back(makeNumber(
       "drive.Kp", drive, "Position loop gain", "K<sub>p</sub>", "1/s", 1, 500, d.Kp,
       "Position loop gain of the servo: τ_M = Kp·Kv·(u − θ_M) − Kv·θ̇_M.",
@@ -42,7 +43,11 @@ ParamTable makeBeltTable() {
       "drive.D_L", drive, "Load damping", "D<sub>L</sub>", "N·m·s/rad", 0, 1e-1, d.D_L,
       "Viscous damping of the load (≥ 0).", [](const io::Project& p) { return p.belt.drive.D_L; },
       [](io::Project& p, double v) { p.belt.drive.D_L = v; }));
+}
 
+void addMotionRows(ParamTable& t) {
+  const trajectory::MotionParams m;
+  const QString& motion = kMotion;
   ParamMeta dist = makeNumber(
       "motion.distance", motion, "Distance", "D", "rad", -100, 100, m.distance,
       "Signed move of the objective trajectory (ignored when the project has a move sequence).",
@@ -94,6 +99,10 @@ ParamTable makeBeltTable() {
       "Samples appended after the motion, held at the target: the time shown after the move.",
       [](const io::Project& p) { return p.belt.motion.settle_time; },
       [](io::Project& p, double v) { p.belt.motion.settle_time = v; }));
+}
+
+void addMotorLimitRows(ParamTable& t) {
+  const QString& motion = kMotion;
   ParamMeta lim_v = makeNumber(
       "motion.motor_limits.velocity", motion, "Motor velocity limit", "ω<sub>M,max</sub>", "rad/s",
       1, 1e4, kNaN,
@@ -117,7 +126,11 @@ ParamTable makeBeltTable() {
       [](io::Project& p, double v) { p.belt.motion.motor_limits.torque = toOptional(v); });
   lim_t.type = ParamType::kOptional;
   t.push_back(lim_t);
+}
 
+void addCompensationRows(ParamTable& t) {
+  const compensation::CompensationParams c;
+  const QString& comp = kCompensation;
   ParamMeta method = makeNumber(
       "compensation.method", comp, "Method", "", "—", 0, 4, 0,
       "How u = F·r is computed. exact: closed form on the piecewise-quadratic objective "
@@ -157,6 +170,16 @@ ParamTable makeBeltTable() {
       "measured; switches closer than W form one cluster.",
       [](const io::Project& p) { return p.belt.compensation.spike_window_gamma; },
       [](io::Project& p, double v) { p.belt.compensation.spike_window_gamma = v; }));
+}
+
+}  // namespace
+
+ParamTable makeBeltTable() {
+  ParamTable t;
+  addDriveRows(t);
+  addMotionRows(t);
+  addMotorLimitRows(t);
+  addCompensationRows(t);
   return t;
 }
 
