@@ -78,6 +78,61 @@ Result<bool> allPassAt(const io::Project& project, double gamma, const std::vect
   return std::all_of(m->begin(), m->end(), [&](const PlantMetrics& x) { return passes(x, o); });
 }
 
+// The safe γ: a log scan from the gentlest γ up, the first failure bounding the answer, then a
+// bisection between the last passing and the first failing scan γ.
+Result<void> searchSafeGamma(const io::Project& project, const BeltRun& run,
+                             const std::vector<double>& J_L, const MultiRunOptions& options,
+                             int threads, InertiaStudy& s) {
+  const belt::BeltParams& d = project.belt.drive;
+  const double omega_belt = std::sqrt(d.K_L * (d.J_M + d.J_L) / (d.J_M * d.J_L));
+  s.gamma_min = options.gamma_min > 0 ? options.gamma_min : 2.0 / run.objective.move_time;
+  s.gamma_max = options.gamma_max > 0
+                    ? options.gamma_max
+                    : std::min(0.2 * std::numbers::pi / project.belt.motion.T, 10.0 * omega_belt);
+  if (s.gamma_max <= s.gamma_min) {
+    return fail(ErrorCode::kInvalidArgument, "the safe-γ scan range is empty (gamma_min " +
+                                                 formatNumber(s.gamma_min) + " rad/s, gamma_max " +
+                                                 formatNumber(s.gamma_max) + " rad/s)");
+  }
+  const int n = options.gamma_points;
+  auto scanGamma = [&](int i) {
+    return s.gamma_min * std::pow(s.gamma_max / s.gamma_min, static_cast<double>(i) / (n - 1));
+  };
+  int last_pass = -1;
+  for (int i = 0; i < n; ++i) {
+    auto ok = allPassAt(project, scanGamma(i), J_L, options, threads);
+    if (!ok) return fail(ok.error());
+    if (!*ok) break;
+    last_pass = i;
+  }
+  if (last_pass < 0) {
+    s.safe_gamma_fails = s.gamma_min;
+    s.safe_gamma_reason = "even the gentlest γ of the scan (" + formatNumber(s.gamma_min) +
+                          " rad/s) leaves a J_L of the table above the threshold";
+    return {};
+  }
+  if (last_pass == n - 1) {
+    s.safe_gamma = s.gamma_max;
+    s.safe_gamma_at_scan_edge = true;
+    s.safe_gamma_reason = "every γ of the scan passes for every J_L: the top of the scan range";
+    return {};
+  }
+  double lo = scanGamma(last_pass), hi = scanGamma(last_pass + 1);
+  for (int k = 0; k < kBisections; ++k) {
+    const double mid = std::sqrt(lo * hi);
+    auto ok = allPassAt(project, mid, J_L, options, threads);
+    if (!ok) return fail(ok.error());
+    (*ok ? lo : hi) = mid;
+  }
+  s.safe_gamma = lo;
+  s.safe_gamma_fails = hi;
+  s.safe_gamma_reason =
+      "the largest γ whose residual stays below the threshold for every J_L "
+      "of the table over the travel (bisection between the last passing and "
+      "the first failing scan γ)";
+  return {};
+}
+
 }  // namespace
 
 Result<InertiaStudy> inertiaStudy(const io::Project& project, const BeltRun& run,
@@ -134,54 +189,7 @@ Result<InertiaStudy> inertiaStudy(const io::Project& project, const BeltRun& run
   }
   s.safe_gamma_searched = true;
 
-  // Safe γ: log scan from the gentlest γ up; the first failure bounds the answer.
-  const belt::BeltParams& d = project.belt.drive;
-  const double omega_belt = std::sqrt(d.K_L * (d.J_M + d.J_L) / (d.J_M * d.J_L));
-  s.gamma_min = options.gamma_min > 0 ? options.gamma_min : 2.0 / run.objective.move_time;
-  s.gamma_max = options.gamma_max > 0
-                    ? options.gamma_max
-                    : std::min(0.2 * std::numbers::pi / project.belt.motion.T, 10.0 * omega_belt);
-  if (s.gamma_max <= s.gamma_min) {
-    return fail(ErrorCode::kInvalidArgument, "the safe-γ scan range is empty (gamma_min " +
-                                                 formatNumber(s.gamma_min) + " rad/s, gamma_max " +
-                                                 formatNumber(s.gamma_max) + " rad/s)");
-  }
-  const int n = options.gamma_points;
-  auto scanGamma = [&](int i) {
-    return s.gamma_min * std::pow(s.gamma_max / s.gamma_min, static_cast<double>(i) / (n - 1));
-  };
-  int last_pass = -1;
-  for (int i = 0; i < n; ++i) {
-    auto ok = allPassAt(project, scanGamma(i), J_L, options, threads);
-    if (!ok) return fail(ok.error());
-    if (!*ok) break;
-    last_pass = i;
-  }
-  if (last_pass < 0) {
-    s.safe_gamma_fails = s.gamma_min;
-    s.safe_gamma_reason = "even the gentlest γ of the scan (" + formatNumber(s.gamma_min) +
-                          " rad/s) leaves a J_L of the table above the threshold";
-    return s;
-  }
-  if (last_pass == n - 1) {
-    s.safe_gamma = s.gamma_max;
-    s.safe_gamma_at_scan_edge = true;
-    s.safe_gamma_reason = "every γ of the scan passes for every J_L: the top of the scan range";
-    return s;
-  }
-  double lo = scanGamma(last_pass), hi = scanGamma(last_pass + 1);
-  for (int k = 0; k < kBisections; ++k) {
-    const double mid = std::sqrt(lo * hi);
-    auto ok = allPassAt(project, mid, J_L, options, threads);
-    if (!ok) return fail(ok.error());
-    (*ok ? lo : hi) = mid;
-  }
-  s.safe_gamma = lo;
-  s.safe_gamma_fails = hi;
-  s.safe_gamma_reason =
-      "the largest γ whose residual stays below the threshold for every J_L "
-      "of the table over the travel (bisection between the last passing and "
-      "the first failing scan γ)";
+  if (auto r = searchSafeGamma(project, run, J_L, options, threads, s); !r) return fail(r.error());
   return s;
 }
 
