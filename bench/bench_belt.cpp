@@ -23,7 +23,10 @@
 #include "flexteach/compensation/compensator.hpp"
 #include "flexteach/io/project.hpp"
 #include "flexteach/lti/state_space.hpp"
+#include "flexteach/pipeline/compare_shapers.hpp"
+#include "flexteach/pipeline/robustness.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
+#include "flexteach/pipeline/tune_gamma.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
 #include "flexteach/trajectory/planner.hpp"
 #include "memory_counter.hpp"
@@ -280,6 +283,36 @@ void BM_LimitKernelNoStore(benchmark::State& state) {
   });
 }
 
+// The studies on the paper's belt (issue 22: they compute only what they read), one thread each:
+// tune's default scan (41 γ), robustness' K_L grid (41 plants) with 64 Monte Carlo plants, and
+// compare-shapers (6 references, 31 K_L plants). peak_B_per_sample: the study's peak heap over
+// the paper run's samples.
+template <typename Study>
+void studyOnPaper(benchmark::State& state, Study&& study) {
+  const io::Project p = io::defaultProject();
+  const auto n = static_cast<Eigen::Index>(
+      orDie(trajectory::planTrajectory(p.belt.motion), "planTrajectory").size());
+  measure(state, n, [&] {
+    auto out = study(p);
+    if (!out) state.SkipWithError(out.error().message.c_str());
+    benchmark::DoNotOptimize(out);
+  });
+}
+void BM_TunePaper(benchmark::State& state) {
+  pipeline::TuneParams params;
+  params.threads = 1;
+  studyOnPaper(state, [&](const io::Project& p) { return pipeline::tuneGamma(p, params); });
+}
+void BM_RobustnessPaper(benchmark::State& state) {
+  pipeline::RobustnessParams params;
+  params.threads = 1;
+  params.monte_carlo = 64;
+  studyOnPaper(state, [&](const io::Project& p) { return pipeline::robustness(p, params); });
+}
+void BM_CompareShapersPaper(benchmark::State& state) {
+  studyOnPaper(state, [](const io::Project& p) { return pipeline::compareShapers(p, {}); });
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   b->Arg(1000)->Arg(10000)->Arg(100000)->Arg(1000000)->Arg(10000000);
   b->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -306,5 +339,8 @@ BENCHMARK(BM_LimitKernelNoStore)->Apply(sizes);
 BENCHMARK(BM_RunBelt)->Name("BM_RunBelt/paper")->Apply(paper);
 BENCHMARK(BM_SimulateNumeric)->Name("BM_SimulateNumeric/paper")->Apply(paper);
 BENCHMARK(BM_LimitKernel)->Name("BM_LimitKernel/paper")->Apply(paper);
+BENCHMARK(BM_TunePaper)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RobustnessPaper)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CompareShapersPaper)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
