@@ -3,17 +3,19 @@
 // with what runBelt reads of it taken in the same pass (bench/README.md: the separate passes for
 // the torque, the load error and each maximum, and the stored stretch and the analytic run's
 // series only read for a maximum, were a third of runBelt's time): the same arithmetic as
-// simulateNumeric (τ_M = Kp Kv (u − θ_M) − Kv θ̇_M, with u − θ_M formed against the load to keep
-// the stretch), hence the same values. The pass runs on consecutive chunks of samples and carries
-// its state and maxima from one to the next, so one call on all samples and calls on any split
-// of them give the same values bit for bit (a metrics-only run streams its chunks).
+// simulateNumeric (τ_M by belt::servoTorque), hence the same values. The pass runs on consecutive
+// chunks of samples and carries its state and maxima from one to the next, so one call on all
+// samples and calls on any split of them give the same values bit for bit (a metrics-only run
+// streams its chunks).
 
 #include <algorithm>
 #include <cmath>
 
 #include <Eigen/Core>
 
+#include "flexteach/analysis/belt_accumulator.hpp"
 #include "flexteach/belt/belt_params.hpp"
+#include "flexteach/belt/servo.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
 
 namespace flexteach::pipeline::detail {
@@ -24,6 +26,10 @@ struct ChunkSeries {
   double *motor_pos, *motor_vel, *motor_acc, *load_pos, *load_vel, *load_acc, *motor_torque,
       *load_error;
   double *stretch, *stretch_rate;  // θ_M − θ_L, θ̇_M − θ̇_L
+  // What the metrics accumulator reads of it.
+  [[nodiscard]] analysis::ChunkView view() const {
+    return {load_pos, motor_vel, load_vel, stretch, stretch_rate, load_error};
+  }
 };
 
 struct Pass {
@@ -62,8 +68,7 @@ void simulateChunk(const simulation::NumericStepper& stepper, const belt::BeltPa
   double* const stretch_rate = s.stretch_rate;
   const double* const r_pos = pass.r_pos;
   const double* const ideal = pass.ideal;
-  const double kpkv = p.Kp * p.Kv;
-  const double kv = p.Kv;
+  const belt::ServoGains gains = belt::servoGains(p);
   if (!pass.started && count > 0) {
     pass.u_min = pass.u_max = u[0];
     pass.started = true;
@@ -83,7 +88,7 @@ void simulateChunk(const simulation::NumericStepper& stepper, const belt::BeltPa
     motor_vel[k] = x.motor_vel;
     load_acc[k] = x.load_acc;
     motor_acc[k] = x.motor_acc;
-    const double tau = kpkv * ((uk - x.load_pos) - x.stretch) - kv * x.motor_vel;
+    const double tau = belt::servoTorque(gains, uk, x.load_pos, x.stretch, x.motor_vel);
     torque[k] = tau;
     load_error[k] = x.load_pos - D;
     stretch[k] = x.stretch;

@@ -3,13 +3,16 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "flexteach/analysis/belt_accumulator.hpp"
 #include "flexteach/analysis/belt_analysis.hpp"
+#include "flexteach/analysis/motor_limits.hpp"
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/compensation/compensator.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
 #include "flexteach/trajectory/planner.hpp"
 #include "flexteach/tuning/input_shaper.hpp"
+#include "study_support.hpp"
 
 namespace flexteach::pipeline {
 
@@ -101,30 +104,33 @@ Result<ShaperComparison> compareShapers(const io::Project& project,
 
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(n, 0.0, T * static_cast<double>(n - 1));
   const belt::BeltParams& p = project.belt.drive;
-  std::vector<Eigen::Index> holds;
+  auto stepper = simulation::NumericStepper::make(*model, T);
+  if (!stepper) return fail(stepper.error());
   for (const Reference& ref : refs) {
-    auto resp = simulation::simulateNumeric(*model, ref.u, T);
-    if (!resp) return fail(resp.error());
+    // runBelt's pass and metrics on the reference (its maxima: the torque; the ones against r
+    // and H·r are not read, so they are taken against u itself).
+    analysis::BeltMetricsAccumulator measured(
+        {ref.u[n - 1], D, T, n, 0, {}, 0.0, false, {params.tolerance}});
+    detail::Pass pass;
+    const detail::PassReference self{ref.u.data(), ref.u.data()};
+    if (auto ok = detail::measureInput(*stepper, p, D, ref.u, &self, measured, false, pass); !ok) {
+      return fail(ok.error());
+    }
     ShaperComparisonRow row;
     row.method = ref.method;
     row.shaper_duration = ref.duration;
-    const Eigen::Index hold = analysis::holdIndex(ref.u, D);
-    holds.push_back(hold);
+    const Eigen::Index hold = measured.holdIndex();
     row.reference_end = t[hold];
-    const auto settle = analysis::settlingTimes(t, resp->load_pos.array() - D, {params.tolerance});
+    const auto settle = measured.settling([&](Eigen::Index k) { return t[k]; });
     if (!settle.empty() && settle[0].time) row.settling_time = *settle[0].time;
-    row.residual_vibration =
-        analysis::residualEnvelope(*model, resp->stateRelativeTo(hold, ref.u[n - 1]));
-    const Eigen::VectorXd torque =
-        p.Kp * p.Kv * ((ref.u - resp->load_pos) - resp->stretch) - p.Kv * resp->motor_vel;
-    row.peak_torque = torque.cwiseAbs().maxCoeff();
+    row.residual_vibration = analysis::residualEnvelope(
+        *model, analysis::stateRelativeTo(measured.atHold(), ref.u[n - 1]));
+    row.peak_torque = pass.max_torque;
     out.rows.push_back(std::move(row));
   }
 
-  // Robustness: the same references on plants with K_L·(1 + e).
+  // Robustness: the same references on plants with K_L·(1 + e), their residual vibration only.
   const int m = params.robustness_points;
-  std::vector<std::vector<bool>> within(refs.size(),
-                                        std::vector<bool>(static_cast<std::size_t>(m)));
   std::vector<double> errors(static_cast<std::size_t>(m));
   for (int j = 0; j < m; ++j) {
     const double e = params.robustness_range * (2.0 * j / (m - 1) - 1.0);
@@ -133,29 +139,29 @@ Result<ShaperComparison> compareShapers(const io::Project& project,
     q.K_L *= 1.0 + e;
     auto plant = belt::makeBeltModel(q);
     if (!plant) return fail(plant.error());
-    std::vector<double> residual(refs.size());
+    auto plant_stepper = simulation::NumericStepper::make(*plant, T);
+    if (!plant_stepper) return fail(plant_stepper.error());
     for (std::size_t i = 0; i < refs.size(); ++i) {
-      auto resp = simulation::simulateNumeric(*plant, refs[i].u, T);
-      if (!resp) return fail(resp.error());
-      residual[i] =
-          analysis::residualEnvelope(*plant, resp->stateRelativeTo(holds[i], refs[i].u[n - 1]));
-    }
-    for (std::size_t i = 0; i < refs.size(); ++i) {
-      within[i][static_cast<std::size_t>(j)] = residual[i] <= params.threshold_ratio * residual[0];
-      out.rows[i].residuals.push_back(residual[i]);
+      analysis::BeltMetricsAccumulator measured({refs[i].u[n - 1], D, T, n, 0, {}, 0.0, false, {}});
+      detail::Pass pass;
+      if (auto ok =
+              detail::measureInput(*plant_stepper, q, D, refs[i].u, nullptr, measured, false, pass);
+          !ok) {
+        return fail(ok.error());
+      }
+      out.rows[i].residuals.push_back(analysis::residualEnvelope(
+          *plant, analysis::stateRelativeTo(measured.atHold(), refs[i].u[n - 1])));
     }
   }
   out.errors = errors;
-  const int mid = m / 2;
-  for (std::size_t i = 0; i < refs.size(); ++i) {
-    ShaperComparisonRow& row = out.rows[i];
-    if (!within[i][static_cast<std::size_t>(mid)]) continue;  // not even the nominal plant
-    int lo = mid, hi = mid;
-    while (lo > 0 && within[i][static_cast<std::size_t>(lo - 1)]) --lo;
-    while (hi < m - 1 && within[i][static_cast<std::size_t>(hi + 1)]) ++hi;
-    row.band_low = errors[static_cast<std::size_t>(lo)];
-    row.band_high = errors[static_cast<std::size_t>(hi)];
-    row.band_at_range_edge = lo == 0 || hi == m - 1;
+  for (ShaperComparisonRow& row : out.rows) {
+    // Within: the residual at most threshold_ratio × that of no compensation on the same plant.
+    const auto b = analysis::errorBand(errors, row.residuals, out.rows[0].residuals,
+                                       params.threshold_ratio, analysis::BandEdge::kGridPoint);
+    if (!b) continue;  // not even the nominal plant
+    row.band_low = b->low;
+    row.band_high = b->high;
+    row.band_at_range_edge = b->low_at_edge || b->high_at_edge;
   }
   return out;
 }

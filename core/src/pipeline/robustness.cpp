@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "flexteach/analysis/motor_limits.hpp"
 #include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
@@ -75,25 +76,20 @@ Percentiles percentiles(std::vector<double> x) {
 
 // The band around the error nearest 0 on a one-parameter grid.
 Band band(const std::vector<RobustnessSample>& g, double ratio) {
-  Band b;
-  std::size_t mid = 0;
-  for (std::size_t i = 1; i < g.size(); ++i) {
-    if (std::abs(g[i].errors[0]) < std::abs(g[mid].errors[0])) mid = i;
+  std::vector<double> errors, residual, uncompensated;
+  for (const RobustnessSample& s : g) {
+    errors.push_back(s.errors[0]);
+    residual.push_back(s.residual_vibration);
+    uncompensated.push_back(s.residual_vibration_uncompensated);
   }
-  if (!g[mid].within(ratio)) return b;
-  // Where the margin ratio·uncompensated − residual crosses zero, linearly.
-  auto cross = [&](std::size_t in, std::size_t out) {
-    const double a = ratio * g[in].residual_vibration_uncompensated - g[in].residual_vibration;
-    const double c = ratio * g[out].residual_vibration_uncompensated - g[out].residual_vibration;
-    return g[in].errors[0] + (g[out].errors[0] - g[in].errors[0]) * a / (a - c);
-  };
-  std::size_t lo = mid, hi = mid;
-  while (lo > 0 && g[lo - 1].within(ratio)) --lo;
-  while (hi + 1 < g.size() && g[hi + 1].within(ratio)) ++hi;
-  b.low_at_edge = lo == 0;
-  b.high_at_edge = hi + 1 == g.size();
-  b.low = b.low_at_edge ? g[lo].errors[0] : cross(lo, lo - 1);
-  b.high = b.high_at_edge ? g[hi].errors[0] : cross(hi, hi + 1);
+  Band b;
+  const auto e = analysis::errorBand(errors, residual, uncompensated, ratio,
+                                     analysis::BandEdge::kInterpolated);
+  if (!e) return b;
+  b.low = e->low;
+  b.high = e->high;
+  b.low_at_edge = e->low_at_edge;
+  b.high_at_edge = e->high_at_edge;
   return b;
 }
 

@@ -11,17 +11,18 @@
 #include <utility>
 
 #include "belt_pass.hpp"
+#include "flexteach/analysis/belt_accumulator.hpp"
 #include "flexteach/analysis/belt_analysis.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/compensation/compensator.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
+#include "run_belt_plan.hpp"
 #include "run_belt_support.hpp"
-#include "study_support.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
-using detail::kSettleHorizon;
+using analysis::kSettleHorizon;
 using Index = Eigen::Index;
 
 const std::vector<double> kSettleTolerances = {1e-3, 1e-4, 1e-5};
@@ -30,19 +31,6 @@ bool cancelled(const BeltRunOptions& o) { return o.cancel && o.cancel->load(); }
 tl::unexpected<Error> beltCancelled() { return fail(ErrorCode::kCancelled, "run cancelled"); }
 tl::unexpected<Error> nonFiniteU() {
   return fail(ErrorCode::kInvalidArgument, "the taught data u contains NaN or infinity");
-}
-
-// What runBelt reads of the state at one sample once the series are gone.
-struct At {
-  double load_pos = 0.0, motor_vel = 0.0, load_vel = 0.0, stretch = 0.0, load_error = 0.0;
-};
-At atSample(const detail::ChunkSeries& s, Index i) {
-  return At{s.load_pos[i], s.motor_vel[i], s.load_vel[i], s.stretch[i], s.load_error[i]};
-}
-// The physical state relative to the rest at `position` (BeltResponse::stateRelativeTo).
-Eigen::Vector4d relativeTo(const At& a, double position) {
-  const double load = a.load_pos - position;
-  return Eigen::Vector4d(load + a.stretch, a.motor_vel, load, a.load_vel);
 }
 
 // Chunk buffers, one column per series (a metrics-only run's storage; with series only the
@@ -79,128 +67,21 @@ struct ChunkInputs {
   const double *r_pos = nullptr, *u = nullptr, *ideal = nullptr, *ideal_dev = nullptr;
 };
 
-// `needs_series` is set (and an error returned) when a metrics-only run turns out to need its
-// series after all: the run does not settle by its end and the held-load check needs u.
-Result<BeltRun> runBeltOnce(const io::Project& project, const BeltRunOptions& options,
-                            const std::chrono::steady_clock::time_point start, bool& needs_series) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "runBelt needs a belt project, got kind \"" +
-                                                 std::string(io::projectKindName(project.kind)) +
-                                                 "\"");
-  }
-  if (auto v = project.belt.validate(); !v) return fail(v.error());
-  BeltRun run;
-  run.project = project.belt;
-  run.name = project.name;
-  const compensation::CompensationParams& cp = project.belt.compensation;
-  const compensation::Method method = options.method.value_or(cp.method);
-  run.project.compensation.method = method;
-
-  // Planned without samples first: the sample count decides the memory (checked below) and
-  // whether the run streams.
-  auto objective = trajectory::planTrajectory(project.belt.motion, false);
-  if (!objective) return fail(objective.error());
-  run.objective = std::move(*objective);
-  trajectory::Trajectory& r = run.objective;
-  const double T = r.T;
-  const double D = r.exact.finalPosition();
-  const auto n = static_cast<Index>(r.sample_count);
-  auto model = belt::makeBeltModel(project.belt.drive);
-  if (!model) return fail(model.error());
-  run.model = std::move(*model);
-  auto stepper = simulation::NumericStepper::make(run.model, T);
-  if (!stepper) return fail(stepper.error());
-  std::optional<simulation::AnalyticStepper> analytic;
-  if (options.analytic_check) {
-    auto a = simulation::AnalyticStepper::make(run.model, T);
-    if (!a) return fail(a.error());
-    analytic = std::move(*a);  // nullopt: a repeated pole, simulateAnalytic below (stored)
-  }
-  const bool exact_or_none =
-      method == compensation::Method::kExact || method == compensation::Method::kNone;
-  // Streamed: exact or none, the analytic stepper (or no check), and few enough switches for
-  // the chunks' closed forms to equal the whole pass's (compensator.hpp).
-  const bool stream = !options.series && exact_or_none && (analytic || !options.analytic_check) &&
-                      r.exact.switches().size() <= compensation::kMaxSwitchesForChunks;
-  BeltRunOptions effective = options;
-  effective.series = !stream;
-  if (auto b = detail::checkMemoryBudget(estimateBeltRunBytes(r.sample_count, effective, method),
-                                         options, T, r.sample_count, "the run");
-      !b) {
-    return fail(b.error());
-  }
-  if (!stream) {
-    for (Eigen::VectorXd* v : {&r.t, &r.pos, &r.vel, &r.acc}) v->resize(n);
-    trajectory::sampleTrajectory(r, 0, r.sample_count, r.t.data(), r.pos.data(), r.vel.data(),
-                                 r.acc.data());
-  }
-  if (cancelled(options)) return beltCancelled();
-
-  // The closed forms, in one pass over the samples (they share the pole at −γ, whose recursion
-  // is then advanced once, exact.cpp): the exact F·r (not for method none), the ideal load H·r,
-  // and the closed-form spikes of the ideally compensated load to compare with (load target
-  // only). The exact u's derivatives only for their maxima (not stored).
-  const compensation::Compensator f = compensation::makeCompensator(run.model, cp.gamma, cp.target);
-  const bool with_f = method != compensation::Method::kNone;
-  const bool with_dev = with_f && cp.target == compensation::Target::kLoad;
-  std::vector<compensation::ExactRequest> requests{
-      {compensation::makeFilter(cp.gamma), false, false}};
-  if (with_f) requests.push_back({f, false, method == compensation::Method::kExact});
-  if (with_dev) {
-    requests.push_back(
-        {compensation::makeIdealSpikeFilter(run.project.drive, cp.gamma), false, false});
-  }
-  detail::Taught taught;
-  std::optional<Eigen::VectorXd> ideal_dev;
-  std::vector<compensation::ExactResponse> responses;  // streamed: sampled chunk by chunk
-  double u_last = D;
-  if (!stream) {
-    auto exact = compensation::exactSamples(requests, r);
-    if (!exact) return fail(exact.error());
-    run.load_ideal = std::move((*exact)[0].u);
-    auto t = detail::taughtData(f, r, method, with_f ? &(*exact)[1] : nullptr);
-    if (!t) return fail(t.error());
-    taught = std::move(*t);
-    if (with_dev) ideal_dev = std::move((*exact)[2].u);
-    u_last = taught.u[n - 1];
-  } else {
-    for (const auto& q : requests) {
-      auto resp = compensation::ExactResponse::make(q.f, r.exact);
-      if (!resp) return fail(resp.error());
-      responses.push_back(std::move(*resp));
-    }
-    if (with_f) {  // u's last sample, as the full pass forms it (the chunk from a reseed)
-      const std::size_t k0 = (r.sample_count - 1) / 64 * 64;
-      Eigen::VectorXd pos(n - static_cast<Index>(k0)), vel(pos.size()), acc(pos.size()), y;
-      trajectory::sampleTrajectory(r, k0, r.sample_count, nullptr, pos.data(), vel.data(),
-                                   acc.data());
-      const compensation::ExactResponse::SampleTarget target{&responses[1], &y,      nullptr,
-                                                             nullptr,       nullptr, nullptr};
-      compensation::ExactResponse::sampleChunk(
-          r, {k0, r.sample_count, pos.data(), vel.data(), acc.data()}, {&target, 1});
-      u_last = y[y.size() - 1];
-    }
-    if (!with_f) {
-      taught.max_abs_vel = r.peak_velocity;
-      taught.max_abs_acc = r.peak_acceleration;
-    }
-  }
-  if (cancelled(options)) return beltCancelled();
-
-  // The simulations, chunk by chunk, each one pass that writes the run's series (or a chunk's
-  // scratch) and takes the metrics (belt_pass.hpp): the compensated run with the analytic
-  // cross-check advanced alongside (not stored), then the uncompensated run (for method none
-  // the compensated one: the same input). What the metrics read of the series is taken from
-  // each chunk: the hold index and the states at it, at the end of the motion and at the end,
-  // the settling and the spikes.
-  analysis::BeltMetrics& m = run.metrics;
-  const auto n_motion = static_cast<Index>(std::min<std::size_t>(r.motion_samples, n - 1));
-  const analysis::ResidualProjector residual = analysis::ResidualProjector::make(run.model);
+// The simulations, chunk by chunk, each one pass that writes the run's series (or a chunk's
+// scratch) and takes the maxima (belt_pass.hpp), each chunk then fed to the metrics
+// accumulator: the compensated run with the analytic cross-check advanced alongside (not
+// stored), then the uncompensated run (for method none the compensated one: the same input).
+Result<void> simulateRun(const detail::Plan& plan, detail::Design& d, const BeltRunOptions& options,
+                         BeltRun& run, detail::Pass& pass,
+                         analysis::BeltMetricsAccumulator& measured) {
+  const trajectory::Trajectory& r = run.objective;
+  const bool stream = plan.stream;
+  const Index n = plan.n;
   BeltSeries& c = run.compensated;
   BeltSeries& uc = run.uncompensated;
-  const bool with_uc = options.uncompensated && method != compensation::Method::kNone;
+  const bool with_uc = options.uncompensated && plan.method != compensation::Method::kNone;
   if (!stream) {
-    c.u = std::move(taught.u);
+    c.u = std::move(d.taught.u);
     resizeSeries(c, n);
     if (with_uc) {
       uc.u = r.pos;
@@ -210,34 +91,19 @@ Result<BeltRun> runBeltOnce(const io::Project& project, const BeltRunOptions& op
   const Index chunk = std::min(n, static_cast<Index>(kBeltChunkSamples));
   const Index cols = stream ? 10 : 2, sc = stream ? 8 : 0;  // sc: the stretch's column
   Scratch own(chunk, cols), plain_scratch(with_uc ? chunk : 0, cols);
-  Eigen::MatrixXd inputs(stream ? chunk : 0, 3);                  // the objective's pos, vel, acc
-  std::vector<Eigen::VectorXd> y(stream ? responses.size() : 0);  // H·r, u, ideal dev
+  Eigen::MatrixXd inputs(stream ? chunk : 0, 3);                    // the objective's pos, vel, acc
+  std::vector<Eigen::VectorXd> y(stream ? d.responses.size() : 0);  // H·r, u, ideal dev
   std::vector<compensation::ExactResponse::SampleTarget> targets;
   for (std::size_t i = 0; i < y.size(); ++i) {
-    const bool maxima = i == 1 && method == compensation::Method::kExact;
-    targets.push_back({&responses[i], &y[i], nullptr, nullptr,
-                       maxima ? &taught.max_abs_vel : nullptr,
-                       maxima ? &taught.max_abs_acc : nullptr});
+    const bool maxima = i == 1 && plan.method == compensation::Method::kExact;
+    targets.push_back({&d.responses[i], &y[i], nullptr, nullptr,
+                       maxima ? &d.taught.max_abs_vel : nullptr,
+                       maxima ? &d.taught.max_abs_acc : nullptr});
   }
-  detail::Pass pass, plain;
-  if (analytic) pass.analytic = *analytic;
-  analysis::HoldTracker hold(u_last, D, n);
-  analysis::SettlingTracker settling(kSettleTolerances);
-  const auto time_of = [T](Index k) { return static_cast<double>(k) * T; };
-  analysis::SpikeTracker spikes(r.switches(), cp.spike_window_gamma / cp.gamma, time_of(n - 1),
-                                n > 1 ? T : 0.0, with_dev, [&](double x) {
-                                  Index lo = 0, hi = n;  // lower_bound on k·T
-                                  while (lo < hi) {
-                                    const Index mid = lo + (hi - lo) / 2;
-                                    if (time_of(mid) < x)
-                                      lo = mid + 1;
-                                    else
-                                      hi = mid;
-                                  }
-                                  return lo;
-                                });
-  At at_hold, at_end, at_motion, plain_at_motion;
+  detail::Pass plain;
+  if (plan.analytic) pass.analytic = *plan.analytic;
   const belt::BeltParams& drive = run.project.drive;
+  const double D = plan.D;
   for (Index k0 = 0; k0 < n; k0 += chunk) {
     const Index k1 = std::min(n, k0 + chunk), count = k1 - k0;
     ChunkInputs in;
@@ -250,113 +116,162 @@ Result<BeltRun> runBeltOnce(const io::Project& project, const BeltRunOptions& op
       compensation::ExactResponse::sampleChunk(
           r, {uk0, uk1, pos, inputs.col(1).data(), inputs.col(2).data()}, targets);
       in.ideal = y[0].data();
-      in.u = with_f ? y[1].data() : pos;
-      in.ideal_dev = with_dev ? y[2].data() : nullptr;
+      in.u = d.with_f ? y[1].data() : pos;
+      in.ideal_dev = d.with_dev ? y[2].data() : nullptr;
     } else {
       in.r_pos = r.pos.data() + k0;
       in.u = c.u.data() + k0;
       in.ideal = run.load_ideal.data() + k0;
-      in.ideal_dev = ideal_dev ? ideal_dev->data() + k0 : nullptr;
+      in.ideal_dev = d.ideal_dev ? d.ideal_dev->data() + k0 : nullptr;
     }
     const detail::ChunkSeries s =
         stream ? own.series() : seriesOf(c, k0, own.col(sc), own.col(sc + 1));
     pass.r_pos = in.r_pos;
     pass.ideal = in.ideal;
-    if (analytic) {
-      detail::simulateChunk<true, true>(*stepper, drive, D, count, in.u, s, pass);
+    if (plan.analytic) {
+      detail::simulateChunk<true, true>(plan.stepper, drive, D, count, in.u, s, pass);
     } else {
-      detail::simulateChunk<true, false>(*stepper, drive, D, count, in.u, s, pass);
+      detail::simulateChunk<true, false>(plan.stepper, drive, D, count, in.u, s, pass);
     }
     if (!pass.finite) return nonFiniteU();
-    for (Index k = k0; k < k1; ++k) {
-      if (hold.add(k, in.u[k - k0])) at_hold = atSample(s, k - k0);
-      settling.add(k, s.load_error[k - k0]);
-    }
-    if (n - 1 >= k0 && n - 1 < k1) at_end = atSample(s, n - 1 - k0);
-    if (n_motion >= k0 && n_motion < k1) at_motion = atSample(s, n_motion - k0);
-    spikes.add(k0, k1, time_of, s.stretch_rate, in.ideal_dev);
+    measured.add(k0, count, in.u, s.view(), in.ideal_dev);
     if (with_uc) {
       const detail::ChunkSeries p =
           stream ? plain_scratch.series()
                  : seriesOf(uc, k0, plain_scratch.col(sc), plain_scratch.col(sc + 1));
-      detail::simulateChunk<false, false>(*stepper, drive, D, count, in.r_pos, p, plain);
+      detail::simulateChunk<false, false>(plan.stepper, drive, D, count, in.r_pos, p, plain);
       if (!plain.finite) return nonFiniteU();
-      if (n_motion >= k0 && n_motion < k1) plain_at_motion = atSample(p, n_motion - k0);
+      measured.addPlain(k0, count, p.view());
     }
     if (cancelled(options)) return beltCancelled();
   }
-  ideal_dev.reset();
-  if (options.analytic_check) {
-    if (analytic) {
-      m.numerical_vs_analytical_position = pass.max_pos_vs_analytic;
-      m.numerical_vs_analytical_velocity = pass.max_vel_vs_analytic;
-    } else {  // stored (a streamed run needs the stepper)
-      auto a = simulation::simulateAnalytic(run.model, c.u, T);
-      if (!a) return fail(a.error());
-      m.numerical_vs_analytical_position =
-          std::max((c.load_pos - a->load_pos).cwiseAbs().maxCoeff(),
-                   (c.motor_pos - a->motor_pos).cwiseAbs().maxCoeff());
-      m.numerical_vs_analytical_velocity =
-          std::max((c.load_vel - a->load_vel).cwiseAbs().maxCoeff(),
-                   (c.motor_vel - a->motor_vel).cwiseAbs().maxCoeff());
-    }
-  } else {
+  return {};
+}
+
+// max |numeric − analytic| over positions and velocities: from the pass, or (a repeated pole)
+// from simulateAnalytic on the stored run (a streamed run needs the stepper); NaN without the
+// check.
+Result<void> analyticFigures(const detail::Plan& plan, const BeltRunOptions& options,
+                             const detail::Pass& pass, BeltRun& run) {
+  analysis::BeltMetrics& m = run.metrics;
+  if (!options.analytic_check) {
     m.numerical_vs_analytical_position = std::numeric_limits<double>::quiet_NaN();
     m.numerical_vs_analytical_velocity = std::numeric_limits<double>::quiet_NaN();
+  } else if (plan.analytic) {
+    m.numerical_vs_analytical_position = pass.max_pos_vs_analytic;
+    m.numerical_vs_analytical_velocity = pass.max_vel_vs_analytic;
+  } else {
+    const BeltSeries& c = run.compensated;
+    auto a = simulation::simulateAnalytic(run.model, c.u, plan.T);
+    if (!a) return fail(a.error());
+    m.numerical_vs_analytical_position =
+        std::max((c.load_pos - a->load_pos).cwiseAbs().maxCoeff(),
+                 (c.motor_pos - a->motor_pos).cwiseAbs().maxCoeff());
+    m.numerical_vs_analytical_velocity =
+        std::max((c.load_vel - a->load_vel).cwiseAbs().maxCoeff(),
+                 (c.motor_vel - a->motor_vel).cwiseAbs().maxCoeff());
   }
-  m.spikes = spikes.result();
+  return {};
+}
+
+// The metrics of the pass's maxima and the accumulator's states (settling: settle below).
+void fillMetrics(const detail::Plan& plan, const detail::Design& d, const detail::Pass& pass,
+                 const analysis::BeltMetricsAccumulator& measured,
+                 const analysis::ResidualProjector& residual, const BeltRunOptions& options,
+                 BeltRun& run) {
+  analysis::BeltMetrics& m = run.metrics;
+  m.spikes = measured.spikes();
   // Residual vibration: once u is constant the belt mode vibrates freely about u's final value.
-  m.t_hold = time_of(hold.index());
-  m.residual_vibration_compensated = residual.envelope(relativeTo(at_hold, u_last));
-  // The state at the end, for the settling check below.
-  const double end_envelope = residual.envelope(relativeTo(at_end, u_last));
-  const double end_stretch = std::abs(at_end.stretch);
+  m.t_hold = static_cast<double>(measured.holdIndex()) * plan.T;
+  m.residual_vibration_compensated =
+      residual.envelope(analysis::stateRelativeTo(measured.atHold(), d.u_last));
   if (!options.uncompensated) {
     m.residual_vibration_uncompensated = std::numeric_limits<double>::quiet_NaN();
-  } else if (method == compensation::Method::kNone) {
-    if (!stream) run.uncompensated = c;  // u = r already: the same run
-    m.residual_vibration_uncompensated = residual.envelope(relativeTo(at_motion, D));
+  } else if (plan.method == compensation::Method::kNone) {
+    if (!plan.stream) run.uncompensated = run.compensated;  // u = r already: the same run
+    m.residual_vibration_uncompensated =
+        residual.envelope(analysis::stateRelativeTo(measured.atMotionEnd(), plan.D));
   } else {
-    m.residual_vibration_uncompensated = residual.envelope(relativeTo(plain_at_motion, D));
+    m.residual_vibration_uncompensated =
+        residual.envelope(analysis::stateRelativeTo(measured.plainAtMotionEnd(), plan.D));
   }
-
-  // Metrics.
-  m.move_time = r.move_time;
-  m.samples = static_cast<std::size_t>(n);
+  m.move_time = run.objective.move_time;
+  m.samples = static_cast<std::size_t>(plan.n);
   m.taught_min = pass.u_min;
   m.taught_max = pass.u_max;
-  m.taught_max_abs_velocity = taught.max_abs_vel;
-  m.taught_max_abs_acceleration = taught.max_abs_acc;
-  m.compensation_vs_exact = taught.vs_exact;
+  m.taught_max_abs_velocity = d.taught.max_abs_vel;
+  m.taught_max_abs_acceleration = d.taught.max_abs_acc;
+  m.compensation_vs_exact = d.taught.vs_exact;
   m.motor_max_velocity = pass.max_motor_vel;
   m.motor_max_abs_acceleration = pass.max_motor_acc;
   m.motor_max_abs_torque = pass.max_torque;
-  m.load_error_at_end_of_motion = at_motion.load_error;
-  m.load_final_error = at_end.load_error;
+  m.load_error_at_end_of_motion = measured.atMotionEnd().load_error;
+  m.load_final_error = measured.atEnd().load_error;
   m.load_max_tracking_error_vs_r = pass.max_vs_r;
   m.load_max_tracking_error_vs_Hr = pass.max_vs_ideal;
+}
 
-  // Settling: hold u for up to kSettleHorizon after the run when the run is too short to tell.
-  m.settling = settling.result(n, time_of);
-  const double end_bound = end_envelope + std::abs(at_end.load_error) + end_stretch;
-  if (end_bound > kSettleTolerances.back() * 0.5) {
-    if (stream) {
-      needs_series = true;
-      return fail(ErrorCode::kInternal, "a metrics-only run needs its series");
-    }
-    const auto extra = static_cast<std::size_t>(std::ceil(kSettleHorizon / T));
-    if (auto b = detail::checkMemoryBudget(estimateBeltRunBytes(r.sample_count, effective, method) +
-                                               detail::heldCheckBytes(r.sample_count, extra),
-                                           options, T, r.sample_count + extra,
-                                           "holding u for the settling check");
-        !b) {
-      return fail(b.error());
-    }
-    auto held = analysis::heldLoadError(run.model, c.u, T, D, kSettleHorizon);
-    if (!held) return fail(held.error());
-    m.settling = analysis::settlingTimes(held->t, held->error, kSettleTolerances);
+// Settling: u held for kSettleHorizon after the run when the run is too short to tell (a
+// streamed run then sets needs_series: the held check needs u).
+Result<void> settle(const detail::Plan& plan, const detail::Design& d,
+                    const analysis::BeltMetricsAccumulator& measured,
+                    const analysis::ResidualProjector& residual, const BeltRunOptions& options,
+                    BeltRun& run, bool& needs_series) {
+  analysis::BeltMetrics& m = run.metrics;
+  m.settling = measured.settling();
+  if (!analysis::needsHeldSettling(analysis::settleBound(residual, measured.atEnd(), d.u_last),
+                                   kSettleTolerances.back())) {
+    return {};
   }
-  detail::beltWarnings(project, run, static_cast<std::size_t>(hold.index()), kSettleHorizon);
+  if (plan.stream) {
+    needs_series = true;
+    return fail(ErrorCode::kInternal, "a metrics-only run needs its series");
+  }
+  const std::size_t samples = run.objective.sample_count;
+  const auto extra = static_cast<std::size_t>(std::ceil(kSettleHorizon / plan.T));
+  if (auto b = detail::checkMemoryBudget(
+          estimateBeltRunBytes(samples, plan.effective, plan.method) +
+              detail::heldCheckBytes(samples, extra),
+          options, plan.T, samples + extra, "holding u for the settling check");
+      !b) {
+    return fail(b.error());
+  }
+  auto held = analysis::heldForSettling(run.model, run.compensated.u, plan.T, plan.D);
+  if (!held) return fail(held.error());
+  m.settling = analysis::settlingTimes(held->t, held->error, kSettleTolerances);
+  return {};
+}
+
+// plan → design the taught data → simulate and measure → metrics and settling → warnings.
+// `needs_series` is set (and an error returned) when a metrics-only run turns out to need its
+// series after all: the run does not settle by its end and the held-load check needs u.
+Result<BeltRun> runBeltOnce(const io::Project& project, const BeltRunOptions& options,
+                            const std::chrono::steady_clock::time_point start, bool& needs_series) {
+  BeltRun run;
+  auto plan = detail::planRun(project, options, run);
+  if (!plan) return fail(plan.error());
+  if (cancelled(options)) return beltCancelled();
+  auto design = detail::designTaught(*plan, run);
+  if (!design) return fail(design.error());
+  if (cancelled(options)) return beltCancelled();
+  const compensation::CompensationParams& cp = run.project.compensation;
+  const trajectory::Trajectory& r = run.objective;
+  detail::Pass pass;
+  analysis::BeltMetricsAccumulator measured(
+      {design->u_last, plan->D, plan->T, plan->n, r.motion_samples, r.switches(),
+       cp.spike_window_gamma / cp.gamma, design->with_dev, kSettleTolerances});
+  if (auto s = simulateRun(*plan, *design, options, run, pass, measured); !s) {
+    return fail(s.error());
+  }
+  design->ideal_dev.reset();
+  if (auto a = analyticFigures(*plan, options, pass, run); !a) return fail(a.error());
+  const analysis::ResidualProjector residual = analysis::ResidualProjector::make(run.model);
+  fillMetrics(*plan, *design, pass, measured, residual, options, run);
+  if (auto s = settle(*plan, *design, measured, residual, options, run, needs_series); !s) {
+    return fail(s.error());
+  }
+  detail::beltWarnings(project, run, static_cast<std::size_t>(measured.holdIndex()),
+                       kSettleHorizon);
   // Never a normal-looking report of rounding (belt_run_check.hpp).
   if (auto check = checkBeltRun(run, options); !check) return fail(check.error());
   run.compute_seconds =

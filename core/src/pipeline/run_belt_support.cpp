@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "flexteach/analysis/motor_limits.hpp"
 #include "flexteach/common/validate.hpp"
 
 namespace flexteach::pipeline {
@@ -113,32 +114,29 @@ Result<Taught> taughtData(const compensation::Compensator& f, const trajectory::
 
 namespace {
 
+// The run's warnings for analysis::checkMotorLimits' violations.
 void checkLimits(const trajectory::MotorLimits& lim, const analysis::BeltMetrics& m,
                  std::vector<Warning>& w) {
-  if (lim.velocity) {
-    const double peak = std::max(m.taught_max_abs_velocity, m.motor_max_velocity);
-    if (peak > *lim.velocity) {
-      w.push_back(
-          {"motor_velocity_limit", "motor velocity " + formatNumber(peak) + " rad/s (taught " +
-                                       formatNumber(m.taught_max_abs_velocity) + ", simulated " +
-                                       formatNumber(m.motor_max_velocity) + ") exceeds the limit " +
-                                       formatNumber(*lim.velocity) + " rad/s"});
+  for (const analysis::MotorLimitViolation& v : analysis::checkMotorLimits(lim, m)) {
+    switch (v.quantity) {
+      case analysis::MotorQuantity::kVelocity:
+        w.push_back({"motor_velocity_limit",
+                     "motor velocity " + formatNumber(v.value) + " rad/s (taught " +
+                         formatNumber(v.taught) + ", simulated " + formatNumber(v.simulated) +
+                         ") exceeds the limit " + formatNumber(v.limit) + " rad/s"});
+        break;
+      case analysis::MotorQuantity::kAcceleration:
+        w.push_back({"motor_acceleration_limit",
+                     "motor acceleration " + formatNumber(v.value) + " rad/s² (taught " +
+                         formatNumber(v.taught) + ", simulated " + formatNumber(v.simulated) +
+                         ") exceeds the limit " + formatNumber(v.limit) + " rad/s²"});
+        break;
+      case analysis::MotorQuantity::kTorque:
+        w.push_back({"motor_torque_limit", "peak motor torque " + formatNumber(v.value) +
+                                               " N·m exceeds the limit " + formatNumber(v.limit) +
+                                               " N·m"});
+        break;
     }
-  }
-  if (lim.acceleration) {
-    const double peak = std::max(m.taught_max_abs_acceleration, m.motor_max_abs_acceleration);
-    if (peak > *lim.acceleration) {
-      w.push_back({"motor_acceleration_limit",
-                   "motor acceleration " + formatNumber(peak) + " rad/s² (taught " +
-                       formatNumber(m.taught_max_abs_acceleration) + ", simulated " +
-                       formatNumber(m.motor_max_abs_acceleration) + ") exceeds the limit " +
-                       formatNumber(*lim.acceleration) + " rad/s²"});
-    }
-  }
-  if (lim.torque && m.motor_max_abs_torque > *lim.torque) {
-    w.push_back({"motor_torque_limit", "peak motor torque " + formatNumber(m.motor_max_abs_torque) +
-                                           " N·m exceeds the limit " + formatNumber(*lim.torque) +
-                                           " N·m"});
   }
 }
 

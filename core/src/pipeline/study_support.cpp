@@ -33,14 +33,15 @@ Result<std::optional<double>> settlingTime(const BeltRun& run, double tolerance)
   const BeltSeries& c = run.compensated;
   const Eigen::Index n = c.u.size();
   const double D = run.objective.exact.finalPosition();
-  const double u_hold = c.u[n - 1];
-  // What the load can still do after the run: the belt mode's envelope, the offset and stretch.
-  const Eigen::Vector4d x(c.motor_pos[n - 1] - u_hold, c.motor_vel[n - 1],
-                          c.load_pos[n - 1] - u_hold, c.load_vel[n - 1]);
-  const double bound = analysis::residualEnvelope(run.model, x) + std::abs(c.load_error[n - 1]) +
-                       std::abs(c.motor_pos[n - 1] - c.load_pos[n - 1]);
-  if (bound <= 0.5 * tolerance) return lastCrossing(run.t(), c.load_error, tolerance);
-  auto held = analysis::heldLoadError(run.model, c.u, run.objective.T, D, kSettleHorizon);
+  // The stored series keep no stretch: θ_M − θ_L from the positions.
+  const analysis::BeltSample end{c.load_pos[n - 1], c.motor_vel[n - 1], c.load_vel[n - 1],
+                                 c.motor_pos[n - 1] - c.load_pos[n - 1], c.load_error[n - 1]};
+  const double bound =
+      analysis::settleBound(analysis::ResidualProjector::make(run.model), end, c.u[n - 1]);
+  if (!analysis::needsHeldSettling(bound, tolerance)) {
+    return lastCrossing(run.t(), c.load_error, tolerance);
+  }
+  auto held = analysis::heldForSettling(run.model, c.u, run.objective.T, D);
   if (!held) return fail(held.error());
   return lastCrossing(held->t, held->error, tolerance);
 }
@@ -56,39 +57,74 @@ double spikeHeight(const std::vector<analysis::Spike>& spikes) {
   return h;
 }
 
+Result<void> measureInput(const simulation::NumericStepper& stepper, const belt::BeltParams& plant,
+                          double D, const Eigen::VectorXd& u, const PassReference* maxima,
+                          analysis::BeltMetricsAccumulator& measured, bool plain, Pass& pass) {
+  const Eigen::Index n = u.size();
+  const Eigen::Index chunk = std::min(n, static_cast<Eigen::Index>(kBeltChunkSamples));
+  Eigen::MatrixXd scratch(chunk, 10);
+  const auto col = [&](Eigen::Index j) { return scratch.col(j).data(); };
+  const ChunkSeries s{col(0), col(1), col(2), col(3), col(4),
+                      col(5), col(6), col(7), col(8), col(9)};
+  for (Eigen::Index k0 = 0; k0 < n; k0 += chunk) {
+    const Eigen::Index count = std::min(n, k0 + chunk) - k0;
+    const double* uk = u.data() + k0;
+    if (maxima) {
+      pass.r_pos = maxima->r_pos + k0;
+      pass.ideal = maxima->ideal + k0;
+      simulateChunk<true, false>(stepper, plant, D, count, uk, s, pass);
+    } else {
+      simulateChunk<false, false>(stepper, plant, D, count, uk, s, pass);
+    }
+    if (plain) {
+      measured.addPlain(k0, count, s.view());
+    } else {
+      measured.add(k0, count, uk, s.view(), nullptr);
+    }
+  }
+  if (!pass.finite) {
+    return fail(ErrorCode::kInvalidArgument, "the taught data u contains NaN or infinity");
+  }
+  return {};
+}
+
 Result<PlantMetrics> metricsOnPlant(const BeltRun& run, const belt::BeltParams& plant) {
   auto model = belt::makeBeltModel(plant);
   if (!model) return fail(model.error());
   const trajectory::Trajectory& r = run.objective;
+  auto stepper = simulation::NumericStepper::make(*model, r.T);
+  if (!stepper) return fail(stepper.error());
   const Eigen::VectorXd& u = run.compensated.u;
-  const double T = r.T;
   const double D = r.exact.finalPosition();
   const Eigen::Index n = u.size();
-  const auto n_motion = static_cast<Eigen::Index>(std::min<std::size_t>(r.motion_samples, n - 1));
   const auto& cp = run.project.compensation;
-  PlantMetrics out;
-  {
-    auto resp = simulation::simulateNumeric(*model, u, T);
-    if (!resp) return fail(resp.error());
-    const Eigen::Index hold = analysis::holdIndex(u, D);
-    const double u_hold = u[n - 1];
-    const double load = resp->load_pos[hold] - u_hold;
-    out.residual_vibration = analysis::residualEnvelope(
-        *model, Eigen::Vector4d(load + resp->stretch[hold], resp->motor_vel[hold], load,
-                                resp->load_vel[hold]));
-    out.final_error = resp->load_pos[n - 1] - D;
-    out.spike_height = spikeHeight(analysis::findSpikes(r.t, resp->stretch_rate, r.switches(),
-                                                        cp.spike_window_gamma / cp.gamma));
-    const Eigen::VectorXd torque =
-        plant.Kp * plant.Kv * ((u - resp->load_pos) - resp->stretch) - plant.Kv * resp->motor_vel;
-    out.peak_torque = torque.cwiseAbs().maxCoeff();
+  analysis::BeltMetricsAccumulator measured({u[n - 1],
+                                             D,
+                                             r.T,
+                                             n,
+                                             r.motion_samples,
+                                             r.switches(),
+                                             cp.spike_window_gamma / cp.gamma,
+                                             false,
+                                             {}});
+  // runBelt's two runs: the compensated one (with its maxima) and the uncompensated one (u = r).
+  Pass pass, plain;
+  const PassReference reference{r.pos.data(), run.load_ideal.data()};
+  if (auto ok = measureInput(*stepper, plant, D, u, &reference, measured, false, pass); !ok) {
+    return fail(ok.error());
   }
-  auto plain = simulation::simulateNumeric(*model, r.pos, T);
-  if (!plain) return fail(plain.error());
-  const double load = plain->load_pos[n_motion] - D;
-  out.residual_vibration_uncompensated = analysis::residualEnvelope(
-      *model, Eigen::Vector4d(load + plain->stretch[n_motion], plain->motor_vel[n_motion], load,
-                              plain->load_vel[n_motion]));
+  if (auto ok = measureInput(*stepper, plant, D, r.pos, nullptr, measured, true, plain); !ok) {
+    return fail(ok.error());
+  }
+  const analysis::ResidualProjector residual = analysis::ResidualProjector::make(*model);
+  PlantMetrics out;
+  out.residual_vibration =
+      residual.envelope(analysis::stateRelativeTo(measured.atHold(), u[n - 1]));
+  out.final_error = measured.atEnd().load_error;
+  out.spike_height = spikeHeight(measured.spikes());
+  out.peak_torque = pass.max_torque;
+  out.residual_vibration_uncompensated =
+      residual.envelope(analysis::stateRelativeTo(measured.plainAtMotionEnd(), D));
   return out;
 }
 

@@ -7,16 +7,14 @@
 
 #include <Eigen/Core>
 
+#include "belt_pass.hpp"
+#include "flexteach/analysis/belt_accumulator.hpp"
 #include "flexteach/analysis/belt_metrics.hpp"
 #include "flexteach/belt/belt_params.hpp"
 #include "flexteach/common/error.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
 
 namespace flexteach::pipeline::detail {
-
-// s: how long runBelt and the studies hold u after a run that is too short to tell whether the
-// load has settled.
-inline constexpr double kSettleHorizon = 5.0;
 
 // H = γ⁴/(s+γ)⁴ settles to 1e-9 of its step within 30/γ: the minimum settle_time of the runs a
 // γ study (tune, multi-axis inertia) makes.
@@ -27,15 +25,31 @@ int studyThreads(int requested);
 
 // Settling time of the compensated load to `tolerance` (rad), from t = 0: the last crossing of
 // |θ_L − D| = tolerance, interpolated linearly between samples so that it varies continuously
-// with the parameters (a sample-quantised time would make ties). u is held for up to kSettleHorizon
-// after the run when the run is too short to tell (as runBelt does). Empty: not settled by then.
+// with the parameters (a sample-quantised time would make ties). u is held for
+// analysis::kSettleHorizon after the run when the run is too short to tell (the rule of runBelt:
+// analysis::needsHeldSettling). Empty: not settled by then. The run must have its series.
 Result<std::optional<double>> settlingTime(const BeltRun& run, double tolerance);
 
 double peakRate(const Eigen::VectorXd& x, double T);             // max |x_{k+1} − x_k| / T
 double spikeHeight(const std::vector<analysis::Spike>& spikes);  // max |peak|, 0 when none
 
 // A run's taught data (designed on the run's model) applied to `plant`: the figures runBelt
-// reports, computed the same way, so that plant == run's drive reproduces run.metrics exactly.
+// reports, by the same computation (runBelt's fused pass feeding the metrics accumulator, on
+// chunk buffers: O(1) memory beyond the run's series), so that plant == run's drive reproduces
+// run.metrics bit for bit. The run must have its series (objective.pos, compensated.u,
+// load_ideal).
+// The input u (rad, all samples stored) simulated from rest on the stepper's plant by runBelt's
+// pass on chunk buffers, each chunk fed to `measured` (measured.addPlain when `plain`): the
+// figures of a stored input without its series. With `maxima` (the objective and H·r, same
+// samples) the pass also takes runBelt's maxima (pass.max_torque, …); without, pass's maxima stay
+// 0. Errors: kInvalidArgument when u is not finite.
+struct PassReference {
+  const double *r_pos = nullptr, *ideal = nullptr;
+};
+Result<void> measureInput(const simulation::NumericStepper& stepper, const belt::BeltParams& plant,
+                          double D, const Eigen::VectorXd& u, const PassReference* maxima,
+                          analysis::BeltMetricsAccumulator& measured, bool plain, Pass& pass);
+
 struct PlantMetrics {
   double residual_vibration = 0.0;                // rad, compensated, on the plant
   double residual_vibration_uncompensated = 0.0;  // rad, u = r on the plant

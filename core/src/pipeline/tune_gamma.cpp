@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "flexteach/analysis/belt_analysis.hpp"
+#include "flexteach/analysis/motor_limits.hpp"
 #include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
@@ -75,16 +76,20 @@ Result<TunePoint> evaluate(const io::Project& project, double gamma, const TuneP
   pt.motor_peak_acceleration = m.motor_max_abs_acceleration;
   pt.spike_height = detail::spikeHeight(m.spikes);
   pt.residual_vibration = m.residual_vibration_compensated;
-  const double vel = std::max(pt.taught_peak_velocity, pt.motor_peak_velocity);
-  const double acc = std::max(pt.taught_peak_acceleration, pt.motor_peak_acceleration);
   auto& v = pt.violations;
-  if (lim.velocity && vel > *lim.velocity)
-    v.push_back(exceeds("velocity", vel, *lim.velocity, "rad/s"));
-  if (lim.acceleration && acc > *lim.acceleration) {
-    v.push_back(exceeds("acceleration", acc, *lim.acceleration, "rad/s²"));
-  }
-  if (lim.torque && pt.peak_torque > *lim.torque) {
-    v.push_back(exceeds("torque", pt.peak_torque, *lim.torque, "N·m"));
+  const trajectory::MotorLimits motor{lim.velocity, lim.acceleration, lim.torque};
+  for (const analysis::MotorLimitViolation& x : analysis::checkMotorLimits(motor, m)) {
+    switch (x.quantity) {
+      case analysis::MotorQuantity::kVelocity:
+        v.push_back(exceeds("velocity", x.value, x.limit, "rad/s"));
+        break;
+      case analysis::MotorQuantity::kAcceleration:
+        v.push_back(exceeds("acceleration", x.value, x.limit, "rad/s²"));
+        break;
+      case analysis::MotorQuantity::kTorque:
+        v.push_back(exceeds("torque", x.value, x.limit, "N·m"));
+        break;
+    }
   }
   if (lim.torque_rate && pt.peak_torque_rate > *lim.torque_rate) {
     v.push_back(exceeds("torque rate", pt.peak_torque_rate, *lim.torque_rate, "N·m/s"));

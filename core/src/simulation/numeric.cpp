@@ -3,14 +3,14 @@
 #include <optional>
 #include <vector>
 
+#include "flexteach/belt/servo.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/simulation/belt_simulation.hpp"
 
 namespace flexteach::simulation {
 
 Eigen::Vector4d BeltResponse::stateRelativeTo(Eigen::Index k, double position) const {
-  const double load = load_pos[k] - position;
-  return Eigen::Vector4d(load + stretch[k], motor_vel[k], load, load_vel[k]);
+  return belt::stateRelativeTo(load_pos[k], stretch[k], motor_vel[k], load_vel[k], position);
 }
 
 namespace {
