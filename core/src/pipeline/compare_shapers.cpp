@@ -33,6 +33,89 @@ struct Reference {
   Eigen::VectorXd u;
 };
 
+// The references compared, all n samples long (n: the objective's samples and the longest
+// shaper's duration plus kSettleExtra): none (u = r), the feed-forward u = F·r, and r shaped by
+// each shaper designed on the model's belt mode.
+Result<std::vector<Reference>> references(const io::Project& project,
+                                          const trajectory::Trajectory& r,
+                                          const belt::BeltModel& model,
+                                          const ShaperComparisonParams& params) {
+  std::vector<tuning::InputShaper> shapers;
+  double longest = 0.0;
+  for (tuning::ShaperType type : tuning::kAllShapers) {
+    auto s = tuning::designShaper(
+        {type, model.resonance_hz, model.resonance_zeta, params.vibration_tolerance});
+    if (!s) return fail(s.error());
+    longest = std::max(longest, s->duration());
+    shapers.push_back(std::move(*s));
+  }
+  const double T = r.T;
+  const Eigen::Index n =
+      r.t.size() + static_cast<Eigen::Index>(std::ceil((longest + kSettleExtra) / T));
+  std::vector<Reference> refs;
+  refs.push_back({"none", 0.0, extended(r.pos, n)});
+  const auto& cp = project.belt.compensation;
+  auto ff =
+      compensation::exactTaughtData(compensation::makeCompensator(model, cp.gamma, cp.target), r);
+  if (!ff) return fail(ff.error());
+  refs.push_back({"feed-forward", 0.0, extended(ff->u, n)});
+  for (const auto& s : shapers) {
+    refs.push_back({std::string(tuning::shaperName(s.type)), s.duration(),
+                    tuning::shapeObjective(s, r.exact, T, n)});
+  }
+  return refs;
+}
+
+// One reference on the nominal plant: runBelt's pass and metrics (its maxima: the torque; the
+// ones against r and H·r are not read, so they are taken against u itself). t: the samples'
+// times.
+Result<ShaperComparisonRow> nominalRow(const simulation::NumericStepper& stepper,
+                                       const belt::BeltModel& model, double T, double D,
+                                       const Eigen::VectorXd& t, const Reference& ref,
+                                       double tolerance) {
+  const Eigen::Index n = ref.u.size();
+  analysis::BeltMetricsAccumulator measured(
+      {ref.u[n - 1], D, T, n, 0, {}, 0.0, false, {tolerance}});
+  detail::Pass pass;
+  const detail::PassReference self{ref.u.data(), ref.u.data()};
+  if (auto ok = detail::measureInput(stepper, model.params, D, ref.u, &self, measured, false, pass);
+      !ok) {
+    return fail(ok.error());
+  }
+  ShaperComparisonRow row;
+  row.method = ref.method;
+  row.shaper_duration = ref.duration;
+  row.reference_end = t[measured.holdIndex()];
+  const auto settle = measured.settling([&](Eigen::Index k) { return t[k]; });
+  if (!settle.empty() && settle[0].time) row.settling_time = *settle[0].time;
+  row.residual_vibration =
+      analysis::residualEnvelope(model, analysis::stateRelativeTo(measured.atHold(), ref.u[n - 1]));
+  row.peak_torque = pass.max_torque;
+  return row;
+}
+
+// The references' residual vibration on the plant `q` (metrics only: O(1) memory per run).
+Result<std::vector<double>> residualsOn(const belt::BeltParams& q, double T, double D,
+                                        const std::vector<Reference>& refs) {
+  auto plant = belt::makeBeltModel(q);
+  if (!plant) return fail(plant.error());
+  auto stepper = simulation::NumericStepper::make(*plant, T);
+  if (!stepper) return fail(stepper.error());
+  std::vector<double> out;
+  for (const Reference& ref : refs) {
+    const Eigen::Index n = ref.u.size();
+    analysis::BeltMetricsAccumulator measured({ref.u[n - 1], D, T, n, 0, {}, 0.0, false, {}});
+    detail::Pass pass;
+    if (auto ok = detail::measureInput(*stepper, q, D, ref.u, nullptr, measured, false, pass);
+        !ok) {
+      return fail(ok.error());
+    }
+    out.push_back(analysis::residualEnvelope(
+        *plant, analysis::stateRelativeTo(measured.atHold(), ref.u[n - 1])));
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<void> ShaperComparisonParams::validate() const {
@@ -77,86 +160,31 @@ Result<ShaperComparison> compareShapers(const io::Project& project,
   out.mode_zeta = model->resonance_zeta;
   const double T = r->T;
   const double D = r->exact.finalPosition();
-
-  std::vector<tuning::InputShaper> shapers;
-  double longest = 0.0;
-  for (tuning::ShaperType type : tuning::kAllShapers) {
-    auto s = tuning::designShaper(
-        {type, model->resonance_hz, model->resonance_zeta, params.vibration_tolerance});
-    if (!s) return fail(s.error());
-    longest = std::max(longest, s->duration());
-    shapers.push_back(std::move(*s));
-  }
-  const Eigen::Index n =
-      r->t.size() + static_cast<Eigen::Index>(std::ceil((longest + kSettleExtra) / T));
-
-  std::vector<Reference> refs;
-  refs.push_back({"none", 0.0, extended(r->pos, n)});
-  const auto& cp = project.belt.compensation;
-  auto ff =
-      compensation::exactTaughtData(compensation::makeCompensator(*model, cp.gamma, cp.target), *r);
-  if (!ff) return fail(ff.error());
-  refs.push_back({"feed-forward", 0.0, extended(ff->u, n)});
-  for (const auto& s : shapers) {
-    refs.push_back({std::string(tuning::shaperName(s.type)), s.duration(),
-                    tuning::shapeObjective(s, r->exact, T, n)});
-  }
-
+  auto refs = references(project, *r, *model, params);
+  if (!refs) return fail(refs.error());
+  const Eigen::Index n = refs->front().u.size();
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(n, 0.0, T * static_cast<double>(n - 1));
-  const belt::BeltParams& p = project.belt.drive;
   auto stepper = simulation::NumericStepper::make(*model, T);
   if (!stepper) return fail(stepper.error());
-  for (const Reference& ref : refs) {
-    // runBelt's pass and metrics on the reference (its maxima: the torque; the ones against r
-    // and H·r are not read, so they are taken against u itself).
-    analysis::BeltMetricsAccumulator measured(
-        {ref.u[n - 1], D, T, n, 0, {}, 0.0, false, {params.tolerance}});
-    detail::Pass pass;
-    const detail::PassReference self{ref.u.data(), ref.u.data()};
-    if (auto ok = detail::measureInput(*stepper, p, D, ref.u, &self, measured, false, pass); !ok) {
-      return fail(ok.error());
-    }
-    ShaperComparisonRow row;
-    row.method = ref.method;
-    row.shaper_duration = ref.duration;
-    const Eigen::Index hold = measured.holdIndex();
-    row.reference_end = t[hold];
-    const auto settle = measured.settling([&](Eigen::Index k) { return t[k]; });
-    if (!settle.empty() && settle[0].time) row.settling_time = *settle[0].time;
-    row.residual_vibration = analysis::residualEnvelope(
-        *model, analysis::stateRelativeTo(measured.atHold(), ref.u[n - 1]));
-    row.peak_torque = pass.max_torque;
-    out.rows.push_back(std::move(row));
+  for (const Reference& ref : *refs) {
+    auto row = nominalRow(*stepper, *model, T, D, t, ref, params.tolerance);
+    if (!row) return fail(row.error());
+    out.rows.push_back(std::move(*row));
   }
-
-  // Robustness: the same references on plants with K_L·(1 + e), their residual vibration only.
+  // Robustness: the same references on plants with K_L·(1 + e).
   const int m = params.robustness_points;
-  std::vector<double> errors(static_cast<std::size_t>(m));
   for (int j = 0; j < m; ++j) {
     const double e = params.robustness_range * (2.0 * j / (m - 1) - 1.0);
-    errors[static_cast<std::size_t>(j)] = e;
-    belt::BeltParams q = p;
+    out.errors.push_back(e);
+    belt::BeltParams q = project.belt.drive;
     q.K_L *= 1.0 + e;
-    auto plant = belt::makeBeltModel(q);
-    if (!plant) return fail(plant.error());
-    auto plant_stepper = simulation::NumericStepper::make(*plant, T);
-    if (!plant_stepper) return fail(plant_stepper.error());
-    for (std::size_t i = 0; i < refs.size(); ++i) {
-      analysis::BeltMetricsAccumulator measured({refs[i].u[n - 1], D, T, n, 0, {}, 0.0, false, {}});
-      detail::Pass pass;
-      if (auto ok =
-              detail::measureInput(*plant_stepper, q, D, refs[i].u, nullptr, measured, false, pass);
-          !ok) {
-        return fail(ok.error());
-      }
-      out.rows[i].residuals.push_back(analysis::residualEnvelope(
-          *plant, analysis::stateRelativeTo(measured.atHold(), refs[i].u[n - 1])));
-    }
+    auto residuals = residualsOn(q, T, D, *refs);
+    if (!residuals) return fail(residuals.error());
+    for (std::size_t i = 0; i < refs->size(); ++i) out.rows[i].residuals.push_back((*residuals)[i]);
   }
-  out.errors = errors;
   for (ShaperComparisonRow& row : out.rows) {
     // Within: the residual at most threshold_ratio × that of no compensation on the same plant.
-    const auto b = analysis::errorBand(errors, row.residuals, out.rows[0].residuals,
+    const auto b = analysis::errorBand(out.errors, row.residuals, out.rows[0].residuals,
                                        params.threshold_ratio, analysis::BandEdge::kGridPoint);
     if (!b) continue;  // not even the nominal plant
     row.band_low = b->low;

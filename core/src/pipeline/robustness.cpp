@@ -93,6 +93,23 @@ Band band(const std::vector<RobustnessSample>& g, double ratio) {
   return b;
 }
 
+// The Monte Carlo samples' percentiles and the fraction within the threshold.
+void summariseMonteCarlo(double ratio, RobustnessResult& out) {
+  std::vector<double> res, fin, spk;
+  int within = 0;
+  for (const auto& s : out.monte_carlo) {
+    res.push_back(s.residual_vibration);
+    fin.push_back(std::abs(s.final_error));
+    spk.push_back(s.spike_height);
+    within += s.within(ratio) ? 1 : 0;
+  }
+  out.mc_residual = percentiles(std::move(res));
+  out.mc_final_error = percentiles(std::move(fin));
+  out.mc_spike = percentiles(std::move(spk));
+  out.mc_fraction_within =
+      static_cast<double>(within) / static_cast<double>(out.monte_carlo.size());
+}
+
 }  // namespace
 
 std::string_view plantParamName(PlantParam p) {
@@ -176,6 +193,8 @@ Result<RobustnessResult> robustness(const io::Project& project, const Robustness
   if (auto v = params.validate(); !v) return fail(v.error());
   BeltRunOptions options;
   options.cancel = cancel;
+  // No u = r run: metricsOnPlant makes it on every plant, the nominal one included.
+  options.uncompensated = false;
   auto run = runBelt(project, options);
   if (!run) return fail(run.error());
   RobustnessResult out;
@@ -231,21 +250,7 @@ Result<RobustnessResult> robustness(const io::Project& project, const Robustness
     (i < n_grid ? out.grid : out.monte_carlo).push_back(std::move(*results[i]));
   }
   if (params.grid.size() == 1) out.band = band(out.grid, params.threshold_ratio);
-  if (!out.monte_carlo.empty()) {
-    std::vector<double> res, fin, spk;
-    int within = 0;
-    for (const auto& s : out.monte_carlo) {
-      res.push_back(s.residual_vibration);
-      fin.push_back(std::abs(s.final_error));
-      spk.push_back(s.spike_height);
-      within += s.within(params.threshold_ratio) ? 1 : 0;
-    }
-    out.mc_residual = percentiles(std::move(res));
-    out.mc_final_error = percentiles(std::move(fin));
-    out.mc_spike = percentiles(std::move(spk));
-    out.mc_fraction_within =
-        static_cast<double>(within) / static_cast<double>(out.monte_carlo.size());
-  }
+  if (!out.monte_carlo.empty()) summariseMonteCarlo(params.threshold_ratio, out);
   return out;
 }
 
