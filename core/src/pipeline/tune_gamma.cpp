@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "flexteach/analysis/belt_analysis.hpp"
@@ -120,42 +119,11 @@ double resolvedGammaMax(const io::Project& project) {
 
 }  // namespace
 
-Result<void> TuneParams::validate() const {
-  if (auto r = requirePositive("tune.tolerance", tolerance, "rad"); !r) return r;
-  if (auto r = requireNonNegative("tune.gamma_min", gamma_min, "rad/s"); !r) return r;
-  if (auto r = requireNonNegative("tune.gamma_max", gamma_max, "rad/s"); !r) return r;
-  if (gamma_min > 0 && gamma_max > 0 && gamma_max <= gamma_min) {
-    return fail(ErrorCode::kInvalidArgument, "tune.gamma_max (" + formatNumber(gamma_max) +
-                                                 " rad/s) must exceed tune.gamma_min (" +
-                                                 formatNumber(gamma_min) + " rad/s)");
-  }
-  if (scan_points < 5 || scan_points > 401) {
-    return fail(ErrorCode::kInvalidArgument,
-                "tune.scan_points must be in [5, 401], got " + std::to_string(scan_points));
-  }
-  if (auto r = requireInRange("tune.margin", margin, 0.0, 0.5, ""); !r) return r;
-  if (threads < 0 || threads > 256) {
-    return fail(ErrorCode::kInvalidArgument,
-                "tune.threads must be in [0, 256], got " + std::to_string(threads));
-  }
-  if (limits) {
-    const std::pair<const char*, const std::optional<double>*> fields[] = {
-        {"tune.limits.velocity", &limits->velocity},
-        {"tune.limits.acceleration", &limits->acceleration},
-        {"tune.limits.torque", &limits->torque},
-        {"tune.limits.torque_rate", &limits->torque_rate},
-        {"tune.limits.spike", &limits->spike}};
-    for (const auto& [name, value] : fields) {
-      if (*value) {
-        if (auto r = requirePositive(name, **value, ""); !r) return r;
-      }
-    }
-  }
-  return {};
-}
+namespace {
 
-Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& params,
-                             const StudyProgress& progress, const std::atomic<bool>* cancel) {
+// The project checked, the γ range resolved (gamma_min/max 0: from the move and the drive) and
+// the limits applied.
+Result<TuneResult> tuneSetUp(const io::Project& project, const TuneParams& params) {
   if (project.kind != io::ProjectKind::kBelt) {
     return fail(ErrorCode::kInvalidArgument, "tune needs a belt project");
   }
@@ -174,17 +142,21 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
                     " rad/s); set tune.gamma_min / tune.gamma_max");
   }
   out.limits = appliedLimits(project, params);
-  const TuneParams& tp = out.params;
-  const int threads = detail::studyThreads(tp.threads);
+  return out;
+}
 
-  // Scan.
+// The log-spaced scan (in parallel) into out.scan and the project's own γ into
+// out.project_point; returns the runs done.
+Result<int> scanGamma(const io::Project& project, const StudyProgress& progress,
+                      const std::atomic<bool>* cancel, TuneResult& out) {
+  const TuneParams& tp = out.params;
   const int n = tp.scan_points;
   std::vector<Result<TunePoint>> scan(static_cast<std::size_t>(n), fail(ErrorCode::kCancelled, ""));
   std::atomic<int> done{0};
   // The scan and the project's own γ; the refinement's length is not known in advance, so it
   // reports one run more than done until the end.
   const int planned = n + 1;
-  parallelFor(static_cast<std::size_t>(n), threads, [&](std::size_t i) {
+  parallelFor(static_cast<std::size_t>(n), detail::studyThreads(tp.threads), [&](std::size_t i) {
     const double g =
         tp.gamma_min * std::pow(tp.gamma_max / tp.gamma_min, static_cast<double>(i) / (n - 1));
     scan[i] = evaluate(project, g, tp, out.limits, cancel);
@@ -195,43 +167,34 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
     if (!s) return fail(s.error());
     out.scan.push_back(std::move(*s));
   }
-  {
-    auto own = evaluate(project, project.belt.compensation.gamma, tp, out.limits, cancel);
-    if (!own) return fail(own.error());
-    out.project_point = std::move(*own);
-  }
-  int count = ++done;
+  auto own = evaluate(project, project.belt.compensation.gamma, tp, out.limits, cancel);
+  if (!own) return fail(own.error());
+  out.project_point = std::move(*own);
+  const int count = ++done;
   if (progress) progress(count, planned);
-  auto refine = [&](double g) -> Result<TunePoint> {
-    auto pt = evaluate(project, g, tp, out.limits, cancel);
+  return count;
+}
+
+// The refinement around the scan's best point: every run goes to out.refinement and is
+// reported; `best` the best point so far.
+struct Refiner {
+  const io::Project& project;
+  const StudyProgress& progress;
+  const std::atomic<bool>* cancel;
+  TuneResult& out;
+  int count;
+  TunePoint best;
+
+  Result<TunePoint> refine(double g) {
+    auto pt = evaluate(project, g, out.params, out.limits, cancel);
     if (!pt) return pt;
     out.refinement.push_back(*pt);
     ++count;
     if (progress) progress(count, count + 1);
     return pt;
-  };
-
-  std::size_t b = 0;
-  for (std::size_t i = 1; i < out.scan.size(); ++i) {
-    if (better(out.scan[i], out.scan[b])) b = i;
   }
-  if (!std::isfinite(cost(out.scan[b]))) {
-    const auto feasible =
-        std::find_if(out.scan.begin(), out.scan.end(), [](const auto& p) { return p.feasible(); });
-    out.reason = feasible == out.scan.end()
-                     ? "no γ in [" + formatNumber(tp.gamma_min) + ", " +
-                           formatNumber(tp.gamma_max) +
-                           "] rad/s fits the limits; at the gentlest γ: " +
-                           out.scan.front().violations.front()
-                     : "no γ that fits the limits lets the load settle to " +
-                           formatNumber(tp.tolerance) + " rad within the run";
-    return out;
-  }
-  TunePoint best = out.scan[b];
-
-  // Refinement: towards an infeasible neighbour, bisect the feasibility boundary (in log γ);
-  // between feasible neighbours, golden-section search on the settling time.
-  auto bisect = [&](double ok, double bad) -> Result<void> {
+  // Towards an infeasible neighbour: bisect the feasibility boundary (in log γ).
+  Result<void> bisect(double ok, double bad) {
     for (int it = 0; it < kBoundaryIterations && std::abs(std::log(bad / ok)) > kRefineRelative;
          ++it) {
       const double mid = std::sqrt(ok * bad);
@@ -245,17 +208,10 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
       }
     }
     return {};
-  };
-  const bool right_bad = b + 1 < out.scan.size() && !out.scan[b + 1].feasible();
-  const bool left_bad = b > 0 && !out.scan[b - 1].feasible();
-  if (right_bad) {
-    if (auto r = bisect(out.scan[b].gamma, out.scan[b + 1].gamma); !r) return fail(r.error());
   }
-  if (left_bad) {
-    if (auto r = bisect(out.scan[b].gamma, out.scan[b - 1].gamma); !r) return fail(r.error());
-  }
-  if (!right_bad && !left_bad && b > 0 && b + 1 < out.scan.size()) {
-    double lo = std::log(out.scan[b - 1].gamma), hi = std::log(out.scan[b + 1].gamma);
+  // Between feasible neighbours: golden-section search on the settling time over
+  // [lo, hi] (log γ).
+  Result<void> golden(double lo, double hi) {
     const double phi = (std::sqrt(5.0) - 1.0) / 2.0;
     double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
     auto p1 = refine(std::exp(x1));
@@ -276,15 +232,61 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
     for (const auto* p : {&*p1, &*p2}) {
       if (better(*p, best)) best = *p;
     }
+    return {};
   }
-  out.at_scan_edge = b + 1 == out.scan.size() && best.gamma >= out.scan.back().gamma;
+};
+
+}  // namespace
+
+// Set up → scan → the best scan point → refine around it (bisection towards an infeasible
+// neighbour, else golden section) → the recommendation and why.
+Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& params,
+                             const StudyProgress& progress, const std::atomic<bool>* cancel) {
+  auto set_up = tuneSetUp(project, params);
+  if (!set_up) return fail(set_up.error());
+  TuneResult out = std::move(*set_up);
+  const TuneParams& tp = out.params;
+  auto done = scanGamma(project, progress, cancel, out);
+  if (!done) return fail(done.error());
+
+  std::size_t b = 0;
+  for (std::size_t i = 1; i < out.scan.size(); ++i) {
+    if (better(out.scan[i], out.scan[b])) b = i;
+  }
+  if (!std::isfinite(cost(out.scan[b]))) {
+    const auto feasible =
+        std::find_if(out.scan.begin(), out.scan.end(), [](const auto& p) { return p.feasible(); });
+    out.reason = feasible == out.scan.end()
+                     ? "no γ in [" + formatNumber(tp.gamma_min) + ", " +
+                           formatNumber(tp.gamma_max) +
+                           "] rad/s fits the limits; at the gentlest γ: " +
+                           out.scan.front().violations.front()
+                     : "no γ that fits the limits lets the load settle to " +
+                           formatNumber(tp.tolerance) + " rad within the run";
+    return out;
+  }
+  Refiner rf{project, progress, cancel, out, *done, out.scan[b]};
+  const bool right_bad = b + 1 < out.scan.size() && !out.scan[b + 1].feasible();
+  const bool left_bad = b > 0 && !out.scan[b - 1].feasible();
+  if (right_bad) {
+    if (auto r = rf.bisect(out.scan[b].gamma, out.scan[b + 1].gamma); !r) return fail(r.error());
+  }
+  if (left_bad) {
+    if (auto r = rf.bisect(out.scan[b].gamma, out.scan[b - 1].gamma); !r) return fail(r.error());
+  }
+  if (!right_bad && !left_bad && b > 0 && b + 1 < out.scan.size()) {
+    if (auto r = rf.golden(std::log(out.scan[b - 1].gamma), std::log(out.scan[b + 1].gamma)); !r) {
+      return fail(r.error());
+    }
+  }
+  out.at_scan_edge = b + 1 == out.scan.size() && rf.best.gamma >= out.scan.back().gamma;
   out.reason = right_bad ? "the largest γ that fits the limits (" +
                                out.scan[b + 1].violations.front() + " just above it)"
                : out.at_scan_edge ? "no limit binds up to the scan's end: the load settles "
                                     "sooner the larger γ; give a torque or torque-rate limit"
                                   : "the fastest settling γ within the limits";
-  out.recommended = std::move(best);
-  if (progress) progress(count, count);
+  out.recommended = std::move(rf.best);
+  if (progress) progress(rf.count, rf.count);
   return out;
 }
 
@@ -359,53 +361,6 @@ Result<MaxLimitsResult> maxLimits(const io::Project& project, double gamma,
   if (!kv) return fail(kv.error());
   if (*kv) out.max_v_max = **kv * project.belt.motion.v_max;
   return out;
-}
-
-nlohmann::json toJson(const TunePoint& p) {
-  return {{"gamma_rad_s", p.gamma},
-          {"settling_time_s", p.settling_time ? nlohmann::json(*p.settling_time) : nullptr},
-          {"peak_torque_Nm", p.peak_torque},
-          {"peak_torque_rate_Nm_s", p.peak_torque_rate},
-          {"taught_peak_velocity_rad_s", p.taught_peak_velocity},
-          {"taught_peak_acceleration_rad_s2", p.taught_peak_acceleration},
-          {"motor_peak_velocity_rad_s", p.motor_peak_velocity},
-          {"motor_peak_acceleration_rad_s2", p.motor_peak_acceleration},
-          {"spike_height_rad_s", p.spike_height},
-          {"residual_vibration_rad", p.residual_vibration},
-          {"feasible", p.feasible()},
-          {"violations", p.violations}};
-}
-
-nlohmann::json toJson(const TuneResult& r) {
-  auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nullptr; };
-  nlohmann::json scan = nlohmann::json::array(), refinement = nlohmann::json::array();
-  for (const auto& p : r.scan) scan.push_back(toJson(p));
-  for (const auto& p : r.refinement) refinement.push_back(toJson(p));
-  return {{"tolerance_rad", r.params.tolerance},
-          {"gamma_min_rad_s", r.params.gamma_min},
-          {"gamma_max_rad_s", r.params.gamma_max},
-          {"margin", r.params.margin},
-          {"limits",
-           {{"velocity_rad_s", opt(r.limits.velocity)},
-            {"acceleration_rad_s2", opt(r.limits.acceleration)},
-            {"torque_Nm", opt(r.limits.torque)},
-            {"torque_rate_Nm_s", opt(r.limits.torque_rate)},
-            {"spike_rad_s", opt(r.limits.spike)}}},
-          {"recommended", r.recommended ? toJson(*r.recommended) : nlohmann::json(nullptr)},
-          {"reason", r.reason},
-          {"at_scan_edge", r.at_scan_edge},
-          {"project", r.project_point ? toJson(*r.project_point) : nlohmann::json(nullptr)},
-          {"scan", scan},
-          {"refinement", refinement}};
-}
-
-nlohmann::json toJson(const MaxLimitsResult& r) {
-  auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nullptr; };
-  return {{"gamma_rad_s", r.gamma},
-          {"max_a_max_rad_s2", opt(r.max_a_max)},
-          {"a_max_unbounded", r.a_max_unbounded},
-          {"max_v_max_rad_s", opt(r.max_v_max)},
-          {"v_max_unbounded", r.v_max_unbounded}};
 }
 
 }  // namespace flexteach::pipeline
