@@ -8,15 +8,15 @@
 #include "flexteach/arm/modal_forward.hpp"
 #include "flexteach/arm/residue_expansion.hpp"
 #include "flexteach/common/validate.hpp"
+#include "run_arm_metrics.hpp"
 
 namespace flexteach::pipeline {
 
 namespace {
 
 constexpr double kMaxSamples = 2e5;
-constexpr double kMinMoveSamples = 20;        // the move sampled at least this often
-constexpr double kActuationThreshold = 1e-3;  // of |final|
-constexpr std::size_t kChunk = 100;           // samples per inversion call (progress, cancel)
+constexpr double kMinMoveSamples = 20;  // the move sampled at least this often
+constexpr std::size_t kChunk = 100;     // samples per inversion call (progress, cancel)
 static_assert(kChunk % 2 == 0, "velocity_every = 2 must see the global parity in every chunk");
 
 bool cancelled(const ArmRunOptions& o) {
@@ -164,59 +164,10 @@ Result<bool> fastHub(ArmRun& run, const std::vector<double>& fine, arm::HubInver
   return true;
 }
 
-void computeMetrics(ArmRun& run) {
-  ArmMetrics& m = run.metrics;
-  const double fin = run.tip.final_value, scale = std::abs(fin);
-  m.hub_min = run.hub.minCoeff();
-  m.hub_max = run.hub.maxCoeff();
-  m.hub_min_velocity = run.hub_vel.minCoeff();
-  m.hub_max_velocity = run.hub_vel.maxCoeff();
-  const double sgn = fin > 0 ? 1.0 : -1.0;
-  const double vmin = std::min(sgn * m.hub_min_velocity, sgn * m.hub_max_velocity);
-  const double vmax = std::max(sgn * m.hub_min_velocity, sgn * m.hub_max_velocity);
-  m.swing_back = vmin < -kActuationThreshold * vmax;
-  const double thr = kActuationThreshold * scale;
-  const Eigen::Index n = run.t.size();
-  m.pre_actuation_s = 0.0;
-  for (Eigen::Index k = 0; k < n && run.t[k] < run.tip.start; ++k) {
-    if (std::abs(run.hub[k]) > thr) {
-      m.pre_actuation_s = run.tip.start - run.t[k];
-      break;
-    }
-  }
-  m.post_actuation_s = 0.0;
-  for (Eigen::Index k = n - 1; k >= 0 && run.t[k] > run.tip.end; --k) {
-    if (std::abs(run.hub[k] - fin) > thr) {
-      m.post_actuation_s = run.t[k] - run.tip.end;
-      break;
-    }
-  }
-  m.forward_check_max_error = (run.tip_forward - run.tip_target).cwiseAbs().maxCoeff() / scale;
-  m.rigid_input_residual_vibration = 0.0;
-  m.compensated_residual_vibration = 0.0;
-  for (Eigen::Index k = 0; k < n; ++k) {
-    if (run.t[k] < run.tip.end) continue;
-    m.rigid_input_residual_vibration =
-        std::max(m.rigid_input_residual_vibration, std::abs(run.tip_rigid[k] - fin) / scale);
-    m.compensated_residual_vibration =
-        std::max(m.compensated_residual_vibration, std::abs(run.tip_forward[k] - fin) / scale);
-  }
-  if (n > 0 && std::abs(run.hub[0]) > thr) {
-    run.warnings.push_back({"pre_actuation_truncated", "the hub already moves at t = 0 (|θ(0)| = " +
-                                                           formatNumber(std::abs(run.hub[0])) +
-                                                           " rad): increase tip_motion.delay"});
-  }
-  if (n > 0 && std::abs(run.hub[n - 1] - fin) > thr) {
-    run.warnings.push_back({"post_actuation_truncated",
-                            "the hub still moves at the end of the horizon: increase "
-                            "tip_motion.settle_time"});
-  }
-}
-
-}  // namespace
-
-Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
+// The checks, the model, the tip's trajectory and the sample grids: run.t (T) and the returned
+// fine grid (T/2, for the FOH forward check).
+Result<std::vector<double>> setUpArm(const io::Project& project, const ArmRunOptions& options,
+                                     ArmRun& run) {
   if (project.kind != io::ProjectKind::kArm) {
     return fail(ErrorCode::kInvalidArgument, "runArm needs an arm project (kind \"arm\"), got \"" +
                                                  std::string(io::projectKindName(project.kind)) +
@@ -227,7 +178,6 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
     return fail(ErrorCode::kInvalidArgument,
                 "threads must be in [1, 64], got " + std::to_string(options.threads));
   }
-  ArmRun run;
   run.project = project.arm;
   run.name = project.name;
   const arm::ArmProject& p = run.project;
@@ -264,44 +214,54 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   std::vector<double> fine(static_cast<std::size_t>(2 * N + 1));
   for (Eigen::Index j = 0; j <= 2 * N; ++j)
     fine[static_cast<std::size_t>(j)] = 0.5 * static_cast<double>(j) * T;
-  progress(options, 0.05, "model");
-  if (cancelled(options)) return armCancelled();
+  return fine;
+}
 
-  auto angle = [&]() -> Result<arm::HubInversion> {
-    arm::HubInversion a;
-    auto fast = fastHub(run, fine, a, options);
-    if (!fast) return fail(fast.error());
-    if (*fast) return a;
-    // The general path: θ on the fine grid (T/2, for the FOH forward check) and θ̇ on the even
-    // samples (= the coarse grid), from one set of evaluations of Θ per time point.
-    arm::HubInversionOptions o = iltOptions(p.ilt, options);
-    o.velocity_every = 2;
-    run.hub_method.assign(static_cast<std::size_t>(N + 1), 2);
-    return invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.9);
-  }();
-  if (!angle) return fail(angle.error());
-  run.removed_poles = angle->removed;
+// The hub angle on the fine grid: the residue expansion where it applies, else Hosono's FT.
+Result<arm::HubInversion> hubAngle(ArmRun& run, const std::vector<double>& fine,
+                                   const ArmRunOptions& options) {
+  arm::HubInversion a;
+  auto fast = fastHub(run, fine, a, options);
+  if (!fast) return fail(fast.error());
+  if (*fast) return a;
+  // The general path: θ on the fine grid (T/2, for the FOH forward check) and θ̇ on the even
+  // samples (= the coarse grid), from one set of evaluations of Θ per time point.
+  arm::HubInversionOptions o = iltOptions(run.project.ilt, options);
+  o.velocity_every = 2;
+  run.hub_method.assign((fine.size() - 1) / 2 + 1, 2);
+  return invertChunked(run.model, run.tip, fine, o, options, 0.05, 0.9);
+}
+
+// The hub's series at the servo samples (the even fine samples) and the motor's.
+void hubSeries(const arm::HubInversion& angle, ArmRun& run) {
+  const Eigen::Index N = run.t.size() - 1;
+  const double T = run.project.tip_motion.T;
   run.hub.resize(N + 1);
   run.hub_error_estimate.resize(N + 1);
   run.tip_target.resize(N + 1);
   for (Eigen::Index k = 0; k <= N; ++k) {
-    run.hub[k] = angle->theta[2 * k];
-    run.hub_error_estimate[k] = angle->error_estimate[2 * k];
+    run.hub[k] = angle.theta[2 * k];
+    run.hub_error_estimate[k] = angle.error_estimate[2 * k];
     run.tip_target[k] = run.tip.value(run.t[k]);
   }
   run.hub_vel.resize(N + 1);
-  for (Eigen::Index k = 0; k <= N; ++k) run.hub_vel[k] = angle->velocity[2 * k];
+  for (Eigen::Index k = 0; k <= N; ++k) run.hub_vel[k] = angle.velocity[2 * k];
   run.hub_acc.resize(N + 1);
   for (Eigen::Index k = 0; k <= N; ++k) {
     const Eigen::Index a = std::max<Eigen::Index>(0, k - 1), b = std::min(N, k + 1);
     run.hub_acc[k] =
         b > a ? (run.hub_vel[b] - run.hub_vel[a]) / (static_cast<double>(b - a) * T) : 0.0;
   }
-  run.motor = p.arm.gear_ratio * run.hub;
+  run.motor = run.project.arm.gear_ratio * run.hub;
+}
 
-  progress(options, 0.9, "forward");
-  if (cancelled(options)) return armCancelled();
-  auto fwd = arm::modalTipResponse(run.model, run.modes, angle->theta, 0.5 * T);
+// The tip on the modal model driven by the hub angle (tip_forward) and by the rigid input
+// (tip_rigid), FOH on the fine grid.
+Result<void> forwardCheck(const arm::HubInversion& angle, const std::vector<double>& fine,
+                          ArmRun& run) {
+  const Eigen::Index N = run.t.size() - 1;
+  const double T = run.project.tip_motion.T;
+  auto fwd = arm::modalTipResponse(run.model, run.modes, angle.theta, 0.5 * T);
   if (!fwd) return fail(fwd.error());
   Eigen::VectorXd rigid_in(2 * N + 1);
   for (Eigen::Index j = 0; j <= 2 * N; ++j)
@@ -314,58 +274,28 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
     run.tip_forward[k] = (*fwd)[2 * k];
     run.tip_rigid[k] = (*rigid)[2 * k];
   }
+  return {};
+}
 
+}  // namespace
+
+// Set up → the hub angle → its series → the forward check → metrics and warnings.
+Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  ArmRun run;
+  auto fine = setUpArm(project, options, run);
+  if (!fine) return fail(fine.error());
+  progress(options, 0.05, "model");
+  if (cancelled(options)) return armCancelled();
+  auto angle = hubAngle(run, *fine, options);
+  if (!angle) return fail(angle.error());
+  run.removed_poles = angle->removed;
+  hubSeries(*angle, run);
+  progress(options, 0.9, "forward");
+  if (cancelled(options)) return armCancelled();
+  if (auto f = forwardCheck(*angle, *fine, run); !f) return fail(f.error());
   progress(options, 0.95, "metrics");
-  ArmMetrics& m = run.metrics;
-  m.ilt_a = p.ilt.a;
-  m.ilt_k = angle->k_reached;  // of θ and θ̇ (fast path: of the check)
-  m.ilt_m = p.ilt.m;
-  m.ilt_tolerance_met = angle->tolerance_met;
-  m.ilt_error_estimate = angle->max_error_estimate;
-  m.ilt_shift = angle->shift;
-  if (p.arm.c > 0) {
-    run.warnings.push_back(
-        {"ill_posed_inverse",
-         "damping c = " + formatNumber(p.arm.c) +
-             " s makes the exact inverse of a target with acceleration jumps ill-posed (1/G_tip "
-             "grows like exp(|s|^(1/4))); the result is regularised by the truncation at k = " +
-             std::to_string(m.ilt_k) + " terms and depends on it"});
-  }
-  if (m.method == "ilt" && p.ilt.adaptive && !m.ilt_tolerance_met) {
-    run.warnings.push_back(
-        {"ilt_tolerance_not_met",
-         "the inverse Laplace transform reached k = " + std::to_string(m.ilt_k) +
-             " (ilt.k_max) without meeting ilt.tolerance = " + formatNumber(p.ilt.tolerance) +
-             " rad; the largest error estimate is " + formatNumber(m.ilt_error_estimate) + " rad"});
-  }
-  if (m.method != "ilt" && m.fast_error_estimate > p.ilt.tolerance) {
-    run.warnings.push_back(
-        {"fast_tolerance_not_met",
-         "the residue expansion's largest error bound is " + formatNumber(m.fast_error_estimate) +
-             " rad, above ilt.tolerance = " + formatNumber(p.ilt.tolerance) + " rad"});
-  }
-  if (m.method != "ilt" &&
-      m.hub_fast_vs_ilt > 10.0 * m.hub_fast_vs_ilt_ilt_error + p.ilt.tolerance) {
-    run.warnings.push_back(
-        {"fast_ilt_mismatch", "the residue expansion and Hosono's FT differ by " +
-                                  formatNumber(m.hub_fast_vs_ilt) +
-                                  " rad, beyond Hosono's error estimate " +
-                                  formatNumber(m.hub_fast_vs_ilt_ilt_error) + " rad"});
-  }
-  if (auto wz = run.model.imaginaryZero()) {
-    run.warnings.push_back(
-        {"lightly_damped_zeros",
-         "J_p > 0 puts an undamped zero pair of G_tip at ±j" + formatNumber(*wz) +
-             " rad/s: the exact hub angle keeps oscillating at that frequency after the tip "
-             "stops"});
-  }
-  if (p.ilt.removed_poles == 0) {
-    run.warnings.push_back({"plain_procedure",
-                            "ilt.removed_poles = 0: the right-half-plane poles of 1/G_tip are "
-                            "not removed; the result is right only while R_1 e^a/2 is "
-                            "negligible (docs/design.md §9.3)"});
-  }
-  computeMetrics(run);
+  detail::armMetrics(*angle, run);
   run.compute_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   progress(options, 1.0, "metrics");
