@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "flexteach/analysis/motor_limits.hpp"
 #include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
@@ -75,26 +76,38 @@ Percentiles percentiles(std::vector<double> x) {
 
 // The band around the error nearest 0 on a one-parameter grid.
 Band band(const std::vector<RobustnessSample>& g, double ratio) {
-  Band b;
-  std::size_t mid = 0;
-  for (std::size_t i = 1; i < g.size(); ++i) {
-    if (std::abs(g[i].errors[0]) < std::abs(g[mid].errors[0])) mid = i;
+  std::vector<double> errors, residual, uncompensated;
+  for (const RobustnessSample& s : g) {
+    errors.push_back(s.errors[0]);
+    residual.push_back(s.residual_vibration);
+    uncompensated.push_back(s.residual_vibration_uncompensated);
   }
-  if (!g[mid].within(ratio)) return b;
-  // Where the margin ratio·uncompensated − residual crosses zero, linearly.
-  auto cross = [&](std::size_t in, std::size_t out) {
-    const double a = ratio * g[in].residual_vibration_uncompensated - g[in].residual_vibration;
-    const double c = ratio * g[out].residual_vibration_uncompensated - g[out].residual_vibration;
-    return g[in].errors[0] + (g[out].errors[0] - g[in].errors[0]) * a / (a - c);
-  };
-  std::size_t lo = mid, hi = mid;
-  while (lo > 0 && g[lo - 1].within(ratio)) --lo;
-  while (hi + 1 < g.size() && g[hi + 1].within(ratio)) ++hi;
-  b.low_at_edge = lo == 0;
-  b.high_at_edge = hi + 1 == g.size();
-  b.low = b.low_at_edge ? g[lo].errors[0] : cross(lo, lo - 1);
-  b.high = b.high_at_edge ? g[hi].errors[0] : cross(hi, hi + 1);
+  Band b;
+  const auto e = analysis::errorBand(errors, residual, uncompensated, ratio,
+                                     analysis::BandEdge::kInterpolated);
+  if (!e) return b;
+  b.low = e->low;
+  b.high = e->high;
+  b.low_at_edge = e->low_at_edge;
+  b.high_at_edge = e->high_at_edge;
   return b;
+}
+
+// The Monte Carlo samples' percentiles and the fraction within the threshold.
+void summariseMonteCarlo(double ratio, RobustnessResult& out) {
+  std::vector<double> res, fin, spk;
+  int within = 0;
+  for (const auto& s : out.monte_carlo) {
+    res.push_back(s.residual_vibration);
+    fin.push_back(std::abs(s.final_error));
+    spk.push_back(s.spike_height);
+    within += s.within(ratio) ? 1 : 0;
+  }
+  out.mc_residual = percentiles(std::move(res));
+  out.mc_final_error = percentiles(std::move(fin));
+  out.mc_spike = percentiles(std::move(spk));
+  out.mc_fraction_within =
+      static_cast<double>(within) / static_cast<double>(out.monte_carlo.size());
 }
 
 }  // namespace
@@ -180,6 +193,8 @@ Result<RobustnessResult> robustness(const io::Project& project, const Robustness
   if (auto v = params.validate(); !v) return fail(v.error());
   BeltRunOptions options;
   options.cancel = cancel;
+  // No u = r run: metricsOnPlant makes it on every plant, the nominal one included.
+  options.uncompensated = false;
   auto run = runBelt(project, options);
   if (!run) return fail(run.error());
   RobustnessResult out;
@@ -235,21 +250,7 @@ Result<RobustnessResult> robustness(const io::Project& project, const Robustness
     (i < n_grid ? out.grid : out.monte_carlo).push_back(std::move(*results[i]));
   }
   if (params.grid.size() == 1) out.band = band(out.grid, params.threshold_ratio);
-  if (!out.monte_carlo.empty()) {
-    std::vector<double> res, fin, spk;
-    int within = 0;
-    for (const auto& s : out.monte_carlo) {
-      res.push_back(s.residual_vibration);
-      fin.push_back(std::abs(s.final_error));
-      spk.push_back(s.spike_height);
-      within += s.within(params.threshold_ratio) ? 1 : 0;
-    }
-    out.mc_residual = percentiles(std::move(res));
-    out.mc_final_error = percentiles(std::move(fin));
-    out.mc_spike = percentiles(std::move(spk));
-    out.mc_fraction_within =
-        static_cast<double>(within) / static_cast<double>(out.monte_carlo.size());
-  }
+  if (!out.monte_carlo.empty()) summariseMonteCarlo(params.threshold_ratio, out);
   return out;
 }
 
