@@ -190,16 +190,8 @@ void registerTune(CLI::App& app, Action& action) {
       if (!file) return kExitBadInput;
       auto p = studyProject(*file, o->axis, "tune");
       if (!p) return kExitBadInput;
-      if (o->v || o->a || o->torque || o->rate || o->spike) {
-        pipeline::TuneLimits l;
-        const auto& m = p->belt.motion.motor_limits;
-        l.velocity = o->v ? o->v : m.velocity;
-        l.acceleration = o->a ? o->a : m.acceleration;
-        l.torque = o->torque ? o->torque : m.torque;
-        l.torque_rate = o->rate;
-        l.spike = o->spike;
-        o->params.limits = l;
-      }
+      const pipeline::TuneLimits given{o->v, o->a, o->torque, o->rate, o->spike};
+      if (given.any()) o->params.limits = pipeline::limitsOverProject(*p, given);
       auto r = pipeline::tuneGamma(*p, o->params, o->progress ? progressReporter("tune") : nullptr);
       if (!r) return reportError(r.error());
       nlohmann::json report = pipeline::toJson(*r);

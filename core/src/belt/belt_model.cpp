@@ -63,7 +63,7 @@ Result<BeltModel> makeBeltModel(const BeltParams& params) {
     m.resonance_hz = std::abs(m.belt_pole) / (2.0 * std::numbers::pi);
     m.resonance_zeta = best_zeta;
   }
-  m.omega_scale = std::sqrt(KL * (1.0 / JM + 1.0 / JL));
+  m.omega_scale = freeBeltFrequency(params);
 
   // ẋ = A x + B u, x = [θ_M, θ̇_M, θ_L, θ̇_L].
   m.physical.A = Eigen::MatrixXd::Zero(4, 4);

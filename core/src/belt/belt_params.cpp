@@ -1,5 +1,7 @@
 #include "flexteach/belt/belt_params.hpp"
 
+#include <cmath>
+
 #include "flexteach/common/validate.hpp"
 
 namespace flexteach::belt {
@@ -12,6 +14,10 @@ Result<void> BeltParams::validate() const {
   if (auto r = requirePositive("drive.K_L", K_L, "N·m/rad"); !r) return r;
   if (auto r = requireNonNegative("drive.D_L", D_L, "N·m·s/rad"); !r) return r;
   return {};
+}
+
+double freeBeltFrequency(const BeltParams& p) {
+  return std::sqrt(p.K_L * (1.0 / p.J_M + 1.0 / p.J_L));
 }
 
 }  // namespace flexteach::belt

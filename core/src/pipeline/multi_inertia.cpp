@@ -6,6 +6,7 @@
 
 #include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
+#include "flexteach/pipeline/tune_gamma.hpp"
 #include "multi_support.hpp"
 #include "study_support.hpp"
 
@@ -83,12 +84,9 @@ Result<bool> allPassAt(const io::Project& project, double gamma, const std::vect
 Result<void> searchSafeGamma(const io::Project& project, const BeltRun& run,
                              const std::vector<double>& J_L, const MultiRunOptions& options,
                              int threads, InertiaStudy& s) {
-  const belt::BeltParams& d = project.belt.drive;
-  const double omega_belt = std::sqrt(d.K_L * (d.J_M + d.J_L) / (d.J_M * d.J_L));
-  s.gamma_min = options.gamma_min > 0 ? options.gamma_min : 2.0 / run.objective.move_time;
-  s.gamma_max = options.gamma_max > 0
-                    ? options.gamma_max
-                    : std::min(0.2 * std::numbers::pi / project.belt.motion.T, 10.0 * omega_belt);
+  const GammaRange range = defaultGammaRange(project, run.objective.move_time);
+  s.gamma_min = options.gamma_min > 0 ? options.gamma_min : range.min;
+  s.gamma_max = options.gamma_max > 0 ? options.gamma_max : range.max;
   if (s.gamma_max <= s.gamma_min) {
     return fail(ErrorCode::kInvalidArgument, "the safe-γ scan range is empty (gamma_min " +
                                                  formatNumber(s.gamma_min) + " rad/s, gamma_max " +

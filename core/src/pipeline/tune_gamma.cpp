@@ -27,13 +27,7 @@ std::string exceeds(std::string_view what, double value, double limit, std::stri
 }
 
 TuneLimits appliedLimits(const io::Project& project, const TuneParams& params) {
-  TuneLimits l = params.limits.value_or(TuneLimits{});
-  if (!params.limits) {
-    const auto& m = project.belt.motion.motor_limits;
-    l.velocity = m.velocity;
-    l.acceleration = m.acceleration;
-    l.torque = m.torque;
-  }
+  TuneLimits l = params.limits ? *params.limits : limitsOverProject(project, {});
   const double k = 1.0 - params.margin;
   for (std::optional<double>* x :
        {&l.velocity, &l.acceleration, &l.torque, &l.torque_rate, &l.spike}) {
@@ -111,13 +105,21 @@ bool better(const TunePoint& a, const TunePoint& b) {
   return a.peak_torque < b.peak_torque;
 }
 
-double resolvedGammaMax(const io::Project& project) {
-  const belt::BeltParams& d = project.belt.drive;
-  const double omega_belt = std::sqrt(d.K_L * (d.J_M + d.J_L) / (d.J_M * d.J_L));
-  return std::min(0.2 * std::numbers::pi / project.belt.motion.T, 10.0 * omega_belt);
+}  // namespace
+
+TuneLimits limitsOverProject(const io::Project& project, const TuneLimits& given) {
+  const auto& m = project.belt.motion.motor_limits;
+  TuneLimits l = given;
+  if (!l.velocity) l.velocity = m.velocity;
+  if (!l.acceleration) l.acceleration = m.acceleration;
+  if (!l.torque) l.torque = m.torque;
+  return l;
 }
 
-}  // namespace
+GammaRange defaultGammaRange(const io::Project& project, double move_time) {
+  return {2.0 / move_time, std::min(0.2 * std::numbers::pi / project.belt.motion.T,
+                                    10.0 * belt::freeBeltFrequency(project.belt.drive))};
+}
 
 namespace {
 
@@ -133,8 +135,9 @@ Result<TuneResult> tuneSetUp(const io::Project& project, const TuneParams& param
   if (!objective) return fail(objective.error());
   TuneResult out;
   out.params = params;
-  if (out.params.gamma_min == 0) out.params.gamma_min = 2.0 / objective->move_time;
-  if (out.params.gamma_max == 0) out.params.gamma_max = resolvedGammaMax(project);
+  const GammaRange range = defaultGammaRange(project, objective->move_time);
+  if (out.params.gamma_min == 0) out.params.gamma_min = range.min;
+  if (out.params.gamma_max == 0) out.params.gamma_max = range.max;
   if (out.params.gamma_max <= out.params.gamma_min) {
     return fail(ErrorCode::kInvalidArgument,
                 "tune: the γ range is empty (gamma_min " + formatNumber(out.params.gamma_min) +

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "flexteach/belt/belt_params.hpp"
+
 namespace flexteach::belt {
 namespace {
 
@@ -32,6 +36,15 @@ TEST(Servo, StateRelativeToRest) {
   EXPECT_DOUBLE_EQ(x[1], 2.0);
   EXPECT_DOUBLE_EQ(x[2], 2.0);
   EXPECT_DOUBLE_EQ(x[3], 1.5);
+}
+
+// The paper's drive: Ω² = 51.3 · (1/1.5e-5 + 1/2e-5) = 51.3 · 116666.6… = 5.985e6 rad²/s².
+TEST(FreeBeltFrequency, IsTheTwoInertiaModeWithoutTheServo) {
+  const BeltParams p;
+  EXPECT_NEAR(freeBeltFrequency(p), std::sqrt(5.985e6), 1e-9 * std::sqrt(5.985e6));
+  BeltParams stiff = p;
+  stiff.K_L *= 4.0;  // Ω ∝ √K_L
+  EXPECT_NEAR(freeBeltFrequency(stiff), 2.0 * freeBeltFrequency(p), 1e-12 * freeBeltFrequency(p));
 }
 
 }  // namespace

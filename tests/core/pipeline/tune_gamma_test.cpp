@@ -195,5 +195,35 @@ TEST(MaxLimits, TheLargestAccelerationUnderASpikeLimitIsAnalytic) {
   EXPECT_LT(*r->max_v_max, std::sqrt(p.belt.motion.distance * p.belt.motion.a_max));
 }
 
+// The CLI's --max-* flags: what is given wins, the rest of velocity/acceleration/torque comes
+// from the project, torque rate and spike only when given.
+TEST(TuneLimitsOverProject, GivenLimitsWinTheProjectFillsTheRest) {
+  io::Project p = io::defaultProject();
+  p.belt.motion.motor_limits.velocity = 100.0;
+  p.belt.motion.motor_limits.acceleration = 2e4;
+  p.belt.motion.motor_limits.torque = 0.5;
+  TuneLimits given;
+  given.acceleration = 1e4;
+  given.spike = 0.3;
+  const TuneLimits l = limitsOverProject(p, given);
+  EXPECT_EQ(l.velocity, 100.0);
+  EXPECT_EQ(l.acceleration, 1e4);
+  EXPECT_EQ(l.torque, 0.5);
+  EXPECT_FALSE(l.torque_rate.has_value());
+  EXPECT_EQ(l.spike, 0.3);
+}
+
+// [2 / move time, min(0.2π/T, 10 Ω)]: on the paper drive (T = 0.25 ms, Ω ≈ 2446 rad/s) the
+// sampling bound 0.2π/T = 2513 rad/s is the smaller.
+TEST(DefaultGammaRange, FromTheMoveTimeToTheSamplingOrBeltBound) {
+  io::Project p = io::defaultProject();
+  const GammaRange r = defaultGammaRange(p, 0.5);
+  EXPECT_DOUBLE_EQ(r.min, 4.0);
+  EXPECT_NEAR(r.max, 0.2 * 3.14159265358979 / 0.00025, 1e-9);
+  p.belt.drive.K_L = 0.513;  // a soft belt: Ω/10 → 10 Ω ≈ 244.6 rad/s is the smaller
+  EXPECT_NEAR(defaultGammaRange(p, 0.5).max, 10.0 * std::sqrt(0.513 * (1 / 1.5e-5 + 1 / 2e-5)),
+              1e-9);
+}
+
 }  // namespace
 }  // namespace flexteach::pipeline

@@ -18,4 +18,9 @@ struct BeltParams {
   [[nodiscard]] Result<void> validate() const;
 };
 
+// Ω = √(K_L (1/J_M + 1/J_L)), rad/s: the belt mode of the two inertias without the servo
+// (the free, open-loop belt frequency); the state scaling of docs/design.md §6 and the top of the
+// default γ scans. Assumes validate() passed.
+double freeBeltFrequency(const BeltParams& p);
+
 }  // namespace flexteach::belt

@@ -46,6 +46,18 @@ struct TuneLimits {
   }
 };
 
+// The limits a tune applies before its margin: each limit given in `given`, else velocity,
+// acceleration and torque from the project's motion.motor_limits (torque rate and spike have no
+// project value). What the CLI's --max-* flags mean.
+TuneLimits limitsOverProject(const io::Project& project, const TuneLimits& given);
+
+// The default γ scan of the tune and of the multi-axis safe-γ search, rad/s: from 2 / move_time
+// (H's lag 4/γ is then two move times) to min(0.2π/T, 10 Ω), Ω = belt::freeBeltFrequency.
+struct GammaRange {
+  double min = 0.0, max = 0.0;
+};
+GammaRange defaultGammaRange(const io::Project& project, double move_time);
+
 struct TuneParams {
   double tolerance = 1e-4;           // rad, the load's settling tolerance, > 0
   double gamma_min = 0.0;            // rad/s; 0: 2 / move time (H's lag 4/γ = 2 move times)
