@@ -1,7 +1,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "flexteach/io/csv_writer.hpp"
+#include "flexteach/pipeline/belt_csv.hpp"
 #include "flexteach/pipeline/reports.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
 
@@ -46,7 +46,7 @@ void registerBelt(CLI::App& app, Action& action) {
   cmd->add_option("--memory-budget", opts->memory_budget,
                   "refuse a run whose memory estimate exceeds this many bytes (suffixes k, M, G "
                   "as 1024-based units, e.g. 2G); default: half the physical memory. Without "
-                  "--csv the run streams its metrics in O(1) memory")
+                  "the run streams in O(1) memory, also with --csv (written as it streams)")
       ->transform(CLI::AsSizeValue(false))
       ->check(CLI::PositiveNumber);
   addMultiOptions(cmd, opts->multi);
@@ -68,26 +68,13 @@ void registerBelt(CLI::App& app, Action& action) {
       if (opts->j_max_set) project->belt.motion.j_max = opts->j_max;
       pipeline::BeltRunOptions ro;
       if (!opts->method.empty()) ro.method = *compensation::parseMethod(opts->method);
-      ro.series = !opts->csv.empty();  // the report needs the metrics only
+      ro.series = false;  // the report needs the metrics; --csv is written while the run streams
       ro.memory_budget_bytes = opts->memory_budget;
-      auto run = pipeline::runBelt(*project, ro);
-      if (!run) return reportRunError(run.error(), *project);
-      if (!opts->csv.empty()) {
-        const trajectory::Trajectory& r = run->objective;
-        const pipeline::BeltSeries& s = run->compensated;
-        auto w = io::writeCsv(opts->csv, {{"t", &r.t},
-                                          {"r", &r.pos},
-                                          {"r_vel", &r.vel},
-                                          {"r_acc", &r.acc},
-                                          {"u", &s.u},
-                                          {"motor_pos", &s.motor_pos},
-                                          {"motor_vel", &s.motor_vel},
-                                          {"motor_acc", &s.motor_acc},
-                                          {"load_pos", &s.load_pos},
-                                          {"load_vel", &s.load_vel},
-                                          {"load_acc", &s.load_acc},
-                                          {"load_ideal", &run->load_ideal}});
-        if (!w) return reportError(w.error());
+      auto run = opts->csv.empty() ? pipeline::runBelt(*project, ro)
+                                   : pipeline::runBeltWritingCsv(*project, ro, opts->csv);
+      if (!run) {
+        if (run.error().code == ErrorCode::kIo) return reportError(run.error());
+        return reportRunError(run.error(), *project);
       }
       return printReport(pipeline::beltReport(*run), *project);
     };

@@ -1,6 +1,7 @@
 // `belt` estimates the memory of a run before allocating it (issue 18): a run above the budget
 // exits 2 with a message naming T, the horizon, the estimate and the budget instead of dying of
-// std::bad_alloc (exit 134); without --csv the report streams its metrics in O(1) memory.
+// std::bad_alloc (exit 134); the exact method streams in O(1) memory, with --csv too (issue 22:
+// the CSV is written as the run streams), so the runs with series are the discrete methods'.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -29,8 +30,8 @@ std::string projectWith(const flexteach::test::TempDir& tmp, double T, double di
 
 TEST(CliMemory, ALongRunWithSeriesAboveTheBudgetExitsTwoNamingTAndTheHorizon) {
   const flexteach::test::TempDir tmp;
-  // 9.8e7 samples, inside the planner's 1e8 limit: ~18 GB with series.
-  const std::string project = projectWith(tmp, 1.05e-7, 240.0);
+  // 9.8e7 samples, inside the planner's 1e8 limit: ~18 GB with series (zoh stores them).
+  const std::string project = projectWith(tmp, 1.05e-7, 240.0) + " --compensation zoh";
   CliResult r =
       runCli("belt " + project + " --csv " + (tmp / "long.csv").string() + " --memory-budget 4G");
   EXPECT_EQ(r.status, 2) << r.err;
@@ -52,9 +53,12 @@ TEST(CliMemory, TheBudgetOptionTakesUnitsAndRefusesNonsense) {
       runCli("belt " + kPaperBelt + " --csv " + (tmp / "b.csv").string() + " --memory-budget 100k");
   EXPECT_EQ(small.status, 2) << small.err;
   EXPECT_NE(small.err.find("memory budget of 100 KiB"), std::string::npos) << small.err;
-  // Without --csv the same budget is not needed: the metrics stream in chunks.
+  // The streamed run (with or without --csv) needs only its chunk buffers.
   CliResult metrics = runCli("belt " + kPaperBelt + " --memory-budget 64M");
   EXPECT_EQ(metrics.status, 0) << metrics.err;
+  CliResult csv =
+      runCli("belt " + kPaperBelt + " --csv " + (tmp / "b.csv").string() + " --memory-budget 64M");
+  EXPECT_EQ(csv.status, 0) << csv.err;
   for (const char* bad : {"-5", "0", "lots"}) {
     CliResult b = runCli("belt " + kPaperBelt + " --memory-budget " + bad);
     EXPECT_EQ(b.status, 2) << bad;

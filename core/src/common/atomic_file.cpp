@@ -189,6 +189,13 @@ Result<void> TempFile::sync() {
   return {};
 }
 
+Result<void> TempFile::truncate() {
+  if (::ftruncate(fd_, 0) != 0 || ::lseek(fd_, 0, SEEK_SET) != 0) {
+    return fail(fileError(target_, "truncate the temporary file", errno));
+  }
+  return {};
+}
+
 Result<void> writeAll(int fd, std::string_view bytes, const fs::path& file) {
   while (!bytes.empty()) {
     const ssize_t n = ::write(fd, bytes.data(), bytes.size());

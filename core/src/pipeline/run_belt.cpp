@@ -3,6 +3,7 @@
 #include "flexteach/pipeline/belt_run_check.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -78,6 +79,26 @@ void resizeSeries(BeltSeries& s, Index n) {
 struct ChunkInputs {
   const double *r_pos = nullptr, *u = nullptr, *ideal = nullptr, *ideal_dev = nullptr;
 };
+
+// The chunk BeltRunOptions::chunk_sink sees: `objective` is t, r, ṙ, r̈ at k0 (stored or the
+// chunk's buffers), the rest what the chunk's pass read and wrote.
+BeltChunk chunkView(Index k0, Index count, const std::array<const double*, 4>& objective,
+                    const ChunkInputs& in, const detail::ChunkSeries& s) {
+  return {static_cast<std::size_t>(k0),
+          static_cast<std::size_t>(count),
+          objective[0],
+          objective[1],
+          objective[2],
+          objective[3],
+          in.u,
+          s.motor_pos,
+          s.motor_vel,
+          s.motor_acc,
+          s.load_pos,
+          s.load_vel,
+          s.load_acc,
+          in.ideal};
+}
 
 // `needs_series` is set (and an error returned) when a metrics-only run turns out to need its
 // series after all: the run does not settle by its end and the held-load check needs u.
@@ -210,7 +231,8 @@ Result<BeltRun> runBeltOnce(const io::Project& project, const BeltRunOptions& op
   const Index chunk = std::min(n, static_cast<Index>(kBeltChunkSamples));
   const Index cols = stream ? 10 : 2, sc = stream ? 8 : 0;  // sc: the stretch's column
   Scratch own(chunk, cols), plain_scratch(with_uc ? chunk : 0, cols);
-  Eigen::MatrixXd inputs(stream ? chunk : 0, 3);                  // the objective's pos, vel, acc
+  const bool sink = static_cast<bool>(options.chunk_sink);
+  Eigen::MatrixXd inputs(stream ? chunk : 0, sink ? 4 : 3);  // the objective's pos, vel, acc (t)
   std::vector<Eigen::VectorXd> y(stream ? responses.size() : 0);  // H·r, u, ideal dev
   std::vector<compensation::ExactResponse::SampleTarget> targets;
   for (std::size_t i = 0; i < y.size(); ++i) {
@@ -244,8 +266,8 @@ Result<BeltRun> runBeltOnce(const io::Project& project, const BeltRunOptions& op
     if (stream) {
       const auto uk0 = static_cast<std::size_t>(k0), uk1 = static_cast<std::size_t>(k1);
       double* pos = inputs.col(0).data();
-      trajectory::sampleTrajectory(r, uk0, uk1, nullptr, pos, inputs.col(1).data(),
-                                   inputs.col(2).data());
+      trajectory::sampleTrajectory(r, uk0, uk1, sink ? inputs.col(3).data() : nullptr, pos,
+                                   inputs.col(1).data(), inputs.col(2).data());
       in.r_pos = pos;
       compensation::ExactResponse::sampleChunk(
           r, {uk0, uk1, pos, inputs.col(1).data(), inputs.col(2).data()}, targets);
@@ -275,6 +297,14 @@ Result<BeltRun> runBeltOnce(const io::Project& project, const BeltRunOptions& op
     if (n - 1 >= k0 && n - 1 < k1) at_end = atSample(s, n - 1 - k0);
     if (n_motion >= k0 && n_motion < k1) at_motion = atSample(s, n_motion - k0);
     spikes.add(k0, k1, time_of, s.stretch_rate, in.ideal_dev);
+    if (sink) {
+      const std::array<const double*, 4> obj =
+          stream ? std::array<const double*, 4>{inputs.col(3).data(), in.r_pos,
+                                                inputs.col(1).data(), inputs.col(2).data()}
+                 : std::array<const double*, 4>{r.t.data() + k0, in.r_pos, r.vel.data() + k0,
+                                                r.acc.data() + k0};
+      if (auto w = options.chunk_sink(chunkView(k0, count, obj, in, s)); !w) return fail(w.error());
+    }
     if (with_uc) {
       const detail::ChunkSeries p =
           stream ? plain_scratch.series()

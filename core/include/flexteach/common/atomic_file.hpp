@@ -43,6 +43,9 @@ class TempFile {
   // Flushes what was written so far to the disk (fsync), for a writer that checks the file
   // before it is renamed. Errors: kIo naming the target and the cause.
   Result<void> sync();
+  // Discards everything written so far (the file is empty again, the next write goes to its
+  // start), for a writer whose producer starts over. Errors: kIo naming the target and the cause.
+  Result<void> truncate();
 
  private:
   int fd_;

@@ -4,6 +4,8 @@
 // read, so every front end shows the same numbers.
 
 #include <atomic>
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -42,6 +44,21 @@ struct BeltRun {
   [[nodiscard]] const Eigen::VectorXd& t() const { return objective.t; }
 };
 
+// One chunk of the compensated run, samples k0 … k0 + count − 1, every pointer indexed k − k0 and
+// valid only during the call: what `flexteach-cli belt --csv` writes (belt_csv.hpp).
+struct BeltChunk {
+  std::size_t k0 = 0, count = 0;
+  const double *t = nullptr, *r_pos = nullptr, *r_vel = nullptr, *r_acc = nullptr;  // objective
+  const double* u = nullptr;                                                        // taught data
+  const double *motor_pos = nullptr, *motor_vel = nullptr, *motor_acc = nullptr;
+  const double *load_pos = nullptr, *load_vel = nullptr, *load_acc = nullptr;
+  const double* load_ideal = nullptr;  // H·r
+};
+// Called with the chunks in order, k0 = 0 first. A chunk with k0 = 0 after others means that the
+// run starts over (a metrics-only run that must be repeated with series, below): the sink
+// discards what it had. An error it returns ends the run with that error.
+using BeltChunkSink = std::function<Result<void>(const BeltChunk&)>;
+
 struct BeltRunOptions {
   std::optional<compensation::Method> method;  // overrides the project's method
   const std::atomic<bool>* cancel = nullptr;   // checked between stages: kCancelled
@@ -66,6 +83,9 @@ struct BeltRunOptions {
   // Bytes the run may allocate (its estimate, estimateBeltRunBytes, is checked before anything
   // large is allocated); 0: the default, kDefaultMemoryFraction of the physical memory.
   double memory_budget_bytes = 0.0;
+  // Given: each chunk of the compensated run goes to it as it is simulated (with series = false
+  // a run of O(1) memory that still hands out every sample; chunks of kBeltChunkSamples).
+  BeltChunkSink chunk_sink;
 };
 
 // Samples per chunk of a metrics-only run (a multiple of the exact recursion's reseed interval).
