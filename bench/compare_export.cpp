@@ -134,6 +134,13 @@ int exportIlt(const std::string& path) {
       {"sin", [](Complex s) { return 1.0 / (s * s + 1.0); }},
       {"ramp", [](Complex s) { return 1.0 / (s * s); }},
       {"sqrt", [](Complex s) { return 1.0 / std::sqrt(s); }},
+      // The same 1/√s without glibc's general complex division (__divdc3, 29 % of the time
+      // above, bench/README.md): 1/w = conj(w)/|w|², a division by a real.
+      {"sqrt_nodiv",
+       [](Complex s) {
+         const Complex w = std::sqrt(s);
+         return std::conj(w) / std::norm(w);
+       }},
       {"damped", [](Complex s) { return 1.0 / ((s + 0.5) * (s + 0.5) + 4.0); }},
   };
   const std::vector<double> t = {0.5, 1.0, 2.0, 4.0, 8.0};

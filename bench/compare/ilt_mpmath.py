@@ -7,6 +7,12 @@ before: FlexTeach's values and its time per point, median of repeated calls, in 
 mpmath runs at mp.dps = 15 (its default) and at mp.dps = 10; the comparison "at equal or better
 accuracy" takes, per pair, the fastest mpmath run whose max error is <= FlexTeach's max error
 (if none is, the most accurate one, flagged). Prints one JSON object per line and pair.
+
+The fair comparison (issue 22): per method, the lowest mp.dps of FAIR_DPS whose max error against
+the exact f is <= FlexTeach's ("fair": {method: {dps, seconds_per_point, max_error, ratio}}),
+i.e. mpmath asked for the accuracy FlexTeach delivers and no more. "sqrt_nodiv" is FlexTeach on
+the same 1/sqrt(s) written without a complex division (compare_export.cpp); mpmath's side of it
+is the same transform, so its two rows differ only in FlexTeach's time and error.
 """
 import json
 import math
@@ -20,6 +26,7 @@ PAIRS = {
     "sin": (lambda s: 1 / (s * s + 1), lambda t: math.sin(t)),
     "ramp": (lambda s: 1 / (s * s), lambda t: t),
     "sqrt": (lambda s: 1 / mp.sqrt(s), lambda t: 1 / math.sqrt(math.pi * t)),
+    "sqrt_nodiv": (lambda s: 1 / mp.sqrt(s), lambda t: 1 / math.sqrt(math.pi * t)),
     "damped": (lambda s: 1 / ((s + 0.5) ** 2 + 4), lambda t: math.exp(-0.5 * t) * math.sin(2 * t) / 2),
 }
 
@@ -36,6 +43,23 @@ def run_mpmath(F, exact, ts, method, dps):
     mp.mp.dps = 15
     times.sort()
     return times[1] / len(ts), err
+
+
+FAIR_DPS = (15, 12, 10, 9, 8, 7, 6, 5, 4, 3)
+
+
+def fair_runs(F, exact, ts, ft_err, ft_sec):
+    """Per method, the lowest dps (of FAIR_DPS) whose error is still <= FlexTeach's."""
+    out = {}
+    for method in ("talbot", "dehoog"):
+        best = None
+        for dps in FAIR_DPS:  # every level: the error need not fall monotonically with dps
+            sec, err = run_mpmath(F, exact, ts, method, dps)
+            if err <= ft_err:
+                best = {"dps": dps, "seconds_per_point": sec, "max_error": err,
+                        "ratio": sec / ft_sec}
+        out[method] = best
+    return out
 
 
 def main(path):
@@ -58,7 +82,8 @@ def main(path):
             "comparison": "ilt", "pair": name, "t": ts,
             "flexteach_seconds_per_point": ft_sec, "flexteach_max_error": ft_err,
             "flexteach_error_estimate": max(p["error_estimate"]),
-            "mpmath": runs, "equal_accuracy": best, "equal_accuracy_found": bool(ok)}),
+            "mpmath": runs, "equal_accuracy": best, "equal_accuracy_found": bool(ok),
+            "fair": fair_runs(F, exact, ts, ft_err, ft_sec)}),
             flush=True)
 
 
