@@ -117,13 +117,24 @@ def main(d):
                 row(tag, f"{c['ratio']:.0f}x faster, max diff {c['max_diff_position_rad']:.2e} "
                     f"rad", "(figure)", None)
         if c["comparison"] == "ilt":
+            # The judged row is talbot at the lowest dps as accurate as Hosono (README, ninth
+            # round: the fair comparison); sqrt_nodiv (FlexTeach's transform rewritten) is a figure.
+            judged = c["pair"] != "sqrt_nodiv"
+            for method, f in (c.get("fair") or {}).items():
+                fig = (f"{f['ratio']:.0f}x faster ({c['flexteach_seconds_per_point'] * 1e6:.1f} us"
+                       f" vs {f['seconds_per_point'] * 1e3:.2f} ms/point, dps={f['dps']}); error "
+                       f"{c['flexteach_max_error']:.1e} vs {f['max_error']:.1e}") if f else \
+                    "no dps of 3..15 as accurate"
+                ok = (f["ratio"] >= 1000 if f else None) if judged and method == "talbot" else None
+                row(f"Hosono vs mpmath {method} at matched accuracy pair={c['pair']}", fig,
+                    ">= 1000x" if ok is not None else "(figure)", ok)
             e = c["equal_accuracy"]
             row(f"Hosono vs mpmath {e['method']} dps={e['dps']} pair={c['pair']}",
                 f"{e['ratio']:.0f}x faster ({c['flexteach_seconds_per_point'] * 1e6:.1f} us vs "
                 f"{e['seconds_per_point'] * 1e3:.2f} ms/point); error {c['flexteach_max_error']:.1e}"
                 f" vs {e['max_error']:.1e}" + ("" if c["equal_accuracy_found"] else
                                               " (no mpmath run as accurate)"),
-                ">= 1000x", e["ratio"] >= 1000)
+                "(figure)", None)
             for r in c["mpmath"]:
                 row(f"  mpmath {r['method']} dps={r['dps']} pair={c['pair']}",
                     f"{r['ratio']:.0f}x, error {r['max_error']:.1e}", "(figure)", None)
