@@ -240,9 +240,13 @@ Result<void> LogParseOptions::validate() const {
   return {};
 }
 
-Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options) {
-  if (auto r = options.validate(); !r) return fail(r.error());
-  LogTable t;
+namespace {
+
+// The text of the file: a UTF-8 BOM, trailing NULs and a DOS end-of-file mark dropped, cp1252
+// converted to UTF-8 (into `converted`, which the returned view may point into); sets
+// t.encoding and the trailing_nul warning. Errors: an empty file, binary content.
+Result<std::string_view> decodeText(std::string_view bytes, const LogParseOptions& options,
+                                    LogTable& t, std::string& converted) {
   std::string_view body = bytes;
   t.encoding = "utf-8";
   if (body.substr(0, 3) == "\xEF\xBB\xBF") {
@@ -262,9 +266,15 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
   if (body.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     return fail(ErrorCode::kParse, "the file is empty");
   }
-  const std::string text = validUtf8(body) ? std::string() : cp1252ToUtf8(body);
-  if (!text.empty()) std::tie(body, t.encoding) = std::pair{std::string_view(text), "cp1252"};
-  // Lines (\n, \r\n, or lone \r), with the NUL and length checks.
+  converted = validUtf8(body) ? std::string() : cp1252ToUtf8(body);
+  if (!converted.empty())
+    std::tie(body, t.encoding) = std::pair{std::string_view(converted), "cp1252"};
+  return body;
+}
+
+// Lines (\n, \r\n, or lone \r), with the length and row-count checks.
+Result<std::vector<std::string_view>> splitLines(std::string_view body,
+                                                 const LogParseOptions& options) {
   std::vector<std::string_view> lines;
   const char eol = body.find('\n') == std::string_view::npos ? '\r' : '\n';
   for (std::size_t start = 0; start <= body.size();) {
@@ -287,22 +297,13 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
     lines.push_back(line);
     start = end + 1;
   }
-  if (const auto sep = twinCatSeparator(lines, options.delimiter)) {
-    auto scope = parseTwinCatScope(lines, *sep, options.decimal_comma);
-    if (!scope) return fail(scope.error());
-    detail::twinCatTable(t, *scope);
-    return t;
-  }
-  const Choice c = detect(lines, options);
-  if (c.rows == 0) {
-    return fail(ErrorCode::kParse,
-                "no data: no rows of two or more numbers separated by tab, "
-                "';', ',' or spaces");
-  }
-  t.delimiter = c.delimiter;
-  t.decimal_comma = c.decimal_comma;
-  t.columns.resize(static_cast<std::size_t>(c.fields));
-  // The data block: every non-blank line from its start on (an optional final "EOF").
+  return lines;
+}
+
+// The data block: every non-blank line from its start on (an optional final "EOF") into
+// t.columns' values, t.data_lines and the line numbers. Errors: a row that does not fit.
+Result<void> readDataBlock(const std::vector<std::string_view>& lines, const Choice& c,
+                           const LogParseOptions& options, LogTable& t) {
   std::size_t last = lines.size();
   while (last > c.start && trim(lines[last - 1]).empty()) --last;
   if (last > c.start + 1 && trim(lines[last - 1]) == "EOF") --last;
@@ -325,7 +326,13 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
     }
   }
   t.first_data_line = c.start + 1;
-  // Above the block: headers and metadata; numeric rows there mean an interrupted block.
+  return {};
+}
+
+// Above the block: the column names (the last row with as many fields as the block) and the
+// metadata rows before it. Errors: a numeric row there (the block was interrupted).
+Result<void> readAboveBlock(const std::vector<std::string_view>& lines, const Choice& c,
+                            LogTable& t) {
   std::vector<std::vector<Field>> above;
   std::vector<std::size_t> above_line;
   std::optional<std::size_t> last_numeric;  // a numeric row above: the block was interrupted
@@ -366,6 +373,38 @@ Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options
       value += (j > 1 ? " " : "") + std::string(above[k][j].text);
     t.metadata.emplace_back(std::string(above[k][0].text), value);
   }
+  return {};
+}
+
+}  // namespace
+
+// Decode, split into lines, then either a TwinCAT Scope export or a delimited table: the layout
+// detected, the data block read, the header and metadata above it.
+Result<LogTable> parseLog(std::string_view bytes, const LogParseOptions& options) {
+  if (auto r = options.validate(); !r) return fail(r.error());
+  LogTable t;
+  std::string converted;  // the cp1252 text, which `body` and `lines` may point into
+  auto body = decodeText(bytes, options, t, converted);
+  if (!body) return fail(body.error());
+  auto lines = splitLines(*body, options);
+  if (!lines) return fail(lines.error());
+  if (const auto sep = twinCatSeparator(*lines, options.delimiter)) {
+    auto scope = parseTwinCatScope(*lines, *sep, options.decimal_comma);
+    if (!scope) return fail(scope.error());
+    detail::twinCatTable(t, *scope);
+    return t;
+  }
+  const Choice c = detect(*lines, options);
+  if (c.rows == 0) {
+    return fail(ErrorCode::kParse,
+                "no data: no rows of two or more numbers separated by tab, "
+                "';', ',' or spaces");
+  }
+  t.delimiter = c.delimiter;
+  t.decimal_comma = c.decimal_comma;
+  t.columns.resize(static_cast<std::size_t>(c.fields));
+  if (auto r = readDataBlock(*lines, c, options, t); !r) return fail(r.error());
+  if (auto r = readAboveBlock(*lines, c, t); !r) return fail(r.error());
   return t;
 }
 
