@@ -77,15 +77,7 @@ double SwitchIntegral::qMinusT(int p, double beta) const {
   return p == 4 ? Q - 1.0 + e1 * lam : Q - 1.0;
 }
 
-SwitchIntegral::Value SwitchIntegral::evaluate(int p, double x) const {
-  if (p % 2 == 1 && x == 0.0) return {};
-  const double kappa = x / tau_b_;
-  const double B = kappa > 0 ? std::max(b0_, 0.75 / kappa) : b0_;
-  // About (B + κB²)/3 panels: refuse what would take seconds (the caller's series covers large
-  // κ; this guards nonsensical parameters, e.g. E = 1e308).
-  if (!((B + kappa * B * B) / 3.0 < 2e5)) {
-    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
-  }
+SwitchIntegral::Value SwitchIntegral::quadratureBelow(int p, double kappa, double B) const {
   const Gauss& g = gauss();
   double sum = 0.0, err = 0.0;
   const double e1 = model_.seriesCoefficient(1);
@@ -131,7 +123,13 @@ SwitchIntegral::Value SwitchIntegral::evaluate(int p, double x) const {
   } else {
     walk(bs, B);
   }
-  // The tail beyond B from Q's asymptotic form Q_as = c₊ e^(jβ) + c₋ e^(−jβ).
+  return {sum, err};
+}
+
+Complex SwitchIntegral::tailBeyond(int p, double kappa, double B) const {
+  const Gauss& g = gauss();
+  const double e1 = model_.seriesCoefficient(1);
+  // Q's asymptotic form Q_as = c₊ e^(jβ) + c₋ e^(−jβ).
   const double mu = mu_, J = jp_;
   const Complex jj(0.0, 1.0);
   auto amplitudes = [&](Complex b, Complex& cp, Complex& cm) {
@@ -175,8 +173,23 @@ SwitchIntegral::Value SwitchIntegral::evaluate(int p, double x) const {
       tail += tw * jj * delta * part;
     }
   }
+  return tail;
+}
+
+SwitchIntegral::Value SwitchIntegral::evaluate(int p, double x) const {
+  if (p % 2 == 1 && x == 0.0) return {};
+  const double kappa = x / tau_b_;
+  const double B = kappa > 0 ? std::max(b0_, 0.75 / kappa) : b0_;
+  // About (B + κB²)/3 panels: refuse what would take seconds (the caller's series covers large
+  // κ; this guards nonsensical parameters, e.g. E = 1e308).
+  if (!((B + kappa * B * B) / 3.0 < 2e5)) {
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  }
+  const auto [below, below_err] = quadratureBelow(p, kappa, B);
+  double sum = below, err = below_err;
+  const Complex tail = tailBeyond(p, kappa, B);
   sum += tail.real();
-  err += 8.0 * kQuadEps * std::abs(tail) + std::exp(-B) * B * B * B * (1.0 + mu + J);
+  err += 8.0 * kQuadEps * std::abs(tail) + std::exp(-B) * B * B * B * (1.0 + mu_ + jp_);
   const double pref = 2.0 * std::pow(tau_b_, p - 1) / std::numbers::pi;
   return {pref * sum, pref * (err + 8.0 * kQuadEps * std::abs(sum))};
 }

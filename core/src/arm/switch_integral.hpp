@@ -33,6 +33,11 @@ class SwitchIntegral {
   const BeamModel& model_;
   double tau_b_, beta_z_, pole_r_, mu_, jp_, beta_series_, b0_;
   [[nodiscard]] double qMinusT(int p, double beta) const;
+  // ∫_0^B by Gauss–Legendre panels (the principal value at β_z on four panels around it): the
+  // sum and its rounding bound.
+  [[nodiscard]] Value quadratureBelow(int p, double kappa, double B) const;
+  // ∫_B^∞ from Q's asymptotic form, along rays into the complex plane.
+  [[nodiscard]] Complex tailBeyond(int p, double kappa, double B) const;
 };
 
 }  // namespace flexteach::arm
