@@ -38,18 +38,11 @@ std::string identifiedChannelNames(const IdentifyData& d) {
 
 Error identifyCancelled() { return Error{ErrorCode::kCancelled, "identification cancelled"}; }
 
-}  // namespace
-
-Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyParams& params) {
-  if (auto r = params.validate(); !r) return fail(r.error());
-  if (auto r = checkData(data, params); !r) return fail(r.error());
+// The cross-correlation offset of the starting model's simulation against the first mapped
+// channel (0 when params.max_offset_s is 0 or no offset is found).
+Result<double> startingOffset(const IdentifyData& data, const IdentifyParams& params,
+                              const Eigen::VectorXd& t_rel) {
   const Eigen::Index n = data.t.size();
-  const Eigen::VectorXd t_rel = data.t.array() - data.t[0];
-
-  // Start: the initial parameters (D_L = 0 starts at a load damping ratio of 1e-3 instead, a
-  // log map cannot leave 0) and the cross-correlation offset of the starting model.
-  const std::vector<ParamMap> maps =
-      detail::makeParamMaps(params.initial, params.free, params.bounds);
   auto start_model = belt::makeBeltModel(params.initial);
   if (!start_model) return fail(start_model.error());
   const double T = data.T;
@@ -79,21 +72,26 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
     if (!cmp) return fail(cmp.error().withContext("time offset estimate"));
     if (cmp->offset_estimated) offset_start = cmp->offset_s;
   }
+  return offset_start;
+}
 
-  IdentifyData rel = data;
-  rel.t = t_rel;
-  FitProblem problem(rel, params, maps, offset_start);
-  const int p_count = problem.inputs();
-  const auto starts = startingPoints(problem, params, maps, T);
-  if (problem.cancelled()) return fail(identifyCancelled());
-  Functor functor(&problem);
+// The best of the Levenberg–Marquardt runs from every starting point.
+struct LmOutcome {
   Eigen::VectorXd x;
-  double best = std::numeric_limits<double>::infinity();
-  auto status = Eigen::LevenbergMarquardtSpace::NotStarted;
+  Eigen::LevenbergMarquardtSpace::Status status = Eigen::LevenbergMarquardtSpace::NotStarted;
   Eigen::Index iterations = 0, nfev = 0;
+};
+
+// Errors: kCancelled, kNotConverged (too many evaluations).
+Result<LmOutcome> fitFromStarts(FitProblem& problem, const IdentifyParams& params,
+                                const std::vector<Eigen::VectorXd>& starts) {
+  Functor functor(&problem);
+  LmOutcome o;
+  double best = std::numeric_limits<double>::infinity();
   for (const Eigen::VectorXd& x0 : starts) {
     Eigen::LevenbergMarquardt<Functor> lm(functor);
-    lm.setMaxfev(params.max_evaluations > 0 ? params.max_evaluations : 400 * (p_count + 1));
+    lm.setMaxfev(params.max_evaluations > 0 ? params.max_evaluations
+                                            : 400 * (problem.inputs() + 1));
     lm.setXtol(1e-10);
     lm.setFtol(1e-12);
     lm.setFactor(1.0);  // θ is a log: a first step of about e^±1
@@ -102,56 +100,50 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
     if (problem.cancelled()) return fail(identifyCancelled());
     if (lm.fnorm() < best) {
       best = lm.fnorm();
-      x = xi;
-      status = st;
-      iterations = lm.iterations();
-      nfev = lm.nfev();
+      o.x = xi;
+      o.status = st;
+      o.iterations = lm.iterations();
+      o.nfev = lm.nfev();
     }
   }
   using namespace Eigen::LevenbergMarquardtSpace;
-  if (status == TooManyFunctionEvaluation) {
+  if (o.status == TooManyFunctionEvaluation) {
     return fail(ErrorCode::kNotConverged,
-                "the fit did not converge within " + std::to_string(nfev) +
+                "the fit did not converge within " + std::to_string(o.nfev) +
                     " evaluations; check the channel mapping, the units and the starting project");
   }
-  if (status == ImproperInputParameters || status == UserAsked || status == NotStarted) {
+  if (o.status == ImproperInputParameters || o.status == UserAsked || o.status == NotStarted) {
     return FLEXTEACH_BUG("Levenberg–Marquardt refused its input");
   }
+  return o;
+}
 
-  IdentifyResult out;
-  out.converged = true;
-  out.stop_reason = std::string(stopReason(status));
-  out.iterations = static_cast<int>(iterations);
-  out.params = problem.paramsAt(x);
-  out.offset_s = problem.offsetAt(x);
-  out.offset_initial_s = offset_start;
-  out.offset_fitted = params.fit_offset;
-  out.t = t_rel;
-  auto model = problem.model(x);
-  if (!model) {
-    if (problem.cancelled()) return fail(identifyCancelled());
-    return fail(ErrorCode::kNotConverged,
-                "the fit ended on an invalid model; check the channel mapping and units");
-  }
-  Eigen::MatrixXd J;
-  if (!problem.jacobian(x, J)) return fail(identifyCancelled());
-  out.evaluations = problem.evaluations();
-  const Eigen::VectorXd resid = problem.measured() - *model;
+// The fitted model per mapped channel (measured, model, residual, RMS); returns the residual.
+Eigen::VectorXd addChannels(const IdentifyData& data, const Eigen::VectorXd& measured,
+                            const Eigen::VectorXd& model, IdentifyResult& out) {
+  const Eigen::Index n = data.t.size();
+  const Eigen::VectorXd resid = measured - model;
   Eigen::Index at = 0;
   for (auto [name, v] : {std::pair{"motor", &data.motor}, std::pair{"load", &data.load}}) {
     if (!*v) continue;
     ChannelFit c;
     c.channel = name;
     c.measured = **v;
-    c.model = model->segment(at, n);
+    c.model = model.segment(at, n);
     c.residual = resid.segment(at, n);
     c.rms = std::sqrt(c.residual.squaredNorm() / static_cast<double>(n));
     out.channels.push_back(std::move(c));
     at += n;
   }
   out.residuals = static_cast<std::size_t>(resid.size());
+  return resid;
+}
 
-  // Parameters at a bound are held there for the statistics (their column is ~0).
+// out.identified for every free parameter and the entries of x the statistics use (the
+// offset's last): a parameter at a bound is held there (its column is ~0) with a warning.
+std::vector<Eigen::Index> activeEntries(const IdentifyParams& params,
+                                        const std::vector<ParamMap>& maps, const Eigen::VectorXd& x,
+                                        int p_count, IdentifyResult& out) {
   std::vector<Eigen::Index> active;
   for (std::size_t j = 0; j < maps.size(); ++j) {
     IdentifiedParam ip;
@@ -173,29 +165,25 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
     out.identified.push_back(ip);
   }
   if (params.fit_offset) active.push_back(p_count - 1);
-  const auto m = static_cast<Eigen::Index>(active.size());
-  for (Eigen::Index j = 0; j < m; ++j) out.names.emplace_back();
-  for (Eigen::Index j = 0; j < m; ++j) {
-    const Eigen::Index c = active[static_cast<std::size_t>(j)];
-    out.names[static_cast<std::size_t>(j)] =
-        (params.fit_offset && c == p_count - 1)
-            ? "offset"
-            : std::string(beltParamName(params.free[static_cast<std::size_t>(c)]));
+  for (const Eigen::Index c : active) {
+    out.names.push_back((params.fit_offset && c == p_count - 1)
+                            ? "offset"
+                            : std::string(beltParamName(params.free[static_cast<std::size_t>(c)])));
   }
-  const auto dof = static_cast<double>(resid.size() - m);
-  out.sigma = dof > 0 ? std::sqrt(resid.squaredNorm() / dof) : 0.0;
-  out.t_quantile = tQuantile975(std::max(dof, 1.0));
-  out.correlation = Eigen::MatrixXd::Identity(m, m);
-  if (m == 0) return out;
+  return active;
+}
 
-  Eigen::MatrixXd Ja(J.rows(), m);
-  for (Eigen::Index j = 0; j < m; ++j) Ja.col(j) = J.col(active[static_cast<std::size_t>(j)]);
-  const detail::JacobianSvd jsvd = detail::analyseJacobian(Ja);
-  const double smax = jsvd.smax, smin = jsvd.smin;
-  out.condition_number = jsvd.condition_number;
-  // A parameter whose effect is below the simulation's rounding (which grows with the belt
-  // stiffness, ~1e-8 rad) cannot be identified; the fine difference step of the Jacobian would
-  // amplify that rounding into a spurious column, so this is measured with a 1 % step.
+// Refuses a parameter the model hardly depends on (measured with a 1 % step: the fine
+// difference step of the Jacobian would amplify the simulation's rounding, ~1e-8 rad, which
+// grows with the belt stiffness, into a spurious column) and a rank-deficient Jacobian.
+// Errors: kInfeasible naming the parameters, kCancelled.
+Result<void> checkIdentifiable(FitProblem& problem, const IdentifyData& data,
+                               const IdentifyParams& params, const std::vector<ParamMap>& maps,
+                               const std::vector<Eigen::Index>& active, const Eigen::VectorXd& x,
+                               const Eigen::MatrixXd& J, const detail::JacobianSvd& jsvd,
+                               const IdentifyResult& out) {
+  const auto m = static_cast<Eigen::Index>(active.size());
+  const int p_count = problem.inputs();
   const double motion = std::max(problem.measured().cwiseAbs().maxCoeff(), 1e-300);
   const double rms_scale = std::sqrt(static_cast<double>(J.rows()));
   Eigen::VectorXd sensitivity = Eigen::VectorXd::Constant(m, 1.0);  // RMS change per unit
@@ -214,8 +202,7 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
     if (!mp || !mm) continue;
     sensitivity[j] = (*mp - *mm).norm() / 0.02 / rms_scale / motion;
   }
-  const bool zero_column = (sensitivity.array() < kMinSensitivity).any();
-  if (zero_column) {
+  if ((sensitivity.array() < kMinSensitivity).any()) {
     std::string list;
     for (Eigen::Index j = 0; j < m; ++j) {
       if (sensitivity[j] < kMinSensitivity) {
@@ -229,17 +216,25 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
                     formatNumber(kMinSensitivity) +
                     " of the motion); fix it at its project value, or add the other channel");
   }
-  if (smin < params.rank_tolerance * smax) {
+  if (jsvd.smin < params.rank_tolerance * jsvd.smax) {
     const std::string list = detail::nullDirectionNames(jsvd, out.names);
     return fail(ErrorCode::kInfeasible,
                 "not identifiable from " + identifiedChannelNames(data) + ": " + list +
                     " (the Jacobian is rank deficient: relative singular value " +
-                    formatNumber(smax > 0 ? smin / smax : 0.0) + " < rank_tolerance " +
-                    formatNumber(params.rank_tolerance) +
+                    formatNumber(jsvd.smax > 0 ? jsvd.smin / jsvd.smax : 0.0) +
+                    " < rank_tolerance " + formatNumber(params.rank_tolerance) +
                     "); fix one of them at its project value, or add the other channel");
   }
+  return {};
+}
+
+// Standard errors, confidence intervals and correlation of the active entries by the delta
+// method (dp/dx per entry; the offset's is T, its unit is samples).
+void addStatistics(const IdentifyParams& params, const std::vector<ParamMap>& maps,
+                   const std::vector<Eigen::Index>& active, const Eigen::VectorXd& x, int p_count,
+                   double T, const detail::JacobianSvd& jsvd, IdentifyResult& out) {
+  const auto m = static_cast<Eigen::Index>(active.size());
   const Eigen::MatrixXd cov = detail::covarianceOf(jsvd, out.sigma);
-  // Delta method: dp/dx per active entry (offset: T, its unit is samples).
   Eigen::VectorXd g(m);
   for (Eigen::Index j = 0; j < m; ++j) {
     const Eigen::Index c = active[static_cast<std::size_t>(j)];
@@ -267,6 +262,67 @@ Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyPara
                                     formatNumber(se) + " > value " + formatNumber(ip.value)});
     }
   }
+}
+
+}  // namespace
+
+// The starting offset, the fit from every starting point, the fitted channels, then the
+// statistics of the parameters not at a bound (once they are shown to be identifiable).
+Result<IdentifyResult> identifyBelt(const IdentifyData& data, const IdentifyParams& params) {
+  if (auto r = params.validate(); !r) return fail(r.error());
+  if (auto r = checkData(data, params); !r) return fail(r.error());
+  const Eigen::VectorXd t_rel = data.t.array() - data.t[0];
+  // The initial parameters (D_L = 0 starts at a load damping ratio of 1e-3 instead, a log map
+  // cannot leave 0) and the cross-correlation offset of the starting model.
+  const std::vector<ParamMap> maps =
+      detail::makeParamMaps(params.initial, params.free, params.bounds);
+  auto offset_start = startingOffset(data, params, t_rel);
+  if (!offset_start) return fail(offset_start.error());
+  IdentifyData rel = data;
+  rel.t = t_rel;
+  FitProblem problem(rel, params, maps, *offset_start);
+  const int p_count = problem.inputs();
+  const auto starts = startingPoints(problem, params, maps, data.T);
+  if (problem.cancelled()) return fail(identifyCancelled());
+  auto lm = fitFromStarts(problem, params, starts);
+  if (!lm) return fail(lm.error());
+  const Eigen::VectorXd& x = lm->x;
+
+  IdentifyResult out;
+  out.converged = true;
+  out.stop_reason = std::string(stopReason(lm->status));
+  out.iterations = static_cast<int>(lm->iterations);
+  out.params = problem.paramsAt(x);
+  out.offset_s = problem.offsetAt(x);
+  out.offset_initial_s = *offset_start;
+  out.offset_fitted = params.fit_offset;
+  out.t = t_rel;
+  auto model = problem.model(x);
+  if (!model) {
+    if (problem.cancelled()) return fail(identifyCancelled());
+    return fail(ErrorCode::kNotConverged,
+                "the fit ended on an invalid model; check the channel mapping and units");
+  }
+  Eigen::MatrixXd J;
+  if (!problem.jacobian(x, J)) return fail(identifyCancelled());
+  out.evaluations = problem.evaluations();
+  const Eigen::VectorXd resid = addChannels(data, problem.measured(), *model, out);
+
+  const std::vector<Eigen::Index> active = activeEntries(params, maps, x, p_count, out);
+  const auto m = static_cast<Eigen::Index>(active.size());
+  const auto dof = static_cast<double>(resid.size() - m);
+  out.sigma = dof > 0 ? std::sqrt(resid.squaredNorm() / dof) : 0.0;
+  out.t_quantile = tQuantile975(std::max(dof, 1.0));
+  out.correlation = Eigen::MatrixXd::Identity(m, m);
+  if (m == 0) return out;
+  Eigen::MatrixXd Ja(J.rows(), m);
+  for (Eigen::Index j = 0; j < m; ++j) Ja.col(j) = J.col(active[static_cast<std::size_t>(j)]);
+  const detail::JacobianSvd jsvd = detail::analyseJacobian(Ja);
+  out.condition_number = jsvd.condition_number;
+  if (auto r = checkIdentifiable(problem, data, params, maps, active, x, J, jsvd, out); !r) {
+    return fail(r.error());
+  }
+  addStatistics(params, maps, active, x, p_count, data.T, jsvd, out);
   return out;
 }
 
