@@ -46,7 +46,7 @@ Result<pipeline::ModelIdentification> identifyStored(const IdentifyOptions& o,
 // A fit that failed (not identifiable, not converged) is exit 1; bad data or options exit 2.
 int reportFitError(const Error& e) {
   if (e.code == ErrorCode::kInfeasible || e.code == ErrorCode::kNotConverged) {
-    std::cerr << "flexteach-cli: " << e.message << "\n";
+    reportError(e);  // printed as every error; the exit code is this command's
     return kExitFailed;
   }
   return reportError(e);

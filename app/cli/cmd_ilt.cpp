@@ -50,10 +50,7 @@ Result<std::vector<double>> parseList(const std::string& option, const std::stri
 // ilt section) with the option the user typed in front: "--k: ilt.k must be …".
 int reportOptionError(const Error& e) {
   std::string option;
-  if (e.message.rfind("ilt.", 0) == 0) {
-    const std::size_t end = e.message.find(' ');
-    option = "--" + e.message.substr(4, end == std::string::npos ? end : end - 4);
-  }
+  if (e.field.rfind("ilt.", 0) == 0) option = "--" + e.field.substr(4);  // ilt.k → --k
   return reportError(option.empty() ? e : e.withContext(option));
 }
 

@@ -62,9 +62,11 @@ int runMultiExport(const io::Project& project, const io::exporting::ExportParams
                    const std::string& out);
 int multiUnsupported(std::string_view command);
 
-// Loads a project; on error prints "flexteach-cli: <message>" to stderr and returns nullopt.
+// Loads a project; on error reports it like reportError and returns nullopt.
 std::optional<io::Project> loadProjectOrReport(const std::string& path);
-// Prints an error to stderr and returns the exit code that fits its kind.
+// Prints an error to stderr — "flexteach-cli: <message>", or with --error-json one JSON object
+// {"error": {"code", "message", "field"}} ("field": Error::field, only when the error is about
+// one) — and returns the exit code that fits its kind.
 int reportError(const Error& error);
 // reportError for a failed export: "export rejected, nothing written: …" when the data or the
 // parameters were refused, "export failed: …" when the file could not be written (kIo; the
@@ -76,12 +78,15 @@ void printJson(const nlohmann::json& j);
 std::string firstNonFinite(const nlohmann::json& j, const std::string& path = "");
 // Prints the report of a run of `project` with printJson and returns kExitOk; when the report
 // holds a non-finite number (NaN or inf, which JSON cannot carry: nlohmann would write null) it
-// prints nothing and reports an error naming the report's key and the project's most unusual
-// field (io::mostUnusualField), exit 2: absurd but finite inputs must not end in a silent null.
+// prints nothing and reports an error naming the report's key, with the project's most unusual
+// field (io::mostUnusualField) as a hint, exit 2: absurd but finite inputs must not end in a
+// silent null.
 int printReport(const nlohmann::json& j, const io::Project& project);
-// reportError for a failed run of `project`: when the message does not name the project's most
-// unusual field (io::mostUnusualField; e.g. "belt model poles: coefficient of s^0 … inf" for
-// drive.Kp = 1e308) it is appended, so that the message points at the likely culprit.
+// reportError for a failed run of `project`, its Error::field reported as it is. When neither
+// the field nor the message is the project's most unusual field (io::mostUnusualField) — a
+// numerical failure, e.g. "belt model poles: coefficient of s^0 … inf" for drive.Kp = 1e308, or
+// a check of one field failing because of another — that field is added as a hint, "(hint: the
+// project's most unusual value is drive.Kp = 1e+308 …)": a guess, worded as one.
 int reportRunError(const Error& error, const io::Project& project);
 
 }  // namespace flexteach::cli

@@ -10,17 +10,33 @@
 
 namespace flexteach::cli {
 
-std::optional<io::Project> loadProjectOrReport(const std::string& path) {
-  auto p = io::loadProject(path);
-  if (!p) {
-    std::cerr << "flexteach-cli: " << p.error().message << "\n";
-    return std::nullopt;
+namespace {
+bool error_as_json = false;  // --error-json
+
+// One error on stderr: "flexteach-cli: <message>" (with " (field: <path>)" when the message does
+// not spell the field's path, and " (hint: …)" when given), or with --error-json one JSON object
+// {"error": {"code", "message", "field" (when the error is about one), "hint" (when given)}}.
+void printError(const Error& error, const std::string& hint = {}) {
+  if (!error_as_json) {
+    std::cerr << "flexteach-cli: " << error.message;
+    // A message that names the field otherwise ("axes[1] (wrist): motion.T …") gets its path.
+    if (!error.field.empty() && error.message.find(error.field) == std::string::npos) {
+      std::cerr << " (field: " << error.field << ")";
+    }
+    if (!hint.empty()) std::cerr << " (hint: " << hint << ")";
+    std::cerr << "\n";
+    return;
   }
-  return *p;
+  nlohmann::json e = {{"code", std::string(errorCodeName(error.code))}, {"message", error.message}};
+  if (!error.field.empty()) e["field"] = error.field;
+  if (!hint.empty()) e["hint"] = hint;
+  // A message may quote bytes of a file that are not UTF-8: replaced, never a throw.
+  std::cerr << nlohmann::json{{"error", e}}.dump(-1, ' ', false,
+                                                 nlohmann::json::error_handler_t::replace)
+            << "\n";
 }
 
-int reportError(const Error& error) {
-  std::cerr << "flexteach-cli: " << error.message << "\n";
+int exitCodeOf(const Error& error) {
   switch (error.code) {
     case ErrorCode::kInvalidArgument:
     case ErrorCode::kParse:
@@ -31,6 +47,34 @@ int reportError(const Error& error) {
     default:
       return kExitFailed;
   }
+}
+
+// The hint for a failed run: the project's most unusual value, unless the error is about that
+// field or its message names it already. A check of one field can fail because of another
+// (motion.T "must be shorter than the move" when motion.distance is 1e-300): the hint points
+// there, as a guess.
+std::string unusualValueHint(const Error& error, const io::Project& project) {
+  const std::string field = io::mostUnusualField(project);
+  const std::string path = field.substr(0, field.find(' '));
+  if (field.empty() || path == error.field || error.message.find(path) != std::string::npos) {
+    return {};
+  }
+  return "the project's most unusual value is " + field;
+}
+}  // namespace
+
+std::optional<io::Project> loadProjectOrReport(const std::string& path) {
+  auto p = io::loadProject(path);
+  if (!p) {
+    printError(p.error());
+    return std::nullopt;
+  }
+  return *p;
+}
+
+int reportError(const Error& error) {
+  printError(error);
+  return exitCodeOf(error);
 }
 
 int reportExportError(const Error& error) {
@@ -57,11 +101,9 @@ std::string firstNonFinite(const nlohmann::json& j, const std::string& path) {
 }
 
 int reportRunError(const Error& error, const io::Project& project) {
-  const std::string field = io::mostUnusualField(project);
-  const std::string path = field.substr(0, field.find(' '));
-  if (field.empty() || error.message.find(path) != std::string::npos) return reportError(error);
-  return reportError(
-      Error{error.code, error.message + " (the project's most unusual value: " + field + ")"});
+  // The error's field is reported as it is; the heuristic is only a hint next to it.
+  printError(error, unusualValueHint(error, project));
+  return exitCodeOf(error);
 }
 
 int printReport(const nlohmann::json& j, const io::Project& project) {
@@ -70,12 +112,12 @@ int printReport(const nlohmann::json& j, const io::Project& project) {
     printJson(j);
     return kExitOk;
   }
-  const std::string field = io::mostUnusualField(project);
-  return reportError(Error{ErrorCode::kInvalidArgument,
-                           "the result " + bad +
-                               " is not finite (NaN or inf): the project's values are beyond what "
-                               "the models handle" +
-                               (field.empty() ? std::string() : "; the most unusual is " + field)});
+  const Error error{ErrorCode::kInvalidArgument,
+                    "the result " + bad +
+                        " is not finite (NaN or inf): the project's values are beyond what the "
+                        "models handle"};
+  printError(error, unusualValueHint(error, project));
+  return exitCodeOf(error);
 }
 
 }  // namespace flexteach::cli
@@ -90,6 +132,10 @@ int main(int argc, char** argv) {
       "series are written as CSV with --csv. Exit status: 0 ok, 1 failed, 2 bad input."};
   app.set_version_flag("--version", std::string("flexteach-cli ") + flexteach::kVersionString);
   app.require_subcommand(1);
+  app.add_flag("--error-json", error_as_json,
+               "report an error on stderr as one JSON object {\"error\": {\"code\", \"message\", "
+               "\"field\" (the JSON path of the project field it is about, when it is about "
+               "one), \"hint\"}} instead of text; give it before the command");
   Action action;
   registerPlan(app, action);
   registerBelt(app, action);

@@ -73,10 +73,30 @@ TEST(MultiAxisParams, ErrorsNameTheAxisField) {
   const auto on_base = panelErrors(errors, "axes[0].");
   ASSERT_EQ(on_base.count(""), 1u);
   EXPECT_NE(on_base.at("").find("axes[1].drive.J_L"), std::string::npos);
-  EXPECT_EQ(fieldOfMessage(io::ProjectKind::kMulti, "axes[1] (wrist): motion.v_max must be > 0"),
-            "axes[1].motion.v_max");
-  EXPECT_EQ(fieldOfMessage(io::ProjectKind::kMulti, "axes[0].drive.K_L must be > 0"),
-            "axes[0].drive.K_L");
+}
+
+TEST(MultiAxisParams, ErrorsCarryTheAxisFieldPath) {
+  // The project's own check: the axis' section error under the axis' path.
+  io::Project p = twoAxis();
+  p.multi.axes[1].belt.motion.v_max = -1.0;
+  const auto v = p.validate();
+  ASSERT_FALSE(v);
+  EXPECT_EQ(v.error().field, "axes[1].motion.v_max");
+  EXPECT_EQ(markedField(io::ProjectKind::kMulti, v.error()), "axes[1].motion.v_max");
+  // A run's error keeps its "axes[1] (wrist): " label in the message; the field is the path.
+  const Error run{ErrorCode::kInfeasible, "axes[1] (wrist): motion.v_max must be > 0",
+                  "axes[1].motion.v_max"};
+  EXPECT_EQ(markedField(io::ProjectKind::kMulti, run), "axes[1].motion.v_max");
+  // No field, or one the axis tables do not show: nothing is marked, whatever the text says.
+  EXPECT_EQ(markedField(io::ProjectKind::kMulti,
+                        Error{ErrorCode::kInvalidArgument, "axes[0].drive.K_L must be > 0"}),
+            "");
+  EXPECT_EQ(markedField(io::ProjectKind::kMulti, Error{ErrorCode::kInvalidArgument, "",
+                                                       "axes[1].load_inertia_table.J_L[2]"}),
+            "");
+  EXPECT_EQ(markedField(io::ProjectKind::kMulti,
+                        Error{ErrorCode::kInvalidArgument, "", "axes[1].tip_motion.T"}),
+            "axes[1].tip_motion.T");
 }
 
 TEST(MultiAxisDocument, EditsAreUndoableAndShowTheirAxis) {

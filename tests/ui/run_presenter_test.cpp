@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "flexteach/ui/params/param_table.hpp"
 #include "flexteach/ui/presenters/run_presenter.hpp"
 #include "ui_test_support.hpp"
 
@@ -178,13 +179,33 @@ TEST(RunPresenter, InvalidFieldsAreReportedAndNothingRuns) {
 TEST(RunPresenter, ACoreErrorNamesItsField) {
   RunPresenter presenter([](const io::Project&, RunControl&) {
     RunOutcome out;
-    out.error = Error{ErrorCode::kInfeasible, "motion.T = 1 s is not shorter than the move"};
+    out.error =
+        Error{ErrorCode::kInfeasible, "motion.T = 1 s is not shorter than the move", "motion.T"};
     return out;
   });
   QSignalSpy failed(&presenter, &RunPresenter::runFailed);
   presenter.runNow(io::defaultProject());
   ASSERT_TRUE(waitFor([&] { return failed.count() == 1; }));
   EXPECT_EQ(failed.at(0).at(1).toString(), "motion.T");
+}
+
+TEST(RunPresenter, TheFieldComesFromTheErrorNotItsText) {
+  // A message that starts with a key but carries no field (a numerical failure) marks nothing;
+  // a field the table does not show (a table entry of a multi axis) neither.
+  RunPresenter presenter([](const io::Project&, RunControl&) {
+    RunOutcome out;
+    out.error = Error{ErrorCode::kNotConverged, "drive.K_L: the belt model's poles diverged"};
+    return out;
+  });
+  QSignalSpy failed(&presenter, &RunPresenter::runFailed);
+  presenter.runNow(io::defaultProject());
+  ASSERT_TRUE(waitFor([&] { return failed.count() == 1; }));
+  EXPECT_EQ(failed.at(0).at(1).toString(), "");
+  EXPECT_EQ(
+      markedField(io::ProjectKind::kBelt, Error{ErrorCode::kInvalidArgument, "", "drive.K_L"}),
+      "drive.K_L");
+  EXPECT_EQ(markedField(io::ProjectKind::kBelt, Error{ErrorCode::kInvalidArgument, "", "arm.E"}),
+            "");
 }
 
 TEST(RunPresenter, CancelStopsTheRunAndDropsItsResult) {

@@ -26,10 +26,10 @@ std::string_view tipProfileName(TipProfile profile) {
 Result<TipProfile> parseTipProfile(std::string_view text) {
   if (text == "bang_bang") return TipProfile::kBangBang;
   if (text == "rest_to_rest") return TipProfile::kRestToRest;
-  return fail(ErrorCode::kParse,
-              "tip_motion.profile must be \"bang_bang\" or \"rest_to_rest\", "
-              "got \"" +
-                  std::string(text) + "\"");
+  return failAt(ErrorCode::kParse, "tip_motion.profile",
+                "tip_motion.profile must be \"bang_bang\" or \"rest_to_rest\", "
+                "got \"" +
+                    std::string(text) + "\"");
 }
 
 Result<void> TipMotion::validate() const {
@@ -38,9 +38,9 @@ Result<void> TipMotion::validate() const {
   if (distance) {
     if (auto r = requireFinite("tip_motion.distance", *distance, "m"); !r) return r;
     if (*distance == 0.0) {
-      return fail(ErrorCode::kInvalidArgument,
-                  "tip_motion.distance must be non-zero m (or null for the normalised target), "
-                  "got 0");
+      return failAt(ErrorCode::kInvalidArgument, "tip_motion.distance",
+                    "tip_motion.distance must be non-zero m (or null for the normalised target), "
+                    "got 0");
     }
   }
   if (auto r = requirePositive("tip_motion.v_max", v_max, "m/s"); !r) return r;
@@ -48,10 +48,10 @@ Result<void> TipMotion::validate() const {
   if (j_max) {
     if (auto r = requirePositive("tip_motion.j_max", *j_max, "m/s³"); !r) return r;
     if (profile != TipProfile::kRestToRest) {
-      return fail(ErrorCode::kInvalidArgument,
-                  "tip_motion.j_max needs profile \"rest_to_rest\" (the planner's S-curve), got "
-                  "profile \"" +
-                      std::string(tipProfileName(profile)) + "\"");
+      return failAt(ErrorCode::kInvalidArgument, "tip_motion.j_max",
+                    "tip_motion.j_max needs profile \"rest_to_rest\" (the planner's S-curve), got "
+                    "profile \"" +
+                        std::string(tipProfileName(profile)) + "\"");
     }
   }
   if (auto r = requirePositive("tip_motion.T", T, "s"); !r) return r;

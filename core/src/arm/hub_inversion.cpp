@@ -35,8 +35,9 @@ Result<HubInversion> invertHubAngle(const BeamModel& model, const TipTrajectory&
                 "velocity_every must be >= 1, got " + std::to_string(options.velocity_every));
   }
   if (options.removed_poles < 0 || options.removed_poles > 40) {
-    return fail(ErrorCode::kInvalidArgument, "ilt.removed_poles must be in [0, 40], got " +
-                                                 std::to_string(options.removed_poles));
+    return failAt(
+        ErrorCode::kInvalidArgument, "ilt.removed_poles",
+        "ilt.removed_poles must be in [0, 40], got " + std::to_string(options.removed_poles));
   }
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!std::isfinite(t[i]) || t[i] < 0) {

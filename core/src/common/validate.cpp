@@ -84,9 +84,9 @@ void appendRoundTrip(std::string& out, double value) {
 Result<void> requireIntInRange(std::string_view field, long long value, long long lo,
                                long long hi) {
   if (value < lo || value > hi) {
-    return fail(ErrorCode::kInvalidArgument, std::string(field) + " must be in [" +
-                                                 std::to_string(lo) + ", " + std::to_string(hi) +
-                                                 "], got " + std::to_string(value));
+    return failAt(ErrorCode::kInvalidArgument, std::string(field),
+                  std::string(field) + " must be in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "], got " + std::to_string(value));
   }
   return {};
 }
@@ -97,8 +97,9 @@ std::string withUnit(std::string_view unit) {
 }
 tl::unexpected<Error> invalid(std::string_view field, std::string_view what, double value,
                               std::string_view unit) {
-  return fail(ErrorCode::kInvalidArgument, std::string(field) + " must be " + std::string(what) +
-                                               withUnit(unit) + ", got " + formatNumber(value));
+  return failAt(ErrorCode::kInvalidArgument, std::string(field),
+                std::string(field) + " must be " + std::string(what) + withUnit(unit) + ", got " +
+                    formatNumber(value));
 }
 }  // namespace
 

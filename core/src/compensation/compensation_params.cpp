@@ -38,9 +38,9 @@ Result<Method> parseMethod(std::string_view text) {
   for (Method m : {Method::kExact, Method::kZoh, Method::kFoh, Method::kTustin, Method::kNone}) {
     if (text == methodName(m)) return m;
   }
-  return fail(ErrorCode::kInvalidArgument,
-              "compensation.method must be one of exact, zoh, foh, tustin, none, got \"" +
-                  std::string(text) + "\"");
+  return failAt(ErrorCode::kInvalidArgument, "compensation.method",
+                "compensation.method must be one of exact, zoh, foh, tustin, none, got \"" +
+                    std::string(text) + "\"");
 }
 
 std::string_view targetName(Target target) { return target == Target::kMotor ? "motor" : "load"; }
@@ -48,8 +48,8 @@ std::string_view targetName(Target target) { return target == Target::kMotor ? "
 Result<Target> parseTarget(std::string_view text) {
   if (text == "load") return Target::kLoad;
   if (text == "motor") return Target::kMotor;
-  return fail(
-      ErrorCode::kInvalidArgument,
+  return failAt(
+      ErrorCode::kInvalidArgument, "compensation.target",
       "compensation.target must be \"load\" or \"motor\", got \"" + std::string(text) + "\"");
 }
 

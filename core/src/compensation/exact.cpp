@@ -100,9 +100,9 @@ Result<ExactResponse> ExactResponse::make(const Compensator& f,
   for (std::size_t i = 0; i < roots->size(); ++i) {
     for (std::size_t j = i + 1; j < roots->size(); ++j) {
       if (std::abs((*roots)[j] - (*roots)[i]) <= 1e-9 * std::abs((*roots)[i])) {
-        return fail(ErrorCode::kUnsupported,
-                    "compensation.target = motor needs distinct zeros of G_M; the load is "
-                    "critically damped (D_L² = 4 J_L K_L)");
+        return failAt(ErrorCode::kUnsupported, "compensation.target",
+                      "compensation.target = motor needs distinct zeros of G_M; the load is "
+                      "critically damped (D_L² = 4 J_L K_L)");
       }
     }
   }

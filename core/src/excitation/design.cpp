@@ -68,9 +68,9 @@ Result<ExcitationDesign> designExcitation(const belt::BeltModel& model,
   if (auto r = validateLimits(limits); !r) return fail(r.error());
   const double requested = params.signal.amplitude;
   if (requested == 0.0 && !limits.any()) {
-    return fail(ErrorCode::kInvalidArgument,
-                "excitation.amplitude must be > 0 rad when no motor limit is given (0 means as "
-                "large as the limits allow), got 0 rad");
+    return failAt(ErrorCode::kInvalidArgument, "excitation.amplitude",
+                  "excitation.amplitude must be > 0 rad when no motor limit is given (0 means as "
+                  "large as the limits allow), got 0 rad");
   }
   SignalParams unit = params.signal;
   unit.amplitude = 1.0;
@@ -104,8 +104,8 @@ Result<ExcitationDesign> designExcitation(const belt::BeltModel& model,
     }
   }
   if (!std::isfinite(d.amplitude)) {
-    return fail(ErrorCode::kInvalidArgument,
-                "excitation.amplitude must be > 0 rad: the given limits do not bound the signal");
+    return failAt(ErrorCode::kInvalidArgument, "excitation.amplitude",
+                  "excitation.amplitude must be > 0 rad: the given limits do not bound the signal");
   }
   if (d.amplitude < kMinAmplitude) {
     return fail(ErrorCode::kInfeasible, d.binding_limit + " allows an amplitude of only " +

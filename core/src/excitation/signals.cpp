@@ -92,9 +92,9 @@ double crestFactor(const Eigen::VectorXd& x) {
 
 Result<std::vector<int>> maximumLengthSequence(int order) {
   if (order < kMinPrbsOrder || order > kMaxPrbsOrder) {
-    return fail(ErrorCode::kInvalidArgument,
-                "excitation.prbs_order must be in [" + std::to_string(kMinPrbsOrder) + ", " +
-                    std::to_string(kMaxPrbsOrder) + "], got " + std::to_string(order));
+    return failAt(ErrorCode::kInvalidArgument, "excitation.prbs_order",
+                  "excitation.prbs_order must be in [" + std::to_string(kMinPrbsOrder) + ", " +
+                      std::to_string(kMaxPrbsOrder) + "], got " + std::to_string(order));
   }
   const std::uint32_t mask = (std::uint32_t{1} << order) - 1u;
   std::uint32_t tap_mask = 0;

@@ -21,8 +21,9 @@ ObjectReader::ObjectReader(const nlohmann::json& object, std::string path)
 
 Result<ObjectReader> ObjectReader::make(const nlohmann::json& value, std::string path) {
   if (!value.is_object()) {
-    return fail(ErrorCode::kParse, (path.empty() ? std::string("the project") : path) +
-                                       " must be a JSON object, got " + describeJson(value));
+    return failAt(ErrorCode::kParse, path,
+                  (path.empty() ? std::string("the project") : path) +
+                      " must be a JSON object, got " + describeJson(value));
   }
   return ObjectReader(value, std::move(path));
 }
@@ -45,8 +46,8 @@ Result<const nlohmann::json*> ObjectReader::child(const char* key) {
   auto it = object_.find(key);
   if (it == object_.end()) return nullptr;
   if (it->is_null()) {
-    return fail(ErrorCode::kParse,
-                pathOf(key) + " must not be null (leave the key out for the default)");
+    return failAt(ErrorCode::kParse, pathOf(key),
+                  pathOf(key) + " must not be null (leave the key out for the default)");
   }
   return &*it;
 }
@@ -56,7 +57,8 @@ Result<void> ObjectReader::number(const char* key, double& out) {
   if (!v) return fail(v.error());
   if (!*v) return {};
   if (!(*v)->is_number()) {
-    return fail(ErrorCode::kParse, pathOf(key) + " must be a number, got " + describeJson(**v));
+    return failAt(ErrorCode::kParse, pathOf(key),
+                  pathOf(key) + " must be a number, got " + describeJson(**v));
   }
   out = (*v)->get<double>();
   return {};
@@ -69,8 +71,8 @@ Result<void> ObjectReader::optionalNumber(const char* key, std::optional<double>
     return {};
   }
   if (!v->is_number()) {
-    return fail(ErrorCode::kParse,
-                pathOf(key) + " must be a number or null, got " + describeJson(*v));
+    return failAt(ErrorCode::kParse, pathOf(key),
+                  pathOf(key) + " must be a number or null, got " + describeJson(*v));
   }
   out = v->get<double>();
   return {};
@@ -82,8 +84,9 @@ Result<void> ObjectReader::integer(const char* key, int& out, int lo, int hi) {
   if (!*v) return {};
   const nlohmann::json& j = **v;
   auto refuse = [&] {
-    return fail(ErrorCode::kParse, pathOf(key) + " must be an integer in [" + std::to_string(lo) +
-                                       ", " + std::to_string(hi) + "], got " + describeJson(j));
+    return failAt(ErrorCode::kParse, pathOf(key),
+                  pathOf(key) + " must be an integer in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "], got " + describeJson(j));
   };
   if (!j.is_number_integer()) return refuse();
   // Compared in 64 bits: get<int>() would wrap 4294967316 to 20.
@@ -105,7 +108,8 @@ Result<void> ObjectReader::string(const char* key, std::string& out) {
   if (!v) return fail(v.error());
   if (!*v) return {};
   if (!(*v)->is_string()) {
-    return fail(ErrorCode::kParse, pathOf(key) + " must be a string, got " + describeJson(**v));
+    return failAt(ErrorCode::kParse, pathOf(key),
+                  pathOf(key) + " must be a string, got " + describeJson(**v));
   }
   out = (*v)->get<std::string>();
   return {};
@@ -114,8 +118,9 @@ Result<void> ObjectReader::string(const char* key, std::string& out) {
 Result<void> ObjectReader::finish() const {
   for (auto it = object_.begin(); it != object_.end(); ++it) {
     if (!read_.count(it.key())) {
-      return fail(ErrorCode::kParse, "unknown key " + pathOf(it.key()) +
-                                         " (check the spelling; unknown keys are not ignored)");
+      return failAt(ErrorCode::kParse, pathOf(it.key()),
+                    "unknown key " + pathOf(it.key()) +
+                        " (check the spelling; unknown keys are not ignored)");
     }
   }
   return {};

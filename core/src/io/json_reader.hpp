@@ -47,6 +47,7 @@ class ObjectReader {
   // kParse naming the first key that was not read.
   Result<void> finish() const;
   [[nodiscard]] std::string pathOf(const std::string& key) const;
+  [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
   const nlohmann::json& object_;

@@ -37,7 +37,8 @@ class StrictSaxHandler {
   bool key(json::string_t& k) {
     Frame& f = frames_.back();
     if (!f.keys.insert(k).second) {
-      error_ = "duplicate key " + join(f.path, k) +
+      field_ = join(f.path, k);
+      error_ = "duplicate key " + field_ +
                " (each key may appear once in an object; JSON readers disagree on which one "
                "counts)";
       return false;
@@ -69,6 +70,7 @@ class StrictSaxHandler {
   [[nodiscard]] std::size_t position() const { return position_; }
   [[nodiscard]] const std::string& message() const { return message_; }
   [[nodiscard]] const std::string& error() const { return error_; }
+  [[nodiscard]] const std::string& errorField() const { return field_; }  // of error()
   // The JSON path of the value being read ("" at the root).
   [[nodiscard]] std::string currentPath() const {
     if (frames_.empty()) return "";
@@ -112,6 +114,7 @@ class StrictSaxHandler {
   bool open(json container) {
     std::string path = currentPath();
     if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth)) {
+      field_ = path;
       error_ = (path.empty() ? std::string("the document") : path) + " nests deeper than " +
                std::to_string(kMaxJsonDepth) + " levels";
       return false;
@@ -128,6 +131,7 @@ class StrictSaxHandler {
   json root_;
   std::vector<Frame> frames_;
   std::string error_;    // a refusal of the handler (duplicate key, depth)
+  std::string field_;    // the JSON path error_ is about
   std::string message_;  // nlohmann's parse error without its prefix
   std::size_t position_ = 0;
   bool syntax_ = false;
@@ -172,18 +176,19 @@ Result<json> parseStrictJson(std::string_view text) {
     return fail(ErrorCode::kParse, std::string("malformed JSON: ") + e.what());
   }
   if (ok) return handler.takeRoot();
-  if (!handler.syntaxError()) return fail(ErrorCode::kParse, handler.error());
+  if (!handler.syntaxError())
+    return failAt(ErrorCode::kParse, handler.errorField(), handler.error());
   const std::string path = handler.currentPath();
   const std::string where = path.empty() ? std::string() : " in " + path;
   if (handler.message().find("number overflow") != std::string::npos) {
-    return fail(ErrorCode::kParse,
-                (path.empty() ? std::string("a number") : path) + " at " +
-                    lineColumn(text, handler.position()) +
-                    " is beyond the range of a double (|x| <= 1.8e308): " + handler.message());
+    return failAt(ErrorCode::kParse, path,
+                  (path.empty() ? std::string("a number") : path) + " at " +
+                      lineColumn(text, handler.position()) +
+                      " is beyond the range of a double (|x| <= 1.8e308): " + handler.message());
   }
-  return fail(ErrorCode::kParse,
-              "malformed JSON" + where + ": " + handler.message() +
-                  (handler.nonFiniteLiteral() ? " (NaN and Infinity are not JSON numbers)" : ""));
+  return failAt(ErrorCode::kParse, path,
+                "malformed JSON" + where + ": " + handler.message() +
+                    (handler.nonFiniteLiteral() ? " (NaN and Infinity are not JSON numbers)" : ""));
 }
 
 }  // namespace flexteach::io::detail

@@ -54,18 +54,19 @@ namespace {
 Result<void> readVersion(detail::ObjectReader& r) {
   auto v = r.child("version");
   if (!v) return fail(v.error());
-  if (!*v) return fail(ErrorCode::kParse, "version is required (1)");
+  if (!*v) return failAt(ErrorCode::kParse, "version", "version is required (1)");
   const json& j = **v;
   if (!j.is_number_integer()) {
-    return fail(ErrorCode::kParse, "version must be the integer 1, got " + detail::describeJson(j));
+    return failAt(ErrorCode::kParse, "version",
+                  "version must be the integer 1, got " + detail::describeJson(j));
   }
   if (j.is_number_unsigned() && j.get<std::uint64_t>() > kProjectFormatVersion) {
-    return fail(ErrorCode::kVersion, "version " + j.dump() +
-                                         " is newer than this FlexTeach reads (" +
-                                         std::to_string(kProjectFormatVersion) + ")");
+    return failAt(ErrorCode::kVersion, "version",
+                  "version " + j.dump() + " is newer than this FlexTeach reads (" +
+                      std::to_string(kProjectFormatVersion) + ")");
   }
   if (!(j.is_number_unsigned() && j.get<std::uint64_t>() >= 1)) {
-    return fail(ErrorCode::kParse, "version must be 1, got " + j.dump());
+    return failAt(ErrorCode::kParse, "version", "version must be 1, got " + j.dump());
   }
   return {};
 }
@@ -82,8 +83,9 @@ Result<Project> parseProject(std::string_view json_text) {
   std::string format;
   if (auto x = r.string("format", format); !x) return fail(x.error());
   if (format != "flexteach-project") {
-    return fail(ErrorCode::kParse, "format must be \"flexteach-project\", got \"" + format +
-                                       "\" (not a project file)");
+    return failAt(
+        ErrorCode::kParse, "format",
+        "format must be \"flexteach-project\", got \"" + format + "\" (not a project file)");
   }
   if (auto x = readVersion(r); !x) return fail(x.error());
   Project p;
@@ -96,8 +98,8 @@ Result<Project> parseProject(std::string_view json_text) {
   } else if (kind == "multi") {
     p.kind = ProjectKind::kMulti;
   } else {
-    return fail(ErrorCode::kParse,
-                "kind must be \"belt\", \"arm\" or \"multi\", got \"" + kind + "\"");
+    return failAt(ErrorCode::kParse, "kind",
+                  "kind must be \"belt\", \"arm\" or \"multi\", got \"" + kind + "\"");
   }
   if (auto x = r.string("name", p.name); !x) return fail(x.error());
   if (auto x = r.string("notes", p.notes); !x) return fail(x.error());

@@ -27,13 +27,15 @@ Result<void> parseArm(const json& value, arm::ArmParams& p, const std::string& p
   return r->finish();
 }
 
-Result<void> parseTipMotion(const json& value, arm::TipMotion& t, const std::string& path) {
+// `root`: the JSON path of the object holding the sections ("" or "axes[1]").
+Result<void> parseTipMotion(const json& value, arm::TipMotion& t, const std::string& path,
+                            const std::string& root) {
   auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   std::string profile(arm::tipProfileName(t.profile));
   if (auto x = r->string("profile", profile); !x) return x;
   auto pr = arm::parseTipProfile(profile);
-  if (!pr) return fail(pr.error());
+  if (!pr) return fail(pr.error().under(root));
   t.profile = *pr;
   if (auto x = r->optionalNumber("distance", t.distance); !x) return x;
   if (auto x = r->optionalNumber("j_max", t.j_max); !x) return x;
@@ -70,8 +72,8 @@ Result<void> parseIlt(const json& value, arm::IltSettings& s, const std::string&
   if (!a_child) return fail(a_child.error());
   if (const json* a = *a_child) {
     if (!a->is_boolean()) {
-      return fail(ErrorCode::kParse,
-                  r->pathOf("adaptive") + " must be true or false, got " + describeJson(*a));
+      return failAt(ErrorCode::kParse, r->pathOf("adaptive"),
+                    r->pathOf("adaptive") + " must be true or false, got " + describeJson(*a));
     }
     s.adaptive = a->get<bool>();
   }
@@ -89,7 +91,8 @@ Result<void> parseArmSections(ObjectReader& root, arm::ArmProject& out) {
   auto t_child = root.child("tip_motion");
   if (!t_child) return fail(t_child.error());
   if (const json* t = *t_child) {
-    if (auto x = parseTipMotion(*t, out.tip_motion, root.pathOf("tip_motion")); !x) return x;
+    if (auto x = parseTipMotion(*t, out.tip_motion, root.pathOf("tip_motion"), root.path()); !x)
+      return x;
   }
   auto i_child = root.child("ilt");
   if (!i_child) return fail(i_child.error());

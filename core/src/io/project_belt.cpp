@@ -11,7 +11,7 @@ namespace {
 Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& out,
                         const std::string& path) {
   if (!value.is_array()) {
-    return fail(ErrorCode::kParse, path + " must be a list of moves or null");
+    return failAt(ErrorCode::kParse, path, path + " must be a list of moves or null");
   }
   out.clear();
   for (std::size_t i = 0; i < value.size(); ++i) {
@@ -19,7 +19,8 @@ Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& ou
     if (!r) return fail(r.error());
     trajectory::MoveSpec m;
     if (!r->has("distance")) {
-      return fail(ErrorCode::kParse, r->pathOf("distance") + " is required");
+      return failAt(ErrorCode::kParse, r->pathOf("distance"),
+                    r->pathOf("distance") + " is required");
     }
     if (auto x = r->number("distance", m.distance); !x) return x;
     if (auto x = r->optionalNumber("v_max", m.v_max); !x) return x;
@@ -32,7 +33,10 @@ Result<void> parseMoves(const json& value, std::vector<trajectory::MoveSpec>& ou
   return {};
 }
 
-Result<void> parseMotion(const json& value, trajectory::MotionParams& m, const std::string& path) {
+// `root`: the JSON path of the object holding the sections ("" or "axes[1]"); the enum parsers
+// name their fields from the section ("motion.profile").
+Result<void> parseMotion(const json& value, trajectory::MotionParams& m, const std::string& path,
+                         const std::string& root) {
   auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   if (auto x = r->number("distance", m.distance); !x) return x;
@@ -42,7 +46,7 @@ Result<void> parseMotion(const json& value, trajectory::MotionParams& m, const s
   std::string profile(trajectory::profileModeName(m.profile));
   if (auto x = r->string("profile", profile); !x) return x;
   auto mode = trajectory::parseProfileMode(profile);
-  if (!mode) return fail(mode.error());
+  if (!mode) return fail(mode.error().under(root));
   m.profile = *mode;
   if (auto x = r->number("settle_time", m.settle_time); !x) return x;
   if (auto x = r->optionalNumber("j_max", m.j_max); !x) return x;
@@ -61,19 +65,19 @@ Result<void> parseMotion(const json& value, trajectory::MotionParams& m, const s
 }
 
 Result<void> parseCompensation(const json& value, compensation::CompensationParams& c,
-                               const std::string& path) {
+                               const std::string& path, const std::string& root) {
   auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
   std::string method(compensation::methodName(c.method));
   if (auto x = r->string("method", method); !x) return x;
   auto m = compensation::parseMethod(method);
-  if (!m) return fail(m.error());
+  if (!m) return fail(m.error().under(root));
   c.method = *m;
   if (auto x = r->number("gamma", c.gamma); !x) return x;
   std::string target(compensation::targetName(c.target));
   if (auto x = r->string("target", target); !x) return x;
   auto t = compensation::parseTarget(target);
-  if (!t) return fail(t.error());
+  if (!t) return fail(t.error().under(root));
   c.target = *t;
   if (auto x = r->number("spike_window_gamma", c.spike_window_gamma); !x) return x;
   return r->finish();
@@ -103,13 +107,16 @@ Result<void> parseBeltSections(ObjectReader& root, BeltProject& out) {
   auto motion_child = root.child("motion");
   if (!motion_child) return fail(motion_child.error());
   if (const json* motion = *motion_child) {
-    if (auto x = parseMotion(*motion, out.motion, root.pathOf("motion")); !x) return x;
+    if (auto x = parseMotion(*motion, out.motion, root.pathOf("motion"), root.path()); !x) return x;
   }
   auto comp_child = root.child("compensation");
   if (!comp_child) return fail(comp_child.error());
   if (const json* comp = *comp_child) {
-    if (auto x = parseCompensation(*comp, out.compensation, root.pathOf("compensation")); !x)
+    if (auto x =
+            parseCompensation(*comp, out.compensation, root.pathOf("compensation"), root.path());
+        !x) {
       return x;
+    }
   }
   return parseExcitationSection(root, out.excitation);
 }

@@ -17,8 +17,8 @@ std::string_view excitationBaseName(ExcitationBase base) {
 Result<ExcitationBase> parseExcitationBase(std::string_view text) {
   if (text == "rest") return ExcitationBase::kRest;
   if (text == "move") return ExcitationBase::kMove;
-  return fail(ErrorCode::kInvalidArgument,
-              "excitation.base must be \"rest\" or \"move\", got \"" + std::string(text) + "\"");
+  return failAt(ErrorCode::kInvalidArgument, "excitation.base",
+                "excitation.base must be \"rest\" or \"move\", got \"" + std::string(text) + "\"");
 }
 
 namespace {
@@ -49,8 +49,11 @@ Result<excitation::DesignParams> ExcitationSection::designParams(const belt::Bel
     if (!model) return fail(model.error());
     auto band = excitation::defaultBand(*model, T);
     if (!band) {
-      return fail(band.error().withContext(
-          "excitation.f_low_hz/f_high_hz 0 (the default band around the belt mode)"));
+      Error e = band.error().withContext(
+          "excitation.f_low_hz/f_high_hz 0 (the default band around the belt mode)");
+      if (e.field.empty())
+        e.field = f_low_hz == 0.0 ? "excitation.f_low_hz" : "excitation.f_high_hz";
+      return fail(std::move(e));
     }
     if (f_low_hz == 0.0) s.f_low_hz = band->f_low_hz;
     if (f_high_hz == 0.0) s.f_high_hz = band->f_high_hz;
@@ -69,13 +72,14 @@ Result<excitation::DesignParams> ExcitationSection::designParams(const belt::Bel
                         m.find("Nyquist") != std::string::npos ||
                         m.find("samples") != std::string::npos;
     if (!timing) return fail(r.error());
-    return fail(
-        Error{r.error().code, m + " (at the servo period motion.T = " + formatNumber(T) + " s)"});
+    return fail(Error{r.error().code,
+                      m + " (at the servo period motion.T = " + formatNumber(T) + " s)",
+                      r.error().field});
   }
   if (periodic(kind) && (discard_periods < 0 || discard_periods >= periods)) {
-    return fail(ErrorCode::kInvalidArgument,
-                "excitation.discard_periods must be in [0, periods − 1 = " +
-                    std::to_string(periods - 1) + "], got " + std::to_string(discard_periods));
+    return failAt(ErrorCode::kInvalidArgument, "excitation.discard_periods",
+                  "excitation.discard_periods must be in [0, periods − 1 = " +
+                      std::to_string(periods - 1) + "], got " + std::to_string(discard_periods));
   }
   return d;
 }
@@ -87,8 +91,9 @@ namespace {
 Result<void> refuseNull(const json& object, const std::string& path) {
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (it->is_null()) {
-      return fail(ErrorCode::kParse,
-                  path + "." + it.key() + " must not be null (leave the key out for the default)");
+      return failAt(
+          ErrorCode::kParse, path + "." + it.key(),
+          path + "." + it.key() + " must not be null (leave the key out for the default)");
     }
   }
   return {};
@@ -100,7 +105,7 @@ Result<void> enumKey(ObjectReader& r, const char* key, Enum& out, std::string_vi
   std::string text(name);
   if (auto x = r.string(key, text); !x) return x;
   auto v = parse(text);
-  if (!v) return fail(ErrorCode::kParse, v.error().message);
+  if (!v) return failAt(ErrorCode::kParse, r.pathOf(key), v.error().message);
   out = *v;
   return {};
 }
@@ -112,8 +117,8 @@ Result<void> parseExcitationSection(ObjectReader& root, std::optional<Excitation
   const std::string path = root.pathOf("excitation");
   const json* value = root.nullableChild("excitation");
   if (value == nullptr) {
-    return fail(ErrorCode::kParse,
-                path + " must be an object (leave it out for a project without one), got null");
+    return failAt(ErrorCode::kParse, path,
+                  path + " must be an object (leave it out for a project without one), got null");
   }
   auto reader = ObjectReader::make(*value, path);
   if (!reader) return fail(reader.error());

@@ -18,13 +18,13 @@ std::string_view axisKindName(AxisKind kind) { return kind == AxisKind::kArm ? "
 Result<void> LoadInertiaTable::validate(std::string_view prefix) const {
   const std::string p(prefix);
   if (position.size() != J_L.size()) {
-    return fail(ErrorCode::kInvalidArgument,
-                p + ".position and " + p + ".J_L must have the same length, got " +
-                    std::to_string(position.size()) + " and " + std::to_string(J_L.size()));
+    return failAt(ErrorCode::kInvalidArgument, p + ".J_L",
+                  p + ".position and " + p + ".J_L must have the same length, got " +
+                      std::to_string(position.size()) + " and " + std::to_string(J_L.size()));
   }
   if (position.size() < 2) {
-    return fail(ErrorCode::kInvalidArgument,
-                p + " needs at least 2 points, got " + std::to_string(position.size()));
+    return failAt(ErrorCode::kInvalidArgument, p + ".position",
+                  p + " needs at least 2 points, got " + std::to_string(position.size()));
   }
   for (std::size_t i = 0; i < position.size(); ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";
@@ -33,10 +33,10 @@ Result<void> LoadInertiaTable::validate(std::string_view prefix) const {
     if (i > 0 && !(position[i] > position[i - 1])) {
       // Both entries named: either may be the wrong one.
       const std::string prev = "[" + std::to_string(i - 1) + "]";
-      return fail(ErrorCode::kInvalidArgument,
-                  p + ".position must be strictly increasing, got " +
-                      formatNumber(position[i - 1]) + " at " + p + ".position" + prev + " then " +
-                      formatNumber(position[i]) + " at " + p + ".position" + idx);
+      return failAt(ErrorCode::kInvalidArgument, p + ".position" + idx,
+                    p + ".position must be strictly increasing, got " +
+                        formatNumber(position[i - 1]) + " at " + p + ".position" + prev + " then " +
+                        formatNumber(position[i]) + " at " + p + ".position" + idx);
     }
   }
   return {};
@@ -52,53 +52,43 @@ double LoadInertiaTable::at(double pos) const {
   return J_L[i - 1] + f * (J_L[i] - J_L[i - 1]);
 }
 
-namespace detail {
-
-// "drive.K_L must be …" → "axes[1].drive.K_L must be …": the section validators name their
-// fields from the section; inside a multi project the axis is the root.
-Error prefixAxisField(const Error& e, const std::string& axis_path) {
-  for (const char* section : {"drive.", "motion.", "compensation.", "arm.", "tip_motion.", "ilt.",
-                              "load_inertia_table"}) {
-    if (e.message.rfind(section, 0) == 0) return Error{e.code, axis_path + "." + e.message};
-  }
-  return e;  // already names its path (the parser's messages) or is not about a field
-}
-
-}  // namespace detail
-
 Result<void> MultiProject::validate() const {
   if (axes.empty() || axes.size() > kMaxAxes) {
-    return fail(ErrorCode::kInvalidArgument, "axes must hold 1 … " + std::to_string(kMaxAxes) +
-                                                 " axes, got " + std::to_string(axes.size()));
+    return failAt(ErrorCode::kInvalidArgument, "axes",
+                  "axes must hold 1 … " + std::to_string(kMaxAxes) + " axes, got " +
+                      std::to_string(axes.size()));
   }
   std::set<std::string> names;
   for (std::size_t i = 0; i < axes.size(); ++i) {
     const AxisProject& a = axes[i];
     const std::string path = "axes[" + std::to_string(i) + "]";
     if (a.name.empty()) {
-      return fail(ErrorCode::kInvalidArgument, path + ".name must be a non-empty string");
+      return failAt(ErrorCode::kInvalidArgument, path + ".name",
+                    path + ".name must be a non-empty string");
     }
     if (!names.insert(a.name).second) {
-      return fail(ErrorCode::kInvalidArgument,
-                  path + ".name \"" + a.name + "\" is used by another axis (names must be unique)");
+      return failAt(
+          ErrorCode::kInvalidArgument, path + ".name",
+          path + ".name \"" + a.name + "\" is used by another axis (names must be unique)");
     }
     if (a.kind == AxisKind::kBelt) {
-      if (auto r = a.belt.validate(); !r) return fail(detail::prefixAxisField(r.error(), path));
+      // The section validators name their fields from the section; the axis is their root.
+      if (auto r = a.belt.validate(); !r) return fail(r.error().under(path));
       if (!a.belt.motion.moves.empty()) {
-        return fail(ErrorCode::kInvalidArgument,
-                    path +
-                        ".motion.moves must be empty in a multi-axis project (each axis makes "
-                        "one move of motion.distance; sequences are not synchronised), got " +
-                        std::to_string(a.belt.motion.moves.size()) + " moves");
+        return failAt(ErrorCode::kInvalidArgument, path + ".motion.moves",
+                      path +
+                          ".motion.moves must be empty in a multi-axis project (each axis makes "
+                          "one move of motion.distance; sequences are not synchronised), got " +
+                          std::to_string(a.belt.motion.moves.size()) + " moves");
       }
       if (a.load_inertia_table) {
         if (auto r = a.load_inertia_table->validate(path + ".load_inertia_table"); !r) return r;
       }
     } else {
-      if (auto r = a.arm.validate(); !r) return fail(detail::prefixAxisField(r.error(), path));
+      if (auto r = a.arm.validate(); !r) return fail(r.error().under(path));
       if (a.load_inertia_table) {
-        return fail(ErrorCode::kInvalidArgument,
-                    path + ".load_inertia_table is for belt axes only (this axis is an arm)");
+        return failAt(ErrorCode::kInvalidArgument, path + ".load_inertia_table",
+                      path + ".load_inertia_table is for belt axes only (this axis is an arm)");
       }
     }
   }
@@ -131,13 +121,15 @@ namespace {
 
 Result<void> parseNumberList(const json& v, const std::string& path, std::vector<double>& out) {
   if (!v.is_array()) {
-    return fail(ErrorCode::kParse, path + " must be a list of numbers, got " + describeJson(v));
+    return failAt(ErrorCode::kParse, path,
+                  path + " must be a list of numbers, got " + describeJson(v));
   }
   out.clear();
   for (std::size_t i = 0; i < v.size(); ++i) {
     if (!v[i].is_number()) {
-      return fail(ErrorCode::kParse,
-                  path + "[" + std::to_string(i) + "] must be a number, got " + describeJson(v[i]));
+      const std::string element = path + "[" + std::to_string(i) + "]";
+      return failAt(ErrorCode::kParse, element,
+                    element + " must be a number, got " + describeJson(v[i]));
     }
     out.push_back(v[i].get<double>());
   }
@@ -150,7 +142,7 @@ Result<void> parseTable(const json& value, const std::string& path, LoadInertiaT
   for (auto [key, field] : {std::pair{"position", &t.position}, {"J_L", &t.J_L}}) {
     auto v = r->child(key);
     if (!v) return fail(v.error());
-    if (!*v) return fail(ErrorCode::kParse, r->pathOf(key) + " is required");
+    if (!*v) return failAt(ErrorCode::kParse, r->pathOf(key), r->pathOf(key) + " is required");
     if (auto x = parseNumberList(**v, r->pathOf(key), *field); !x) return x;
   }
   return r->finish();
@@ -159,13 +151,15 @@ Result<void> parseTable(const json& value, const std::string& path, LoadInertiaT
 Result<void> parseAxis(const json& value, const std::string& path, AxisProject& a) {
   auto r = ObjectReader::make(value, path);
   if (!r) return fail(r.error());
-  if (!r->has("name")) return fail(ErrorCode::kParse, r->pathOf("name") + " is required");
+  if (!r->has("name")) {
+    return failAt(ErrorCode::kParse, r->pathOf("name"), r->pathOf("name") + " is required");
+  }
   if (auto x = r->string("name", a.name); !x) return x;
   std::string kind = "belt";
   if (auto x = r->string("kind", kind); !x) return x;
   if (kind == "belt") {
     a.kind = AxisKind::kBelt;
-    if (auto x = parseBeltSections(*r, a.belt); !x) return fail(prefixAxisField(x.error(), path));
+    if (auto x = parseBeltSections(*r, a.belt); !x) return x;  // paths from the axis
     auto t_child = r->child("load_inertia_table");
     if (!t_child) return fail(t_child.error());
     if (const json* t = *t_child) {
@@ -175,10 +169,10 @@ Result<void> parseAxis(const json& value, const std::string& path, AxisProject& 
     }
   } else if (kind == "arm") {
     a.kind = AxisKind::kArm;
-    if (auto x = parseArmSections(*r, a.arm); !x) return fail(prefixAxisField(x.error(), path));
+    if (auto x = parseArmSections(*r, a.arm); !x) return x;
   } else {
-    return fail(ErrorCode::kParse,
-                r->pathOf("kind") + " must be \"belt\" or \"arm\", got \"" + kind + "\"");
+    return failAt(ErrorCode::kParse, r->pathOf("kind"),
+                  r->pathOf("kind") + " must be \"belt\" or \"arm\", got \"" + kind + "\"");
   }
   return r->finish();
 }
@@ -189,8 +183,8 @@ Result<void> parseMultiSections(ObjectReader& root, MultiProject& out) {
   auto axes_child = root.child("axes");
   if (!axes_child) return fail(axes_child.error());
   const json* axes = *axes_child;
-  if (!axes) return fail(ErrorCode::kParse, "axes is required in a multi-axis project");
-  if (!axes->is_array()) return fail(ErrorCode::kParse, "axes must be a list of axes");
+  if (!axes) return failAt(ErrorCode::kParse, "axes", "axes is required in a multi-axis project");
+  if (!axes->is_array()) return failAt(ErrorCode::kParse, "axes", "axes must be a list of axes");
   out.axes.clear();
   for (std::size_t i = 0; i < axes->size(); ++i) {
     AxisProject a;

@@ -22,7 +22,5 @@ void writeArmSections(const arm::ArmProject& in, nlohmann::json& root);
 // The "axes" of a multi-axis project (project_multi.cpp); validation is MultiProject::validate.
 Result<void> parseMultiSections(ObjectReader& root, MultiProject& out);
 void writeMultiSections(const MultiProject& in, nlohmann::json& root);
-// Prefixes a section field's message ("drive.K_L …") with the axis path ("axes[1]").
-Error prefixAxisField(const Error& e, const std::string& axis_path);
 
 }  // namespace flexteach::io::detail

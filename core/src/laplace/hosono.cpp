@@ -256,12 +256,12 @@ Result<void> HosonoOptions::validate() const {
     if (auto r = requireIntInRange("ilt.k_max", k_max, k, kHosonoMaxTerms); !r) return r;
   }
   if (threads < 1 || threads > 64) {
-    return fail(ErrorCode::kInvalidArgument,
-                "ilt.threads must be in [1, 64], got " + std::to_string(threads));
+    return failAt(ErrorCode::kInvalidArgument, "ilt.threads",
+                  "ilt.threads must be in [1, 64], got " + std::to_string(threads));
   }
   if (correct_discretisation && !estimate_discretisation) {
-    return fail(ErrorCode::kInvalidArgument,
-                "ilt.correct_discretisation needs ilt.estimate_discretisation");
+    return failAt(ErrorCode::kInvalidArgument, "ilt.correct_discretisation",
+                  "ilt.correct_discretisation needs ilt.estimate_discretisation");
   }
   return {};
 }

@@ -54,11 +54,12 @@ TalbotValue talbotOne(const Transform& F, double t, int M) {
 
 Result<void> TalbotOptions::validate() const {
   if (M < 12 || M > 80) {
-    return fail(ErrorCode::kInvalidArgument, "ilt.M must be in [12, 80], got " + std::to_string(M));
+    return failAt(ErrorCode::kInvalidArgument, "ilt.M",
+                  "ilt.M must be in [12, 80], got " + std::to_string(M));
   }
   if (threads < 1 || threads > 64) {
-    return fail(ErrorCode::kInvalidArgument,
-                "ilt.threads must be in [1, 64], got " + std::to_string(threads));
+    return failAt(ErrorCode::kInvalidArgument, "ilt.threads",
+                  "ilt.threads must be in [1, 64], got " + std::to_string(threads));
   }
   return {};
 }

@@ -246,17 +246,17 @@ Result<ArmRun> runArm(const io::Project& project, const ArmRunOptions& options) 
   // sample and exit 0): the move needs at least kMinMoveSamples samples.
   const double move = run.tip.end - run.tip.start;
   if (!(T * kMinMoveSamples <= move)) {
-    return fail(ErrorCode::kInvalidArgument,
-                "tip_motion.T = " + formatNumber(T) + " s is too coarse for the tip's move of " +
-                    formatNumber(move) + " s: at most " + formatNumber(move / kMinMoveSamples) +
-                    " s (" + std::to_string(static_cast<int>(kMinMoveSamples)) +
-                    " samples of the move)");
+    return failAt(ErrorCode::kInvalidArgument, "tip_motion.T",
+                  "tip_motion.T = " + formatNumber(T) + " s is too coarse for the tip's move of " +
+                      formatNumber(move) + " s: at most " + formatNumber(move / kMinMoveSamples) +
+                      " s (" + std::to_string(static_cast<int>(kMinMoveSamples)) +
+                      " samples of the move)");
   }
   const double steps = std::ceil(horizon / T - 1e-9);
   if (!(steps < kMaxSamples)) {
-    return fail(ErrorCode::kInfeasible, "tip_motion.T = " + formatNumber(T) + " s gives " +
-                                            formatNumber(steps + 1) + " samples over " +
-                                            formatNumber(horizon) + " s; at most 2e5 are allowed");
+    return failAt(ErrorCode::kInfeasible, "tip_motion.T",
+                  "tip_motion.T = " + formatNumber(T) + " s gives " + formatNumber(steps + 1) +
+                      " samples over " + formatNumber(horizon) + " s; at most 2e5 are allowed");
   }
   const auto N = static_cast<Eigen::Index>(steps);
   run.t.resize(N + 1);

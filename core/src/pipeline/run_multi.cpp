@@ -209,6 +209,9 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
     if (cancelled(options)) return multiCancelled();
     const io::AxisProject& a = axes[i];
     const std::string label = axisLabel(i, a.name);
+    // An axis' error names its field from the axis ("motion.v_max"); the field's path in the
+    // project is under the axis (the message keeps the label in front).
+    const std::string path = "axes[" + std::to_string(i) + "]";
     auto p = applySync(project, i, *synced);
     if (!p) return fail(p.error());
     AxisRun ar;
@@ -230,7 +233,7 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
       bo.method = options.method;
       bo.cancel = options.cancel;
       auto br = runBelt(*p, bo);
-      if (!br) return fail(br.error().withContext(label));
+      if (!br) return fail(br.error().withContext(label).under(path));
       const analysis::BeltMetrics& m = br->metrics;
       ar.move_time = m.move_time;
       ar.residual_vibration = m.residual_vibration_compensated;
@@ -240,7 +243,7 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
       if (options.inertia_study && a.load_inertia_table) {
         std::vector<Warning> w;
         auto study = detail::inertiaStudy(*p, *br, *a.load_inertia_table, options, w);
-        if (!study) return fail(study.error().withContext(label));
+        if (!study) return fail(study.error().withContext(label).under(path));
         ar.inertia = std::move(*study);
         for (auto& x : w) run.warnings.push_back({x.code, a.name + ": " + x.message});
       }
@@ -251,7 +254,7 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
       ArmRunOptions ao;
       ao.cancel = options.cancel;
       auto rr = runArm(*p, ao);
-      if (!rr) return fail(rr.error().withContext(label));
+      if (!rr) return fail(rr.error().withContext(label).under(path));
       ar.move_time = rr->tip.end - rr->tip.start;
       ar.residual_vibration = rr->metrics.compensated_residual_vibration;
       ar.final_error = rr->metrics.forward_check_max_error;

@@ -18,8 +18,8 @@ std::string_view profileModeName(ProfileMode mode) {
 Result<ProfileMode> parseProfileMode(std::string_view text) {
   if (text == "exact") return ProfileMode::kExact;
   if (text == "grid") return ProfileMode::kGrid;
-  return fail(ErrorCode::kInvalidArgument,
-              "motion.profile must be \"exact\" or \"grid\", got \"" + std::string(text) + "\"");
+  return failAt(ErrorCode::kInvalidArgument, "motion.profile",
+                "motion.profile must be \"exact\" or \"grid\", got \"" + std::string(text) + "\"");
 }
 
 Result<void> MotionParams::validate() const {

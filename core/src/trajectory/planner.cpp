@@ -261,17 +261,17 @@ Result<Trajectory> planTrajectory(const MotionParams& params, bool sample) {
   out.exact = PiecewiseQuadratic(std::move(builder.segments), final_position);
 
   if (out.move_time > 0 && T >= out.move_time) {
-    return fail(ErrorCode::kInfeasible, "motion.T must be shorter than the move (" +
-                                            formatNumber(out.move_time) + " s), got " +
-                                            formatNumber(T) + " s");
+    return failAt(ErrorCode::kInfeasible, "motion.T",
+                  "motion.T must be shorter than the move (" + formatNumber(out.move_time) +
+                      " s), got " + formatNumber(T) + " s");
   }
   const double n_motion = out.move_time > 0 ? ceilTol(out.move_time / T) : 0.0;
   const double n_extra = ceilTol(params.settle_time / T);
   if (n_motion + n_extra + 1 > kMaxSamples) {
-    return fail(ErrorCode::kInfeasible,
-                "motion.T = " + formatNumber(T) + " s gives " +
-                    formatNumber(n_motion + n_extra + 1) +
-                    " samples for this move and settle time; at most 1e+08 are allowed");
+    return failAt(ErrorCode::kInfeasible, "motion.T",
+                  "motion.T = " + formatNumber(T) + " s gives " +
+                      formatNumber(n_motion + n_extra + 1) +
+                      " samples for this move and settle time; at most 1e+08 are allowed");
   }
   out.motion_samples = static_cast<std::size_t>(n_motion);
   out.sample_count = static_cast<std::size_t>(n_motion + n_extra) + 1;

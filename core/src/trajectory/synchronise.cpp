@@ -99,6 +99,16 @@ Result<double> stretchedTrapezoidVelocity(double distance, double v_max, double 
   return std::min(v, v_max);
 }
 
+namespace {
+// An axis' failure in the synchronisation: about a derived move (the stretched v_max), not a
+// project field, so it names none.
+Error axisFailure(const Error& e, std::size_t i) {
+  Error out = e.withContext("axes[" + std::to_string(i) + "]");
+  out.field.clear();
+  return out;
+}
+}  // namespace
+
 Result<SyncResult> synchronise(const SyncParams& params) {
   if (auto v = params.validate(); !v) return fail(v.error());
   SyncResult out;
@@ -114,7 +124,7 @@ Result<SyncResult> synchronise(const SyncParams& params) {
       r.min_duration = a.min_duration;
     } else if (a.distance != 0.0) {
       auto d = plannedDuration(a, a.v_max, params.T, params.mode);
-      if (!d) return fail(d.error().withContext("axes[" + std::to_string(i) + "]"));
+      if (!d) return fail(axisFailure(d.error(), i));
       r.min_duration = *d;
     }
     if (r.min_duration > 0.0) any_move = true;
@@ -143,15 +153,15 @@ Result<SyncResult> synchronise(const SyncParams& params) {
     }
     if (!a.j_max && a.mode.value_or(params.mode) == ProfileMode::kExact) {
       auto v = stretchedTrapezoidVelocity(a.distance, a.v_max, a.a_max, out.move_time);
-      if (!v) return fail(v.error().withContext("axes[" + std::to_string(i) + "]"));
+      if (!v) return fail(axisFailure(v.error(), i));
       r.v_max = *v;
     } else {
       auto v = bisectVelocity(a, out.move_time, params.T, params.mode);
-      if (!v) return fail(v.error().withContext("axes[" + std::to_string(i) + "]"));
+      if (!v) return fail(axisFailure(v.error(), i));
       r.v_max = *v;
     }
     auto d = plannedDuration(a, r.v_max, params.T, params.mode);
-    if (!d) return fail(d.error().withContext("axes[" + std::to_string(i) + "]"));
+    if (!d) return fail(axisFailure(d.error(), i));
     r.duration = *d;
   }
   return out;

@@ -41,29 +41,15 @@ const ParamMeta* findParam(io::ProjectKind kind, std::string_view key) {
   return nullptr;
 }
 
-std::string fieldOfMessage(io::ProjectKind kind, std::string_view message) {
+std::string markedField(io::ProjectKind kind, const Error& error) {
   if (kind == io::ProjectKind::kMulti) {
-    // "axes[1] (wrist): motion.v_max …" or "axes[1].drive.K_L must be …".
-    const std::size_t close = message.find(']');
-    if (message.substr(0, 5) != "axes[" || close == std::string_view::npos) return {};
-    const std::string prefix(message.substr(0, close + 1));
-    std::string_view rest = message.substr(close + 1);
-    if (!rest.empty() && rest[0] == '.') {
-      rest.remove_prefix(1);
-    } else if (const std::size_t colon = rest.find(": "); colon != std::string_view::npos) {
-      rest.remove_prefix(colon + 2);
-    } else {
-      return {};
-    }
-    for (io::ProjectKind k : {io::ProjectKind::kBelt, io::ProjectKind::kArm}) {
-      const std::string field = fieldOfMessage(k, rest);
-      if (!field.empty()) return prefix + "." + field;
-    }
-    return {};
+    const auto axis = splitAxisKey(error.field);  // "axes[1].drive.K_L"
+    if (!axis) return {};
+    const bool shown = findParam(io::ProjectKind::kBelt, axis->key) != nullptr ||
+                       findParam(io::ProjectKind::kArm, axis->key) != nullptr;
+    return shown ? error.field : std::string();
   }
-  const std::size_t end = message.find_first_of(" :");
-  const std::string_view first = message.substr(0, end);
-  return findParam(kind, first) ? std::string(first) : std::string();
+  return findParam(kind, error.field) ? error.field : std::string();
 }
 
 std::map<std::string, std::string> validationErrors(const io::Project& project) {
@@ -89,8 +75,7 @@ std::map<std::string, std::string> validationErrors(const io::Project& project) 
   }
   auto add = [&](const Result<void>& r) {
     if (r) return;
-    const std::string field = fieldOfMessage(project.kind, r.error().message);
-    errors.emplace(field, r.error().message);
+    errors.emplace(markedField(project.kind, r.error()), r.error().message);
   };
   if (project.kind == io::ProjectKind::kArm) {
     add(project.arm.arm.validate());

@@ -124,7 +124,7 @@ void RunPresenter::finish(quint64 generation, io::ProjectKind kind, RunOutcome o
   }
   last_ = outcome;
   if (outcome.error) {
-    const std::string field = fieldOfMessage(kind, outcome.error->message);
+    const std::string field = markedField(kind, *outcome.error);
     if (outcome.error->code != ErrorCode::kCancelled) {
       emit runFailed(QString::fromStdString(outcome.error->message), QString::fromStdString(field));
     }

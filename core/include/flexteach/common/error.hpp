@@ -27,11 +27,21 @@ enum class ErrorCode {
 struct Error {
   ErrorCode code = ErrorCode::kInternal;
   std::string message;
+  // JSON path of the project field the error is about, as the project file spells it
+  // ("drive.K_L", "axes[1].motion.v_max", "load_inertia_table.J_L[2]"); empty when the error is
+  // not about one field (a numerical failure, a file that cannot be read). The UI marks this
+  // field; the message names it too, for a reader.
+  std::string field = {};
 
-  // Returns a copy whose message is prefixed with "context: ".
+  // Returns a copy whose message is prefixed with "context: " (the field is kept).
   [[nodiscard]] Error withContext(std::string_view context) const {
-    return Error{code, std::string(context) + ": " + message};
+    return Error{code, std::string(context) + ": " + message, field};
   }
+  // Returns the error as seen from an enclosing object at JSON path `root`: field "drive.K_L"
+  // under "axes[1]" becomes "axes[1].drive.K_L", and a message that starts with the field's
+  // first path element ("drive.K_L must be > 0 …") is prefixed the same way. An error without
+  // a field is returned unchanged.
+  [[nodiscard]] Error under(std::string_view root) const;
 };
 
 template <typename T>
@@ -42,6 +52,11 @@ inline tl::unexpected<Error> fail(ErrorCode code, std::string message) {
   return tl::unexpected<Error>(Error{code, std::move(message)});
 }
 inline tl::unexpected<Error> fail(Error error) { return tl::unexpected<Error>(std::move(error)); }
+// An error about the project field at JSON path `field` (see Error::field):
+// `return failAt(ErrorCode::kInvalidArgument, "motion.T", "motion.T must be …")`.
+inline tl::unexpected<Error> failAt(ErrorCode code, std::string field, std::string message) {
+  return tl::unexpected<Error>(Error{code, std::move(message), std::move(field)});
+}
 
 // Name of an error code for reports ("invalid_argument", ...).
 std::string_view errorCodeName(ErrorCode code);

@@ -52,8 +52,10 @@ inline QString iltSection() { return QStringLiteral("Inverse Laplace (ILT)"); }
 const ParamTable& paramTable(io::ProjectKind kind);
 const ParamMeta* findParam(io::ProjectKind kind, std::string_view key);
 
-// The field a core message refers to (its first word when that is a key of the table), or "".
-std::string fieldOfMessage(io::ProjectKind kind, std::string_view message);
+// The field of the parameter table an error is about: its Error::field when that is a key of
+// the kind's table (multi projects: "axes[i].<key of a belt or arm table>"), else "" (not
+// about one field, or about one the table does not show). The message text is never read.
+std::string markedField(io::ProjectKind kind, const Error& error);
 
 // Runs each section's validate() and maps the messages to their fields. A message that names no
 // field of the table is stored under the key "". Multi projects: every axis, keys prefixed
