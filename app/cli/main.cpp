@@ -54,6 +54,7 @@ int exitCodeOf(const Error& error) {
 // (motion.T "must be shorter than the move" when motion.distance is 1e-300): the hint points
 // there, as a guess.
 std::string unusualValueHint(const Error& error, const io::Project& project) {
+  if (error.field == "kind") return {};  // the wrong kind of project: no value is to blame
   const std::string field = io::mostUnusualField(project);
   const std::string path = field.substr(0, field.find(' '));
   if (field.empty() || path == error.field || error.message.find(path) != std::string::npos) {

@@ -5,6 +5,7 @@
 
 #include "flexteach/belt/belt_model.hpp"
 #include "flexteach/common/validate.hpp"
+#include "require_belt.hpp"
 #include "study_support.hpp"
 
 namespace flexteach::pipeline {
@@ -59,9 +60,7 @@ Result<void> ProfileComparisonParams::validate() const {
 Result<ProfileComparison> compareProfiles(const io::Project& project,
                                           const ProfileComparisonParams& params,
                                           const std::atomic<bool>* cancel) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "compare-profiles needs a belt project");
-  }
+  if (auto k = detail::requireBeltKind(project, "compare-profiles"); !k) return fail(k.error());
   if (auto v = project.belt.validate(); !v) return fail(v.error());
   if (auto v = params.validate(); !v) return fail(v.error());
 

@@ -12,6 +12,7 @@
 #include "flexteach/simulation/belt_simulation.hpp"
 #include "flexteach/trajectory/planner.hpp"
 #include "flexteach/tuning/input_shaper.hpp"
+#include "require_belt.hpp"
 #include "study_support.hpp"
 
 namespace flexteach::pipeline {
@@ -141,9 +142,7 @@ Result<void> ShaperComparisonParams::validate() const {
 
 Result<ShaperComparison> compareShapers(const io::Project& project,
                                         const ShaperComparisonParams& params) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "compare-shapers needs a belt project");
-  }
+  if (auto k = detail::requireBeltKind(project, "compare-shapers"); !k) return fail(k.error());
   if (auto v = project.belt.validate(); !v) return fail(v.error());
   if (auto v = params.validate(); !v) return fail(v.error());
   auto r = trajectory::planTrajectory(project.belt.motion);

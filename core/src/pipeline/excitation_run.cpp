@@ -7,6 +7,7 @@
 #include "flexteach/common/validate.hpp"
 #include "flexteach/storage/records.hpp"
 #include "flexteach/trajectory/planner.hpp"
+#include "require_belt.hpp"
 
 namespace flexteach::pipeline {
 
@@ -81,11 +82,7 @@ io::Project effectiveProject(const ExcitationRun& run) {
 }
 
 Result<ExcitationRun> runExcitation(const io::Project& project, const ExcitationOptions& options) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "an excitation needs a belt project, got kind \"" +
-                                                 std::string(io::projectKindName(project.kind)) +
-                                                 "\"");
-  }
+  if (auto k = detail::requireBeltKind(project, "an excitation"); !k) return fail(k.error());
   if (auto r = project.validate(); !r) return fail(r.error());
   const io::BeltProject& b = project.belt;
   ExcitationRun run;

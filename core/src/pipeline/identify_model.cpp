@@ -8,6 +8,7 @@
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
 #include "record_support.hpp"
+#include "require_belt.hpp"
 
 namespace flexteach::pipeline {
 
@@ -78,11 +79,7 @@ Result<ModelIdentification> run(const io::Project& project, identification::Iden
 }
 
 Result<void> requireBelt(const io::Project& project) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument,
-                "model identification needs a belt project, got kind \"" +
-                    std::string(io::projectKindName(project.kind)) + "\"");
-  }
+  if (auto k = detail::requireBeltKind(project, "model identification"); !k) return fail(k.error());
   return project.validate();
 }
 

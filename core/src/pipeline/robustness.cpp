@@ -9,6 +9,7 @@
 #include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
+#include "require_belt.hpp"
 #include "study_support.hpp"
 
 namespace flexteach::pipeline {
@@ -187,9 +188,7 @@ Result<void> RobustnessParams::validate() const {
 Result<RobustnessResult> robustness(const io::Project& project, const RobustnessParams& params,
                                     const StudyProgress& progress,
                                     const std::atomic<bool>* cancel) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "robustness needs a belt project");
-  }
+  if (auto k = detail::requireBeltKind(project, "robustness"); !k) return fail(k.error());
   if (auto v = params.validate(); !v) return fail(v.error());
   BeltRunOptions options;
   options.cancel = cancel;

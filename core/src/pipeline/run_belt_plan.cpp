@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "flexteach/trajectory/planner.hpp"
+#include "require_belt.hpp"
 
 namespace flexteach::pipeline::detail {
 
@@ -24,11 +25,7 @@ double streamedLastU(const trajectory::Trajectory& r, const compensation::ExactR
 }  // namespace
 
 Result<Plan> planRun(const io::Project& project, const BeltRunOptions& options, BeltRun& run) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "runBelt needs a belt project, got kind \"" +
-                                                 std::string(io::projectKindName(project.kind)) +
-                                                 "\"");
-  }
+  if (auto k = requireBeltKind(project, "runBelt"); !k) return fail(k.error());
   if (auto v = project.belt.validate(); !v) return fail(v.error());
   run.project = project.belt;
   run.name = project.name;

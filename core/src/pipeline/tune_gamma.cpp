@@ -10,6 +10,7 @@
 #include "flexteach/common/parallel_for.hpp"
 #include "flexteach/common/validate.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
+#include "require_belt.hpp"
 #include "study_support.hpp"
 
 namespace flexteach::pipeline {
@@ -126,9 +127,7 @@ namespace {
 // The project checked, the γ range resolved (gamma_min/max 0: from the move and the drive) and
 // the limits applied.
 Result<TuneResult> tuneSetUp(const io::Project& project, const TuneParams& params) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "tune needs a belt project");
-  }
+  if (auto k = detail::requireBeltKind(project, "tune"); !k) return fail(k.error());
   if (auto v = project.belt.validate(); !v) return fail(v.error());
   if (auto v = params.validate(); !v) return fail(v.error());
   auto objective = trajectory::planTrajectory(project.belt.motion);
@@ -295,9 +294,7 @@ Result<TuneResult> tuneGamma(const io::Project& project, const TuneParams& param
 
 Result<MaxLimitsResult> maxLimits(const io::Project& project, double gamma,
                                   const TuneParams& params, const std::atomic<bool>* cancel) {
-  if (project.kind != io::ProjectKind::kBelt) {
-    return fail(ErrorCode::kInvalidArgument, "max-limits needs a belt project");
-  }
+  if (auto k = detail::requireBeltKind(project, "max-limits"); !k) return fail(k.error());
   if (auto v = project.belt.validate(); !v) return fail(v.error());
   if (auto v = params.validate(); !v) return fail(v.error());
   if (auto r = requireInRange("tune.gamma", gamma, 1e-3, 1e6, "rad/s"); !r) return fail(r.error());

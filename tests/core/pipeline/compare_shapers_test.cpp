@@ -98,7 +98,8 @@ TEST(CompareShapers, BadInputIsRefused) {
   arm.kind = io::ProjectKind::kArm;
   auto not_belt = compareShapers(arm);
   ASSERT_FALSE(not_belt);
-  EXPECT_EQ(not_belt.error().message, "compare-shapers needs a belt project");
+  EXPECT_EQ(not_belt.error().message, "compare-shapers needs a belt project, got kind \"arm\"");
+  EXPECT_EQ(not_belt.error().field, "kind");
   io::Project negative = io::defaultProject();
   negative.belt.drive.K_L = -1;
   auto bad_k = compareShapers(negative);
