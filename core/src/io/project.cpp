@@ -8,6 +8,7 @@
 
 #include "embedded_examples.hpp"
 #include "flexteach/common/atomic_file.hpp"
+#include "flexteach/common/fnv1a.hpp"
 #include "project_sections.hpp"
 
 namespace flexteach::io {
@@ -151,16 +152,19 @@ Result<void> saveProject(const Project& project, const std::filesystem::path& pa
   return common::writeFileAtomically(path, serializeProject(project));
 }
 
-std::string projectHash(const Project& project) {
-  const std::string text = serializeProject(project);
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
+// FNV-1a from 1469598103934665603, not the standard offset basis (a digit short): the hashes
+// already stored in logs and taught-data files were made this way, so it stays.
+std::string projectHashOfText(std::string_view canonical_json) {
+  constexpr std::uint64_t kProjectHashBasis = 1469598103934665603ULL;
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(
+      buf, sizeof buf, "%016llx",
+      static_cast<unsigned long long>(common::fnv1a64(canonical_json, kProjectHashBasis)));
   return buf;
+}
+
+std::string projectHash(const Project& project) {
+  return projectHashOfText(serializeProject(project));
 }
 
 const std::vector<ExampleProject>& embeddedExamples() {

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "flexteach/common/version.hpp"
+#include "flexteach/io/project.hpp"
 #include "flexteach/storage/series_codec.hpp"
 #include "log_impl.hpp"
 
@@ -28,20 +29,10 @@ Result<void> checkTags(const std::vector<std::string>& tags) {
   return {};
 }
 
-// The same 16 hex digits as io::projectHash gives for canonical JSON (which starts FNV-1a from
-// 1469598103934665603, not the standard offset basis; kept so that both hashes agree).
-std::string projectHashOf(const std::string& json) {
-  constexpr std::uint64_t kProjectHashBasis = 1469598103934665603ULL;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx",
-                static_cast<unsigned long long>(fnv1a64(json, kProjectHashBasis)));
-  return buf;
-}
-
 Result<std::optional<std::int64_t>> storeProject(const sql::Db& db,
                                                  const std::optional<std::string>& json) {
   if (!json) return std::optional<std::int64_t>{};
-  const std::string hash = projectHashOf(*json);
+  const std::string hash = io::projectHashOfText(*json);
   auto ins = sql::Stmt::prepare(db, std::string("INSERT INTO projects (hash, json, created_at) "
                                                 "VALUES (?, ?, ") +
                                         detail::kNowSql + ") ON CONFLICT(hash) DO NOTHING");

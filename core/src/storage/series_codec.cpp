@@ -41,20 +41,6 @@ Result<std::vector<double>> decodeFloat64Le(std::span<const unsigned char> bytes
   return out;
 }
 
-std::uint64_t fnv1a64(std::span<const unsigned char> bytes, std::uint64_t h) {
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-std::uint64_t fnv1a64(std::string_view text, std::uint64_t h) {
-  return fnv1a64(std::span<const unsigned char>(reinterpret_cast<const unsigned char*>(text.data()),
-                                                text.size()),
-                 h);
-}
-
 std::string checksumString(std::uint64_t h) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));

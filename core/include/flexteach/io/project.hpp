@@ -138,6 +138,9 @@ Result<void> saveProject(const Project& project, const std::filesystem::path& pa
 std::string mostUnusualField(const Project& project);
 
 // 64-bit FNV-1a of the canonical JSON, as 16 hex digits: identifies a project's content.
+// projectHash of a project already written as canonical JSON (serializeProject's text): how the
+// experiment log hashes a stored project without parsing it.
+std::string projectHashOfText(std::string_view canonical_json);
 std::string projectHash(const Project& project);
 
 // The embedded example projects (resources/examples/*.json, compiled in).

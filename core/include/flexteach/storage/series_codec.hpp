@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flexteach/common/error.hpp"
+#include "flexteach/common/fnv1a.hpp"
 
 namespace flexteach::storage {
 
@@ -21,10 +22,9 @@ std::vector<unsigned char> encodeFloat64Le(std::span<const double> values);
 // Inverse of encodeFloat64Le. Errors: kCorrupt when the size is not a multiple of 8.
 Result<std::vector<double>> decodeFloat64Le(std::span<const unsigned char> bytes);
 
-// FNV-1a 64 of the bytes, streaming: start with kFnvOffset.
-inline constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
-std::uint64_t fnv1a64(std::span<const unsigned char> bytes, std::uint64_t h = kFnvOffset);
-std::uint64_t fnv1a64(std::string_view text, std::uint64_t h = kFnvOffset);
+// FNV-1a 64 of the bytes, streaming: start with kFnvOffset (common/fnv1a.hpp).
+using common::fnv1a64;
+using common::kFnvOffset;
 // "fnv1a64:" + 16 lower-case hex digits.
 std::string checksumString(std::uint64_t h);
 
