@@ -7,9 +7,9 @@
 namespace flexteach::compensation {
 
 Result<void> CompensationParams::validate() const {
-  // Above 1e6 rad/s the filter is faster than any servo period could represent.
   if (auto r = requirePositive("compensation.gamma", gamma, "rad/s"); !r) return r;
-  if (auto r = requireInRange("compensation.gamma", gamma, 1e-3, 1e6, "rad/s"); !r) return r;
+  if (auto r = requireInRange("compensation.gamma", gamma, kMinGamma, kMaxGamma, "rad/s"); !r)
+    return r;
   if (auto r =
           requireInRange("compensation.spike_window_gamma", spike_window_gamma, 1.0, 1000.0, "");
       !r) {

@@ -13,9 +13,15 @@ enum class Method { kExact, kZoh, kFoh, kTustin, kNone };
 // Which output the compensator inverts: the load (F = H/G_L) or the motor (F = H/G_M).
 enum class Target { kLoad, kMotor };
 
+// γ, rad/s: the default (the paper's) and the range a project may give. Above kMaxGamma the filter
+// is faster than any servo period could represent.
+inline constexpr double kDefaultGamma = 130.0;
+inline constexpr double kMinGamma = 1e-3;
+inline constexpr double kMaxGamma = 1e6;
+
 struct CompensationParams {
   Method method = Method::kExact;
-  double gamma = 130.0;  // rad/s, the four coincident poles of H lie at −gamma
+  double gamma = kDefaultGamma;  // rad/s, the four coincident poles of H lie at −gamma
   Target target = Target::kLoad;
   // Spike window W = spike_window_gamma / gamma (docs/design.md §7).
   double spike_window_gamma = 12.0;

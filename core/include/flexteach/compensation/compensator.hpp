@@ -18,7 +18,7 @@
 namespace flexteach::compensation {
 
 struct Compensator {
-  double gamma = 130.0;  // rad/s
+  double gamma = kDefaultGamma;  // rad/s
   lti::Polynomial P = lti::Polynomial::constant(1.0);
   lti::Polynomial R = lti::Polynomial::constant(1.0);
   [[nodiscard]] lti::TransferFunction transferFunction() const;
