@@ -218,9 +218,11 @@ Result<void> CompareParams::validate() const {
   return {};
 }
 
-Result<ChannelComparison> compareChannel(const UniformSignal& sim, const SampledSignal& meas,
-                                         const CompareParams& params,
-                                         const SpikeReference* reference) {
+namespace {
+
+// The inputs' own checks: lengths, finite values, the reference on the simulation's grid.
+Result<void> checkCompareInputs(const UniformSignal& sim, const SampledSignal& meas,
+                                const CompareParams& params, const SpikeReference* reference) {
   if (auto r = params.validate(); !r) return fail(r.error());
   if (auto r = requirePositive("simulated.dt", sim.dt, "s"); !r) return fail(r.error());
   if (auto r = requireFinite("simulated.t0", sim.t0, "s"); !r) return fail(r.error());
@@ -252,10 +254,15 @@ Result<ChannelComparison> compareChannel(const UniformSignal& sim, const Sampled
       }
     }
   }
+  return {};
+}
 
+// The measured samples inside the simulation's span for every |τ| <= max_offset; errors when
+// fewer than compare.min_samples are.
+Result<std::vector<std::size_t>> innerSamples(const UniformSignal& sim, const SampledSignal& meas,
+                                              const CompareParams& params) {
   const double t_end = sim.t0 + static_cast<double>(sim.values.size() - 1) * sim.dt;
   const double mo = params.max_offset_s;
-  // The measured samples inside the simulation's span for every |τ| <= max_offset.
   std::vector<std::size_t> inner;
   const double tol = 1e-6 * sim.dt;
   for (std::size_t i = 0; i < meas.t.size(); ++i) {
@@ -274,6 +281,113 @@ Result<ChannelComparison> compareChannel(const UniformSignal& sim, const Sampled
         invalid("measured.t has " + std::to_string(inner.size()) + " samples in " + span +
                 ", fewer than compare.min_samples = " + std::to_string(params.min_samples)));
   }
+  return inner;
+}
+
+// The offset τ that maximises the velocities' correlation: the best lag of a grid of steps
+// (dt, or max_offset itself when that is below a sample), refined by parabolas; at the grid's
+// edge the bound itself when it correlates better (offset_at_limit).
+double bestOffset(const Correlation& corr, double dt, double mo, ChannelComparison& out) {
+  double tau = 0.0;
+  // Lags j·step, |j| <= J; step = dt, or max_offset itself when that is below a sample.
+  const double step = std::min(dt, mo);
+  const auto J = static_cast<long>(std::floor(mo / step * (1.0 + 1e-12)));
+  std::vector<double> c(static_cast<std::size_t>(2 * J + 1), -2.0);
+  long best = 0;
+  for (long j = -J; j <= J; ++j) {
+    const auto v = corr(static_cast<double>(j) * step);
+    c[static_cast<std::size_t>(j + J)] = v.value_or(-2.0);
+    if (c[static_cast<std::size_t>(j + J)] > c[static_cast<std::size_t>(best + J)]) best = j;
+  }
+  tau = static_cast<double>(best) * step;
+  if (best == J || best == -J) {
+    // At the edge of the lags: the bound itself when it correlates better.
+    out.offset_at_limit = true;
+    const double bound = best > 0 ? mo : -mo;
+    if (corr(bound).value_or(-2.0) >= c[static_cast<std::size_t>(best + J)]) tau = bound;
+  } else {
+    const auto b = static_cast<std::size_t>(best + J);
+    tau += parabolaVertex(c[b - 1], c[b], c[b + 1], step);
+    for (double h : {step / 16.0, step / 256.0}) {
+      const auto lo = corr(tau - h), mid = corr(tau), hi = corr(tau + h);
+      if (!lo || !mid || !hi) break;
+      tau = std::clamp(tau + parabolaVertex(*lo, *mid, *hi, h), -mo, mo);
+    }
+    out.offset_at_limit = std::abs(tau) >= mo * (1.0 - 1e-12);
+  }
+  return tau;
+}
+
+// The largest |value| over [first, last), with its time.
+template <typename It, typename Value, typename Time>
+Peak largest(It first, It last, Value value, Time time) {
+  Peak p;
+  double best = -1.0;
+  for (auto it = first; it != last; ++it) {
+    const double v = value(*it);
+    if (std::abs(v) > best) {
+      best = std::abs(v);
+      p = Peak{v, time(*it)};
+    }
+  }
+  return p;
+}
+
+// The spikes, θ̇ − θ̇_reference, of both sides in the aligned overlap: the largest of each and,
+// with the reference's switches, the spikes per switch found on both.
+void compareSpikes(const SpikeReference& reference, const UniformSignal& sim,
+                   const std::vector<double>& ts, const std::vector<double>& vs_nodes,
+                   const std::vector<std::size_t>& sim_nodes, const SampledSignal& meas,
+                   const std::vector<double>& vm, const std::vector<std::size_t>& used, double tau,
+                   ChannelComparison& out) {
+  const std::vector<double> vr_nodes = differentiate(ts, reference.position.values);
+  const UniformSpline vr(sim.t0, sim.dt, vr_nodes);
+  std::vector<double> st, sd, mt, md;
+  for (std::size_t k : sim_nodes) {
+    st.push_back(ts[k]);
+    sd.push_back(vs_nodes[k] - vr_nodes[k]);
+  }
+  for (std::size_t i : used) {
+    mt.push_back(meas.t[i] - tau);
+    md.push_back(vm[i] - vr(meas.t[i] - tau));
+  }
+  auto idx = [](const std::vector<double>& v) {
+    std::vector<std::size_t> i(v.size());
+    for (std::size_t k = 0; k < i.size(); ++k) i[k] = k;
+    return i;
+  };
+  const auto si = idx(st), mi = idx(mt);
+  out.simulated_spike = largest(
+      si.begin(), si.end(), [&](std::size_t k) { return sd[k]; },
+      [&](std::size_t k) { return st[k]; });
+  out.measured_spike = largest(
+      mi.begin(), mi.end(), [&](std::size_t k) { return md[k]; },
+      [&](std::size_t k) { return mt[k]; });
+  if (!reference.switches.empty() && st.size() >= 2 && mt.size() >= 2) {
+    const auto ss = spikesOf(st, sd, reference);
+    const auto ms = spikesOf(mt, md, reference);
+    for (const Spike& s : ss) {
+      const auto m = std::find_if(ms.begin(), ms.end(),
+                                  [&](const Spike& x) { return x.switch_time == s.switch_time; });
+      if (m == ms.end()) continue;
+      out.spikes.push_back(
+          {s.switch_time, s.switch_count, {s.peak, s.t_peak}, {m->peak, m->t_peak}});
+    }
+  }
+}
+
+}  // namespace
+
+Result<ChannelComparison> compareChannel(const UniformSignal& sim, const SampledSignal& meas,
+                                         const CompareParams& params,
+                                         const SpikeReference* reference) {
+  if (auto r = checkCompareInputs(sim, meas, params, reference); !r) return fail(r.error());
+
+  const double mo = params.max_offset_s;
+  const double tol = 1e-6 * sim.dt;
+  auto inner_or = innerSamples(sim, meas, params);
+  if (!inner_or) return fail(inner_or.error());
+  const std::vector<std::size_t>& inner = *inner_or;
 
   const std::vector<double> ts = uniformTimes(sim);
   const std::vector<double> vs_nodes = differentiate(ts, sim.values);
@@ -289,32 +403,7 @@ Result<ChannelComparison> compareChannel(const UniformSignal& sim, const Sampled
   if (!(norm_m > 0.0) || !corr(0.0) || !moves(sim.values) || !moves(meas.values, &inner)) {
     out.offset_estimated = false;
   } else if (mo > 0.0) {
-    // Lags j·step, |j| <= J; step = dt, or max_offset itself when that is below a sample.
-    const double step = std::min(sim.dt, mo);
-    const auto J = static_cast<long>(std::floor(mo / step * (1.0 + 1e-12)));
-    std::vector<double> c(static_cast<std::size_t>(2 * J + 1), -2.0);
-    long best = 0;
-    for (long j = -J; j <= J; ++j) {
-      const auto v = corr(static_cast<double>(j) * step);
-      c[static_cast<std::size_t>(j + J)] = v.value_or(-2.0);
-      if (c[static_cast<std::size_t>(j + J)] > c[static_cast<std::size_t>(best + J)]) best = j;
-    }
-    tau = static_cast<double>(best) * step;
-    if (best == J || best == -J) {
-      // At the edge of the lags: the bound itself when it correlates better.
-      out.offset_at_limit = true;
-      const double bound = best > 0 ? mo : -mo;
-      if (corr(bound).value_or(-2.0) >= c[static_cast<std::size_t>(best + J)]) tau = bound;
-    } else {
-      const auto b = static_cast<std::size_t>(best + J);
-      tau += parabolaVertex(c[b - 1], c[b], c[b + 1], step);
-      for (double h : {step / 16.0, step / 256.0}) {
-        const auto lo = corr(tau - h), mid = corr(tau), hi = corr(tau + h);
-        if (!lo || !mid || !hi) break;
-        tau = std::clamp(tau + parabolaVertex(*lo, *mid, *hi, h), -mo, mo);
-      }
-      out.offset_at_limit = std::abs(tau) >= mo * (1.0 - 1e-12);
-    }
+    tau = bestOffset(corr, sim.dt, mo, out);
   }
   out.offset_s = tau;
   out.correlation = corr(tau).value_or(0.0);
@@ -333,18 +422,6 @@ Result<ChannelComparison> compareChannel(const UniformSignal& sim, const Sampled
     sim_nodes.push_back(static_cast<std::size_t>(
         std::clamp(std::lround((a0 - sim.t0) / sim.dt), 0L, static_cast<long>(ts.size()) - 1)));
   }
-  auto largest = [](auto first, auto last, auto value, auto time) {
-    Peak p;
-    double best = -1.0;
-    for (auto it = first; it != last; ++it) {
-      const double v = value(*it);
-      if (std::abs(v) > best) {
-        best = std::abs(v);
-        p = Peak{v, time(*it)};
-      }
-    }
-    return p;
-  };
   out.simulated_peak_velocity = largest(
       sim_nodes.begin(), sim_nodes.end(), [&](std::size_t k) { return vs_nodes[k]; },
       [&](std::size_t k) { return ts[k]; });
@@ -353,40 +430,7 @@ Result<ChannelComparison> compareChannel(const UniformSignal& sim, const Sampled
       [&](std::size_t i) { return meas.t[i] - tau; });
 
   if (reference != nullptr) {
-    const std::vector<double> vr_nodes = differentiate(ts, reference->position.values);
-    const UniformSpline vr(sim.t0, sim.dt, vr_nodes);
-    std::vector<double> st, sd, mt, md;
-    for (std::size_t k : sim_nodes) {
-      st.push_back(ts[k]);
-      sd.push_back(vs_nodes[k] - vr_nodes[k]);
-    }
-    for (std::size_t i : used) {
-      mt.push_back(meas.t[i] - tau);
-      md.push_back(vm[i] - vr(meas.t[i] - tau));
-    }
-    auto idx = [](const std::vector<double>& v) {
-      std::vector<std::size_t> i(v.size());
-      for (std::size_t k = 0; k < i.size(); ++k) i[k] = k;
-      return i;
-    };
-    const auto si = idx(st), mi = idx(mt);
-    out.simulated_spike = largest(
-        si.begin(), si.end(), [&](std::size_t k) { return sd[k]; },
-        [&](std::size_t k) { return st[k]; });
-    out.measured_spike = largest(
-        mi.begin(), mi.end(), [&](std::size_t k) { return md[k]; },
-        [&](std::size_t k) { return mt[k]; });
-    if (!reference->switches.empty() && st.size() >= 2 && mt.size() >= 2) {
-      const auto ss = spikesOf(st, sd, *reference);
-      const auto ms = spikesOf(mt, md, *reference);
-      for (const Spike& s : ss) {
-        const auto m = std::find_if(ms.begin(), ms.end(),
-                                    [&](const Spike& x) { return x.switch_time == s.switch_time; });
-        if (m == ms.end()) continue;
-        out.spikes.push_back(
-            {s.switch_time, s.switch_count, {s.peak, s.t_peak}, {m->peak, m->t_peak}});
-      }
-    }
+    compareSpikes(*reference, sim, ts, vs_nodes, sim_nodes, meas, vm, used, tau, out);
   }
   return out;
 }

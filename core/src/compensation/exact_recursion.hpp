@@ -93,6 +93,9 @@ inline double maxAbsOf(const double* x, std::size_t len) {
 // one step of the same recursion and adds only the switches passed since, so a reseed costs
 // O(M²) plus those switches instead of one exponential per switch passed; its rounding grows
 // about an ulp per reseed, as the per-sample recursion's does per sample.
+// One function (about 165 lines) for now: its per-sample loop is the hot path of every belt run
+// (~45 ns/sample for the whole run, bench_belt), and it is not split until a benchmark shows the
+// split costs nothing there; the set-up is the lambdas before the loop, each step commented.
 template <typename Scalar, std::size_t M, std::size_t C, bool kSeeded>
 void addTerm(Scalar pole, double weight, const std::vector<Sink>& sinks,
              const std::vector<trajectory::Switch>& switches, double T, Eigen::Index k0,

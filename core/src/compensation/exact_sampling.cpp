@@ -47,6 +47,10 @@ void ExactResponse::sampleTogether(const trajectory::Trajectory& r,
   sampleChunk(r, all, targets);
 }
 
+// Long (about 170 lines) on purpose for now: it reads the private terms of every target's
+// response to group the sinks by pole, and its parts (grouping, the evaluate() fallback, the jerk
+// samples, the dispatch to addTerm's instantiations) would need new private members of
+// ExactResponse in compensator.hpp, which most of the tree includes; every step is commented.
 void ExactResponse::sampleChunk(const trajectory::Trajectory& r, const ObjectiveChunk& chunk,
                                 std::span<const SampleTarget> targets) {
   const double T = r.T;
