@@ -85,7 +85,9 @@ BeltChunk chunkView(Index k0, Index count, const std::array<const double*, 4>& o
           s.load_pos,
           s.load_vel,
           s.load_acc,
-          in.ideal};
+          in.ideal,
+          s.motor_torque,
+          s.load_error};
 }
 
 // The simulations, chunk by chunk, each one pass that writes the run's series (or a chunk's

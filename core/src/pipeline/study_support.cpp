@@ -29,26 +29,62 @@ int studyThreads(int requested) {
   return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
 }
 
-Result<std::optional<double>> settlingTime(const BeltRun& run, double tolerance) {
-  const BeltSeries& c = run.compensated;
-  const Eigen::Index n = c.u.size();
-  const double D = run.objective.exact.finalPosition();
-  // The stored series keep no stretch: θ_M − θ_L from the positions.
-  const analysis::BeltSample end{c.load_pos[n - 1], c.motor_vel[n - 1], c.load_vel[n - 1],
-                                 c.motor_pos[n - 1] - c.load_pos[n - 1], c.load_error[n - 1]};
-  const double bound =
-      analysis::settleBound(analysis::ResidualProjector::make(run.model), end, c.u[n - 1]);
-  if (!analysis::needsHeldSettling(bound, tolerance)) {
-    return lastCrossing(run.t(), c.load_error, tolerance);
+void RunTracker::add(const BeltChunk& c) {
+  if (c.k0 == 0) *this = RunTracker(tol_);
+  for (std::size_t i = 0; i < c.count; ++i, ++n_) {
+    const double e = std::abs(c.load_error[i]);
+    if (n_ == 0) t0_ = c.t[i];
+    if (e > tol_) {
+      out_ = n_;
+      t_out_ = c.t[i];
+      a_ = e;
+    } else if (out_ == n_ - 1) {
+      t_next_ = c.t[i];
+      b_ = e;
+    }
+    if (n_ > 0) max_dtau_ = std::max(max_dtau_, std::abs(c.motor_torque[i] - prev_tau_));
+    prev_tau_ = c.motor_torque[i];
+    u_.push_back(c.u[i]);
   }
-  auto held = analysis::heldForSettling(run.model, c.u, run.objective.T, D);
-  if (!held) return fail(held.error());
-  return lastCrossing(held->t, held->error, tolerance);
+  if (c.count > 0) {
+    const std::size_t l = c.count - 1;
+    // The stored series keep no stretch: θ_M − θ_L from the positions.
+    end_ = {c.load_pos[l], c.motor_vel[l], c.load_vel[l], c.motor_pos[l] - c.load_pos[l],
+            c.load_error[l]};
+  }
 }
 
-double peakRate(const Eigen::VectorXd& x, double T) {
-  if (x.size() < 2) return 0.0;
-  return (x.tail(x.size() - 1) - x.head(x.size() - 1)).cwiseAbs().maxCoeff() / T;
+Result<std::optional<double>> RunTracker::settlingTime(const belt::BeltModel& model, double T,
+                                                       double D) const {
+  const Eigen::Map<const Eigen::VectorXd> u(u_.data(), static_cast<Eigen::Index>(u_.size()));
+  const double bound =
+      analysis::settleBound(analysis::ResidualProjector::make(model), end_, u_.back());
+  if (analysis::needsHeldSettling(bound, tol_)) {
+    auto held = analysis::heldForSettling(model, u, T, D);
+    if (!held) return fail(held.error());
+    return lastCrossing(held->t, held->error, tol_);
+  }
+  // lastCrossing on the series as they went by.
+  if (out_ == n_ - 1) return std::nullopt;
+  if (out_ < 0) return t0_;
+  return t_out_ + (t_next_ - t_out_) * (a_ - tol_) / (a_ - b_);
+}
+
+Result<std::optional<double>> settlingTime(const BeltRun& run, double tolerance) {
+  const BeltSeries& c = run.compensated;
+  BeltChunk all;
+  all.count = static_cast<std::size_t>(c.u.size());
+  all.t = run.t().data();
+  all.u = c.u.data();
+  all.motor_pos = c.motor_pos.data();
+  all.motor_vel = c.motor_vel.data();
+  all.load_pos = c.load_pos.data();
+  all.load_vel = c.load_vel.data();
+  all.motor_torque = c.motor_torque.data();
+  all.load_error = c.load_error.data();
+  RunTracker tracker(tolerance);
+  tracker.add(all);
+  return tracker.settlingTime(run.model, run.objective.T, run.objective.exact.finalPosition());
 }
 
 double spikeHeight(const std::vector<analysis::Spike>& spikes) {

@@ -30,7 +30,31 @@ int studyThreads(int requested);
 // analysis::needsHeldSettling). Empty: not settled by then. The run must have its series.
 Result<std::optional<double>> settlingTime(const BeltRun& run, double tolerance);
 
-double peakRate(const Eigen::VectorXd& x, double T);             // max |x_{k+1} − x_k| / T
+// The same settling time, and the peak torque rate max |Δτ_M|/T, taken as a run's chunks go by
+// (BeltRunOptions::chunk_sink), so that a study needs no stored series (issue 22): it keeps the
+// last crossing, the end state and u (8 bytes a sample, for the held check). settlingTime(run)
+// feeds a stored run's series through it, so both give the same figures bit for bit.
+class RunTracker {
+ public:
+  explicit RunTracker(double tolerance) : tol_(tolerance) {}
+  void add(const BeltChunk& c);  // the chunks in order; k0 = 0 starts over
+  // D: the final position (rad), for the held check.
+  [[nodiscard]] Result<std::optional<double>> settlingTime(const belt::BeltModel& model, double T,
+                                                           double D) const;
+  [[nodiscard]] double peakTorqueRate(double T) const { return n_ < 2 ? 0.0 : max_dtau_ / T; }
+
+ private:
+  double tol_;
+  Eigen::Index n_ = 0;
+  double t0_ = 0.0;
+  // The last sample outside the tolerance (index, time, |e|) and the one after it.
+  Eigen::Index out_ = -1;
+  double t_out_ = 0.0, a_ = 0.0, t_next_ = 0.0, b_ = 0.0;
+  analysis::BeltSample end_;
+  std::vector<double> u_;
+  double prev_tau_ = 0.0, max_dtau_ = 0.0;
+};
+
 double spikeHeight(const std::vector<analysis::Spike>& spikes);  // max |peak|, 0 when none
 
 // A run's taught data (designed on the run's model) applied to `plant`: the figures runBelt

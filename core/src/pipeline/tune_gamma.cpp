@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 
 #include "flexteach/analysis/belt_analysis.hpp"
@@ -47,10 +48,17 @@ Result<TunePoint> evaluate(const io::Project& project, double gamma, const TuneP
   p.belt.motion.settle_time = std::max(p.belt.motion.settle_time, kSettleGammas / gamma);
   BeltRunOptions options;
   options.cancel = cancel;
-  // A point reads the compensated run's metrics and series only (below): no u = r run, no
-  // analytic cross-check.
+  // A point reads the compensated run's metrics, its settling time and its torque rate only: no
+  // u = r run, no analytic cross-check, no stored series (the tracker takes what it needs as the
+  // chunks go by).
   options.uncompensated = false;
   options.analytic_check = false;
+  options.series = false;
+  auto tracker = std::make_shared<detail::RunTracker>(params.tolerance);
+  options.chunk_sink = [tracker](const BeltChunk& c) -> Result<void> {
+    tracker->add(c);
+    return {};
+  };
   if (p.belt.compensation.method == compensation::Method::kNone) {
     options.method = compensation::Method::kExact;  // γ means nothing without compensation
   }
@@ -59,11 +67,12 @@ Result<TunePoint> evaluate(const io::Project& project, double gamma, const TuneP
   const analysis::BeltMetrics& m = run->metrics;
   TunePoint pt;
   pt.gamma = gamma;
-  auto settle = detail::settlingTime(*run, params.tolerance);
+  auto settle =
+      tracker->settlingTime(run->model, run->objective.T, run->objective.exact.finalPosition());
   if (!settle) return fail(settle.error());
   pt.settling_time = *settle;
   pt.peak_torque = m.motor_max_abs_torque;
-  pt.peak_torque_rate = detail::peakRate(run->compensated.motor_torque, run->objective.T);
+  pt.peak_torque_rate = tracker->peakTorqueRate(run->objective.T);
   pt.taught_peak_velocity = m.taught_max_abs_velocity;
   pt.taught_peak_acceleration = m.taught_max_abs_acceleration;
   pt.motor_peak_velocity = m.motor_max_velocity;
@@ -297,7 +306,10 @@ Result<MaxLimitsResult> maxLimits(const io::Project& project, double gamma,
   if (auto k = detail::requireBeltKind(project, "max-limits"); !k) return fail(k.error());
   if (auto v = project.belt.validate(); !v) return fail(v.error());
   if (auto v = params.validate(); !v) return fail(v.error());
-  if (auto r = requireInRange("tune.gamma", gamma, 1e-3, 1e6, "rad/s"); !r) return fail(r.error());
+  if (auto r = requireInRange("tune.gamma", gamma, compensation::kMinGamma, compensation::kMaxGamma,
+                              "rad/s");
+      !r)
+    return fail(r.error());
   const TuneLimits lim = appliedLimits(project, params);
   MaxLimitsResult out;
   out.gamma = gamma;

@@ -225,5 +225,42 @@ TEST(DefaultGammaRange, FromTheMoveTimeToTheSamplingOrBeltBound) {
               1e-9);
 }
 
+// Issue 22: a tune point runs metrics-only and takes its settling time and torque rate from the
+// chunks as they go by. Both must equal what the stored series of the same run give, computed
+// here by brute force (the last crossing of |θ_L − D| = tol, linearly interpolated; max |Δτ|/T).
+TEST(TuneStreamed, SettlingTimeAndTorqueRateEqualTheStoredSeriesBruteForce) {
+  io::Project p = io::defaultProject();
+  p.belt.motion.T = 1.37e-5;  // ~30,000 samples: two chunks of the streamed run
+  TuneParams params;
+  params.scan_points = 5;
+  params.gamma_min = 100.0;
+  params.gamma_max = 200.0;
+  auto r = tuneGamma(p, params);
+  ASSERT_TRUE(r) << r.error().message;
+  for (const TunePoint& pt : r->scan) {
+    io::Project q = p;
+    q.belt.compensation.gamma = pt.gamma;
+    q.belt.motion.settle_time = std::max(q.belt.motion.settle_time, 30.0 / pt.gamma);
+    auto run = runBelt(q);
+    ASSERT_TRUE(run) << run.error().message;
+    const Eigen::VectorXd& e = run->compensated.load_error;
+    const Eigen::VectorXd& t = run->t();
+    const Eigen::Index n = e.size();
+    ASSERT_GT(n, 16384) << "more than one chunk";
+    ASSERT_LE(std::abs(e[n - 1]), params.tolerance) << "settled within the run (no held check)";
+    Eigen::Index k = n - 1;
+    while (k > 0 && std::abs(e[k - 1]) <= params.tolerance) --k;
+    ASSERT_GT(k, 0);
+    const double a = std::abs(e[k - 1]), b = std::abs(e[k]);
+    const double crossing = t[k - 1] + (t[k] - t[k - 1]) * (a - params.tolerance) / (a - b);
+    ASSERT_TRUE(pt.settling_time.has_value());
+    EXPECT_EQ(*pt.settling_time, crossing) << "γ = " << pt.gamma;
+    const Eigen::VectorXd& tau = run->compensated.motor_torque;
+    double rate = 0.0;
+    for (Eigen::Index j = 1; j < n; ++j) rate = std::max(rate, std::abs(tau[j] - tau[j - 1]));
+    EXPECT_EQ(pt.peak_torque_rate, rate / q.belt.motion.T) << "γ = " << pt.gamma;
+  }
+}
+
 }  // namespace
 }  // namespace flexteach::pipeline

@@ -52,7 +52,9 @@ struct BeltChunk {
   const double* u = nullptr;                                                        // taught data
   const double *motor_pos = nullptr, *motor_vel = nullptr, *motor_acc = nullptr;
   const double *load_pos = nullptr, *load_vel = nullptr, *load_acc = nullptr;
-  const double* load_ideal = nullptr;  // H·r
+  const double* load_ideal = nullptr;    // H·r
+  const double* motor_torque = nullptr;  // N·m, τ_M as the pass formed it (belt::servoTorque)
+  const double* load_error = nullptr;    // rad, θ_L − D
 };
 // Called with the chunks in order, k0 = 0 first. A chunk with k0 = 0 after others means that the
 // run starts over (a metrics-only run that must be repeated with series, below): the sink
