@@ -17,6 +17,7 @@
 
 #include "flexteach/common/atomic_file.hpp"
 #include "flexteach/io/project.hpp"
+#include "support/belt_cases.hpp"
 #include "support/small_tmpfs.hpp"
 #include "support/temp_dir.hpp"
 
@@ -26,29 +27,10 @@ namespace {
 namespace fs = std::filesystem;
 using test::slurp;
 
-struct CsvCase {
-  std::string name;
-  io::Project project;
-};
+using CsvCase = test::BeltCase;
 
 std::vector<CsvCase> csvCases() {
-  std::vector<CsvCase> out;
-  const fs::path examples = fs::path(FLEXTEACH_SOURCE_DIR) / "resources/examples";
-  for (const auto& e : fs::directory_iterator(examples)) {
-    auto p = io::loadProject(e.path());
-    EXPECT_TRUE(p.has_value()) << e.path();
-    if (p && p->kind == io::ProjectKind::kBelt) out.push_back({e.path().filename().string(), *p});
-  }
-  EXPECT_GE(out.size(), 4U) << "the belt examples";
-  io::Project p = io::defaultProject();
-  p.belt.motion.T = 1.37e-5;  // 41,000 samples: three chunks, the last one partial
-  out.push_back({"T = 13.7 µs", p});
-  io::Project zoh = p;
-  zoh.belt.compensation.method = compensation::Method::kZoh;
-  out.push_back({"zoh (stored)", zoh});
-  io::Project none = p;
-  none.belt.compensation.method = compensation::Method::kNone;
-  out.push_back({"none", none});
+  std::vector<CsvCase> out = test::beltPathCases();
   io::Project unsettled = io::defaultProject();
   unsettled.belt.motion.settle_time = 0.0;  // the streamed run starts over with series
   out.push_back({"unsettled", unsettled});

@@ -15,39 +15,20 @@
 #include "flexteach/io/project.hpp"
 #include "flexteach/pipeline/reports.hpp"
 #include "flexteach/pipeline/run_belt.hpp"
+#include "support/belt_cases.hpp"
 
 namespace flexteach::pipeline {
 namespace {
 
-struct MetricsOnlyCase {
-  std::string name;
-  io::Project project;
-};
-
-io::Project exampleProject(const std::string& file) {
-  auto p = io::loadProject(std::string(FLEXTEACH_SOURCE_DIR) + "/resources/examples/" + file);
-  EXPECT_TRUE(p.has_value()) << file;
-  return p ? *p : io::defaultProject();
-}
+using MetricsOnlyCase = test::BeltCase;
 
 std::vector<MetricsOnlyCase> metricsOnlyCases() {
-  std::vector<MetricsOnlyCase> out;
-  for (const char* f : {"paper-belt.json", "paper-belt-scurve.json", "soft-belt.json",
-                        "soft-belt-excitation.json"}) {
-    out.push_back({f, exampleProject(f)});
-  }
+  std::vector<MetricsOnlyCase> out = test::beltPathCases();
   io::Project p = io::defaultProject();
   p.belt.motion.T = 1.37e-5;  // 41,000 samples: three chunks, the last one partial
-  out.push_back({"T = 13.7 µs", p});
-  io::Project none = p;
-  none.belt.compensation.method = compensation::Method::kNone;
-  out.push_back({"none", none});
   io::Project motor = p;
   motor.belt.compensation.target = compensation::Target::kMotor;
   out.push_back({"motor target", motor});
-  io::Project zoh = io::defaultProject();
-  zoh.belt.compensation.method = compensation::Method::kZoh;
-  out.push_back({"zoh (stored)", zoh});
   io::Project scurve = p;
   scurve.belt.motion.j_max = 2.0e6;
   out.push_back({"s-curve, 3 chunks", scurve});
