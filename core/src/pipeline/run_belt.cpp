@@ -68,6 +68,30 @@ struct ChunkInputs {
   const double *r_pos = nullptr, *u = nullptr, *ideal = nullptr, *ideal_dev = nullptr;
 };
 
+// What a streamed chunk samples of the closed forms: H·r, u (with its maxima for the exact
+// method), the ideal deviation, each into its chunk buffer in y.
+std::vector<compensation::ExactResponse::SampleTarget> sampleTargets(
+    const detail::Plan& plan, detail::Design& d, std::vector<Eigen::VectorXd>& y) {
+  std::vector<compensation::ExactResponse::SampleTarget> targets;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const bool maxima = i == 1 && plan.method == compensation::Method::kExact;
+    targets.push_back({&d.responses[i], &y[i], nullptr, nullptr,
+                       maxima ? &d.taught.max_abs_vel : nullptr,
+                       maxima ? &d.taught.max_abs_acc : nullptr});
+  }
+  return targets;
+}
+
+// t, r, ṙ, r̈ of a chunk at k0: from the chunk's buffers (streamed: pos, vel, acc, t columns) or
+// from the stored objective.
+std::array<const double*, 4> objectiveOf(const Eigen::MatrixXd& inputs, const ChunkInputs& in) {
+  return {inputs.col(3).data(), in.r_pos, inputs.col(1).data(), inputs.col(2).data()};
+}
+std::array<const double*, 4> objectiveOf(const trajectory::Trajectory& r, Index k0,
+                                         const ChunkInputs& in) {
+  return {r.t.data() + k0, in.r_pos, r.vel.data() + k0, r.acc.data() + k0};
+}
+
 // The chunk BeltRunOptions::chunk_sink sees: `objective` is t, r, ṙ, r̈ at k0 (stored or the
 // chunk's buffers), the rest what the chunk's pass read and wrote.
 BeltChunk chunkView(Index k0, Index count, const std::array<const double*, 4>& objective,
@@ -117,13 +141,7 @@ Result<void> simulateRun(const detail::Plan& plan, detail::Design& d, const Belt
   const bool sink = static_cast<bool>(options.chunk_sink);
   Eigen::MatrixXd inputs(stream ? chunk : 0, sink ? 4 : 3);  // the objective's pos, vel, acc (t)
   std::vector<Eigen::VectorXd> y(stream ? d.responses.size() : 0);  // H·r, u, ideal dev
-  std::vector<compensation::ExactResponse::SampleTarget> targets;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    const bool maxima = i == 1 && plan.method == compensation::Method::kExact;
-    targets.push_back({&d.responses[i], &y[i], nullptr, nullptr,
-                       maxima ? &d.taught.max_abs_vel : nullptr,
-                       maxima ? &d.taught.max_abs_acc : nullptr});
-  }
+  const auto targets = sampleTargets(plan, d, y);
   detail::Pass plain;
   if (plan.analytic) pass.analytic = *plan.analytic;
   const belt::BeltParams& drive = run.project.drive;
@@ -160,11 +178,7 @@ Result<void> simulateRun(const detail::Plan& plan, detail::Design& d, const Belt
     if (!pass.finite) return nonFiniteU();
     measured.add(k0, count, in.u, s.view(), in.ideal_dev);
     if (sink) {
-      const std::array<const double*, 4> obj =
-          stream ? std::array<const double*, 4>{inputs.col(3).data(), in.r_pos,
-                                                inputs.col(1).data(), inputs.col(2).data()}
-                 : std::array<const double*, 4>{r.t.data() + k0, in.r_pos, r.vel.data() + k0,
-                                                r.acc.data() + k0};
+      const auto obj = stream ? objectiveOf(inputs, in) : objectiveOf(r, k0, in);
       if (auto w = options.chunk_sink(chunkView(k0, count, obj, in, s)); !w) return fail(w.error());
     }
     if (with_uc) {

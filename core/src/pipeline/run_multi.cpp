@@ -188,6 +188,64 @@ Result<io::Project> synchronisedAxisProject(const io::Project& project, std::siz
   return applySync(project, index, *s);
 }
 
+namespace {
+
+// One belt axis of the multi run: its synchronised project `p` run by runBelt, the figures the
+// summary reads, its load-inertia study, its warnings under its name.
+Result<void> runBeltAxis(const io::Project& p, const io::AxisProject& a, const std::string& label,
+                         const std::string& path, const MultiRunOptions& options, MultiRun& run,
+                         AxisRun& ar) {
+  const trajectory::SyncAxisResult& s = ar.sync;
+  ar.time_offset = run.motion_start;
+  if (a.belt.motion.profile == trajectory::ProfileMode::kGrid && s.duration > 0 &&
+      s.duration < run.move_time - 1e-9 * run.move_time) {
+    run.warnings.push_back(
+        {"grid_sync_early", a.name + ": on the servo grid the stretched move lasts " +
+                                formatNumber(s.duration) + " s, " +
+                                formatNumber(run.move_time - s.duration) +
+                                " s before the common move time (grid rounding)"});
+  }
+  BeltRunOptions bo;
+  bo.method = options.method;
+  bo.cancel = options.cancel;
+  auto br = runBelt(p, bo);
+  if (!br) return fail(br.error().withContext(label).under(path));
+  const analysis::BeltMetrics& m = br->metrics;
+  ar.move_time = m.move_time;
+  ar.residual_vibration = m.residual_vibration_compensated;
+  ar.peak_torque = m.motor_max_abs_torque;
+  ar.final_error = m.load_final_error;
+  ar.settling_time = settlingAt(m, 1e-4);
+  if (options.inertia_study && a.load_inertia_table) {
+    std::vector<Warning> w;
+    auto study = detail::inertiaStudy(p, *br, *a.load_inertia_table, options, w);
+    if (!study) return fail(study.error().withContext(label).under(path));
+    ar.inertia = std::move(*study);
+    for (auto& x : w) run.warnings.push_back({x.code, a.name + ": " + x.message});
+  }
+  for (const auto& x : br->warnings) run.warnings.push_back({x.code, a.name + ": " + x.message});
+  ar.belt = std::move(*br);
+  return {};
+}
+
+// One arm axis of the multi run: runArm on its synchronised project `p`.
+Result<void> runArmAxis(const io::Project& p, const std::string& label, const std::string& path,
+                        const MultiRunOptions& options, MultiRun& run, AxisRun& ar) {
+  const std::string& name = ar.name;
+  ArmRunOptions ao;
+  ao.cancel = options.cancel;
+  auto rr = runArm(p, ao);
+  if (!rr) return fail(rr.error().withContext(label).under(path));
+  ar.move_time = rr->tip.end - rr->tip.start;
+  ar.residual_vibration = rr->metrics.compensated_residual_vibration;
+  ar.final_error = rr->metrics.forward_check_max_error;
+  for (const auto& x : rr->warnings) run.warnings.push_back({x.code, name + ": " + x.message});
+  ar.arm = std::move(*rr);
+  return {};
+}
+
+}  // namespace
+
 Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (auto v = requireMulti(project); !v) return fail(v.error());
@@ -218,49 +276,10 @@ Result<MultiRun> runMulti(const io::Project& project, const MultiRunOptions& opt
     ar.name = a.name;
     ar.kind = a.kind;
     ar.sync = sync->axes[i];
-    const trajectory::SyncAxisResult& s = ar.sync;
     if (a.kind == io::AxisKind::kBelt) {
-      ar.time_offset = run.motion_start;
-      if (a.belt.motion.profile == trajectory::ProfileMode::kGrid && s.duration > 0 &&
-          s.duration < run.move_time - 1e-9 * run.move_time) {
-        run.warnings.push_back(
-            {"grid_sync_early", a.name + ": on the servo grid the stretched move lasts " +
-                                    formatNumber(s.duration) + " s, " +
-                                    formatNumber(run.move_time - s.duration) +
-                                    " s before the common move time (grid rounding)"});
-      }
-      BeltRunOptions bo;
-      bo.method = options.method;
-      bo.cancel = options.cancel;
-      auto br = runBelt(*p, bo);
-      if (!br) return fail(br.error().withContext(label).under(path));
-      const analysis::BeltMetrics& m = br->metrics;
-      ar.move_time = m.move_time;
-      ar.residual_vibration = m.residual_vibration_compensated;
-      ar.peak_torque = m.motor_max_abs_torque;
-      ar.final_error = m.load_final_error;
-      ar.settling_time = settlingAt(m, 1e-4);
-      if (options.inertia_study && a.load_inertia_table) {
-        std::vector<Warning> w;
-        auto study = detail::inertiaStudy(*p, *br, *a.load_inertia_table, options, w);
-        if (!study) return fail(study.error().withContext(label).under(path));
-        ar.inertia = std::move(*study);
-        for (auto& x : w) run.warnings.push_back({x.code, a.name + ": " + x.message});
-      }
-      for (const auto& x : br->warnings)
-        run.warnings.push_back({x.code, a.name + ": " + x.message});
-      ar.belt = std::move(*br);
+      if (auto r = runBeltAxis(*p, a, label, path, options, run, ar); !r) return fail(r.error());
     } else {
-      ArmRunOptions ao;
-      ao.cancel = options.cancel;
-      auto rr = runArm(*p, ao);
-      if (!rr) return fail(rr.error().withContext(label).under(path));
-      ar.move_time = rr->tip.end - rr->tip.start;
-      ar.residual_vibration = rr->metrics.compensated_residual_vibration;
-      ar.final_error = rr->metrics.forward_check_max_error;
-      for (const auto& x : rr->warnings)
-        run.warnings.push_back({x.code, a.name + ": " + x.message});
-      ar.arm = std::move(*rr);
+      if (auto r = runArmAxis(*p, label, path, options, run, ar); !r) return fail(r.error());
     }
     ar.project = std::move(*p);
     run.axes.push_back(std::move(ar));
